@@ -1,0 +1,34 @@
+// Post-segmentation filters of §3.3.2 and object extraction.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "../core/object.h"
+
+namespace rice {
+
+struct PostFilterParams {
+  double dust_area_px = 100.0;    // §3.3.2: under a tenth of a kernel is dust
+  double clump_area_px = 2500.0;  // §3.3.2: over two kernels is a clump
+};
+
+// One connected foreground object (holes filled, 8-connected).
+struct SegmentedObject {
+  Contour contour;          // outer boundary pixels, 8-connected, in image pixels
+  double area_px = 0.0;     // pixel count of the filled object
+  cv::Rect bbox;            // in image pixels
+  cv::Point2d centroid_px;  // centre of mass of the filled object
+  bool touches_edge = false;
+  SegmentFlag flag = SegmentFlag::kept;
+};
+
+// Extracts the objects of a binary image (non-zero = foreground) and flags
+// each by the filters of §3.3.2 (dust, clump, edge; edge wins over the area
+// filters). Holes are filled by construction: only outer boundaries are
+// traced. Objects come in a deterministic order (top to bottom).
+std::vector<SegmentedObject> extract_objects(const cv::Mat& binary,
+                                             const PostFilterParams& params);
+
+}  // namespace rice

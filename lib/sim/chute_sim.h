@@ -1,0 +1,74 @@
+// Chute simulator: GRAY8 frames of a sparse flow of rice kernels on a dark
+// background, as the dark-field strobe set-up sees them, with ground truth.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace rice::sim {
+
+struct SimParams {
+  int width = 1360;                    // §3.3.3: 1360x1024 sensor
+  int height = 1024;
+  double pixels_per_mm = 12.0;         // §4.2: 99 px for 8.2 mm
+  double broken_fraction = 0.10;       // share of kernels that are broken, by count
+  double coverage = 0.05;              // share of the frame area covered by kernels (§4.4: 4.2 % at 250 kg/h)
+  double head_length_mm = 6.6;         // mean head-kernel length (US long grain, Table 4.6)
+  double head_length_sd_mm = 0.25;
+  double head_width_mm = 2.0;
+  double head_width_sd_mm = 0.1;
+  double broken_min_fraction = 0.25;   // broken fragments: 1/4 ...
+  double broken_max_fraction = 0.75;   // ... to 3/4 of the nominal head length (strictly below)
+  double illumination_gradient = 0.3;  // relative fall-off of light from the centre to the corners
+  double dust = 1.0;                   // dust specks per 10,000 background pixels
+  double noise = 2.0;                  // sensor noise, grey-level standard deviation
+  int background_level = 14;           // dark background grey level
+  int kernel_level = 185;              // kernel body grey level at full illumination
+  int rim_level = 235;                 // brighter rim grey level at full illumination
+  int supersample = 4;                 // anti-aliasing: rendered at this factor and area-averaged
+  bool render_truth_mask = false;      // also produce the truth foreground mask
+};
+
+enum class TruthStatus { single, touching, edge };
+const char* to_string(TruthStatus status);
+
+struct KernelTruth {
+  int id = 0;                 // unique within the simulator run
+  double length_mm = 0.0;     // longest caliper (Feret) length of the outline
+  double width_mm = 0.0;      // caliper width perpendicular to the length
+  double area_mm2 = 0.0;      // area of the outline
+  bool broken = false;        // a fragment (length < broken_max_fraction * head_length_mm)
+  TruthStatus status = TruthStatus::single;  // single and complete, touching another, or cut by the edge
+  cv::Point2d centroid_px;    // centroid of the outline in image pixels
+  double angle_rad = 0.0;     // orientation of the length axis
+};
+
+struct SimFrame {
+  uint64_t index = 0;
+  cv::Mat image;                    // CV_8UC1 width x height
+  cv::Mat truth_mask;               // CV_8UC1, 255 where pixel coverage >= 0.5; empty unless asked for
+  std::vector<KernelTruth> kernels; // every kernel at least partly in view
+};
+
+// Deterministic per seed: the same (params, seed) gives the same frames.
+class ChuteSimulator {
+ public:
+  // Throws std::invalid_argument naming the offending parameter.
+  ChuteSimulator(const SimParams& params, uint64_t seed);
+  SimFrame next_frame();
+  const SimParams& params() const { return params_; }
+
+ private:
+  SimParams params_;
+  std::mt19937_64 rng_;
+  uint64_t frame_index_ = 0;
+  int next_kernel_id_ = 0;
+};
+
+// Validates params, throwing std::invalid_argument with the field name.
+void validate(const SimParams& params);
+
+}  // namespace rice::sim

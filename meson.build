@@ -1,0 +1,24 @@
+project('rice-broken', 'cpp',
+  version : '0.1.0',
+  license : 'LGPL-2.1-or-later',
+  meson_version : '>= 1.0',
+  default_options : ['cpp_std=c++17', 'warning_level=2', 'buildtype=release', 'b_ndebug=if-release'])
+
+cxx = meson.get_compiler('cpp')
+
+opencv_dep = dependency('opencv4', version : '>= 4.5')
+eigen_dep = dependency('eigen3', version : '>= 3.3')
+threads_dep = dependency('threads')
+
+subdir('lib')
+
+gst_dep = dependency('gstreamer-1.0', version : '>= 1.20')
+gst_base_dep = dependency('gstreamer-base-1.0', version : '>= 1.20')
+gst_video_dep = dependency('gstreamer-video-1.0', version : '>= 1.20')
+gst_check_dep = dependency('gstreamer-check-1.0', version : '>= 1.20', required : get_option('tests'))
+
+subdir('gst')
+subdir('tools')
+if get_option('tests').allowed()
+  subdir('tests')
+endif
