@@ -1,1 +1,32 @@
-# plugin
+# The "rice" GStreamer plugin: glue over librice.
+gst_plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
+
+rice_gst_sources = files(
+  'plugin.cpp',
+  'common/rice-element.cpp',
+  'common/rice-stage.cpp',
+  'common/rice-report-structure.cpp',
+  'meta/rice-frame-meta.cpp',
+  'gstricesegment.cpp',
+  'gstricesingles.cpp',
+  'gstricelength.cpp',
+  'gstriceclassify.cpp',
+  'gstricebatch.cpp',
+  'gstricesimsrc.cpp',
+)
+
+rice_gst_inc = include_directories('.')
+
+gstrice = shared_module('gstrice',
+  rice_gst_sources,
+  include_directories : rice_gst_inc,
+  dependencies : [rice_dep, gst_dep, gst_base_dep, gst_video_dep],
+  cpp_args : ['-DPACKAGE="rice-broken"'],
+  link_args : ['-Wl,--no-undefined'],
+  install : true,
+  install_dir : gst_plugins_install_dir)
+
+# The per-frame record, readable by appliances with only this header.
+install_headers('meta/rice-frame-meta.h', subdir : 'gstreamer-1.0/gst/rice')
+
+rice_plugin_dir = meson.current_build_dir()

@@ -6,8 +6,10 @@ rice_lib_sources = files(
   'segment/post_filters.cpp',
   'singles/lwc.cpp',
   'length/principal_axis.cpp',
+  'length/kernel_measure.cpp',
   'stats/batch_stats.cpp',
   'io/json_writer.cpp',
+  'io/report_fields.cpp',
   'io/report_json.cpp',
   'sim/kernel_outline.cpp',
   'sim/chute_sim.cpp',
@@ -17,10 +19,10 @@ rice_lib_headers = {
   'core' : files('core/object.h'),
   'segment' : files('segment/histogram.h', 'segment/smooth_hybrid_hist.h', 'segment/post_filters.h'),
   'singles' : files('singles/lwc.h'),
-  'length' : files('length/principal_axis.h'),
+  'length' : files('length/principal_axis.h', 'length/kernel_measure.h'),
   'classify' : files('classify/length_rule.h'),
   'stats' : files('stats/batch_stats.h'),
-  'io' : files('io/json_writer.h', 'io/report_json.h'),
+  'io' : files('io/json_writer.h', 'io/report_fields.h', 'io/report_json.h'),
   'sim' : files('sim/kernel_outline.h', 'sim/chute_sim.h'),
 }
 

@@ -7,6 +7,7 @@ lib_tests = [
   'test_post_filters',
   'test_lwc',
   'test_principal_axis',
+  'test_kernel_measure',
   'test_length_rule',
   'test_batch_stats',
   'test_report_json',

@@ -1,0 +1,23 @@
+#include "report_json.h"
+
+#include "json_writer.h"
+
+namespace rice {
+
+std::string to_json_line(const ReportFields& fields) {
+  JsonLineWriter w;
+  for (const ReportField& f : fields) {
+    const ReportValue& v = f.value;
+    switch (v.kind) {
+      case ReportValue::Kind::null: w.null_field(f.name); break;
+      case ReportValue::Kind::boolean: w.field(f.name, v.boolean); break;
+      case ReportValue::Kind::integer: w.field(f.name, v.integer); break;
+      case ReportValue::Kind::unsigned_integer: w.field(f.name, v.unsigned_integer); break;
+      case ReportValue::Kind::real: w.field(f.name, v.real, 7); break;
+      case ReportValue::Kind::string: w.field(f.name, v.string); break;
+    }
+  }
+  return w.str();
+}
+
+}  // namespace rice

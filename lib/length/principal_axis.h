@@ -23,6 +23,30 @@ struct AxisMeasure {
 // along the axis, |cos phi| + |sin phi|, is added: the length is that of the
 // union of the object's pixel squares (for a horizontal bar of n pixels: n).
 // Same for the width along the minor axis. Units: pixels.
+//
+// The moments are those of the filled region's pixels (the contour rasterised,
+// holes filled), not of the contour polygon: the polygon through the boundary
+// pixel centres has no area on one-pixel-thin parts, which would tilt the axis
+// (and leave a single pixel or a line with no axis at all). A single pixel
+// gives length = width = 1 and angle 0; a region with equal principal moments
+// (a square, a disc) gets angle 0. angle_rad is in (-pi/2, pi/2], measured from
+// +x towards +y (image rows grow downwards, so as cv::ellipse draws angles).
+// length_end0/1 span exactly `length` (the pixel extent included), end0 on the
+// lower projection. Throws std::invalid_argument for an empty contour.
 AxisMeasure parallel_principal_axis(ContourView contour);
+
+// The same with the region already rasterised, e.g. by fill_contour_region:
+// region_mask (CV_8UC1, non-zero inside) holds the filled object, its pixel
+// (0, 0) at image position region_origin.
+AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_mask,
+                                    cv::Point region_origin);
+
+// Rasterises the region bounded by the contour (boundary included, holes
+// filled: exactly the 8-connected object whose outer boundary findContours
+// traced) into a CV_8UC1 mask, 255 inside, 0 outside, covering the contour's
+// bounding box grown by `padding` pixels on every side. *origin receives the
+// image position of the mask's pixel (0, 0). Throws std::invalid_argument for
+// an empty contour or a negative padding.
+cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin);
 
 }  // namespace rice

@@ -1,0 +1,102 @@
+#include "histogram.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rice {
+
+int otsu_threshold(const Histogram256& histogram) {
+  double total_count = 0.0;
+  double total_sum = 0.0;
+  int first_occupied = -1;
+  int last_occupied = -1;
+  for (int i = 0; i < 256; ++i) {
+    if (histogram[i] == 0) continue;
+    total_count += histogram[i];
+    total_sum += static_cast<double>(i) * histogram[i];
+    if (first_occupied < 0) first_occupied = i;
+    last_occupied = i;
+  }
+  if (first_occupied < 0 || first_occupied == last_occupied) return -1;
+
+  // Between-class variance times total_count^2:
+  // (N * s0 - n0 * S)^2 / (n0 * (N - n0)), with n0, s0 the count and grey sum of {<= t}.
+  // Only t in [first_occupied, last_occupied - 1] leaves both classes non-empty.
+  double below_count = 0.0;
+  double below_sum = 0.0;
+  double best_variance = -1.0;
+  int best_first = -1;
+  int best_last = -1;
+  for (int t = first_occupied; t < last_occupied; ++t) {
+    below_count += histogram[t];
+    below_sum += static_cast<double>(t) * histogram[t];
+    const double spread = total_count * below_sum - below_count * total_sum;
+    const double variance = spread * spread / (below_count * (total_count - below_count));
+    if (variance > best_variance) {
+      best_variance = variance;
+      best_first = best_last = t;
+    } else if (variance == best_variance && best_last == t - 1) {
+      // An empty bin leaves n0 and s0 unchanged, so a gap between the classes
+      // gives a run of bit-identical maxima; extend the run.
+      best_last = t;
+    }
+  }
+  // Middle of the run (rounded down): the threshold sits halfway across an
+  // empty gap instead of hugging the darker class.
+  return (best_first + best_last) / 2;
+}
+
+HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta) {
+  if (!std::isfinite(eta) || eta < 0.0 || eta >= 1.0) {
+    throw std::invalid_argument("detect_histogram_peaks: eta must be a fraction in [0, 1), got " +
+                                std::to_string(eta));
+  }
+  HistogramPeaks peaks;
+  double total_count = 0.0;
+  for (uint32_t count : histogram) total_count += count;
+  if (total_count == 0.0) return peaks;
+
+  // §3.3.1 steps 1-2: normalise, then 3-bin moving mean. At the end bins the
+  // window is cut to the bins that exist (H(0) = (h0 + h1) / 2), so a
+  // background clipped at 0 or kernels saturated at 255 keep their height.
+  double smoothed[256];
+  for (int i = 0; i < 256; ++i) {
+    const int lo = i > 0 ? i - 1 : 0;
+    const int hi = i < 255 ? i + 1 : 255;
+    double sum = 0.0;
+    for (int j = lo; j <= hi; ++j) sum += histogram[j];
+    smoothed[i] = sum / ((hi - lo + 1) * total_count);
+  }
+
+  // §3.3.1 step 3: left to right, a strict local maximum above eta. An end
+  // bin is compared with its one neighbour only.
+  for (int i = 0; i < 256; ++i) {
+    const bool above_left = i == 0 || smoothed[i] > smoothed[i - 1];
+    const bool above_right = i == 255 || smoothed[i] > smoothed[i + 1];
+    if (smoothed[i] > eta && above_left && above_right) {
+      peaks.left_bin = i;
+      break;
+    }
+  }
+  // §3.3.1 step 4: right to left, the first bin above eta that rises from its
+  // left neighbour. Bin 0 has none, so it never qualifies: a histogram falling
+  // all the way from bin 0 has its one peak found by the left scan.
+  for (int i = 255; i >= 1; --i) {
+    if (smoothed[i] > eta && smoothed[i] > smoothed[i - 1]) {
+      peaks.right_bin = i;
+      break;
+    }
+  }
+
+  const bool found_left = peaks.left_bin >= 0;
+  const bool found_right = peaks.right_bin >= 0;
+  if (found_left && found_right && peaks.left_bin != peaks.right_bin) {
+    peaks.count = 2;
+  } else if (found_left || found_right) {
+    peaks.count = 1;
+  }
+  return peaks;
+}
+
+}  // namespace rice

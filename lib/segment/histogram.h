@@ -11,7 +11,9 @@ using Histogram256 = std::array<uint32_t, 256>;
 // Otsu's threshold (GLOBALHIST, §2.3): the grey level t maximising the
 // between-class variance of {<= t} and {> t}. Pixels brighter than t are
 // foreground. Returns -1 for an empty histogram or one with a single
-// occupied bin (no split exists).
+// occupied bin (no split exists). When empty bins between the classes give a
+// run of equal maxima, the middle of the run (rounded down) is returned, so
+// the threshold sits halfway across the gap.
 int otsu_threshold(const Histogram256& histogram);
 
 // Result of the empty-image peak detector of §3.3.1.
@@ -25,7 +27,17 @@ struct HistogramPeaks {
 // moving mean, find the first local maximum above eta scanning from the
 // left and the first scanning from the right. Two peaks means the image
 // (or tile) holds foreground; fewer means it is empty. eta is a fraction of
-// the pixel count (0.002 for the thesis's 0.2 %).
+// the pixel count (0.002 for the thesis's 0.2 %), compared with the smoothed
+// bins: a mass of m pixels can raise a smoothed bin to at most m/3 (m/2 at
+// bin 0 or 255), so a tile of N pixels needs more than 3 * eta * N foreground
+// pixels to show a peak (2 * eta * N when they are all saturated at 255).
+// Edge bins: the moving mean at bins 0 and 255 averages the two bins that
+// exist; in the left-to-right scan an end bin needs only to exceed its one
+// neighbour, the right-to-left scan (a rise from the left neighbour) stops at
+// bin 1. So a background clipped at 0 or kernels saturated at 255 still make
+// a peak, a constant or saturated image has one peak and an exactly flat
+// histogram none. A frame with two peaks has them at left_bin < right_bin.
+// Throws std::invalid_argument unless 0 <= eta < 1.
 HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta);
 
 }  // namespace rice

@@ -27,7 +27,12 @@ struct SegmentedObject {
 // Extracts the objects of a binary image (non-zero = foreground) and flags
 // each by the filters of §3.3.2 (dust, clump, edge; edge wins over the area
 // filters). Holes are filled by construction: only outer boundaries are
-// traced. Objects come in a deterministic order (top to bottom).
+// traced. Objects come in a deterministic order: by bbox top (y), then bbox
+// left (x). area_px is exact (the filled object's pixel count), touches_edge
+// is set when a pixel lies on the first or last row or column. Dust is
+// area_px < dust_area_px, clump area_px > clump_area_px. Throws
+// std::invalid_argument for an empty or non-CV_8UC1 binary (any stride is
+// fine) or invalid parameters (dust_area_px >= 0, clump_area_px >= dust_area_px).
 std::vector<SegmentedObject> extract_objects(const cv::Mat& binary,
                                              const PostFilterParams& params);
 

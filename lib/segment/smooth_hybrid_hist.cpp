@@ -1,0 +1,267 @@
+#include "smooth_hybrid_hist.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "histogram.h"
+
+namespace rice {
+
+namespace {
+
+void validate_frame(const cv::Mat& gray, const char* function) {
+  if (gray.empty()) {
+    throw std::invalid_argument(std::string(function) + ": gray is empty");
+  }
+  if (gray.type() != CV_8UC1) {
+    throw std::invalid_argument(std::string(function) + ": gray must be CV_8UC1 (8-bit, one channel)");
+  }
+}
+
+void validate(const SmoothHybridHistParams& params) {
+  if (params.tiles_x < 1) {
+    throw std::invalid_argument("SmoothHybridHistParams.tiles_x must be >= 1, got " +
+                                std::to_string(params.tiles_x));
+  }
+  if (params.tiles_y < 1) {
+    throw std::invalid_argument("SmoothHybridHistParams.tiles_y must be >= 1, got " +
+                                std::to_string(params.tiles_y));
+  }
+  if (!std::isfinite(params.peak_eta) || params.peak_eta < 0.0 || params.peak_eta >= 1.0) {
+    throw std::invalid_argument("SmoothHybridHistParams.peak_eta must be a fraction in [0, 1), got " +
+                                std::to_string(params.peak_eta));
+  }
+  if (params.smooth_kernel < 1 || params.smooth_kernel % 2 == 0) {
+    throw std::invalid_argument("SmoothHybridHistParams.smooth_kernel must be odd and >= 1, got " +
+                                std::to_string(params.smooth_kernel));
+  }
+  if (!std::isfinite(params.smooth_sigma) || params.smooth_sigma <= 0.0) {
+    throw std::invalid_argument("SmoothHybridHistParams.smooth_sigma must be > 0, got " +
+                                std::to_string(params.smooth_sigma));
+  }
+}
+
+// Gaussian-weighted mean of the Otsu thresholds of the non-empty tiles within
+// `half` tiles of (row, col) (half < 0: the whole grid). NaN when none is.
+float normalised_gaussian(const cv::Mat& otsu, const cv::Mat& has_foreground, int row, int col,
+                          int half, double sigma) {
+  const int row0 = half < 0 ? 0 : std::max(0, row - half);
+  const int row1 = half < 0 ? otsu.rows - 1 : std::min(otsu.rows - 1, row + half);
+  const int col0 = half < 0 ? 0 : std::max(0, col - half);
+  const int col1 = half < 0 ? otsu.cols - 1 : std::min(otsu.cols - 1, col + half);
+  double weighted_sum = 0.0;
+  double weight_sum = 0.0;
+  for (int r = row0; r <= row1; ++r) {
+    for (int c = col0; c <= col1; ++c) {
+      if (!has_foreground.at<uint8_t>(r, c)) continue;
+      const double d2 = static_cast<double>((r - row) * (r - row) + (c - col) * (c - col));
+      const double weight = std::exp(-d2 / (2.0 * sigma * sigma));
+      weighted_sum += weight * otsu.at<float>(r, c);
+      weight_sum += weight;
+    }
+  }
+  if (weight_sum <= 0.0) return std::numeric_limits<float>::quiet_NaN();
+  return static_cast<float>(weighted_sum / weight_sum);
+}
+
+// Linear interpolation between tile centres along one image axis, clamped
+// outside the first and last centre: pixel p gets
+// (1 - weight[p]) * value[lower[p]] + weight[p] * value[lower[p] + 1],
+// where the second term is absent when weight[p] == 0.
+struct AxisInterpolation {
+  std::vector<int> lower;
+  std::vector<float> weight;
+};
+
+AxisInterpolation axis_interpolation(int length, int tiles) {
+  AxisInterpolation interpolation;
+  interpolation.lower.resize(length);
+  interpolation.weight.resize(length);
+  std::vector<double> centre(tiles);
+  for (int t = 0; t < tiles; ++t) {
+    const int start = tile_edge(length, tiles, t);
+    const int end = tile_edge(length, tiles, t + 1);
+    centre[t] = 0.5 * (start + end - 1);  // centre of the tile's pixel centres
+  }
+  int lower = 0;
+  for (int p = 0; p < length; ++p) {
+    while (lower + 1 < tiles && p >= centre[lower + 1]) ++lower;
+    interpolation.lower[p] = lower;
+    if (lower + 1 >= tiles || p <= centre[lower]) {
+      interpolation.weight[p] = 0.0f;  // clamped: before the first or after the last centre
+    } else {
+      interpolation.weight[p] =
+          static_cast<float>((p - centre[lower]) / (centre[lower + 1] - centre[lower]));
+    }
+  }
+  return interpolation;
+}
+
+}  // namespace
+
+int tile_edge(int length, int tiles, int index) {
+  return static_cast<int>(static_cast<int64_t>(index) * length / tiles);
+}
+
+cv::Size tile_grid_size(cv::Size frame, const SmoothHybridHistParams& params) {
+  validate(params);
+  return cv::Size(std::min(params.tiles_x, std::max(frame.width, 1)),
+                  std::min(params.tiles_y, std::max(frame.height, 1)));
+}
+
+TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHistParams& params) {
+  validate_frame(gray, "compute_tile_thresholds");
+  const cv::Size grid = tile_grid_size(gray.size(), params);
+  const int tiles_x = grid.width;
+  const int tiles_y = grid.height;
+  const int tile_count = tiles_x * tiles_y;
+
+  // One pass over the frame, row by row through row pointers (gray may be a
+  // strided view). Four interleaved partial histograms per tile break the
+  // store-to-load dependency when neighbouring pixels share a grey level
+  // (flat dark background), which otherwise dominates the cost.
+  constexpr int kPartials = 4;
+  std::vector<uint32_t> partial(static_cast<size_t>(tile_count) * kPartials * 256, 0);
+  std::vector<int> col_start(tiles_x + 1);
+  for (int t = 0; t <= tiles_x; ++t) col_start[t] = tile_edge(gray.cols, tiles_x, t);
+  for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
+    const int y0 = tile_edge(gray.rows, tiles_y, tile_row);
+    const int y1 = tile_edge(gray.rows, tiles_y, tile_row + 1);
+    for (int y = y0; y < y1; ++y) {
+      const uint8_t* row = gray.ptr<uint8_t>(y);
+      for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
+        uint32_t* h0 = &partial[static_cast<size_t>(tile_row * tiles_x + tile_col) * kPartials * 256];
+        uint32_t* h1 = h0 + 256;
+        uint32_t* h2 = h0 + 512;
+        uint32_t* h3 = h0 + 768;
+        int x = col_start[tile_col];
+        const int x1 = col_start[tile_col + 1];
+        for (; x + 4 <= x1; x += 4) {
+          ++h0[row[x]];
+          ++h1[row[x + 1]];
+          ++h2[row[x + 2]];
+          ++h3[row[x + 3]];
+        }
+        for (; x < x1; ++x) ++h0[row[x]];
+      }
+    }
+  }
+
+  TileThresholds thresholds;
+  thresholds.otsu.create(tiles_y, tiles_x, CV_32F);
+  thresholds.has_foreground = cv::Mat::zeros(tiles_y, tiles_x, CV_8U);
+  thresholds.smoothed.create(tiles_y, tiles_x, CV_32F);
+  for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
+    for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
+      const uint32_t* h = &partial[static_cast<size_t>(tile_row * tiles_x + tile_col) * kPartials * 256];
+      Histogram256 histogram;
+      for (int i = 0; i < 256; ++i) histogram[i] = h[i] + h[i + 256] + h[i + 512] + h[i + 768];
+      float otsu = std::numeric_limits<float>::quiet_NaN();
+      // §3.3.1 peak detector: fewer than two peaks means an empty tile, whose
+      // Otsu split would cut the background noise in two.
+      if (detect_histogram_peaks(histogram, params.peak_eta).count >= 2) {
+        const int t = otsu_threshold(histogram);
+        if (t >= 0) {
+          otsu = static_cast<float>(t);
+          thresholds.has_foreground.at<uint8_t>(tile_row, tile_col) = 1;
+          thresholds.any_foreground = true;
+        }
+      }
+      thresholds.otsu.at<float>(tile_row, tile_col) = otsu;
+    }
+  }
+
+  // §3.3.1/§3.3.3 SMOOTHHYBRIDHIST: Gaussian over the tile grid, as a
+  // normalised convolution over the non-empty tiles only (weights renormalised
+  // over the tiles that are inside the grid and have a threshold). An empty
+  // tile so takes its threshold from its non-empty neighbours instead of being
+  // forced to background (see the header). If the kernel window holds no
+  // non-empty tile, the same Gaussian over the whole grid is used.
+  const int half = params.smooth_kernel / 2;
+  for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
+    for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
+      float value = std::numeric_limits<float>::quiet_NaN();
+      if (thresholds.any_foreground) {
+        value = normalised_gaussian(thresholds.otsu, thresholds.has_foreground, tile_row, tile_col,
+                                    half, params.smooth_sigma);
+        if (std::isnan(value)) {
+          value = normalised_gaussian(thresholds.otsu, thresholds.has_foreground, tile_row,
+                                      tile_col, -1, params.smooth_sigma);
+        }
+      }
+      thresholds.smoothed.at<float>(tile_row, tile_col) = value;
+    }
+  }
+  return thresholds;
+}
+
+void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds, cv::Mat& binary) {
+  validate_frame(gray, "apply_tile_thresholds");
+  binary.create(gray.size(), CV_8UC1);
+  if (!thresholds.any_foreground) {
+    // Empty-frame guarantee: a frame without a kernel yields no object.
+    binary.setTo(0);
+    return;
+  }
+  const cv::Mat& grid = thresholds.smoothed;
+  if (grid.empty() || grid.type() != CV_32F || grid.cols > gray.cols || grid.rows > gray.rows) {
+    throw std::invalid_argument(
+        "apply_tile_thresholds: thresholds.smoothed must be a CV_32F tile grid no larger than gray "
+        "(use compute_tile_thresholds on a frame of the same size)");
+  }
+  for (int r = 0; r < grid.rows; ++r) {
+    for (int c = 0; c < grid.cols; ++c) {
+      const float value = grid.at<float>(r, c);
+      if (!(value >= 0.0f && value <= 255.0f)) {
+        throw std::invalid_argument(
+            "apply_tile_thresholds: thresholds.smoothed must hold grey levels in [0, 255] when "
+            "any_foreground is set");
+      }
+    }
+  }
+
+  const AxisInterpolation along_x = axis_interpolation(gray.cols, grid.cols);
+  const AxisInterpolation along_y = axis_interpolation(gray.rows, grid.rows);
+  std::vector<float> column_threshold(grid.cols);
+  std::vector<float> column_step(grid.cols);
+  std::vector<uint8_t> row_threshold(gray.cols);
+  for (int y = 0; y < gray.rows; ++y) {
+    // Vertical interpolation of the grid for this row, then horizontal
+    // interpolation into an 8-bit threshold row. A grey level g is above a
+    // real threshold t exactly when g > floor(t), so the compare is integer.
+    const float* upper = grid.ptr<float>(along_y.lower[y]);
+    const float* lower = grid.ptr<float>(std::min(along_y.lower[y] + 1, grid.rows - 1));
+    const float weight_y = along_y.weight[y];
+    for (int c = 0; c < grid.cols; ++c) {
+      column_threshold[c] = weight_y == 0.0f ? upper[c] : upper[c] + weight_y * (lower[c] - upper[c]);
+    }
+    for (int c = 0; c < grid.cols; ++c) {
+      column_step[c] = c + 1 < grid.cols ? column_threshold[c + 1] - column_threshold[c] : 0.0f;
+    }
+    const int* lower_col = along_x.lower.data();
+    const float* weight_x = along_x.weight.data();
+    for (int x = 0; x < gray.cols; ++x) {
+      const int c = lower_col[x];
+      // Truncation of a non-negative value is floor.
+      row_threshold[x] =
+          static_cast<uint8_t>(std::max(0.0f, column_threshold[c] + weight_x[x] * column_step[c]));
+    }
+    const uint8_t* in = gray.ptr<uint8_t>(y);
+    uint8_t* out = binary.ptr<uint8_t>(y);
+    const uint8_t* threshold = row_threshold.data();
+    for (int x = 0; x < gray.cols; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
+  }
+}
+
+void segment_smooth_hybrid_hist(const cv::Mat& gray, const SmoothHybridHistParams& params,
+                                cv::Mat& binary) {
+  const TileThresholds thresholds = compute_tile_thresholds(gray, params);
+  apply_tile_thresholds(gray, thresholds, binary);
+}
+
+}  // namespace rice

@@ -44,6 +44,7 @@ struct KernelTruth {
   TruthStatus status = TruthStatus::single;  // single and complete, touching another, or cut by the edge
   cv::Point2d centroid_px;    // centroid of the outline in image pixels
   double angle_rad = 0.0;     // orientation of the length axis
+                              // (image coordinates, from +x towards +y, in [0, pi))
 };
 
 struct SimFrame {
@@ -66,6 +67,15 @@ class ChuteSimulator {
   std::mt19937_64 rng_;
   uint64_t frame_index_ = 0;
   int next_kernel_id_ = 0;
+  cv::Mat kernel_illumination_;  // CV_32F: light fall-off on the kernels
+  cv::Mat background_;           // CV_32F: background grey level with its fall-off
+  double kernel_density_px_ = 0.0;  // kernel centres per pixel of the placement area
+  // Work buffers kept between frames.
+  cv::Mat fine_scratch_;     // CV_8U supersampled mask of one kernel or speck
+  cv::Mat coverage_frame_;   // CV_32F kernel coverage of the frame
+  cv::Mat light_frame_;      // CV_32F kernel light of the frame
+  cv::Mat background_frame_; // CV_32F background with dust
+  cv::Mat noise_frame_;      // CV_32F sensor noise
 };
 
 // Validates params, throwing std::invalid_argument with the field name.

@@ -1,0 +1,94 @@
+#include "lwc.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "../length/principal_axis.h"
+
+namespace rice {
+
+namespace {
+
+void validate(const LwcParams& params) {
+  if (!std::isfinite(params.max_length_mm) || params.max_length_mm <= 0.0) {
+    throw std::invalid_argument("LwcParams.max_length_mm must be > 0, got " +
+                                std::to_string(params.max_length_mm));
+  }
+  if (!std::isfinite(params.max_width_mm) || params.max_width_mm <= 0.0) {
+    throw std::invalid_argument("LwcParams.max_width_mm must be > 0, got " +
+                                std::to_string(params.max_width_mm));
+  }
+  if (!std::isfinite(params.corner_threshold) || params.corner_threshold < 0.0 ||
+      params.corner_threshold > 1.0) {
+    throw std::invalid_argument("LwcParams.corner_threshold must be a fraction in [0, 1], got " +
+                                std::to_string(params.corner_threshold));
+  }
+  if (params.corner_window < 1 || params.corner_window % 2 == 0) {
+    throw std::invalid_argument("LwcParams.corner_window must be odd and >= 1, got " +
+                                std::to_string(params.corner_window));
+  }
+  if (!std::isfinite(params.pixels_per_mm) || params.pixels_per_mm <= 0.0) {
+    throw std::invalid_argument("LwcParams.pixels_per_mm must be > 0, got " +
+                                std::to_string(params.pixels_per_mm));
+  }
+}
+
+}  // namespace
+
+LwcResult detect_single(ContourView contour, const LwcParams& params) {
+  validate(params);
+  if (contour.empty()) throw std::invalid_argument("detect_single: contour is empty");
+
+  // The padding keeps every window centred on a perimeter pixel inside the mask.
+  const int half_window = params.corner_window / 2;
+  cv::Point origin;
+  const cv::Mat region = fill_contour_region(contour, half_window, &origin);
+
+  LwcResult result;
+  // §4.2: a rough, uncalibrated PARALLELPRINCIPALAXIS length and width suffice here.
+  const AxisMeasure axis = parallel_principal_axis(contour, region, origin);
+  result.length_px = axis.length;
+  result.width_px = axis.width;
+  result.too_long = result.length_px > params.max_length_mm * params.pixels_per_mm;
+  result.too_wide = result.width_px > params.max_width_mm * params.pixels_per_mm;
+
+  // §4.2 corner test. Along a straight boundary the window centred on a
+  // perimeter pixel is a little over half inside the object (its centre row
+  // and the rows on the inner side: 4/7 for 7x7), and less at a convex bend,
+  // so a single kernel, convex all round, stays near or below one half. Only
+  // where the boundary turns inwards does the object wrap around the window:
+  // at a concave notch of interior angle alpha about alpha/360 of it is
+  // covered (a right-angled notch: 40/49). Kernels are convex, so a notch
+  // that covers more than corner_threshold is where two kernels meet.
+  cv::Mat inside;
+  cv::threshold(region, inside, 0, 1, cv::THRESH_BINARY);
+  cv::Mat window_sums;  // (rows + 1) x (cols + 1), CV_32S
+  cv::integral(inside, window_sums, CV_32S);
+  const double window_area = static_cast<double>(params.corner_window) * params.corner_window;
+  const int corner_limit = static_cast<int>(std::floor(params.corner_threshold * window_area));
+  // A perimeter pixel may appear twice in the trace (one-pixel-thin parts);
+  // count each pixel once, marking it in `inside` as visited.
+  for (const cv::Point& point : contour) {
+    const int x = point.x - origin.x;
+    const int y = point.y - origin.y;
+    uint8_t& state = inside.at<uint8_t>(y, x);
+    if (state == 2) continue;
+    state = 2;
+    const int x0 = x - half_window;
+    const int y0 = y - half_window;
+    const int x1 = x + half_window + 1;
+    const int y1 = y + half_window + 1;
+    const int covered = window_sums.at<int>(y1, x1) - window_sums.at<int>(y0, x1) -
+                        window_sums.at<int>(y1, x0) + window_sums.at<int>(y0, x0);
+    // covered / window_area > corner_threshold, in integers.
+    if (covered > corner_limit) ++result.corner_count;
+  }
+
+  result.single = !result.too_long && !result.too_wide && result.corner_count == 0;
+  return result;
+}
+
+}  // namespace rice

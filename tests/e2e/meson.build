@@ -1,1 +1,23 @@
-# end-to-end
+# End-to-end tests: the whole chain against the simulator's truth.
+e2e_env = environment()
+e2e_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+e2e_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
+e2e_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'e2e.registry')
+e2e_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
+e2e_env.set('RICE_SIM', rice_sim_exe.full_path())
+
+exe = executable('test_chain_vs_truth', 'test_chain_vs_truth.cpp',
+  include_directories : [rice_gst_inc, include_directories('../gst')],
+  link_with : gst_test_support,
+  dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_chain_vs_truth', exe, env : e2e_env, suite : 'e2e', timeout : 900,
+  depends : [gstrice, rice_sim_exe])
+
+pipelines_env = environment()
+pipelines_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+pipelines_env.set('GST_PLUGIN_PATH_1_0', gst_system_plugins_dir)
+pipelines_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'pipelines.registry')
+pipelines_env.set('RICE_BUILD', meson.project_build_root())
+test('test_pipelines', find_program('test_pipelines.sh'),
+  args : [meson.project_source_root(), rice_sim_exe.full_path()],
+  env : pipelines_env, suite : 'e2e', timeout : 600, depends : [gstrice, rice_sim_exe])

@@ -1,0 +1,32 @@
+/* Glue shared by the measuring elements: caps, the caps check that names the
+ * accepted format, and debug helpers. No algorithms here. */
+#pragma once
+
+#include <gst/gst.h>
+#include <gst/video/video.h>
+
+#define RICE_MEASURING_CAPS \
+  "video/x-raw, format = (string) GRAY8, width = (int) [ 1, 32767 ], " \
+  "height = (int) [ 1, 32767 ], framerate = (fraction) [ 0/1, MAX ]"
+
+#define RICE_MEASURING_FORMATS "GRAY8"
+
+/* Installs the measuring caps as "sink" and "src" always pad templates. */
+void rice_element_class_add_measuring_pad_templates(GstElementClass* klass);
+
+/* For GstBaseTransform::sink_event: a CAPS event with a format the element does
+ * not accept becomes an element error naming the accepted format, instead of a
+ * bare not-negotiated. Returns FALSE when it posted the error. */
+gboolean rice_element_check_caps_event(GstBaseTransform* trans, GstEvent* event);
+
+/* A property value that set_property refused, with a warning naming it. */
+#define RICE_WARN_REFUSED(obj, prop_name, fmt, ...)                                       \
+  GST_ELEMENT_WARNING(obj, LIBRARY, SETTINGS, ("Invalid value for property '%s'", prop_name), \
+                      (fmt, __VA_ARGS__))
+
+/* For GstBaseTransform::query: a caps query whose filter cannot meet the
+ * accepted format (upstream insists on another format) gets an element
+ * warning naming the accepted format, since negotiation is about to fail
+ * upstream with only "not-negotiated". */
+void rice_element_warn_on_incompatible_caps_query(GstBaseTransform* trans, GstPadDirection direction,
+                                                  GstQuery* query);

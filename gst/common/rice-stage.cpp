@@ -1,0 +1,55 @@
+#include "rice-stage.h"
+
+#include "common/rice-element.h"
+#include "meta/rice-frame-meta-impl.h"
+
+G_DEFINE_ABSTRACT_TYPE(GstRiceStage, gst_rice_stage, GST_TYPE_VIDEO_FILTER);
+
+static gboolean gst_rice_stage_sink_event(GstBaseTransform* trans, GstEvent* event) {
+  if (!rice_element_check_caps_event(trans, event)) {
+    gst_event_unref(event);
+    return FALSE;
+  }
+  return GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->sink_event(trans, event);
+}
+
+static gboolean gst_rice_stage_query(GstBaseTransform* trans, GstPadDirection direction, GstQuery* query) {
+  rice_element_warn_on_incompatible_caps_query(trans, direction, query);
+  return GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->query(trans, direction, query);
+}
+
+static GstFlowReturn gst_rice_stage_transform_ip(GstBaseTransform* trans, GstBuffer* buffer) {
+  GstRiceStage* stage = GST_RICE_STAGE(trans);
+  if (!GST_VIDEO_FILTER(trans)->negotiated) {
+    GST_ELEMENT_ERROR(trans, CORE, NEGOTIATION, ("%s received a buffer before caps", GST_ELEMENT_NAME(trans)),
+                      (nullptr));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  GstRiceStageClass* klass = GST_RICE_STAGE_GET_CLASS(stage);
+  g_return_val_if_fail(klass->process != nullptr, GST_FLOW_ERROR);
+  return klass->process(stage, buffer);
+}
+
+RiceFrame* gst_rice_stage_require_frame(GstRiceStage* stage, GstBuffer* buffer) {
+  RiceFrame* frame = rice_buffer_get_writable_frame(buffer);
+  if (!frame)
+    GST_ELEMENT_ERROR(stage, STREAM, FORMAT,
+                      ("%s needs the objects found by ricesegment: put ricesegment upstream of it",
+                       GST_ELEMENT_NAME(stage)),
+                      ("buffer %" GST_PTR_FORMAT " carries no RiceFrameMeta", buffer));
+  return frame;
+}
+
+static void gst_rice_stage_class_init(GstRiceStageClass* klass) {
+  GstBaseTransformClass* trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  rice_element_class_add_measuring_pad_templates(GST_ELEMENT_CLASS(klass));
+  trans_class->sink_event = gst_rice_stage_sink_event;
+  trans_class->query = gst_rice_stage_query;
+  trans_class->transform_ip = gst_rice_stage_transform_ip;
+  trans_class->transform_ip_on_passthrough = FALSE;
+  klass->process = nullptr;
+}
+
+static void gst_rice_stage_init(GstRiceStage* stage) {
+  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(stage), TRUE);
+}

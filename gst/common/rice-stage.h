@@ -1,0 +1,26 @@
+/* GstRiceStage: the abstract base of the measuring elements. It owns what is
+ * the same in each of them: GRAY8 pad templates, the caps checks that name
+ * the accepted format, in-place operation, and the lookup of the per-frame
+ * record left by the stages upstream. A subclass implements process(). */
+#pragma once
+
+#include <gst/video/gstvideofilter.h>
+
+#include "meta/rice-frame-meta.h"
+
+G_BEGIN_DECLS
+
+#define GST_TYPE_RICE_STAGE (gst_rice_stage_get_type())
+G_DECLARE_DERIVABLE_TYPE(GstRiceStage, gst_rice_stage, GST, RICE_STAGE, GstVideoFilter)
+
+struct _GstRiceStageClass {
+  GstVideoFilterClass parent_class;
+  /* Called for each buffer (writable, in place). */
+  GstFlowReturn (*process)(GstRiceStage* stage, GstBuffer* buffer);
+};
+
+/* The buffer's record, writable, or NULL after posting an element error that
+ * says which element must run upstream. */
+RiceFrame* gst_rice_stage_require_frame(GstRiceStage* stage, GstBuffer* buffer);
+
+G_END_DECLS

@@ -1,0 +1,313 @@
+/**
+ * SECTION:element-ricebatch
+ * @title: ricebatch
+ *
+ * Gathers the classified single kernels into batches and reports broken % by
+ * count with its 95 % sampling interval (thesis §4.1), mean and median
+ * length. A batch closes at the end of the frame in which it reached
+ * batch-grains measured kernels or spanned batch-seconds; at end of stream the
+ * batch in progress is reported with "partial": true.
+ *
+ * Each batch is one JSON line in report-location and an element message
+ * "rice-batch" on the bus with the same fields (null fields left out) plus
+ * timestamp, stream-time and running-time of the batch's last frame. Every
+ * object of every frame is one JSON line in grains-location. Lines are
+ * flushed as they are written: a killed pipeline loses at most the batch in
+ * progress. Field names: docs/reports.md.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 -q ricesimsrc num-buffers=400 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout grains-location=grains.jsonl ! fakesink
+ * ]|
+ */
+#include "gstricebatch.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "common/rice-report-structure.h"
+#include "io/report_json.h"
+#include "meta/rice-frame-meta-impl.h"
+#include "stats/batch_stats.h"
+
+GST_DEBUG_CATEGORY_STATIC(rice_batch_debug);
+#define GST_CAT_DEFAULT rice_batch_debug
+
+enum { PROP_0, PROP_BATCH_GRAINS, PROP_BATCH_SECONDS, PROP_REPORT_LOCATION, PROP_GRAINS_LOCATION };
+
+constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
+
+struct BatchState {
+  std::unique_ptr<rice::BatchAccumulator> accumulator;
+  FILE* report = nullptr;
+  FILE* grains = nullptr;
+  guint64 frames_seen = 0;
+  GstClockTime last_pts = GST_CLOCK_TIME_NONE;
+};
+
+struct _GstRiceBatch {
+  GstRiceStage parent;
+  // Settings, under GST_OBJECT_LOCK.
+  guint64 batch_grains;
+  gdouble batch_seconds;
+  gchar* report_location;
+  gchar* grains_location;
+  // Streaming state.
+  BatchState* state;
+};
+
+G_DEFINE_TYPE(GstRiceBatch, gst_rice_batch, GST_TYPE_RICE_STAGE);
+GST_ELEMENT_REGISTER_DEFINE(ricebatch, "ricebatch", GST_RANK_NONE, GST_TYPE_RICE_BATCH);
+
+static void gst_rice_batch_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
+  GstRiceBatch* self = GST_RICE_BATCH(object);
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_BATCH_GRAINS: self->batch_grains = g_value_get_uint64(value); break;
+    case PROP_BATCH_SECONDS: self->batch_seconds = g_value_get_double(value); break;
+    case PROP_REPORT_LOCATION:
+      g_free(self->report_location);
+      self->report_location = g_value_dup_string(value);
+      break;
+    case PROP_GRAINS_LOCATION:
+      g_free(self->grains_location);
+      self->grains_location = g_value_dup_string(value);
+      break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
+  GstRiceBatch* self = GST_RICE_BATCH(object);
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_BATCH_GRAINS: g_value_set_uint64(value, self->batch_grains); break;
+    case PROP_BATCH_SECONDS: g_value_set_double(value, self->batch_seconds); break;
+    case PROP_REPORT_LOCATION: g_value_set_string(value, self->report_location); break;
+    case PROP_GRAINS_LOCATION: g_value_set_string(value, self->grains_location); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static FILE* open_for_writing(GstRiceBatch* self, const gchar* location, const char* property) {
+  if (!location || !*location) return nullptr;
+  FILE* f = std::fopen(location, "w");
+  if (!f)
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
+                      ("Could not open \"%s\" (property %s) for writing: %s", location, property,
+                       std::strerror(errno)),
+                      (nullptr));
+  return f;
+}
+
+static void close_files(BatchState* st) {
+  if (st->report && st->report != stdout) std::fclose(st->report);
+  if (st->grains && st->grains != stdout) std::fclose(st->grains);
+  st->report = st->grains = nullptr;
+}
+
+static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
+  GstRiceBatch* self = GST_RICE_BATCH(trans);
+  GST_OBJECT_LOCK(self);
+  rice::BatchParams params;
+  params.batch_grains = self->batch_grains;
+  params.batch_seconds = self->batch_seconds;
+  gchar* report_location = g_strdup(self->report_location);
+  gchar* grains_location = g_strdup(self->grains_location);
+  GST_OBJECT_UNLOCK(self);
+
+  auto* st = new BatchState();
+  gboolean ok = TRUE;
+  try {
+    st->accumulator = std::make_unique<rice::BatchAccumulator>(params);
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid batch settings: %s", e.what()), (nullptr));
+    ok = FALSE;
+  }
+  if (ok && report_location && *report_location) {
+    st->report = open_for_writing(self, report_location, "report-location");
+    ok = st->report != nullptr;
+  }
+  if (ok && grains_location && *grains_location) {
+    st->grains = open_for_writing(self, grains_location, "grains-location");
+    ok = st->grains != nullptr;
+  }
+  g_free(report_location);
+  g_free(grains_location);
+  if (!ok) {
+    close_files(st);
+    delete st;
+    return FALSE;
+  }
+  self->state = st;
+  return TRUE;
+}
+
+static void write_line(GstRiceBatch* self, FILE* f, const std::string& line, const char* what) {
+  if (!f) return;
+  if (std::fputs(line.c_str(), f) < 0 || std::fputc('\n', f) == EOF || std::fflush(f) != 0)
+    GST_ELEMENT_WARNING(self, RESOURCE, WRITE, ("Could not write the %s line: %s", what, std::strerror(errno)),
+                        (nullptr));
+}
+
+static void emit_batch(GstRiceBatch* self, bool partial) {
+  BatchState* st = self->state;
+  const rice::BatchReport report = st->accumulator->close_batch(partial);
+  const rice::ReportFields fields = rice::batch_report_fields(report);
+  write_line(self, st->report, rice::to_json_line(fields), "batch report");
+
+  GstStructure* s = gst_structure_new_empty("rice-batch");
+  rice_structure_set_report_fields(s, fields);
+  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
+  const GstClockTime ts = st->last_pts;
+  gst_structure_set(s, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
+                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
+                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
+                    nullptr);
+  gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
+  GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
+                  report.batch, report.measured, report.broken_pct_count);
+}
+
+static rice::FrameTruthCounts truth_counts(const GstStructure* truth) {
+  rice::FrameTruthCounts t;
+  guint singles = 0, broken = 0;
+  gst_structure_get_uint(truth, "singles", &singles);
+  gst_structure_get_uint(truth, "broken-singles", &broken);
+  t.singles = singles;
+  t.broken = broken;
+  return t;
+}
+
+static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buffer) {
+  GstRiceBatch* self = GST_RICE_BATCH(stage);
+  BatchState* st = self->state;
+  RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(buffer, rice_frame_meta_api_get_type());
+  if (!meta || !meta->frame) {
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("ricebatch needs the objects found by ricesegment upstream"),
+                      (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  const RiceFrame* frame = meta->frame;
+  if (!(frame->stages & RICE_STAGE_CLASSIFY)) {
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("ricebatch needs classified kernels: put riceclassify upstream of it"),
+                      (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  const GstClockTime pts = GST_BUFFER_PTS(buffer);
+  const int64_t pts_ns = GST_CLOCK_TIME_IS_VALID(pts) ? (int64_t)pts : -1;
+  st->last_pts = pts;
+  st->accumulator->set_threshold_mm(frame->threshold_mm);
+  st->accumulator->begin_frame(pts_ns);
+
+  rice::FrameObjectCounts counts;
+  for (guint i = 0; i < frame->n_objects; ++i) {
+    const RiceObject* o = &frame->objects[i];
+    counts.objects++;
+    switch (o->status) {
+      case RICE_OBJECT_STATUS_SINGLE: counts.singles++; break;
+      case RICE_OBJECT_STATUS_TOUCHING: counts.touching++; break;
+      case RICE_OBJECT_STATUS_EDGE: counts.edge++; break;
+      case RICE_OBJECT_STATUS_CLUMP: counts.clump++; break;
+      case RICE_OBJECT_STATUS_DUST: counts.dust++; break;
+      default: break;
+    }
+    if (o->status == RICE_OBJECT_STATUS_SINGLE) st->accumulator->add_grain(o->length_mm, rice_object_class(o));
+    if (st->grains) {
+      rice::ObjectRecord r;
+      r.frame = frame->frame_index;
+      r.pts_ns = pts_ns;
+      r.id = o->id;
+      r.x = o->centroid_x;
+      r.y = o->centroid_y;
+      r.status = rice_object_status(o);
+      r.length_mm = o->length_mm;
+      r.width_mm = o->width_mm;
+      r.area_mm2 = o->area_mm2;
+      r.grain_class = rice_object_class(o);
+      r.p_broken = o->p_broken;
+      write_line(self, st->grains, rice::object_record_to_json(r), "object");
+    }
+  }
+  st->accumulator->add_counts(counts);
+  if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));
+  st->frames_seen++;
+  if (st->accumulator->full()) emit_batch(self, false);
+  return GST_FLOW_OK;
+}
+
+static gboolean gst_rice_batch_sink_event(GstBaseTransform* trans, GstEvent* event) {
+  GstRiceBatch* self = GST_RICE_BATCH(trans);
+  if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state && !self->state->accumulator->empty())
+    emit_batch(self, true);
+  return GST_BASE_TRANSFORM_CLASS(gst_rice_batch_parent_class)->sink_event(trans, event);
+}
+
+static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
+  GstRiceBatch* self = GST_RICE_BATCH(trans);
+  if (self->state) {
+    close_files(self->state);
+    delete self->state;
+    self->state = nullptr;
+  }
+  return TRUE;
+}
+
+static void gst_rice_batch_finalize(GObject* object) {
+  GstRiceBatch* self = GST_RICE_BATCH(object);
+  g_free(self->report_location);
+  g_free(self->grains_location);
+  G_OBJECT_CLASS(gst_rice_batch_parent_class)->finalize(object);
+}
+
+static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
+  GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  GstBaseTransformClass* trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  gobject_class->set_property = gst_rice_batch_set_property;
+  gobject_class->get_property = gst_rice_batch_get_property;
+  gobject_class->finalize = gst_rice_batch_finalize;
+  const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
+  g_object_class_install_property(
+      gobject_class, PROP_BATCH_GRAINS,
+      g_param_spec_uint64("batch-grains", "Batch size (kernels)",
+                          "Close a batch once it holds this many measured single kernels; 0 for no count limit "
+                          "(thesis Exp. 4.1 recommends at least 2,000)",
+                          0, G_MAXUINT64, kDefaultBatchGrains, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BATCH_SECONDS,
+      g_param_spec_double("batch-seconds", "Batch duration (s)",
+                          "Close a batch once its frames span this many seconds of stream time; 0 for no time limit",
+                          0.0, 1e9, 0.0, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_REPORT_LOCATION,
+      g_param_spec_string("report-location", "Batch report file",
+                          "File that receives one JSON line per batch (/dev/stdout to print); unset: bus messages "
+                          "only",
+                          nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_GRAINS_LOCATION,
+      g_param_spec_string("grains-location", "Object report file",
+                          "File that receives one JSON line per object of every frame; unset: none", nullptr, flags));
+  gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice batch statistics", "Filter/Analyzer/Video",
+                                        "Reports broken % by count per batch of kernels, as JSON lines and bus "
+                                        "messages (thesis §4.1)",
+                                        "rice-broken project");
+  trans_class->start = gst_rice_batch_start;
+  trans_class->stop = gst_rice_batch_stop;
+  trans_class->sink_event = gst_rice_batch_sink_event;
+  GST_RICE_STAGE_CLASS(klass)->process = gst_rice_batch_process;
+  GST_DEBUG_CATEGORY_INIT(rice_batch_debug, "ricebatch", 0, "rice batch statistics");
+}
+
+static void gst_rice_batch_init(GstRiceBatch* self) {
+  self->batch_grains = kDefaultBatchGrains;
+  self->batch_seconds = 0.0;
+  self->report_location = nullptr;
+  self->grains_location = nullptr;
+  self->state = nullptr;
+}

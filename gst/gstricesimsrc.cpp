@@ -1,0 +1,316 @@
+/**
+ * SECTION:element-ricesimsrc
+ * @title: ricesimsrc
+ *
+ * A simulated chute: GRAY8 frames of a sparse flow of rice kernels on a dark
+ * background as the dark-field strobe set-up sees them (head and broken
+ * kernels, touching kernels, kernels cut by the frame, brighter rims, uneven
+ * illumination, dust, sensor noise, anti-aliased edges). Deterministic per
+ * seed. Each buffer carries the simulator's ground truth as a custom meta
+ * "RiceSimTruthMeta" (structure "rice-sim-truth": singles, broken-singles and
+ * a list of "rice-sim-kernel" structures), which ricebatch reports beside its
+ * measurements.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 ricesimsrc num-buffers=200 broken-fraction=0.25 seed=7 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout ! fakesink
+ * ]|
+ */
+#include "gstricesimsrc.h"
+
+#include <gst/video/video.h>
+
+#include <cstring>
+#include <memory>
+
+#include "meta/rice-frame-meta-impl.h"
+#include "sim/chute_sim.h"
+
+GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
+#define GST_CAT_DEFAULT rice_sim_src_debug
+
+enum {
+  PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
+  PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE
+};
+
+constexpr guint64 kDefaultSeed = 1;
+
+struct _GstRiceSimSrc {
+  GstPushSrc parent;
+  // Settings, under GST_OBJECT_LOCK.
+  rice::sim::SimParams params;
+  guint64 seed;
+  gint fps_n, fps_d;
+  // Streaming state.
+  std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
+  GstVideoInfo info;
+  guint64 n_frames;
+};
+
+G_DEFINE_TYPE(GstRiceSimSrc, gst_rice_sim_src, GST_TYPE_PUSH_SRC);
+GST_ELEMENT_REGISTER_DEFINE(ricesimsrc, "ricesimsrc", GST_RANK_NONE, GST_TYPE_RICE_SIM_SRC);
+
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
+    "src", GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS("video/x-raw, format = (string) GRAY8, width = (int) [ 16, 8192 ], height = (int) [ 16, 8192 ], "
+                    "framerate = (fraction) [ 1/1000, 1000/1 ]"));
+
+static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
+  GST_OBJECT_LOCK(self);
+  rice::sim::SimParams& p = self->params;
+  switch (prop_id) {
+    case PROP_SEED: self->seed = g_value_get_uint64(value); break;
+    case PROP_BROKEN_FRACTION: p.broken_fraction = g_value_get_double(value); break;
+    case PROP_COVERAGE: p.coverage = g_value_get_double(value); break;
+    case PROP_PIXELS_PER_MM: p.pixels_per_mm = g_value_get_double(value); break;
+    case PROP_WIDTH: p.width = g_value_get_int(value); break;
+    case PROP_HEIGHT: p.height = g_value_get_int(value); break;
+    case PROP_FRAMERATE:
+      self->fps_n = gst_value_get_fraction_numerator(value);
+      self->fps_d = gst_value_get_fraction_denominator(value);
+      break;
+    case PROP_ILLUMINATION_GRADIENT: p.illumination_gradient = g_value_get_double(value); break;
+    case PROP_DUST: p.dust = g_value_get_double(value); break;
+    case PROP_NOISE: p.noise = g_value_get_double(value); break;
+    case PROP_HEAD_LENGTH_MM: p.head_length_mm = g_value_get_double(value); break;
+    case PROP_IS_LIVE:
+      GST_OBJECT_UNLOCK(self);
+      gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
+      return;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
+  GST_OBJECT_LOCK(self);
+  const rice::sim::SimParams& p = self->params;
+  switch (prop_id) {
+    case PROP_SEED: g_value_set_uint64(value, self->seed); break;
+    case PROP_BROKEN_FRACTION: g_value_set_double(value, p.broken_fraction); break;
+    case PROP_COVERAGE: g_value_set_double(value, p.coverage); break;
+    case PROP_PIXELS_PER_MM: g_value_set_double(value, p.pixels_per_mm); break;
+    case PROP_WIDTH: g_value_set_int(value, p.width); break;
+    case PROP_HEIGHT: g_value_set_int(value, p.height); break;
+    case PROP_FRAMERATE: gst_value_set_fraction(value, self->fps_n, self->fps_d); break;
+    case PROP_ILLUMINATION_GRADIENT: g_value_set_double(value, p.illumination_gradient); break;
+    case PROP_DUST: g_value_set_double(value, p.dust); break;
+    case PROP_NOISE: g_value_set_double(value, p.noise); break;
+    case PROP_HEAD_LENGTH_MM: g_value_set_double(value, p.head_length_mm); break;
+    case PROP_IS_LIVE:
+      GST_OBJECT_UNLOCK(self);
+      g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
+      return;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static GstCaps* gst_rice_sim_src_get_caps(GstBaseSrc* src, GstCaps* filter) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
+  GST_OBJECT_LOCK(self);
+  GstCaps* caps = gst_caps_new_simple("video/x-raw", "format", G_TYPE_STRING, "GRAY8", "width", G_TYPE_INT,
+                                      self->params.width, "height", G_TYPE_INT, self->params.height, "framerate",
+                                      GST_TYPE_FRACTION, self->fps_n, self->fps_d, nullptr);
+  GST_OBJECT_UNLOCK(self);
+  if (filter) {
+    GstCaps* both = gst_caps_intersect_full(filter, caps, GST_CAPS_INTERSECT_FIRST);
+    gst_caps_unref(caps);
+    caps = both;
+  }
+  return caps;
+}
+
+static gboolean gst_rice_sim_src_set_caps(GstBaseSrc* src, GstCaps* caps) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
+  if (!gst_video_info_from_caps(&self->info, caps)) return FALSE;
+  gst_base_src_set_blocksize(src, (guint)GST_VIDEO_INFO_SIZE(&self->info));
+  return TRUE;
+}
+
+static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
+  GST_OBJECT_LOCK(self);
+  const rice::sim::SimParams params = self->params;
+  const guint64 seed = self->seed;
+  GST_OBJECT_UNLOCK(self);
+  try {
+    self->simulator = new std::unique_ptr<rice::sim::ChuteSimulator>(
+        std::make_unique<rice::sim::ChuteSimulator>(params, seed));
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid simulator settings: %s", e.what()), (nullptr));
+    return FALSE;
+  }
+  self->n_frames = 0;
+  return TRUE;
+}
+
+static gboolean gst_rice_sim_src_stop(GstBaseSrc* src) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
+  delete self->simulator;
+  self->simulator = nullptr;
+  return TRUE;
+}
+
+static void gst_rice_sim_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstClockTime* start, GstClockTime* end) {
+  // Live: basesrc waits for each frame's time on the clock, like a camera.
+  if (gst_base_src_is_live(src)) {
+    *start = GST_BUFFER_PTS(buffer);
+    *end = GST_CLOCK_TIME_IS_VALID(GST_BUFFER_DURATION(buffer)) ? *start + GST_BUFFER_DURATION(buffer)
+                                                                : GST_CLOCK_TIME_NONE;
+  } else {
+    *start = *end = GST_CLOCK_TIME_NONE;
+  }
+}
+
+static void attach_truth(GstBuffer* buffer, const rice::sim::SimFrame& sim) {
+  GstStructure* s = rice_buffer_add_sim_truth(buffer);
+  if (!s) return;
+  guint singles = 0, broken_singles = 0;
+  GValue kernels = G_VALUE_INIT;
+  gst_value_list_init(&kernels, (guint)sim.kernels.size());
+  for (const rice::sim::KernelTruth& k : sim.kernels) {
+    if (k.status == rice::sim::TruthStatus::single) {
+      singles++;
+      broken_singles += k.broken;
+    }
+    GValue v = G_VALUE_INIT;
+    g_value_init(&v, GST_TYPE_STRUCTURE);
+    GstStructure* ks = gst_structure_new("rice-sim-kernel", "id", G_TYPE_INT, k.id, "length-mm", G_TYPE_DOUBLE,
+                                         k.length_mm, "width-mm", G_TYPE_DOUBLE, k.width_mm, "area-mm2", G_TYPE_DOUBLE,
+                                         k.area_mm2, "broken", G_TYPE_BOOLEAN, (gboolean)k.broken, "status",
+                                         G_TYPE_STRING, rice::sim::to_string(k.status), "x", G_TYPE_DOUBLE,
+                                         k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y, nullptr);
+    g_value_take_boxed(&v, ks);
+    gst_value_list_append_and_take_value(&kernels, &v);
+  }
+  gst_structure_set(s, "singles", G_TYPE_UINT, singles, "broken-singles", G_TYPE_UINT, broken_singles, nullptr);
+  gst_structure_take_value(s, "kernels", &kernels);
+}
+
+static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(psrc);
+  if (!self->simulator || GST_VIDEO_INFO_FORMAT(&self->info) == GST_VIDEO_FORMAT_UNKNOWN)
+    return GST_FLOW_NOT_NEGOTIATED;
+  rice::sim::SimFrame sim = (*self->simulator)->next_frame();
+  const int width = GST_VIDEO_INFO_WIDTH(&self->info), height = GST_VIDEO_INFO_HEIGHT(&self->info);
+  if (sim.image.cols != width || sim.image.rows != height) {
+    GST_ELEMENT_ERROR(self, CORE, NEGOTIATION, ("Simulator frame %dx%d does not match caps %dx%d", sim.image.cols,
+                                                sim.image.rows, width, height),
+                      (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  GstBuffer* buffer = gst_buffer_new_allocate(nullptr, GST_VIDEO_INFO_SIZE(&self->info), nullptr);
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &self->info, buffer, GST_MAP_WRITE)) {
+    gst_buffer_unref(buffer);
+    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Could not map a new buffer"), (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  guint8* dst = (guint8*)GST_VIDEO_FRAME_PLANE_DATA(&frame, 0);
+  const gint stride = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0);
+  for (int y = 0; y < height; ++y) std::memcpy(dst + (gsize)y * stride, sim.image.ptr(y), (size_t)width);
+  gst_video_frame_unmap(&frame);
+
+  GST_OBJECT_LOCK(self);
+  const gint fps_n = self->fps_n, fps_d = self->fps_d;
+  GST_OBJECT_UNLOCK(self);
+  GST_BUFFER_PTS(buffer) = gst_util_uint64_scale(self->n_frames, (guint64)fps_d * GST_SECOND, (guint64)fps_n);
+  GST_BUFFER_DURATION(buffer) =
+      gst_util_uint64_scale(self->n_frames + 1, (guint64)fps_d * GST_SECOND, (guint64)fps_n) - GST_BUFFER_PTS(buffer);
+  GST_BUFFER_OFFSET(buffer) = self->n_frames;
+  GST_BUFFER_OFFSET_END(buffer) = self->n_frames + 1;
+  self->n_frames++;
+  attach_truth(buffer, sim);
+  *out = buffer;
+  return GST_FLOW_OK;
+}
+
+static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
+  GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseSrcClass* base_class = GST_BASE_SRC_CLASS(klass);
+  gobject_class->set_property = gst_rice_sim_src_set_property;
+  gobject_class->get_property = gst_rice_sim_src_get_property;
+
+  const rice::sim::SimParams d;
+  const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
+  g_object_class_install_property(gobject_class, PROP_SEED,
+                                  g_param_spec_uint64("seed", "Seed",
+                                                      "Random seed; the same seed and settings give the same frames",
+                                                      0, G_MAXUINT64, kDefaultSeed, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BROKEN_FRACTION,
+      g_param_spec_double("broken-fraction", "Broken fraction",
+                          "Share of kernels that are broken, by count (0 to 1); broken kernels are fragments of 1/4 "
+                          "to 3/4 of a head kernel's length",
+                          0.0, 1.0, d.broken_fraction, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_COVERAGE,
+      g_param_spec_double("coverage", "Coverage",
+                          "Share of the frame area covered by kernels (0 to 0.5): more coverage, more touching "
+                          "kernels (thesis §4.4: 0.042 at 250 kg/h, 0.10 at 650 kg/h)",
+                          0.0, 0.5, d.coverage, flags));
+  g_object_class_install_property(gobject_class, PROP_PIXELS_PER_MM,
+                                  g_param_spec_double("pixels-per-mm", "Pixels per mm",
+                                                      "Image scale on the chute plane, pixels per millimetre", 1.0,
+                                                      200.0, d.pixels_per_mm, flags));
+  g_object_class_install_property(gobject_class, PROP_WIDTH,
+                                  g_param_spec_int("width", "Width", "Frame width in pixels", 16, 8192, d.width,
+                                                   flags));
+  g_object_class_install_property(gobject_class, PROP_HEIGHT,
+                                  g_param_spec_int("height", "Height", "Frame height in pixels", 16, 8192, d.height,
+                                                   flags));
+  g_object_class_install_property(gobject_class, PROP_FRAMERATE,
+                                  gst_param_spec_fraction("framerate", "Frame rate", "Frames per second", 1, 1000,
+                                                          1000, 1, 20, 1, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_ILLUMINATION_GRADIENT,
+      g_param_spec_double("illumination-gradient", "Illumination gradient",
+                          "Relative fall-off of the light from the centre to the corners (0: uniform, 0.9 at most)",
+                          0.0, 0.9, d.illumination_gradient, flags));
+  g_object_class_install_property(gobject_class, PROP_DUST,
+                                  g_param_spec_double("dust", "Dust",
+                                                      "Rice-dust specks on the background per 10,000 pixels", 0.0,
+                                                      100.0, d.dust, flags));
+  g_object_class_install_property(gobject_class, PROP_NOISE,
+                                  g_param_spec_double("noise", "Noise",
+                                                      "Sensor noise, standard deviation in grey levels", 0.0, 100.0,
+                                                      d.noise, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_HEAD_LENGTH_MM,
+      g_param_spec_double("head-length-mm", "Head-kernel length (mm)",
+                          "Mean length of a whole kernel (US long grain: 6.6 mm)", 2.0, 20.0, d.head_length_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_IS_LIVE,
+      g_param_spec_boolean("is-live", "Is live", "Behave like a camera: produce frames in real time", FALSE,
+                           (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
+
+  gst_element_class_set_static_metadata(element_class, "Rice chute simulator", "Source/Video",
+                                        "Simulated frames of rice sliding down a glass chute, with ground truth",
+                                        "rice-broken project");
+  gst_element_class_add_static_pad_template(element_class, &src_template);
+  base_class->get_caps = gst_rice_sim_src_get_caps;
+  base_class->set_caps = gst_rice_sim_src_set_caps;
+  base_class->start = gst_rice_sim_src_start;
+  base_class->stop = gst_rice_sim_src_stop;
+  base_class->get_times = gst_rice_sim_src_get_times;
+  GST_PUSH_SRC_CLASS(klass)->create = gst_rice_sim_src_create;
+  GST_DEBUG_CATEGORY_INIT(rice_sim_src_debug, "ricesimsrc", 0, "rice chute simulator");
+  rice_sim_truth_meta_register();
+}
+
+static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
+  new (&self->params) rice::sim::SimParams();
+  self->seed = kDefaultSeed;
+  self->fps_n = 20;
+  self->fps_d = 1;
+  self->simulator = nullptr;
+  gst_video_info_init(&self->info);
+  self->n_frames = 0;
+  gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
+  gst_base_src_set_live(GST_BASE_SRC(self), FALSE);
+}

@@ -1,0 +1,24 @@
+#include "kernel_measure.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "principal_axis.h"
+
+namespace rice {
+
+KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params) {
+  if (!(params.pixels_per_mm > 0.0) || !std::isfinite(params.pixels_per_mm))
+    throw std::invalid_argument("pixels_per_mm must be a finite number > 0");
+  if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");
+  const AxisMeasure axis = parallel_principal_axis(contour);
+  KernelMeasure m;
+  m.length_mm = axis.length / params.pixels_per_mm;
+  m.width_mm = axis.width / params.pixels_per_mm;
+  m.area_mm2 = area_px / (params.pixels_per_mm * params.pixels_per_mm);
+  m.length_end0 = axis.length_end0;
+  m.length_end1 = axis.length_end1;
+  return m;
+}
+
+}  // namespace rice

@@ -1,0 +1,14 @@
+# Sourced by the pipeline scripts. Uses this checkout's build of the plugin
+# when there is one (RICE_BUILD, default ./build), else the installed plugin.
+_rice_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+_rice_build="${RICE_BUILD:-$_rice_root/build}"
+if [ -f "$_rice_build/gst/libgstrice.so" ]; then
+  export GST_PLUGIN_PATH_1_0="$_rice_build/gst${GST_PLUGIN_PATH_1_0:+:$GST_PLUGIN_PATH_1_0}"
+fi
+# The measuring chain after the source; REPORT and GRAINS name the outputs.
+rice_chain() {
+  local report="$1" grains="$2" batch="$3"
+  local chain="ricesegment ! ricesingles ! ricelength pixels-per-mm=${PIXELS_PER_MM:-12} ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
+  [ -n "$grains" ] && chain="$chain grains-location=$grains"
+  echo "$chain"
+}

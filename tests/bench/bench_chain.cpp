@@ -1,0 +1,163 @@
+// Per-stage cost of the measuring chain on 1360x1024 frames with about 60
+// kernels, against an OpenCV floor (global Otsu + findContours) measured in
+// the same run. Prints the medians and the chain/floor ratio.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "classify/length_rule.h"
+#include "length/kernel_measure.h"
+#include "segment/post_filters.h"
+#include "segment/smooth_hybrid_hist.h"
+#include "sim/chute_sim.h"
+#include "singles/lwc.h"
+#include "stats/batch_stats.h"
+
+namespace {
+
+const std::vector<cv::Mat>& frames() {
+  static const std::vector<cv::Mat> f = [] {
+    rice::sim::SimParams p;
+    p.coverage = 0.06;  // about 60 kernels per 1360x1024 frame
+    rice::sim::ChuteSimulator sim(p, 2024);
+    std::vector<cv::Mat> out;
+    for (int i = 0; i < 16; ++i) out.push_back(sim.next_frame().image);
+    return out;
+  }();
+  return f;
+}
+
+struct Segmented {
+  cv::Mat binary;
+  std::vector<rice::SegmentedObject> objects;
+};
+
+const std::vector<Segmented>& segmented() {
+  static const std::vector<Segmented> s = [] {
+    std::vector<Segmented> out;
+    for (const cv::Mat& f : frames()) {
+      Segmented x;
+      rice::segment_smooth_hybrid_hist(f, rice::SmoothHybridHistParams{}, x.binary);
+      x.objects = rice::extract_objects(x.binary, rice::PostFilterParams{});
+      out.push_back(std::move(x));
+    }
+    return out;
+  }();
+  return s;
+}
+
+void BM_Floor_GlobalOtsuFindContours(benchmark::State& state) {
+  cv::Mat binary;
+  std::vector<std::vector<cv::Point>> contours;
+  size_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = frames()[i++ % frames().size()];
+    cv::threshold(f, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    benchmark::DoNotOptimize(contours.data());
+  }
+}
+
+void BM_Stage_SmoothHybridHist(benchmark::State& state) {
+  cv::Mat binary;
+  size_t i = 0;
+  for (auto _ : state) {
+    rice::segment_smooth_hybrid_hist(frames()[i++ % frames().size()], rice::SmoothHybridHistParams{}, binary);
+    benchmark::DoNotOptimize(binary.data);
+  }
+}
+
+void BM_Stage_PostFilters(benchmark::State& state) {
+  size_t i = 0;
+  for (auto _ : state) {
+    auto objects = rice::extract_objects(segmented()[i++ % segmented().size()].binary, rice::PostFilterParams{});
+    benchmark::DoNotOptimize(objects.data());
+  }
+}
+
+void BM_Stage_Singles(benchmark::State& state) {
+  size_t i = 0;
+  int singles = 0;
+  for (auto _ : state) {
+    for (const auto& o : segmented()[i++ % segmented().size()].objects)
+      if (o.flag == rice::SegmentFlag::kept) singles += rice::detect_single(o.contour, rice::LwcParams{}).single;
+  }
+  benchmark::DoNotOptimize(singles);
+}
+
+void BM_Stage_Length(benchmark::State& state) {
+  size_t i = 0;
+  double sum = 0;
+  for (auto _ : state) {
+    for (const auto& o : segmented()[i++ % segmented().size()].objects)
+      if (o.flag == rice::SegmentFlag::kept)
+        sum += rice::measure_kernel(o.contour, o.area_px, rice::KernelMeasureParams{}).length_mm;
+  }
+  benchmark::DoNotOptimize(sum);
+}
+
+// Everything the elements run per frame, in the library.
+void BM_Chain(benchmark::State& state) {
+  cv::Mat binary;
+  rice::BatchAccumulator batch(rice::BatchParams{});
+  const rice::LengthRuleParams rule;
+  size_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = frames()[i++ % frames().size()];
+    rice::segment_smooth_hybrid_hist(f, rice::SmoothHybridHistParams{}, binary);
+    const auto objects = rice::extract_objects(binary, rice::PostFilterParams{});
+    batch.begin_frame(0);
+    for (const auto& o : objects) {
+      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}).single) continue;
+      const auto m = rice::measure_kernel(o.contour, o.area_px, rice::KernelMeasureParams{});
+      batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
+    }
+    if (batch.full()) batch.close_batch(false);
+  }
+}
+
+// Records the median of each benchmark for the summary.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_ms;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
+        median_ms[r.run_name.function_name] = r.GetAdjustedRealTime() / 1e6;  // ns -> ms
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+
+#define RICE_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true)
+RICE_BENCH(BM_Floor_GlobalOtsuFindContours);
+RICE_BENCH(BM_Stage_SmoothHybridHist);
+RICE_BENCH(BM_Stage_PostFilters);
+RICE_BENCH(BM_Stage_Singles);
+RICE_BENCH(BM_Stage_Length);
+RICE_BENCH(BM_Chain);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  size_t kernels = 0;
+  for (const auto& s : segmented()) kernels += s.objects.size();
+  std::printf("frames: 1360x1024, %.1f objects per frame on average\n",
+              static_cast<double>(kernels) / static_cast<double>(segmented().size()));
+  MedianReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto floor = reporter.median_ms.find("BM_Floor_GlobalOtsuFindContours");
+  const auto chain = reporter.median_ms.find("BM_Chain");
+  if (floor != reporter.median_ms.end() && chain != reporter.median_ms.end()) {
+    std::printf("\nmedian per frame: chain %.3f ms, floor %.3f ms\n", chain->second, floor->second);
+    std::printf("chain / floor ratio: %.2f (aim: under 3)\n", chain->second / floor->second);
+    std::printf("chain frames per second on one core: %.0f (aim: above 300)\n", 1000.0 / chain->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Runs the user-facing scripts in pipelines/ on simulated input and checks
+# that each prints batch lines (the scripts are what users copy).
+set -euo pipefail
+root=$1 rice_sim=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+check_report() {  # file, expected number of lines
+  local n
+  n=$(grep -c '"batch":' "$1" || true)
+  [ "$n" -ge "$2" ] || fail "$1 has $n batch lines, expected at least $2: $(cat "$1")"
+  grep -q '"broken_pct_count":[0-9]' "$1" || fail "$1 has no broken_pct_count"
+}
+
+"$root/pipelines/measure-sim.sh" -h | grep -q usage || fail "measure-sim.sh -h"
+"$root/pipelines/measure-sim.sh" -n 30 -g 500 -o "$tmp/sim.jsonl" -k "$tmp/sim-grains.jsonl"
+check_report "$tmp/sim.jsonl" 2
+[ "$(wc -l < "$tmp/sim-grains.jsonl")" -gt 500 ] || fail "per-object report too short"
+
+"$rice_sim" --seed 3 --frames 10 --output "$tmp/png" > /dev/null
+"$root/pipelines/measure-png.sh" -g 200 -o "$tmp/png.jsonl" "$tmp/png"
+check_report "$tmp/png.jsonl" 1
+if "$root/pipelines/measure-png.sh" "$tmp/nothing-here" 2> "$tmp/err"; then fail "missing folder accepted"; fi
+grep -q "no such folder" "$tmp/err" || fail "missing folder message: $(cat "$tmp/err")"
+
+# Raw frames with a width that is not a multiple of 4 (no row padding in the file).
+gst-launch-1.0 -q ricesimsrc num-buffers=6 width=1001 height=700 seed=5 ! filesink location="$tmp/frames.gray8"
+# ricesimsrc buffers carry GStreamer's default 4-byte row padding: strip it to make a camera-style dump.
+python3 - "$tmp/frames.gray8" 1001 700 <<'PY'
+import sys
+path, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+stride = (w + 3) // 4 * 4
+data = open(path, 'rb').read()
+n = len(data) // (stride * h)
+out = bytearray()
+for f in range(n):
+    for y in range(h):
+        o = f * stride * h + y * stride
+        out += data[o:o + w]
+open(path, 'wb').write(out)
+PY
+"$root/pipelines/measure-raw.sh" -g 100 -o "$tmp/raw.jsonl" "$tmp/frames.gray8" 1001 700
+check_report "$tmp/raw.jsonl" 1
+if "$root/pipelines/measure-raw.sh" "$tmp/frames.gray8" 1000 700 2> "$tmp/err"; then fail "wrong size accepted"; fi
+grep -q "not a whole number" "$tmp/err" || fail "wrong size message: $(cat "$tmp/err")"
+echo "pipelines OK"

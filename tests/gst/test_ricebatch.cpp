@@ -1,0 +1,126 @@
+// ricebatch: batch lines, object lines, bus messages, EOS, bad paths.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <glib/gstdio.h>
+
+#include "gst_test_support.h"
+
+using namespace rice_test;
+
+namespace {
+std::vector<std::string> read_lines(const std::string& path) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+bool has(const std::string& line, const std::string& s) { return line.find(s) != std::string::npos; }
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    gchar* p = g_dir_make_tmp("ricebatch-XXXXXX", nullptr);
+    path = p;
+    g_free(p);
+  }
+  ~TempDir() {
+    for (const char* f : {"/report.jsonl", "/grains.jsonl"}) g_remove((path + f).c_str());
+    g_rmdir(path.c_str());
+  }
+};
+
+const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch";
+}  // namespace
+
+TEST(RiceBatch, ClosesBatchesByCountAndReportsThePartialBatchAtEos) {
+  TempDir dir;
+  const std::string report = dir.path + "/report.jsonl", grains = dir.path + "/grains.jsonl";
+  const std::string desc = std::string(kChain) + " batch-grains=2 report-location=" + report +
+                           " grains-location=" + grains;
+  GstHarness* h = gst_harness_new_parse(desc.c_str());
+  gst_harness_set_src_caps_str(h, gray8_caps(400, 200).c_str());
+  // Frame 0: a head kernel and a broken one (and a touching pair); frame 1: one head kernel.
+  const cv::Mat f0 = draw_ellipses(400, 200, {{{60, 60}, {79, 24}, 0}, {{200, 60}, {48, 24}, 0},
+                                              {{300, 150}, {79, 24}, 0}, {{300, 172}, {79, 24}, 0}});
+  const cv::Mat f1 = draw_ellipses(400, 200, {{{100, 100}, {79, 24}, 45}});
+  ASSERT_EQ(gst_harness_push(h, buffer_from_mat(f0, 0)), GST_FLOW_OK);
+  ASSERT_EQ(gst_harness_push(h, buffer_from_mat(f1, GST_SECOND / 20)), GST_FLOW_OK);
+  // The first batch closed after frame 0 (2 kernels) and is on disk already.
+  std::vector<std::string> lines = read_lines(report);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(has(lines[0], "\"batch\":0"));
+  EXPECT_TRUE(has(lines[0], "\"partial\":false"));
+  EXPECT_TRUE(has(lines[0], "\"frames\":1"));
+  EXPECT_TRUE(has(lines[0], "\"objects\":3"));
+  EXPECT_TRUE(has(lines[0], "\"singles\":2"));
+  EXPECT_TRUE(has(lines[0], "\"touching\":1"));
+  EXPECT_TRUE(has(lines[0], "\"broken_count\":1"));
+  EXPECT_TRUE(has(lines[0], "\"broken_pct_count\":50"));
+  EXPECT_TRUE(has(lines[0], "\"threshold_mm\":4.95"));
+  EXPECT_TRUE(has(lines[0], "\"first_pts_ns\":0"));
+  ASSERT_TRUE(gst_harness_push_event(h, gst_event_new_eos()));
+  lines = read_lines(report);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(has(lines[1], "\"batch\":1"));
+  EXPECT_TRUE(has(lines[1], "\"partial\":true"));
+  EXPECT_TRUE(has(lines[1], "\"singles\":1"));
+  EXPECT_TRUE(has(lines[1], "\"broken_pct_count\":0"));
+  EXPECT_TRUE(has(lines[1], "\"first_pts_ns\":50000000"));
+  // One line per object of every frame, the touching one unmeasured.
+  const std::vector<std::string> objects = read_lines(grains);
+  ASSERT_EQ(objects.size(), 4u);
+  int touching = 0;
+  for (const std::string& l : objects) {
+    EXPECT_TRUE(has(l, "\"frame\":"));
+    if (has(l, "\"status\":\"touching\"")) {
+      ++touching;
+      EXPECT_TRUE(has(l, "\"length_mm\":null"));
+      EXPECT_TRUE(has(l, "\"class\":null"));
+    }
+  }
+  EXPECT_EQ(touching, 1);
+  EXPECT_TRUE(has(objects[3], "\"frame\":1"));
+  gst_harness_teardown(h);
+}
+
+TEST(RiceBatch, PostsBusMessagesWithTheSameFieldsAndTruth) {
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=10 seed=3 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch batch-grains=0 ! fakesink",
+      "rice-batch");
+  ASSERT_EQ(r.error, "");
+  ASSERT_EQ(r.messages.size(), 1u);
+  const GstStructure* s = r.messages[0];
+  gboolean partial = FALSE;
+  guint64 singles = 0, truth_singles = 0, frames = 0;
+  double pct = -1, ci = -1, truth_pct = -1;
+  EXPECT_TRUE(gst_structure_get_boolean(s, "partial", &partial));
+  EXPECT_TRUE(partial);
+  EXPECT_TRUE(gst_structure_get_uint64(s, "frames", &frames));
+  EXPECT_EQ(frames, 10u);
+  EXPECT_TRUE(gst_structure_get_uint64(s, "singles", &singles));
+  EXPECT_GT(singles, 100u);
+  EXPECT_TRUE(gst_structure_get_double(s, "broken_pct_count", &pct));
+  EXPECT_TRUE(gst_structure_get_double(s, "broken_pct_count_ci95", &ci));
+  EXPECT_GT(ci, 0.0);
+  EXPECT_TRUE(gst_structure_get_uint64(s, "truth_singles", &truth_singles));
+  EXPECT_TRUE(gst_structure_get_double(s, "truth_broken_pct_count", &truth_pct));
+  EXPECT_TRUE(gst_structure_has_field(s, "running-time"));
+  EXPECT_TRUE(gst_structure_has_field(s, "median_length_mm"));
+}
+
+TEST(RiceBatch, UnwritableReportPathIsAnErrorNamingIt) {
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=1 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch report-location=/nonexistent-dir/report.jsonl ! fakesink");
+  EXPECT_NE(r.error.find("/nonexistent-dir/report.jsonl"), std::string::npos) << r.error;
+}
+
+TEST(RiceBatch, NeedsRiceclassifyUpstream) {
+  RunResult r = run_pipeline("ricesimsrc num-buffers=1 ! ricesegment ! ricesingles ! ricelength ! ricebatch ! fakesink");
+  EXPECT_NE(r.error.find("riceclassify"), std::string::npos) << r.error;
+}

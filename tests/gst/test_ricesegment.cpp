@@ -1,0 +1,152 @@
+// ricesegment in a GstHarness: objects in the meta, strides, empty and
+// degenerate frames, refused formats.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "gst_test_support.h"
+
+using namespace rice_test;
+
+namespace {
+struct Harness {
+  GstHarness* h;
+  Harness(const char* desc, int width, int height) : h(gst_harness_new_parse(desc)) {
+    gst_harness_set_src_caps_str(h, gray8_caps(width, height).c_str());
+  }
+  ~Harness() { gst_harness_teardown(h); }
+  GstBuffer* run(const cv::Mat& img) {
+    EXPECT_EQ(gst_harness_push(h, buffer_from_mat(img)), GST_FLOW_OK);
+    return gst_harness_pull(h);
+  }
+};
+
+const std::vector<Ellipse> kFiveKernels = {
+    {{100, 100}, {79, 24}, 0}, {{300, 120}, {79, 24}, 30}, {{500, 300}, {79, 24}, 90},
+    {{200, 350}, {50, 24}, 45}, {{420, 420}, {79, 24}, 135}};
+}  // namespace
+
+TEST(RiceSegment, FindsEachKernelWithItsCentroidAndArea) {
+  Harness t("ricesegment", 640, 480);
+  GstBuffer* out = t.run(draw_ellipses(640, 480, kFiveKernels));
+  const RiceFrame* f = frame_of(out);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->version, (guint32)RICE_FRAME_VERSION);
+  EXPECT_EQ(f->width, 640);
+  EXPECT_EQ(f->height, 480);
+  ASSERT_EQ(f->n_objects, kFiveKernels.size());
+  for (const Ellipse& e : kFiveKernels) {
+    bool found = false;
+    for (guint i = 0; i < f->n_objects; ++i) {
+      const RiceObject& o = f->objects[i];
+      if (std::hypot(o.centroid_x - e.centre.x, o.centroid_y - e.centre.y) < 1.0) {
+        found = true;
+        const double analytic = M_PI / 4 * e.axes.width * e.axes.height;
+        EXPECT_NEAR(o.area_px, analytic, 0.05 * analytic);
+        EXPECT_EQ(o.status, RICE_OBJECT_STATUS_UNKNOWN);  // for ricesingles to decide
+        EXPECT_EQ(o.touches_edge, 0);
+        EXPECT_GT(o.contour_length, 50u);
+      }
+    }
+    EXPECT_TRUE(found) << "no object at " << e.centre;
+  }
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSegment, FrameIndexCountsBuffers) {
+  Harness t("ricesegment", 64, 48);
+  for (guint64 i = 0; i < 3; ++i) {
+    GstBuffer* out = t.run(cv::Mat(48, 64, CV_8UC1, cv::Scalar(10)));
+    EXPECT_EQ(frame_of(out)->frame_index, i);
+    gst_buffer_unref(out);
+  }
+}
+
+TEST(RiceSegment, HonoursTheStrideOfOddWidths) {
+  // 1361 is not a multiple of 4: rows are padded (with 0xA5, bright) in the buffer.
+  Harness t("ricesegment", 1361, 101);
+  GstBuffer* out = t.run(draw_ellipses(1361, 101, {{{1300, 50}, {79, 24}, 10}, {{60, 50}, {79, 24}, 0}}));
+  const RiceFrame* f = frame_of(out);
+  ASSERT_EQ(f->n_objects, 2u);
+  for (guint i = 0; i < 2; ++i) EXPECT_EQ(f->objects[i].touches_edge, 0);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSegment, EmptyFrameYieldsNoObject) {
+  cv::Mat noise(480, 640, CV_8UC1);
+  cv::randn(noise, 15, 3);
+  Harness t("ricesegment", 640, 480);
+  GstBuffer* out = t.run(noise);
+  EXPECT_EQ(frame_of(out)->n_objects, 0u);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSegment, DegenerateFramesDoNotCrash) {
+  {
+    Harness t("ricesegment", 1, 1);
+    GstBuffer* out = t.run(cv::Mat(1, 1, CV_8UC1, cv::Scalar(255)));
+    EXPECT_LE(frame_of(out)->n_objects, 1u);
+    gst_buffer_unref(out);
+  }
+  {
+    Harness t("ricesegment", 320, 240);
+    GstBuffer* out = t.run(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)));
+    EXPECT_EQ(frame_of(out)->n_objects, 0u);
+    gst_buffer_unref(out);
+  }
+  {
+    // All white: at most one object, and it touches the edge.
+    Harness t("ricesegment ! ricesingles", 320, 240);
+    GstBuffer* out = t.run(cv::Mat(240, 320, CV_8UC1, cv::Scalar(255)));
+    const RiceFrame* f = frame_of(out);
+    for (guint i = 0; i < f->n_objects; ++i) EXPECT_EQ(f->objects[i].status, RICE_OBJECT_STATUS_EDGE);
+    gst_buffer_unref(out);
+  }
+}
+
+TEST(RiceSegment, OneHugeClumpIsFlagged) {
+  Harness t("ricesegment ! ricesingles", 640, 480);
+  GstBuffer* out = t.run(draw_ellipses(640, 480, {{{320, 240}, {500, 300}, 0}}));
+  const RiceFrame* f = frame_of(out);
+  ASSERT_EQ(f->n_objects, 1u);
+  EXPECT_EQ(f->objects[0].status, RICE_OBJECT_STATUS_CLUMP);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSegment, DustIsFlagged) {
+  cv::Mat img = draw_ellipses(640, 480, kFiveKernels);
+  cv::rectangle(img, cv::Rect(600, 20, 5, 5), cv::Scalar(200), cv::FILLED);  // 25 px < 100 px
+  Harness t("ricesegment ! ricesingles", 640, 480);
+  GstBuffer* out = t.run(img);
+  const RiceFrame* f = frame_of(out);
+  EXPECT_EQ(count_status(f, RICE_OBJECT_STATUS_DUST), 1u);
+  EXPECT_EQ(count_status(f, RICE_OBJECT_STATUS_SINGLE), 5u);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSegment, RefusesColourWithAMessageNamingGray8) {
+  RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! ricesegment ! fakesink");
+  ASSERT_FALSE(r.error.empty());
+  bool named = r.error.find("GRAY8") != std::string::npos;
+  for (const std::string& w : r.warnings) named = named || w.find("GRAY8") != std::string::npos;
+  EXPECT_TRUE(named) << r.error;
+}
+
+TEST(RiceSegment, ConvertsThroughVideoconvert) {
+  RunResult r = run_pipeline(
+      "videotestsrc num-buffers=2 ! video/x-raw,format=RGB,width=64,height=48 ! videoconvert ! ricesegment ! fakesink");
+  EXPECT_EQ(r.error, "");
+}
+
+TEST(RiceSegment, RefusesNonsenseProperties) {
+  GstElement* e = gst_element_factory_make("ricesegment", nullptr);
+  ASSERT_NE(e, nullptr);
+  g_object_set(e, "smooth-kernel", 4, nullptr);  // even: refused with a warning
+  gint k = 0;
+  g_object_get(e, "smooth-kernel", &k, nullptr);
+  EXPECT_EQ(k, 7);
+  gst_object_unref(e);
+}

@@ -1,0 +1,87 @@
+// ricesimsrc: caps from properties, determinism, truth meta, bad settings.
+#include <gtest/gtest.h>
+
+#include "gst_test_support.h"
+
+using namespace rice_test;
+
+namespace {
+std::vector<std::vector<guint8>> pull_frames(const std::string& desc, int n, std::vector<guint>* singles = nullptr) {
+  GstHarness* h = gst_harness_new_parse(desc.c_str());
+  gst_harness_play(h);
+  std::vector<std::vector<guint8>> frames;
+  for (int i = 0; i < n; ++i) {
+    GstBuffer* b = gst_harness_pull(h);
+    if (!b) break;
+    GstMapInfo map;
+    gst_buffer_map(b, &map, GST_MAP_READ);
+    frames.emplace_back(map.data, map.data + map.size);
+    gst_buffer_unmap(b, &map);
+    GstCustomMeta* m = gst_buffer_get_custom_meta(b, "RiceSimTruthMeta");
+    EXPECT_NE(m, nullptr);
+    if (m && singles) {
+      guint s = 0;
+      gst_structure_get_uint(gst_custom_meta_get_structure(m), "singles", &s);
+      singles->push_back(s);
+      const GValue* kernels = gst_structure_get_value(gst_custom_meta_get_structure(m), "kernels");
+      EXPECT_NE(kernels, nullptr);
+      EXPECT_GE(gst_value_list_get_size(kernels), s);
+    }
+    gst_buffer_unref(b);
+  }
+  gst_harness_teardown(h);
+  return frames;
+}
+}  // namespace
+
+TEST(RiceSimSrc, CapsFollowTheProperties) {
+  GstHarness* h = gst_harness_new_parse("ricesimsrc width=320 height=240 framerate=10/1 num-buffers=1");
+  gst_harness_play(h);
+  GstBuffer* b = gst_harness_pull(h);
+  ASSERT_NE(b, nullptr);
+  GstCaps* caps = gst_pad_get_current_caps(h->sinkpad);
+  GstVideoInfo info;
+  ASSERT_TRUE(gst_video_info_from_caps(&info, caps));
+  EXPECT_EQ(GST_VIDEO_INFO_FORMAT(&info), GST_VIDEO_FORMAT_GRAY8);
+  EXPECT_EQ(GST_VIDEO_INFO_WIDTH(&info), 320);
+  EXPECT_EQ(GST_VIDEO_INFO_HEIGHT(&info), 240);
+  EXPECT_EQ(GST_VIDEO_INFO_FPS_N(&info), 10);
+  EXPECT_EQ(GST_BUFFER_PTS(b), 0u);
+  EXPECT_EQ(GST_BUFFER_DURATION(b), GST_SECOND / 10);
+  gst_caps_unref(caps);
+  gst_buffer_unref(b);
+  gst_harness_teardown(h);
+}
+
+TEST(RiceSimSrc, SameSeedSameFramesOtherSeedOtherFrames) {
+  std::vector<guint> singles;
+  const auto a = pull_frames("ricesimsrc seed=11 width=640 height=480 num-buffers=3", 3, &singles);
+  const auto b = pull_frames("ricesimsrc seed=11 width=640 height=480 num-buffers=3", 3);
+  const auto c = pull_frames("ricesimsrc seed=12 width=640 height=480 num-buffers=3", 3);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  unsigned total = 0;
+  for (guint s : singles) total += s;
+  EXPECT_GT(total, 0u);
+}
+
+TEST(RiceSimSrc, StopsAfterNumBuffers) {
+  RunResult r = run_pipeline("ricesimsrc num-buffers=5 width=64 height=48 ! fakesink");
+  EXPECT_EQ(r.error, "");
+}
+
+TEST(RiceSimSrc, OutOfRangePropertyIsRefused) {
+  GstElement* e = gst_element_factory_make("ricesimsrc", nullptr);
+  double cov = 0;
+  g_object_get(e, "coverage", &cov, nullptr);
+  const double before = cov;
+  GValue v = G_VALUE_INIT;
+  g_value_init(&v, G_TYPE_DOUBLE);
+  g_value_set_double(&v, 7.0);
+  // GLib refuses out-of-range values with a warning and keeps the old one.
+  g_object_set_property(G_OBJECT(e), "coverage", &v);
+  g_object_get(e, "coverage", &cov, nullptr);
+  EXPECT_EQ(cov, before);
+  gst_object_unref(e);
+}

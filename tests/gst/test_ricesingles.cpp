@@ -1,0 +1,69 @@
+// ricesingles: LWC statuses on drawn kernels, and the upstream requirement.
+#include <gtest/gtest.h>
+
+#include "gst_test_support.h"
+
+using namespace rice_test;
+
+namespace {
+const RiceObject* object_near(const RiceFrame* f, double x, double y, double tol) {
+  for (guint i = 0; i < f->n_objects; ++i)
+    if (std::hypot(f->objects[i].centroid_x - x, f->objects[i].centroid_y - y) < tol) return &f->objects[i];
+  return nullptr;
+}
+
+GstBuffer* run_chain(const char* desc, const cv::Mat& img) {
+  GstHarness* h = gst_harness_new_parse(desc);
+  gst_harness_set_src_caps_str(h, gray8_caps(img.cols, img.rows).c_str());
+  EXPECT_EQ(gst_harness_push(h, buffer_from_mat(img)), GST_FLOW_OK);
+  GstBuffer* out = gst_harness_pull(h);
+  gst_harness_teardown(h);
+  return out;
+}
+}  // namespace
+
+TEST(RiceSingles, SeparateKernelsAreSingleAndTouchingPairsAreNot) {
+  // 6.6 x 2 mm kernels at 12 px/mm: 79 x 24 px.
+  const cv::Mat img = draw_ellipses(800, 600,
+                                    {
+                                        {{100, 100}, {79, 24}, 20},   // alone
+                                        {{300, 100}, {79, 24}, 0},    // side by side with the next:
+                                        {{300, 122}, {79, 24}, 0},    //   too wide
+                                        {{150, 300}, {79, 24}, 0},    // end to end with the next:
+                                        {{226, 300}, {79, 24}, 0},    //   too long
+                                        {{500, 400}, {79, 24}, 30},   // crossing the next in an X:
+                                        {{500, 400}, {79, 24}, 150},  //   corners
+                                    });
+  GstBuffer* out = run_chain("ricesegment ! ricesingles", img);
+  const RiceFrame* f = frame_of(out);
+  ASSERT_NE(f, nullptr);
+  EXPECT_TRUE(f->stages & RICE_STAGE_SINGLES);
+  ASSERT_EQ(f->n_objects, 4u);
+  EXPECT_EQ(object_near(f, 100, 100, 2)->status, RICE_OBJECT_STATUS_SINGLE);
+  EXPECT_EQ(object_near(f, 300, 111, 3)->status, RICE_OBJECT_STATUS_TOUCHING);
+  EXPECT_EQ(object_near(f, 188, 300, 3)->status, RICE_OBJECT_STATUS_TOUCHING);
+  EXPECT_EQ(object_near(f, 500, 400, 3)->status, RICE_OBJECT_STATUS_TOUCHING);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSingles, EdgeObjectsKeepTheirStatus) {
+  const cv::Mat img = draw_ellipses(400, 300, {{{10, 150}, {79, 24}, 0}, {{200, 150}, {79, 24}, 0}});
+  GstBuffer* out = run_chain("ricesegment ! ricesingles", img);
+  const RiceFrame* f = frame_of(out);
+  EXPECT_EQ(count_status(f, RICE_OBJECT_STATUS_EDGE), 1u);
+  EXPECT_EQ(count_status(f, RICE_OBJECT_STATUS_SINGLE), 1u);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSingles, MaxWidthPropertyIsUsed) {
+  // With max-width-mm 1.5, a 2 mm wide kernel counts as touching.
+  const cv::Mat img = draw_ellipses(400, 300, {{{200, 150}, {79, 24}, 0}});
+  GstBuffer* out = run_chain("ricesegment ! ricesingles max-width-mm=1.5", img);
+  EXPECT_EQ(count_status(frame_of(out), RICE_OBJECT_STATUS_TOUCHING), 1u);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSingles, NeedsRicesegmentUpstream) {
+  RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesingles ! fakesink");
+  EXPECT_NE(r.error.find("ricesegment"), std::string::npos) << r.error;
+}
