@@ -81,7 +81,9 @@ std::vector<Option> make_options(Settings& s) {
 std::string default_text(const Option& o) {
   char buffer[64];
   switch (o.kind) {
-    case Kind::real: std::snprintf(buffer, sizeof buffer, "%g", *static_cast<double*>(o.target)); break;
+    case Kind::real:
+      std::snprintf(buffer, sizeof buffer, "%g", *static_cast<double*>(o.target));
+      break;
     case Kind::integer:
       if (std::strcmp(o.name, "frames") == 0) {
         std::snprintf(buffer, sizeof buffer, "%lld", *static_cast<long long*>(o.target));
@@ -141,7 +143,7 @@ bool parse_value(const Option& o, const std::string& text, std::string& error) {
     }
     case Kind::unsigned64: {
       if (!text.empty() && text[0] == '-') break;
-      const unsigned long long v = std::strtoull(begin, &end, 0);
+      const unsigned long long v = std::strtoull(begin, &end, 10);
       if (text.empty() || *end != '\0' || errno == ERANGE) break;
       *static_cast<uint64_t*>(o.target) = v;
       return true;
@@ -153,7 +155,9 @@ bool parse_value(const Option& o, const std::string& text, std::string& error) {
     case Kind::flag: return true;
   }
   error = std::string("--") + o.name + ": '" + text + "' is not a valid " +
-          (o.kind == Kind::real ? "number" : o.kind == Kind::text ? "value" : "integer");
+          (o.kind == Kind::real   ? "number"
+           : o.kind == Kind::text ? "value"
+                                  : "integer");
   return false;
 }
 
@@ -215,6 +219,24 @@ void write_truth_line(std::FILE* out, uint64_t frame, const rice::sim::KernelTru
                rice::sim::to_string(k.status), k.centroid_px.x, k.centroid_px.y, k.angle_rad);
 }
 
+// "--coverage: " for a library message naming SimParams.coverage.
+std::string option_for_message(const std::string& message) {
+  const std::string prefix = "SimParams.";
+  const size_t at = message.find(prefix);
+  if (at == std::string::npos) return "invalid parameter: ";
+  const size_t begin = at + prefix.size();
+  std::string field = message.substr(begin, message.find(' ', begin) - begin);
+  const std::string unit = "_mm";
+  if (field.size() > unit.size() &&
+      field.compare(field.size() - unit.size(), unit.size(), unit) == 0) {
+    field.resize(field.size() - unit.size());
+  }
+  for (char& c : field) {
+    if (c == '_') c = '-';
+  }
+  return "--" + field + ": ";
+}
+
 int fail(const std::string& message, int code) {
   std::fprintf(stderr, "rice-sim: %s\n", message.c_str());
   return code;
@@ -241,7 +263,7 @@ int main(int argc, char** argv) {
   try {
     rice::sim::validate(settings.params);
   } catch (const std::invalid_argument& e) {
-    return fail(std::string("invalid parameter: ") + e.what(), 2);
+    return fail(option_for_message(e.what()) + e.what(), 2);
   }
 
   namespace fs = std::filesystem;
@@ -249,8 +271,8 @@ int main(int argc, char** argv) {
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec || !fs::is_directory(folder)) {
-    return fail("cannot create output folder '" + settings.output + "': " +
-                    (ec ? ec.message() : std::string("not a folder")),
+    return fail("cannot create output folder '" + settings.output +
+                    "': " + (ec ? ec.message() : std::string("not a folder")),
                 1);
   }
   const fs::path truth_path = folder / settings.truth_name;
@@ -290,7 +312,7 @@ int main(int argc, char** argv) {
   if (std::fclose(truth) != 0) {
     return fail("cannot write '" + truth_path.string() + "': " + std::strerror(errno), 1);
   }
-  std::printf("rice-sim: wrote %lld frames, %" PRIu64 " kernels (%" PRIu64 " broken) to %s\n",
+  std::printf("rice-sim: wrote %lld frame(s), %" PRIu64 " kernels (%" PRIu64 " broken) to %s\n",
               settings.frames, kernels, broken, settings.output.c_str());
   return 0;
 }

@@ -123,17 +123,20 @@ void fill_polygon(cv::Mat& mask, const std::vector<cv::Point2d>& polygon) {
     }
   }
   std::sort(crossings.begin(), crossings.end());
-  for (size_t i = 0; i + 1 < crossings.size(); i += 2) {
+  size_t i = 0;
+  while (i + 1 < crossings.size()) {
     const int row = crossings[i].first;
-    if (crossings[i + 1].first != row) {  // unreachable for a closed polygon
-      --i;
+    if (crossings[i + 1].first != row) {  // an unpaired crossing: not for a closed polygon
+      ++i;
       continue;
     }
     const int c_begin = std::max(0, static_cast<int>(std::ceil(crossings[i].second - 0.5)));
-    const int c_end = std::min(mask.cols, static_cast<int>(std::ceil(crossings[i + 1].second - 0.5)));
+    const int c_end =
+        std::min(mask.cols, static_cast<int>(std::ceil(crossings[i + 1].second - 0.5)));
     if (c_end > c_begin) {
       std::fill(mask.ptr<uint8_t>(row) + c_begin, mask.ptr<uint8_t>(row) + c_end, uint8_t{1});
     }
+    i += 2;
   }
 }
 
@@ -225,10 +228,9 @@ const std::vector<float>& rim_weight_table() {
     std::vector<float> t(kRimTableSize + 1);
     for (int i = 0; i <= kRimTableSize; ++i) {
       const double blurred = static_cast<double>(i) / kRimTableSize;
-      const double depth_share =
-          blurred <= 0.5 ? 0.0
-          : blurred >= 1.0 ? 1.0
-                           : inverse_normal_cdf(blurred) * kRimSigmaPerDepth;
+      const double depth_share = blurred <= 0.5   ? 0.0
+                                 : blurred >= 1.0 ? 1.0
+                                                  : inverse_normal_cdf(blurred) * kRimSigmaPerDepth;
       t[static_cast<size_t>(i)] =
           static_cast<float>(depth_share < 1.0 ? 1.0 - depth_share * depth_share : 0.0);
     }
@@ -242,15 +244,14 @@ const std::vector<float>& rim_weight_table() {
 // that share, before the illumination fall-off.
 struct RenderedKernel {
   std::vector<cv::Point2d> polygon_px;
-  cv::Rect roi;         // in image pixels
-  cv::Mat coverage;     // CV_32F, roi size
-  cv::Mat light;        // CV_32F, roi size
-  cv::Mat footprint;    // CV_8U, roi size: 255 where coverage >= 0.5 inside the frame
-  cv::Rect in_frame;    // roi clipped to the frame, in image pixels
+  cv::Rect roi;       // in image pixels
+  cv::Mat coverage;   // CV_32F, roi size
+  cv::Mat light;      // CV_32F, roi size
+  cv::Mat footprint;  // CV_8U, roi size: 255 where coverage >= 0.5 inside the frame
+  cv::Rect in_frame;  // roi clipped to the frame, in image pixels
 };
 
-void render_kernel(RenderedKernel& kernel, const SimParams& params, double gain,
-                   cv::Mat& scratch) {
+void render_kernel(RenderedKernel& kernel, const SimParams& params, double gain, cv::Mat& scratch) {
   kernel.coverage = coverage_map(kernel.polygon_px, kernel.roi, params.supersample, scratch);
   const double rim_sigma_px = kRimSigmaPerDepth * kRimDepthMm * params.pixels_per_mm;
   cv::Mat blurred;
@@ -389,6 +390,13 @@ ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
     }
   }
 
+  // Allocated now, so that the first frame is not the slow one.
+  rim_weight_table();
+  coverage_frame_ = cv::Mat::zeros(h, w, CV_32F);
+  light_frame_ = cv::Mat::zeros(h, w, CV_32F);
+  background_frame_ = background_.clone();
+  if (params_.noise > 0.0) noise_frame_ = cv::Mat::zeros(h, w, CV_32F);
+
   // Mean kernel area, from nominal outlines: a head kernel, and fragments
   // over the range of broken lengths in the proportions next_frame() makes.
   const double length = params_.head_length_mm;
@@ -398,13 +406,14 @@ ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
   constexpr int kFractionSteps = 8;
   std::mt19937_64 unused_rng(0);  // no roughness: broken_outline draws nothing
   for (int i = 0; i < kFractionSteps; ++i) {
-    const double fraction = params_.broken_min_fraction +
-                            (i + 0.5) / kFractionSteps *
-                                (params_.broken_max_fraction - params_.broken_min_fraction);
+    const double fraction =
+        params_.broken_min_fraction +
+        (i + 0.5) / kFractionSteps * (params_.broken_max_fraction - params_.broken_min_fraction);
     FragmentSpec spec;
     spec.length_fraction = fraction;
     spec.germ_side_share = 1.0;
-    const double blunt_piece = polygon_area(broken_outline(length, width, spec, unused_rng).outline);
+    const double blunt_piece =
+        polygon_area(broken_outline(length, width, spec, unused_rng).outline);
     spec.germ_side_share = 0.0;
     const double germ_piece = polygon_area(broken_outline(length, width, spec, unused_rng).outline);
     double area = 0.5 * (blunt_piece + germ_piece);
@@ -478,8 +487,8 @@ SimFrame ChuteSimulator::next_frame() {
       spec.germ_side_share = middle ? uniform(rng_, 0.2, 0.8) : (keep_germ_end ? 0.0 : 1.0);
       spec.germ_cut_tilt_rad = uniform(rng_, -kMaxCutTiltRad, kMaxCutTiltRad);
       spec.blunt_cut_tilt_rad = uniform(rng_, -kMaxCutTiltRad, kMaxCutTiltRad);
-      spec.cut_roughness_mm = std::min(uniform(rng_, kMinCutRoughnessMm, kMaxCutRoughnessMm),
-                                       0.05 * width);
+      spec.cut_roughness_mm =
+          std::min(uniform(rng_, kMinCutRoughnessMm, kMaxCutRoughnessMm), 0.05 * width);
       outline = broken_outline(length, width, spec, rng_, shape).outline;
     } else {
       outline = head_outline(length, width, shape);
@@ -507,13 +516,14 @@ SimFrame ChuteSimulator::next_frame() {
 
     KernelTruth truth;
     truth.id = next_kernel_id_++;
-    const FeretMeasure feret = feret_measure(outline);
-    truth.length_mm = feret.length;
-    truth.width_mm = feret.width;
+    // Measured on the placed polygon, so that length and angle come from the
+    // same caliper; a rotation and a scale change them by rounding only.
+    const FeretMeasure feret_px = feret_measure(kernel.polygon_px);
+    truth.length_mm = feret_px.length / ppm;
+    truth.width_mm = feret_px.width / ppm;
     truth.area_mm2 = polygon_area(outline);
     truth.broken = broken;
     truth.centroid_px = polygon_centroid(kernel.polygon_px);
-    const FeretMeasure feret_px = feret_measure(kernel.polygon_px);
     truth.angle_rad = std::fmod(feret_px.angle_rad + 2.0 * kPi, kPi);
     if (truth.angle_rad >= kPi) truth.angle_rad = 0.0;  // rounding of fmod just below pi
 
@@ -586,8 +596,7 @@ SimFrame ChuteSimulator::next_frame() {
   background_.copyTo(background_frame_);
   cv::Mat& background = background_frame_;
   if (p.dust > 0.0) {
-    const double specks_per_cluster =
-        0.5 * (kDustClusterMinSpecks + kDustClusterMaxSpecks);
+    const double specks_per_cluster = 0.5 * (kDustClusterMinSpecks + kDustClusterMaxSpecks);
     const double specks_per_event =
         1.0 - kDustClusterProbability + kDustClusterProbability * specks_per_cluster;
     const uint64_t events =
@@ -600,9 +609,9 @@ SimFrame ChuteSimulator::next_frame() {
         for (int s = 0; s < specks; ++s) {
           const cv::Point2d offset(uniform(rng_, -kDustClusterRadiusPx, kDustClusterRadiusPx),
                                    uniform(rng_, -kDustClusterRadiusPx, kDustClusterRadiusPx));
-          const double area = kDustMinAreaPx *
-                              std::exp(uniform01(rng_) *
-                                       std::log(kDustClusterSpeckMaxAreaPx / kDustMinAreaPx));
+          const double area =
+              kDustMinAreaPx *
+              std::exp(uniform01(rng_) * std::log(kDustClusterSpeckMaxAreaPx / kDustMinAreaPx));
           draw_dust(background, kernel_illumination_, p, rng_,
                     dust_polygon(rng_, centre + offset, area), fine_scratch_);
         }
@@ -624,6 +633,10 @@ SimFrame ChuteSimulator::next_frame() {
     noise_rng.fill(noise_frame_, cv::RNG::NORMAL, 0.0, p.noise);
   }
   result.image.create(h, w, CV_8UC1);
+  // The composite's coverage is the max over kernels, so the truth mask is the
+  // union of the kernels' footprints: what the image shows above half contrast.
+  const bool mask = p.render_truth_mask;
+  if (mask) result.truth_mask.create(h, w, CV_8UC1);
   for (int y = 0; y < h; ++y) {
     const float* b = background.ptr<float>(y);
     const float* c = coverage_frame_.ptr<float>(y);
@@ -635,12 +648,10 @@ SimFrame ChuteSimulator::next_frame() {
       const float value = b[x] * (1.0f - c[x]) + l[x] * f[x] + (noisy ? n[x] : 0.0f);
       out[x] = cv::saturate_cast<uint8_t>(value);
     }
-  }
-
-  if (p.render_truth_mask) {
-    // The composite's coverage is the max over kernels, so this is the union
-    // of the kernels' footprints: what the image shows above half contrast.
-    cv::compare(coverage_frame_, 0.5, result.truth_mask, cv::CMP_GE);
+    if (mask) {
+      uint8_t* m = result.truth_mask.ptr<uint8_t>(y);
+      for (int x = 0; x < w; ++x) m[x] = c[x] >= 0.5f ? 255 : 0;
+    }
   }
   result.kernels = std::move(truths);
   return result;

@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 // Dense samples of the analytic outline before it is resampled evenly by arc
 // length: enough that the chords deviate from the curve by far less than a
 // supersampled pixel.
-constexpr int kDenseSamples = 4096;
+constexpr int kDenseSamples = 1024;
 
 // Vertices added along each cut to make it jagged; their offsets taper to 0
 // over this share of the cut at both ends, so the broken corners stay sharp.
@@ -48,26 +48,45 @@ void validate_head(double length_mm, double width_mm, const HeadShape& shape) {
           "head_outline: vertex_count must be in [16, 100000]");
 }
 
+// cos, sin and log|cos| of the dense samples' parameter, shared by all outlines.
+struct DenseAngles {
+  std::vector<double> cos_phi, sin_phi, log_abs_cos_phi;
+};
+
+const DenseAngles& dense_angles() {
+  static const DenseAngles angles = [] {
+    DenseAngles a;
+    for (int i = 0; i < kDenseSamples; ++i) {
+      const double phi = 2.0 * kPi * i / kDenseSamples;
+      a.cos_phi.push_back(std::cos(phi));
+      a.sin_phi.push_back(std::sin(phi));
+      a.log_abs_cos_phi.push_back(std::log(std::abs(std::cos(phi))));
+    }
+    return a;
+  }();
+  return angles;
+}
+
 // The analytic outline at unit half length, counter-clockwise from the blunt tip.
 Outline dense_head_curve(const HeadShape& shape) {
+  const DenseAngles& angles = dense_angles();
   Outline curve;
   curve.reserve(kDenseSamples);
   const double dorsal_half_width = 1.0 + shape.dorsal_bulge;
   const double ventral_half_width = 1.0;
   const double mean_half_width = 0.5 * (dorsal_half_width + ventral_half_width);
-  for (int i = 0; i < kDenseSamples; ++i) {
-    const double phi = 2.0 * kPi * i / kDenseSamples;
-    const double c = std::cos(phi);
-    const double s = std::sin(phi);
+  for (size_t i = 0; i < static_cast<size_t>(kDenseSamples); ++i) {
+    const double c = angles.cos_phi[i];
+    const double s = angles.sin_phi[i];
     const double p = c >= 0.0 ? shape.blunt_end_exponent : shape.germ_end_exponent;
     // x = sgn(c)|c|^(2/p), y = s satisfies |x|^p + y^2 = 1: the half width
     // sqrt(1 - |x|^p) of the profile, with a round tip for every p.
-    const double x = std::copysign(std::pow(std::abs(c), 2.0 / p), c);
+    const double x = std::copysign(std::exp(angles.log_abs_cos_phi[i] * 2.0 / p), c);
     double y = s * (s >= 0.0 ? dorsal_half_width : ventral_half_width);
     // Shearing the germ end by a convex x^4 lifts its tip towards the dorsal
     // side while keeping both sides convex (the ventral side gains curvature,
     // the dorsal side's own curvature dominates the loss).
-    if (x < 0.0) y += shape.germ_bevel * mean_half_width * std::pow(-x, 4.0);
+    if (x < 0.0) y += shape.germ_bevel * mean_half_width * (x * x) * (x * x);
     curve.emplace_back(x, y);
   }
   return curve;

@@ -18,7 +18,9 @@ using Outline = std::vector<cv::Point2d>;
 // width at axial position x is b * sqrt(1 - |x/a|^p), so p = 2 is an ellipse
 // and larger p gives straighter sides and blunter ends. The two ends take
 // different p, the two sides different half widths, and the germ end is
-// bevelled towards the dorsal side, as a milled long-grain kernel is.
+// bevelled towards the dorsal side, as a milled long-grain kernel is. The
+// defaults are chosen by eye (the thesis gives no outline model): they fill
+// 0.81 of the L x W box, against pi/4 = 0.785 for an ellipse.
 struct HeadShape {
   double blunt_end_exponent = 2.8;  // p of the +x (apical, blunt) end
   double germ_end_exponent = 2.3;   // p of the -x (germ, slightly pointed) end
@@ -35,7 +37,8 @@ Outline head_outline(double length_mm, double width_mm, const HeadShape& shape =
 
 // How a head kernel breaks.
 struct FragmentSpec {
-  double length_fraction = 0.5;  // Feret length of the fragment / Feret length of the head kernel, in (0, 1)
+  // Feret length of the fragment / Feret length of the head kernel, in (0, 1).
+  double length_fraction = 0.5;
   // Share of the missing length lost at the germ end: 1 gives an end piece
   // that keeps the blunt end, 0 one that keeps the germ end, anything between
   // a middle piece broken at both ends.
@@ -46,7 +49,7 @@ struct FragmentSpec {
 };
 
 struct Fragment {
-  Outline outline;               // in the head kernel's frame (axis along x), centred on its centroid
+  Outline outline;  // in the head kernel's frame (axis along x), centred on its centroid
   std::vector<int> cut_corners;  // vertices where a cut meets the unbroken outline (2 per cut)
 };
 
