@@ -29,4 +29,4 @@ static gboolean plugin_init(GstPlugin* plugin) {
 
 GST_PLUGIN_DEFINE(GST_VERSION_MAJOR, GST_VERSION_MINOR, rice, "Broken-rice measurement on-line: segmentation, "
                   "single-kernel detection, length, classification and batch statistics",
-                  plugin_init, "0.1.0", "LGPL", "rice-broken", "https://example.invalid/rice-broken")
+                  plugin_init, "0.1.0", "LGPL", "rice-broken", "(not published yet)")

@@ -33,6 +33,7 @@ struct Settings {
   long long frames = 10;
   std::string output;
   std::string truth_name = "truth.jsonl";
+  std::string raw_name;
   bool help = false;
 };
 
@@ -72,6 +73,8 @@ std::vector<Option> make_options(Settings& s) {
        "grey level of the brighter kernel rim at full illumination"},
       {"supersample", "N", Kind::integer, &p.supersample,
        "anti-aliasing factor: kernels are drawn at N x N subpixels per pixel, 1..16"},
+      {"raw", "FILE", Kind::text, &s.raw_name,
+       "also write every frame into DIR/FILE as raw Mono8, rows unpadded, frames back to back"},
       {"truth-mask", nullptr, Kind::flag, &p.render_truth_mask,
        "also write mask_%05d.png: 255 where kernels cover at least half a pixel"},
       {"help", nullptr, Kind::flag, &s.help, "show this help and exit"},
@@ -260,6 +263,9 @@ int main(int argc, char** argv) {
   if (settings.truth_name.find('/') != std::string::npos) {
     return fail("--truth must be a file name, without a folder", 2);
   }
+  if (settings.raw_name.find('/') != std::string::npos) {
+    return fail("--raw must be a file name, without a folder", 2);
+  }
   try {
     rice::sim::validate(settings.params);
   } catch (const std::invalid_argument& e) {
@@ -281,6 +287,16 @@ int main(int argc, char** argv) {
     return fail("cannot write '" + truth_path.string() + "': " + std::strerror(errno), 1);
   }
 
+  std::FILE* raw = nullptr;
+  if (!settings.raw_name.empty()) {
+    const fs::path raw_path = folder / settings.raw_name;
+    raw = std::fopen(raw_path.c_str(), "wb");
+    if (!raw) {
+      std::fclose(truth);
+      return fail("cannot write '" + raw_path.string() + "': " + std::strerror(errno), 1);
+    }
+  }
+
   rice::sim::ChuteSimulator simulator(settings.params, settings.seed);
   uint64_t kernels = 0;
   uint64_t broken = 0;
@@ -299,8 +315,11 @@ int main(int argc, char** argv) {
     } catch (const cv::Exception&) {
       written = false;
     }
+    for (int y = 0; written && raw && y < frame.image.rows; ++y)
+      written = std::fwrite(frame.image.ptr(y), 1, frame.image.cols, raw) == static_cast<size_t>(frame.image.cols);
     if (!written) {
       std::fclose(truth);
+      if (raw) std::fclose(raw);
       return fail("cannot write images into '" + settings.output + "'", 1);
     }
     for (const auto& k : frame.kernels) {
@@ -308,6 +327,10 @@ int main(int argc, char** argv) {
       ++kernels;
       if (k.broken) ++broken;
     }
+  }
+  if (raw && std::fclose(raw) != 0) {
+    std::fclose(truth);
+    return fail("cannot write '" + settings.raw_name + "': " + std::strerror(errno), 1);
   }
   if (std::fclose(truth) != 0) {
     return fail("cannot write '" + truth_path.string() + "': " + std::strerror(errno), 1);

@@ -29,21 +29,31 @@ gboolean rice_element_check_caps_event(GstBaseTransform* trans, GstEvent* event)
   return ok;
 }
 
-void rice_element_warn_on_incompatible_caps_query(GstBaseTransform* trans, GstPadDirection direction,
-                                                  GstQuery* query) {
-  if (direction != GST_PAD_SINK || GST_QUERY_TYPE(query) != GST_QUERY_CAPS) return;
+gboolean rice_element_answer_incompatible_caps_query(GstPadDirection direction, GstQuery* query) {
+  if (direction != GST_PAD_SINK || GST_QUERY_TYPE(query) != GST_QUERY_CAPS) return FALSE;
   GstCaps* filter = nullptr;
   gst_query_parse_caps(query, &filter);
-  if (!filter || gst_caps_is_any(filter) || gst_caps_is_empty(filter)) return;
+  if (!filter || gst_caps_is_any(filter) || gst_caps_is_empty(filter)) return FALSE;
   GstCaps* accepted = gst_caps_from_string(RICE_MEASURING_CAPS);
-  if (!gst_caps_can_intersect(filter, accepted)) {
-    gchar* offered = gst_caps_to_string(filter);
-    GST_ELEMENT_WARNING(trans, CORE, NEGOTIATION,
-                        ("%s accepts only video/x-raw,format=" RICE_MEASURING_FORMATS
-                         " (monochrome 8-bit); upstream offers %s",
-                         GST_ELEMENT_NAME(trans), offered),
-                        (nullptr));
-    g_free(offered);
-  }
+  const gboolean compatible = gst_caps_can_intersect(filter, accepted);
   gst_caps_unref(accepted);
+  if (compatible) return FALSE;
+  GstCaps* raw = gst_caps_from_string("video/x-raw");
+  GstCaps* answer = gst_caps_intersect(filter, raw);
+  gst_caps_unref(raw);
+  if (gst_caps_is_empty(answer)) {  // not raw video at all: refuse as usual
+    gst_caps_unref(answer);
+    return FALSE;
+  }
+  gst_query_set_caps_result(query, answer);
+  gst_caps_unref(answer);
+  return TRUE;
+}
+
+gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* caps, gboolean* accepted) {
+  if (direction != GST_PAD_SINK || !caps || gst_caps_is_empty(caps)) return FALSE;
+  const GstStructure* s = gst_caps_get_structure(caps, 0);
+  if (!gst_structure_has_name(s, "video/x-raw")) return FALSE;
+  *accepted = TRUE;
+  return TRUE;
 }

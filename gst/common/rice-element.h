@@ -24,9 +24,14 @@ gboolean rice_element_check_caps_event(GstBaseTransform* trans, GstEvent* event)
   GST_ELEMENT_WARNING(obj, LIBRARY, SETTINGS, ("Invalid value for property '%s'", prop_name), \
                       (fmt, __VA_ARGS__))
 
-/* For GstBaseTransform::query: a caps query whose filter cannot meet the
- * accepted format (upstream insists on another format) gets an element
- * warning naming the accepted format, since negotiation is about to fail
- * upstream with only "not-negotiated". */
-void rice_element_warn_on_incompatible_caps_query(GstBaseTransform* trans, GstPadDirection direction,
-                                                  GstQuery* query);
+/* For GstBaseTransform::query on the sink pad: a caps query whose filter
+ * cannot meet the accepted format (upstream insists on another format) is
+ * answered with the filter itself, so that linking succeeds and the caps event
+ * that follows reaches rice_element_check_caps_event, which stops the stream
+ * with an error naming the accepted format. Any other caps query is left to
+ * the default handler (returns FALSE). */
+gboolean rice_element_answer_incompatible_caps_query(GstPadDirection direction, GstQuery* query);
+
+/* For GstBaseTransform::accept_caps: lets raw video of any format through on
+ * the sink pad, for the same reason. Returns TRUE when it decided. */
+gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* caps, gboolean* accepted);

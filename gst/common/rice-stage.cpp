@@ -14,8 +14,14 @@ static gboolean gst_rice_stage_sink_event(GstBaseTransform* trans, GstEvent* eve
 }
 
 static gboolean gst_rice_stage_query(GstBaseTransform* trans, GstPadDirection direction, GstQuery* query) {
-  rice_element_warn_on_incompatible_caps_query(trans, direction, query);
+  if (rice_element_answer_incompatible_caps_query(direction, query)) return TRUE;
   return GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->query(trans, direction, query);
+}
+
+static gboolean gst_rice_stage_accept_caps(GstBaseTransform* trans, GstPadDirection direction, GstCaps* caps) {
+  gboolean accepted = FALSE;
+  if (rice_element_accept_any_raw_video(direction, caps, &accepted)) return accepted;
+  return GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->accept_caps(trans, direction, caps);
 }
 
 static GstFlowReturn gst_rice_stage_transform_ip(GstBaseTransform* trans, GstBuffer* buffer) {
@@ -45,6 +51,7 @@ static void gst_rice_stage_class_init(GstRiceStageClass* klass) {
   rice_element_class_add_measuring_pad_templates(GST_ELEMENT_CLASS(klass));
   trans_class->sink_event = gst_rice_stage_sink_event;
   trans_class->query = gst_rice_stage_query;
+  trans_class->accept_caps = gst_rice_stage_accept_caps;
   trans_class->transform_ip = gst_rice_stage_transform_ip;
   trans_class->transform_ip_on_passthrough = FALSE;
   klass->process = nullptr;

@@ -45,8 +45,9 @@ AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_m
 // filled: exactly the 8-connected object whose outer boundary findContours
 // traced) into a CV_8UC1 mask, 255 inside, 0 outside, covering the contour's
 // bounding box grown by `padding` pixels on every side. *origin receives the
-// image position of the mask's pixel (0, 0). Throws std::invalid_argument for
-// an empty contour or a negative padding.
+// image position of the mask's pixel (0, 0). A contour of vertices only
+// (CHAIN_APPROX_SIMPLE) is filled as the polygon through them. Throws
+// std::invalid_argument for an empty contour or a negative padding.
 cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin);
 
 }  // namespace rice

@@ -69,12 +69,19 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
     smoothed[i] = sum / ((hi - lo + 1) * total_count);
   }
 
-  // §3.3.1 step 3: left to right, a strict local maximum above eta. An end
-  // bin is compared with its one neighbour only.
+  // §3.3.1 step 3: left to right, a local maximum above eta: higher than the
+  // bin before it and followed by a descent. The descent may come after a
+  // flat top: the 3-bin mean turns a one-bin spike (a noise-free background
+  // or kernel level) into three equal bins, which the thesis's strict
+  // H(i) > H(i + 1) would never accept. A flat top is reported at its left
+  // end, where the right-to-left scan also stops. An end bin needs no
+  // neighbour beyond the range; a histogram flat from end to end has no peak.
   for (int i = 0; i < 256; ++i) {
-    const bool above_left = i == 0 || smoothed[i] > smoothed[i - 1];
-    const bool above_right = i == 255 || smoothed[i] > smoothed[i + 1];
-    if (smoothed[i] > eta && above_left && above_right) {
+    if (!(smoothed[i] > eta) || (i > 0 && !(smoothed[i] > smoothed[i - 1]))) continue;
+    int top_end = i;
+    while (top_end < 255 && smoothed[top_end + 1] == smoothed[i]) ++top_end;
+    const bool descends = top_end == 255 || smoothed[top_end + 1] < smoothed[i];
+    if (descends && !(i == 0 && top_end == 255)) {
       peaks.left_bin = i;
       break;
     }

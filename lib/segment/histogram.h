@@ -31,6 +31,12 @@ struct HistogramPeaks {
 // bins: a mass of m pixels can raise a smoothed bin to at most m/3 (m/2 at
 // bin 0 or 255), so a tile of N pixels needs more than 3 * eta * N foreground
 // pixels to show a peak (2 * eta * N when they are all saturated at 255).
+// Flat tops: the left-to-right scan accepts a run of equal smoothed bins
+// that rises from its left and descends after it, reported at its left end
+// (where the right-to-left scan stops too). The thesis's strict test
+// H(i) > H(i + 1) rejects them, so a noise-free frame (one grey level for the
+// background, one for the kernels: each a one-bin spike, three equal bins
+// after smoothing) would show no peak at all.
 // Edge bins: the moving mean at bins 0 and 255 averages the two bins that
 // exist; in the left-to-right scan an end bin needs only to exceed its one
 // neighbour, the right-to-left scan (a rise from the left neighbour) stops at

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -23,6 +24,32 @@ void validate(const PostFilterParams& params) {
   }
 }
 
+struct RegionSums {
+  int64_t count = 0;
+  int64_t sum_x = 0;
+  int64_t sum_y = 0;
+};
+
+// Pixel count and coordinate sums of the non-zero pixels of a mask (any
+// stride; exact integers; cv::moments is several times slower on small masks).
+RegionSums region_sums(const cv::Mat& mask) {
+  RegionSums sums;
+  const int width = mask.cols;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uint8_t* row = mask.ptr<uint8_t>(y);
+    int32_t row_count = 0;
+    int32_t row_sum_x = 0;  // < width^2 / 2: fits for any frame up to 65,535 wide
+    for (int x = 0; x < width; ++x) {
+      row_count += row[x] != 0 ? 1 : 0;
+      row_sum_x += row[x] != 0 ? x : 0;
+    }
+    sums.count += row_count;
+    sums.sum_x += row_sum_x;
+    sums.sum_y += static_cast<int64_t>(row_count) * y;
+  }
+  return sums;
+}
+
 }  // namespace
 
 std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
@@ -32,33 +59,62 @@ std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFi
     throw std::invalid_argument("extract_objects: binary must be CV_8UC1 (8-bit, one channel)");
   }
 
-  // §3.3.2 filters 1-2: tracing only the outer boundaries of 8-connected
-  // objects fills the holes by construction. OpenCV 4 pads the image with a
-  // zero border internally, so objects on the frame border are traced along
-  // it (not clipped) and keep their border pixels.
+  // §3.3.2 filters 1-2: an object is an 8-connected component with its
+  // holes filled, i.e. the region inside an outermost boundary. OpenCV 4 pads
+  // the image with a zero border internally, so objects on the frame border
+  // are traced along it (not clipped) and keep their border pixels. The full
+  // tree is traced (at about the cost of RETR_EXTERNAL) to know which objects
+  // have holes.
   std::vector<Contour> contours;
-  cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Vec4i> hierarchy;  // [next, previous, first child, parent]
+  cv::findContours(binary, contours, hierarchy, cv::RETR_TREE, cv::CHAIN_APPROX_NONE);
+  std::vector<int> outermost;
+  std::vector<cv::Rect> bboxes(contours.size());
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] >= 0) continue;  // a hole, or an island inside a hole: part of its object
+    outermost.push_back(static_cast<int>(i));
+    bboxes[i] = cv::boundingRect(contours[i]);
+  }
+  // An object whose bbox no other object's bbox overlaps and which has no
+  // hole is exactly the non-zero pixels of the binary inside its bbox; only
+  // the others need their boundary filled. Sweep over bboxes sorted by x.
+  std::vector<uint8_t> needs_fill(contours.size(), 0);
+  std::vector<int> by_left = outermost;
+  std::sort(by_left.begin(), by_left.end(), [&bboxes](int a, int b) { return bboxes[a].x < bboxes[b].x; });
+  for (size_t k = 0; k < by_left.size(); ++k) {
+    const int i = by_left[k];
+    if (hierarchy[i][2] >= 0) needs_fill[i] = 1;
+    for (size_t m = k + 1; m < by_left.size() && bboxes[by_left[m]].x < bboxes[i].br().x; ++m) {
+      const int j = by_left[m];
+      if ((bboxes[i] & bboxes[j]).area() > 0) needs_fill[i] = needs_fill[j] = 1;
+    }
+  }
 
   std::vector<SegmentedObject> objects;
-  objects.reserve(contours.size());
-  cv::Mat filled;
+  objects.reserve(outermost.size());
+  std::vector<uint8_t> filled_buffer;    // reused: one small mask per object
   std::vector<Contour> one_contour(1);  // drawContours takes a list; avoids copying each contour
-  for (Contour& contour : contours) {
+  for (int i : outermost) {
     SegmentedObject object;
-    object.bbox = cv::boundingRect(contour);
-    // Exact pixel count and centre of mass of the filled object: filling the
-    // traced boundary reproduces the object's pixels plus its holes (a
-    // polygon formula such as contourArea + perimeter / 2 + 1 is not exact on
-    // one-pixel-thin parts).
-    filled.create(object.bbox.size(), CV_8UC1);
-    filled.setTo(0);
-    one_contour[0] = std::move(contour);
-    cv::drawContours(filled, one_contour, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
-                     -object.bbox.tl());
-    const cv::Moments moments = cv::moments(filled, true);
-    object.area_px = moments.m00;
-    object.centroid_px = cv::Point2d(object.bbox.x + moments.m10 / moments.m00,
-                                     object.bbox.y + moments.m01 / moments.m00);
+    object.bbox = bboxes[i];
+    one_contour[0] = std::move(contours[i]);
+    RegionSums sums;
+    if (needs_fill[i]) {
+      // Exact pixel count and centre of mass of the filled object: filling
+      // the traced boundary reproduces the object's pixels plus its holes (a
+      // polygon formula such as contourArea + perimeter / 2 + 1 is not exact
+      // on one-pixel-thin parts).
+      filled_buffer.assign(static_cast<size_t>(object.bbox.area()), 0);
+      cv::Mat filled(object.bbox.size(), CV_8UC1, filled_buffer.data());
+      cv::drawContours(filled, one_contour, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
+                       -object.bbox.tl());
+      sums = region_sums(filled);
+    } else {
+      sums = region_sums(binary(object.bbox));
+    }
+    object.area_px = static_cast<double>(sums.count);
+    object.centroid_px = cv::Point2d(object.bbox.x + static_cast<double>(sums.sum_x) / sums.count,
+                                     object.bbox.y + static_cast<double>(sums.sum_y) / sums.count);
     object.touches_edge = object.bbox.x == 0 || object.bbox.y == 0 ||
                           object.bbox.x + object.bbox.width == binary.cols ||
                           object.bbox.y + object.bbox.height == binary.rows;

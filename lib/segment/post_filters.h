@@ -26,8 +26,8 @@ struct SegmentedObject {
 
 // Extracts the objects of a binary image (non-zero = foreground) and flags
 // each by the filters of §3.3.2 (dust, clump, edge; edge wins over the area
-// filters). Holes are filled by construction: only outer boundaries are
-// traced. Objects come in a deterministic order: by bbox top (y), then bbox
+// filters). Holes are filled: an object is everything inside an outermost
+// boundary (islands inside a hole belong to it). Objects come in a deterministic order: by bbox top (y), then bbox
 // left (x). area_px is exact (the filled object's pixel count), touches_edge
 // is set when a pixel lies on the first or last row or column. Dust is
 // area_px < dust_area_px, clump area_px > clump_area_px. Throws

@@ -124,18 +124,22 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   // One pass over the frame, row by row through row pointers (gray may be a
   // strided view). Four interleaved partial histograms per tile break the
   // store-to-load dependency when neighbouring pixels share a grey level
-  // (flat dark background), which otherwise dominates the cost.
+  // (flat dark background), which otherwise dominates the cost. The partials
+  // cover one row of tiles (32 KB for 8 tiles, cache-resident) and are merged
+  // when the row of tiles is done.
   constexpr int kPartials = 4;
-  std::vector<uint32_t> partial(static_cast<size_t>(tile_count) * kPartials * 256, 0);
+  std::vector<uint32_t> partial(static_cast<size_t>(tiles_x) * kPartials * 256);
+  std::vector<Histogram256> histograms(tile_count);
   std::vector<int> col_start(tiles_x + 1);
   for (int t = 0; t <= tiles_x; ++t) col_start[t] = tile_edge(gray.cols, tiles_x, t);
   for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
+    std::fill(partial.begin(), partial.end(), 0u);
     const int y0 = tile_edge(gray.rows, tiles_y, tile_row);
     const int y1 = tile_edge(gray.rows, tiles_y, tile_row + 1);
     for (int y = y0; y < y1; ++y) {
       const uint8_t* row = gray.ptr<uint8_t>(y);
       for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
-        uint32_t* h0 = &partial[static_cast<size_t>(tile_row * tiles_x + tile_col) * kPartials * 256];
+        uint32_t* h0 = &partial[static_cast<size_t>(tile_col) * kPartials * 256];
         uint32_t* h1 = h0 + 256;
         uint32_t* h2 = h0 + 512;
         uint32_t* h3 = h0 + 768;
@@ -150,6 +154,11 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
         for (; x < x1; ++x) ++h0[row[x]];
       }
     }
+    for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
+      const uint32_t* h = &partial[static_cast<size_t>(tile_col) * kPartials * 256];
+      Histogram256& histogram = histograms[tile_row * tiles_x + tile_col];
+      for (int i = 0; i < 256; ++i) histogram[i] = h[i] + h[i + 256] + h[i + 512] + h[i + 768];
+    }
   }
 
   TileThresholds thresholds;
@@ -158,9 +167,7 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   thresholds.smoothed.create(tiles_y, tiles_x, CV_32F);
   for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
     for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
-      const uint32_t* h = &partial[static_cast<size_t>(tile_row * tiles_x + tile_col) * kPartials * 256];
-      Histogram256 histogram;
-      for (int i = 0; i < 256; ++i) histogram[i] = h[i] + h[i + 256] + h[i + 512] + h[i + 768];
+      const Histogram256& histogram = histograms[tile_row * tiles_x + tile_col];
       float otsu = std::numeric_limits<float>::quiet_NaN();
       // §3.3.1 peak detector: fewer than two peaks means an empty tile, whose
       // Otsu split would cut the background noise in two.
@@ -225,11 +232,37 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
     }
   }
 
-  const AxisInterpolation along_x = axis_interpolation(gray.cols, grid.cols);
+  // Along x the threshold is piecewise linear between tile centres: piece
+  // [begin, end) has threshold(x) = V[lower] + (x - centre[lower]) * slope,
+  // with V the row's tile thresholds; slope is 0 on the clamped pieces before
+  // the first and after the last centre.
+  struct LinearPiece {
+    int lower, begin, end;
+    double offset;    // begin - centre[lower]
+    double inv_span;  // 1 / (centre[lower + 1] - centre[lower]), 0 when clamped
+  };
+  std::vector<LinearPiece> pieces;
+  {
+    std::vector<double> centre(grid.cols);
+    for (int c = 0; c < grid.cols; ++c) {
+      centre[c] = 0.5 * (tile_edge(gray.cols, grid.cols, c) + tile_edge(gray.cols, grid.cols, c + 1) - 1);
+    }
+    const auto first_at_or_after = [](double position) { return static_cast<int>(std::ceil(position)); };
+    pieces.push_back({0, 0, first_at_or_after(centre[0]), 0.0, 0.0});
+    for (int c = 0; c + 1 < grid.cols; ++c) {
+      const int begin = first_at_or_after(centre[c]);
+      pieces.push_back({c, begin, first_at_or_after(centre[c + 1]), begin - centre[c],
+                        1.0 / (centre[c + 1] - centre[c])});
+    }
+    pieces.push_back({grid.cols - 1, first_at_or_after(centre[grid.cols - 1]), gray.cols, 0.0, 0.0});
+  }
+
   const AxisInterpolation along_y = axis_interpolation(gray.rows, grid.rows);
-  std::vector<float> column_threshold(grid.cols);
-  std::vector<float> column_step(grid.cols);
+  std::vector<float> column_threshold(grid.cols + 1);
   std::vector<uint8_t> row_threshold(gray.cols);
+  const int width = gray.cols;
+  constexpr int kFractionBits = 23;  // 8.23 fixed point: 255 * 2^23 < 2^31
+  constexpr double kOne = 1 << kFractionBits;
   for (int y = 0; y < gray.rows; ++y) {
     // Vertical interpolation of the grid for this row, then horizontal
     // interpolation into an 8-bit threshold row. A grey level g is above a
@@ -240,21 +273,28 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
     for (int c = 0; c < grid.cols; ++c) {
       column_threshold[c] = weight_y == 0.0f ? upper[c] : upper[c] + weight_y * (lower[c] - upper[c]);
     }
-    for (int c = 0; c < grid.cols; ++c) {
-      column_step[c] = c + 1 < grid.cols ? column_threshold[c + 1] - column_threshold[c] : 0.0f;
-    }
-    const int* lower_col = along_x.lower.data();
-    const float* weight_x = along_x.weight.data();
-    for (int x = 0; x < gray.cols; ++x) {
-      const int c = lower_col[x];
-      // Truncation of a non-negative value is floor.
-      row_threshold[x] =
-          static_cast<uint8_t>(std::max(0.0f, column_threshold[c] + weight_x[x] * column_step[c]));
+    column_threshold[grid.cols] = column_threshold[grid.cols - 1];
+    // Each piece in fixed point, stepping by the per-pixel slope: integer
+    // adds that vectorise; the rounding drift over a piece stays below 1e-4
+    // grey levels.
+    uint8_t* threshold_out = row_threshold.data();
+    for (const LinearPiece& piece : pieces) {
+      const double base = column_threshold[piece.lower];
+      const double slope = (column_threshold[piece.lower + 1] - base) * piece.inv_span;
+      int32_t value = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
+      const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
+      // Bounds in locals: the byte stores below may alias any memory, which
+      // would otherwise force re-reading them and stop vectorisation.
+      const int end = piece.end;
+      for (int x = piece.begin; x < end; ++x) {
+        threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
+        value += step;
+      }
     }
     const uint8_t* in = gray.ptr<uint8_t>(y);
     uint8_t* out = binary.ptr<uint8_t>(y);
     const uint8_t* threshold = row_threshold.data();
-    for (int x = 0; x < gray.cols; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
+    for (int x = 0; x < width; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
   }
 }
 

@@ -1,10 +1,9 @@
 #include "lwc.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
-
-#include <opencv2/imgproc.hpp>
 
 #include "../length/principal_axis.h"
 
@@ -45,7 +44,7 @@ LwcResult detect_single(ContourView contour, const LwcParams& params) {
   // The padding keeps every window centred on a perimeter pixel inside the mask.
   const int half_window = params.corner_window / 2;
   cv::Point origin;
-  const cv::Mat region = fill_contour_region(contour, half_window, &origin);
+  cv::Mat region = fill_contour_region(contour, half_window, &origin);
 
   LwcResult result;
   // §4.2: a rough, uncalibrated PARALLELPRINCIPALAXIS length and width suffice here.
@@ -61,28 +60,31 @@ LwcResult detect_single(ContourView contour, const LwcParams& params) {
   // so a single kernel, convex all round, stays near or below one half. Only
   // where the boundary turns inwards does the object wrap around the window:
   // at a concave notch of interior angle alpha about alpha/360 of it is
-  // covered (a right-angled notch: 40/49). Kernels are convex, so a notch
-  // that covers more than corner_threshold is where two kernels meet.
-  cv::Mat inside;
-  cv::threshold(region, inside, 0, 1, cv::THRESH_BINARY);
-  cv::Mat window_sums;  // (rows + 1) x (cols + 1), CV_32S
-  cv::integral(inside, window_sums, CV_32S);
+  // covered. Kernels are convex, so a notch that covers more than
+  // corner_threshold is where two kernels meet. A pixel-exact right-angled
+  // notch gives 37/49 = 0.755 at the traced notch pixels (the 8-connected
+  // trace cuts the inner corner), just over the default 0.75: kernels meeting
+  // at right angles are a marginal case, sharper junctions are clear.
   const double window_area = static_cast<double>(params.corner_window) * params.corner_window;
   const int corner_limit = static_cast<int>(std::floor(params.corner_threshold * window_area));
   // A perimeter pixel may appear twice in the trace (one-pixel-thin parts);
-  // count each pixel once, marking it in `inside` as visited.
+  // count each pixel once. A visited pixel is marked 254 in the mask: still
+  // inside for the window sums (which count value >> 7).
+  constexpr uint8_t kVisited = 254;
+  const int window = params.corner_window;
   for (const cv::Point& point : contour) {
     const int x = point.x - origin.x;
     const int y = point.y - origin.y;
-    uint8_t& state = inside.at<uint8_t>(y, x);
-    if (state == 2) continue;
-    state = 2;
-    const int x0 = x - half_window;
-    const int y0 = y - half_window;
-    const int x1 = x + half_window + 1;
-    const int y1 = y + half_window + 1;
-    const int covered = window_sums.at<int>(y1, x1) - window_sums.at<int>(y0, x1) -
-                        window_sums.at<int>(y1, x0) + window_sums.at<int>(y0, x0);
+    uint8_t& state = region.at<uint8_t>(y, x);
+    if (state == kVisited) continue;
+    state = kVisited;
+    // Direct window sum: a perimeter of ~150 pixels needs fewer reads than an
+    // integral image of the whole mask would.
+    int covered = 0;
+    for (int dy = 0; dy < window; ++dy) {
+      const uint8_t* row = region.ptr<uint8_t>(y - half_window + dy) + (x - half_window);
+      for (int dx = 0; dx < window; ++dx) covered += row[dx] >> 7;  // 255, 254 -> 1; 0 -> 0
+    }
     // covered / window_area > corner_threshold, in integers.
     if (covered > corner_limit) ++result.corner_count;
   }

@@ -26,21 +26,8 @@ if "$root/pipelines/measure-png.sh" "$tmp/nothing-here" 2> "$tmp/err"; then fail
 grep -q "no such folder" "$tmp/err" || fail "missing folder message: $(cat "$tmp/err")"
 
 # Raw frames with a width that is not a multiple of 4 (no row padding in the file).
-gst-launch-1.0 -q ricesimsrc num-buffers=6 width=1001 height=700 seed=5 ! filesink location="$tmp/frames.gray8"
-# ricesimsrc buffers carry GStreamer's default 4-byte row padding: strip it to make a camera-style dump.
-python3 - "$tmp/frames.gray8" 1001 700 <<'PY'
-import sys
-path, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-stride = (w + 3) // 4 * 4
-data = open(path, 'rb').read()
-n = len(data) // (stride * h)
-out = bytearray()
-for f in range(n):
-    for y in range(h):
-        o = f * stride * h + y * stride
-        out += data[o:o + w]
-open(path, 'wb').write(out)
-PY
+"$rice_sim" --seed 5 --frames 6 --width 1001 --height 700 --output "$tmp/raw" --raw frames.gray8 > /dev/null
+mv "$tmp/raw/frames.gray8" "$tmp/frames.gray8"
 "$root/pipelines/measure-raw.sh" -g 100 -o "$tmp/raw.jsonl" "$tmp/frames.gray8" 1001 700
 check_report "$tmp/raw.jsonl" 1
 if "$root/pipelines/measure-raw.sh" "$tmp/frames.gray8" 1000 700 2> "$tmp/err"; then fail "wrong size accepted"; fi

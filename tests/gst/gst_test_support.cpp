@@ -2,16 +2,28 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace rice_test {
 
+// Pixel-exact: a pixel is foreground when its centre lies inside the ellipse,
+// so the expected pixel area is close to pi a b and the extent along the
+// major axis close to the full axis (unlike cv::ellipse, whose filled shape
+// includes its one-pixel outline).
 cv::Mat draw_ellipses(int width, int height, const std::vector<Ellipse>& ellipses, int background, int foreground) {
   cv::Mat img(height, width, CV_8UC1, cv::Scalar(background));
   for (const Ellipse& e : ellipses) {
-    cv::ellipse(img, cv::RotatedRect(cv::Point2f((float)e.centre.x, (float)e.centre.y),
-                                     cv::Size2f((float)e.axes.width, (float)e.axes.height), (float)e.angle_deg),
-                cv::Scalar(foreground), cv::FILLED, cv::LINE_8);
+    const double a = e.axes.width / 2, b = e.axes.height / 2, t = e.angle_deg * CV_PI / 180.0;
+    const double c = std::cos(t), s = std::sin(t), r = std::max(a, b) + 1;
+    for (int y = std::max(0, (int)(e.centre.y - r)); y <= std::min(height - 1, (int)(e.centre.y + r)); ++y)
+      for (int x = std::max(0, (int)(e.centre.x - r)); x <= std::min(width - 1, (int)(e.centre.x + r)); ++x) {
+        const double dx = x - e.centre.x, dy = y - e.centre.y;
+        const double u = dx * c + dy * s, v = -dx * s + dy * c;
+        if (u * u / (a * a) + v * v / (b * b) <= 1.0) img.at<uint8_t>(y, x) = (uint8_t)foreground;
+      }
   }
   return img;
 }

@@ -33,7 +33,8 @@ struct TempDir {
   }
 };
 
-const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch";
+// clump-area 4000: a touching pair of whole kernels (about 3,000 px) reaches the LWC test.
+const char* kChain = "ricesegment clump-area=4000 ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch";
 }  // namespace
 
 TEST(RiceBatch, ClosesBatchesByCountAndReportsThePartialBatchAtEos) {

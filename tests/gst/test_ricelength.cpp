@@ -60,7 +60,7 @@ TEST(RiceLength, ScaleDividesTheLength) {
 
 TEST(RiceLength, OnlySinglesAreMeasured) {
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 100}, {79, 24}, 0}, {{200, 122}, {79, 24}, 0}});
-  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", img);
+  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles ! ricelength", img);
   const RiceFrame* f = frame_of(out);
   ASSERT_EQ(f->n_objects, 1u);
   EXPECT_EQ(f->objects[0].status, RICE_OBJECT_STATUS_TOUCHING);

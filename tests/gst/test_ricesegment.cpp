@@ -127,12 +127,37 @@ TEST(RiceSegment, DustIsFlagged) {
   gst_buffer_unref(out);
 }
 
-TEST(RiceSegment, RefusesColourWithAMessageNamingGray8) {
+TEST(RiceSegment, RefusesColourAtNegotiationWithAMessageNamingGray8) {
+  // Caps that arrive at run time (as from a camera or decoder): the element
+  // stops the stream with an error that names the format it accepts.
+  GstElement* pipeline = gst_parse_launch("appsrc name=src format=time ! ricesegment ! fakesink", nullptr);
+  ASSERT_NE(pipeline, nullptr);
+  GstElement* src = gst_bin_get_by_name(GST_BIN(pipeline), "src");
+  gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  GstCaps* rgb = gst_caps_from_string("video/x-raw,format=RGB,width=64,height=48,framerate=20/1");
+  g_object_set(src, "caps", rgb, nullptr);
+  gst_caps_unref(rgb);
+  GstFlowReturn ret;
+  g_signal_emit_by_name(src, "push-buffer", gst_buffer_new_allocate(nullptr, 64 * 48 * 3, nullptr), &ret);
+  GstBus* bus = gst_element_get_bus(pipeline);
+  GstMessage* msg = gst_bus_timed_pop_filtered(bus, 10 * GST_SECOND, GST_MESSAGE_ERROR);
+  ASSERT_NE(msg, nullptr);
+  GError* err = nullptr;
+  gst_message_parse_error(msg, &err, nullptr);
+  EXPECT_NE(std::string(err->message).find("format=GRAY8"), std::string::npos) << err->message;
+  EXPECT_NE(std::string(err->message).find("RGB"), std::string::npos) << err->message;
+  g_error_free(err);
+  gst_message_unref(msg);
+  gst_object_unref(bus);
+  gst_element_set_state(pipeline, GST_STATE_NULL);
+  gst_object_unref(src);
+  gst_object_unref(pipeline);
+}
+
+TEST(RiceSegment, RefusesColourAtLinkTime) {
+  // Fixed colour caps in a launch line fail when linking, in GStreamer itself.
   RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! ricesegment ! fakesink");
-  ASSERT_FALSE(r.error.empty());
-  bool named = r.error.find("GRAY8") != std::string::npos;
-  for (const std::string& w : r.warnings) named = named || w.find("GRAY8") != std::string::npos;
-  EXPECT_TRUE(named) << r.error;
+  EXPECT_NE(r.error.find("can't handle caps"), std::string::npos) << r.error;
 }
 
 TEST(RiceSegment, ConvertsThroughVideoconvert) {

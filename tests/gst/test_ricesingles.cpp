@@ -34,7 +34,9 @@ TEST(RiceSingles, SeparateKernelsAreSingleAndTouchingPairsAreNot) {
                                         {{500, 400}, {79, 24}, 30},   // crossing the next in an X:
                                         {{500, 400}, {79, 24}, 150},  //   corners
                                     });
-  GstBuffer* out = run_chain("ricesegment ! ricesingles", img);
+  // Two whole 79 x 24 px kernels make about 2 x 1490 px, above the thesis's
+  // clump area of 2,500 px: raise it so that the pairs reach the LWC test.
+  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles", img);
   const RiceFrame* f = frame_of(out);
   ASSERT_NE(f, nullptr);
   EXPECT_TRUE(f->stages & RICE_STAGE_SINGLES);

@@ -223,10 +223,43 @@ TEST(HistogramPeaks, Fig315FiftyPixelFragmentIsAPeakAtEtaOfPointZeroTwoPercent) 
   }
 }
 
+TEST(HistogramPeaks, NoiseFreeTwoLevelImageHasTwoPeaksAtTheFlatTops) {
+  // One grey level for the background (20) and one for the kernels (200):
+  // after the 3-bin mean each is a flat top of three equal bins (19..21 and
+  // 199..201), reported at its left end by both scans.
+  Histogram256 h = empty_histogram();
+  h[20] = 20000;
+  h[200] = 1760;
+  const auto peaks = detect_histogram_peaks(h, 0.002);
+  EXPECT_EQ(peaks.count, 2);
+  EXPECT_EQ(peaks.left_bin, 19);
+  EXPECT_EQ(peaks.right_bin, 199);
+}
+
+TEST(HistogramPeaks, FlatStepOnARisingFlankIsNotAPeak) {
+  // Raw 100, 100, 100, 100 at 10..13 then 400, 900, 400 at 14..16. Smoothed:
+  // H(10) = 66.7, H(11) = H(12) = 100, H(13) = 200, H(14) = 466.7, H(15) =
+  // 566.7, H(16) = 433.3: the flat 11..12 is followed by a rise, not a
+  // descent, so the first peak is at 15.
+  Histogram256 h = empty_histogram();
+  for (int bin = 10; bin <= 13; ++bin) h[bin] = 100;
+  h[14] = 400;
+  h[15] = 900;
+  h[16] = 400;
+  const auto peaks = detect_histogram_peaks(h, 0.002);
+  EXPECT_EQ(peaks.left_bin, 15);
+  EXPECT_EQ(peaks.right_bin, 15);
+  EXPECT_EQ(peaks.count, 1);
+}
+
 TEST(HistogramPeaks, ConstantImageHasOnePeak) {
+  // One flat top 99..101: both scans report its left end.
   Histogram256 h = empty_histogram();
   h[100] = 21760;
-  EXPECT_EQ(detect_histogram_peaks(h, 0.002).count, 1);
+  const auto peaks = detect_histogram_peaks(h, 0.002);
+  EXPECT_EQ(peaks.count, 1);
+  EXPECT_EQ(peaks.left_bin, 99);
+  EXPECT_EQ(peaks.right_bin, 99);
 }
 
 TEST(HistogramPeaks, SaturatedImageHasOnePeakAt255) {

@@ -93,6 +93,68 @@ TEST(ExtractObjects, CircularRingIsFilledToTheDisc) {
   EXPECT_NEAR(objects[0].centroid_px.y, 75.0, 0.05);
 }
 
+TEST(ExtractObjects, IslandInsideAHoleBelongsToTheFilledObject) {
+  // A 40x30 rectangle with a 20x10 hole holding a 4x4 island: one object of 1200 px.
+  cv::Mat binary = blank();
+  fill(binary, cv::Rect(50, 40, 40, 30));
+  binary(cv::Rect(60, 50, 20, 10)).setTo(0);
+  fill(binary, cv::Rect(68, 53, 4, 4));
+  const auto objects = extract_objects(binary, PostFilterParams{});
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_EQ(objects[0].area_px, 1200.0);
+}
+
+TEST(ExtractObjects, OtherObjectInsideTheBoundingBoxIsNotCounted) {
+  // A U open at the top (outer 30x30, walls 5 px: 30*30 - 20*25 = 400 px)
+  // with a separate 6x6 square inside its opening, inside the U's bbox.
+  cv::Mat binary = blank();
+  fill(binary, cv::Rect(20, 20, 30, 30));
+  binary(cv::Rect(25, 20, 20, 25)).setTo(0);
+  fill(binary, cv::Rect(32, 30, 6, 6));
+  const auto objects = extract_objects(binary, PostFilterParams{});
+  ASSERT_EQ(objects.size(), 2u);
+  EXPECT_EQ(objects[0].area_px, 400.0);  // bbox top 20
+  EXPECT_EQ(objects[0].bbox, cv::Rect(20, 20, 30, 30));
+  // U centroid: two 5x25 legs centred on x 22 and 47 and a 30x5 base centred on x 34.5, all at
+  // y 32 (legs) and 47 (base): x = (125*22 + 125*47 + 150*34.5)/400, y = (250*32 + 150*47)/400.
+  EXPECT_NEAR(objects[0].centroid_px.x, (125 * 22 + 125 * 47 + 150 * 34.5) / 400.0, 1e-9);
+  EXPECT_NEAR(objects[0].centroid_px.y, (250 * 32 + 150 * 47) / 400.0, 1e-9);
+  EXPECT_EQ(objects[1].area_px, 36.0);
+  EXPECT_EQ(objects[1].bbox, cv::Rect(32, 30, 6, 6));
+}
+
+TEST(ExtractObjects, RandomPatternsMatchConnectedComponentsWithHolesFilled) {
+  // Independent truth: fill the holes (background not 4-connected to the
+  // outside), then label 8-connected components.
+  cv::RNG rng(20240521);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int width = 3 + rng.uniform(0, 60);
+    const int height = 3 + rng.uniform(0, 45);
+    cv::Mat noise(height, width, CV_8UC1);
+    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+    const cv::Mat binary = noise < static_cast<int>(rng.uniform(0.2, 0.7) * 256);
+    cv::Mat padded;
+    cv::copyMakeBorder(binary, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128), nullptr, cv::Scalar(), cv::Scalar(), 4);
+    const cv::Mat filled = (padded != 128)(cv::Rect(1, 1, width, height));
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8);
+
+    const auto objects = extract_objects(binary, PostFilterParams{});
+    ASSERT_EQ(static_cast<int>(objects.size()), count - 1) << "trial " << trial;
+    for (const SegmentedObject& o : objects) {
+      const int label = labels.at<int>(o.contour.front());
+      ASSERT_GT(label, 0);
+      EXPECT_EQ(o.area_px, stats.at<int>(label, cv::CC_STAT_AREA)) << "trial " << trial;
+      EXPECT_EQ(o.bbox, cv::Rect(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                                 stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT)))
+          << "trial " << trial;
+      EXPECT_NEAR(o.centroid_px.x, centroids.at<double>(label, 0), 1e-9) << "trial " << trial;
+      EXPECT_NEAR(o.centroid_px.y, centroids.at<double>(label, 1), 1e-9) << "trial " << trial;
+    }
+  }
+}
+
 TEST(ExtractObjects, DustIsBelowTheDustArea) {
   // 99 px is dust, 100 px (not below 100) is kept.
   cv::Mat binary = blank();

@@ -443,6 +443,18 @@ TEST(SmoothHybridHist, FragmentAloneInTheFrameIsLostByTheEmptyFrameGuarantee) {
   EXPECT_EQ(cv::countNonZero(binary), 0);
 }
 
+TEST(SmoothHybridHist, NoiseFreeFrameIsSegmentedExactly) {
+  // Background exactly 14, kernels exactly 185: every histogram is two
+  // one-bin spikes, which the peak detector must still see as two peaks.
+  Scene scene;
+  scene.noise_sd = 0.0;
+  const std::vector<Ellipse> kernels = kernel_lattice();
+  const cv::Mat gray = render({kWidth, kHeight}, kernels, scene);
+  cv::Mat binary;
+  segment_smooth_hybrid_hist(gray, SmoothHybridHistParams{}, binary);
+  EXPECT_EQ(cv::countNonZero(binary != ellipse_mask(gray.size(), kernels)), 0);
+}
+
 // ---- strides ----
 
 TEST(SmoothHybridHist, Width1361WithPaddedStrideMatchesAContinuousCopy) {
