@@ -124,11 +124,13 @@ void BM_Chain(benchmark::State& state) {
 // Records the median of each benchmark for the summary.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> median_ms;
+  std::map<std::string, double> median_real_ms, median_cpu_ms;  // the benchmarks report in ms
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        median_ms[r.run_name.function_name] = r.GetAdjustedRealTime() / 1e6;  // ns -> ms
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median") {
+        median_real_ms[r.run_name.function_name] = r.GetAdjustedRealTime();
+        median_cpu_ms[r.run_name.function_name] = r.GetAdjustedCPUTime();
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -151,12 +153,15 @@ int main(int argc, char** argv) {
               static_cast<double>(kernels) / static_cast<double>(segmented().size()));
   MedianReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto floor = reporter.median_ms.find("BM_Floor_GlobalOtsuFindContours");
-  const auto chain = reporter.median_ms.find("BM_Chain");
-  if (floor != reporter.median_ms.end() && chain != reporter.median_ms.end()) {
-    std::printf("\nmedian per frame: chain %.3f ms, floor %.3f ms\n", chain->second, floor->second);
-    std::printf("chain / floor ratio: %.2f (aim: under 3)\n", chain->second / floor->second);
-    std::printf("chain frames per second on one core: %.0f (aim: above 300)\n", 1000.0 / chain->second);
+  // CPU time is the figure to compare on a shared machine; wall time is shown beside it.
+  const auto& cpu = reporter.median_cpu_ms;
+  const auto& real = reporter.median_real_ms;
+  if (cpu.count("BM_Floor_GlobalOtsuFindContours") && cpu.count("BM_Chain")) {
+    std::printf("\nmedian per frame (CPU time; wall time in brackets):\n");
+    for (const auto& [name, ms] : cpu) std::printf("  %-34s %7.3f ms  (%7.3f ms)\n", name.c_str(), ms, real.at(name));
+    const double chain = cpu.at("BM_Chain"), floor = cpu.at("BM_Floor_GlobalOtsuFindContours");
+    std::printf("chain / floor ratio: %.2f (aim: under 3)\n", chain / floor);
+    std::printf("chain frames per second on one core: %.0f (aim: above 300)\n", 1000.0 / chain);
   }
   benchmark::Shutdown();
   return 0;
