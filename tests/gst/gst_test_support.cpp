@@ -88,6 +88,15 @@ RunResult run_pipeline(const std::string& description, const char* message_name,
   return result;
 }
 
+GstBuffer* run_chain(const std::string& description, const cv::Mat& frame) {
+  GstHarness* h = gst_harness_new_parse(description.c_str());
+  gst_harness_set_src_caps_str(h, gray8_caps(frame.cols, frame.rows).c_str());
+  EXPECT_EQ(gst_harness_push(h, buffer_from_mat(frame)), GST_FLOW_OK);
+  GstBuffer* out = gst_harness_pull(h);
+  gst_harness_teardown(h);
+  return out;
+}
+
 std::string rice_plugin_filename() {
   GstPlugin* plugin = gst_registry_find_plugin(gst_registry_get(), "rice");
   if (!plugin) return "";

@@ -73,6 +73,10 @@ struct RunResult {
 RunResult run_pipeline(const std::string& description, const char* message_name = nullptr,
                        GstClockTime timeout = 120 * GST_SECOND);
 
+// Pushes one frame through a launch description in a GstHarness (caps from the
+// frame's size) and returns the output buffer.
+GstBuffer* run_chain(const std::string& description, const cv::Mat& frame);
+
 // Path of the file the "rice" plugin was loaded from.
 std::string rice_plugin_filename();
 

@@ -8,14 +8,6 @@
 using namespace rice_test;
 
 namespace {
-GstBuffer* run_chain(const std::string& desc, const cv::Mat& img) {
-  GstHarness* h = gst_harness_new_parse(desc.c_str());
-  gst_harness_set_src_caps_str(h, gray8_caps(img.cols, img.rows).c_str());
-  EXPECT_EQ(gst_harness_push(h, buffer_from_mat(img)), GST_FLOW_OK);
-  GstBuffer* out = gst_harness_pull(h);
-  gst_harness_teardown(h);
-  return out;
-}
 }  // namespace
 
 TEST(RiceLength, MeasuresAnEllipseKernelInMillimetres) {

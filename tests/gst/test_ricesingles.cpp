@@ -12,14 +12,6 @@ const RiceObject* object_near(const RiceFrame* f, double x, double y, double tol
   return nullptr;
 }
 
-GstBuffer* run_chain(const char* desc, const cv::Mat& img) {
-  GstHarness* h = gst_harness_new_parse(desc);
-  gst_harness_set_src_caps_str(h, gray8_caps(img.cols, img.rows).c_str());
-  EXPECT_EQ(gst_harness_push(h, buffer_from_mat(img)), GST_FLOW_OK);
-  GstBuffer* out = gst_harness_pull(h);
-  gst_harness_teardown(h);
-  return out;
-}
 }  // namespace
 
 TEST(RiceSingles, SeparateKernelsAreSingleAndTouchingPairsAreNot) {
