@@ -29,14 +29,48 @@
 #include <string>
 
 #include "common/rice-report-structure.h"
+#include "common/rice-element.h"
+#include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "stats/band_edges.h"
 #include "stats/batch_stats.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_batch_debug);
 #define GST_CAT_DEFAULT rice_batch_debug
 
-enum { PROP_0, PROP_BATCH_GRAINS, PROP_BATCH_SECONDS, PROP_REPORT_LOCATION, PROP_GRAINS_LOCATION };
+enum {
+  PROP_0, PROP_BATCH_GRAINS, PROP_BATCH_SECONDS, PROP_REPORT_LOCATION, PROP_GRAINS_LOCATION, PROP_CSV_LOCATION,
+  PROP_MASS_MODEL, PROP_MASS_A, PROP_MASS_B, PROP_MASS_A_BROKEN, PROP_MASS_B_BROKEN, PROP_MASS_A_HEAD,
+  PROP_MASS_B_HEAD, PROP_MASS_MODEL_FILE, PROP_BIAS_CORRECTION, PROP_VISIBILITY_MODEL_FILE, PROP_BAND_EDGES,
+  PROP_HISTOGRAM_BIN_MM, PROP_ROLLING_BATCHES, PROP_TARGET_CI95
+};
+
+#define GST_TYPE_RICE_MASS_MODEL (gst_rice_mass_model_get_type())
+static GType gst_rice_mass_model_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {(gint)rice::MassModelKind::both, "One line for every kernel (Table 4.10 'Both')", "both"},
+      {(gint)rice::MassModelKind::by_class, "The broken line for broken kernels, the head line for head kernels",
+       "by-class"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) g_once_init_leave(&type, g_enum_register_static("GstRiceMassModel", values));
+  return type;
+}
+
+#define GST_TYPE_RICE_BIAS_CORRECTION (gst_rice_bias_correction_get_type())
+static GType gst_rice_bias_correction_get_type(void) {
+  static GType type = 0;
+  static const GEnumValue values[] = {
+      {(gint)rice::BiasCorrection::none, "No correction (the thesis's field trial, chapter 6)", "none"},
+      {(gint)rice::BiasCorrection::bayes, "Bayes correction with p(v|l) from visibility-model-file (eq. 4.6-4.10)",
+       "bayes"},
+      {(gint)rice::BiasCorrection::miles_lantuejoul, "Frame-edge term only, from each kernel's extents (eq. 2.23)",
+       "miles-lantuejoul"},
+      {0, nullptr, nullptr}};
+  if (g_once_init_enter(&type)) g_once_init_leave(&type, g_enum_register_static("GstRiceBiasCorrection", values));
+  return type;
+}
 
 constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
 
@@ -44,6 +78,8 @@ struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
   FILE* report = nullptr;
   FILE* grains = nullptr;
+  FILE* csv = nullptr;
+  bool csv_header_written = false;
   guint64 frames_seen = 0;
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
 };
@@ -55,6 +91,11 @@ struct _GstRiceBatch {
   gdouble batch_seconds;
   gchar* report_location;
   gchar* grains_location;
+  gchar* csv_location;
+  rice::BatchParams* params;  // mass model, correction, bands, histogram, rolling, target
+  gchar* mass_model_file;
+  gchar* visibility_model_file;
+  gchar* band_edges;
   // Streaming state.
   BatchState* state;
 };
@@ -76,6 +117,44 @@ static void gst_rice_batch_set_property(GObject* object, guint prop_id, const GV
       g_free(self->grains_location);
       self->grains_location = g_value_dup_string(value);
       break;
+    case PROP_CSV_LOCATION:
+      g_free(self->csv_location);
+      self->csv_location = g_value_dup_string(value);
+      break;
+    case PROP_MASS_MODEL: self->params->mass_model.kind = (rice::MassModelKind)g_value_get_enum(value); break;
+    case PROP_MASS_A: self->params->mass_model.both.a = g_value_get_double(value); break;
+    case PROP_MASS_B: self->params->mass_model.both.b = g_value_get_double(value); break;
+    case PROP_MASS_A_BROKEN: self->params->mass_model.broken.a = g_value_get_double(value); break;
+    case PROP_MASS_B_BROKEN: self->params->mass_model.broken.b = g_value_get_double(value); break;
+    case PROP_MASS_A_HEAD: self->params->mass_model.head.a = g_value_get_double(value); break;
+    case PROP_MASS_B_HEAD: self->params->mass_model.head.b = g_value_get_double(value); break;
+    case PROP_MASS_MODEL_FILE:
+      g_free(self->mass_model_file);
+      self->mass_model_file = g_value_dup_string(value);
+      break;
+    case PROP_BIAS_CORRECTION:
+      self->params->bias_correction = (rice::BiasCorrection)g_value_get_enum(value);
+      break;
+    case PROP_VISIBILITY_MODEL_FILE:
+      g_free(self->visibility_model_file);
+      self->visibility_model_file = g_value_dup_string(value);
+      break;
+    case PROP_BAND_EDGES: {
+      std::vector<double> edges;
+      std::string error;
+      if (!rice::parse_band_edges(g_value_get_string(value) ? g_value_get_string(value) : "", edges, error)) {
+        GST_OBJECT_UNLOCK(self);
+        RICE_WARN_REFUSED(self, "band-edges", "%s (kept %s)", error.c_str(), self->band_edges);
+        return;
+      }
+      self->params->band_edges = edges;
+      g_free(self->band_edges);
+      self->band_edges = g_value_dup_string(value);
+      break;
+    }
+    case PROP_HISTOGRAM_BIN_MM: self->params->histogram_bin_mm = g_value_get_double(value); break;
+    case PROP_ROLLING_BATCHES: self->params->rolling_batches = g_value_get_uint(value); break;
+    case PROP_TARGET_CI95: self->params->target_half_width_pct = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -89,6 +168,21 @@ static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* 
     case PROP_BATCH_SECONDS: g_value_set_double(value, self->batch_seconds); break;
     case PROP_REPORT_LOCATION: g_value_set_string(value, self->report_location); break;
     case PROP_GRAINS_LOCATION: g_value_set_string(value, self->grains_location); break;
+    case PROP_CSV_LOCATION: g_value_set_string(value, self->csv_location); break;
+    case PROP_MASS_MODEL: g_value_set_enum(value, (gint)self->params->mass_model.kind); break;
+    case PROP_MASS_A: g_value_set_double(value, self->params->mass_model.both.a); break;
+    case PROP_MASS_B: g_value_set_double(value, self->params->mass_model.both.b); break;
+    case PROP_MASS_A_BROKEN: g_value_set_double(value, self->params->mass_model.broken.a); break;
+    case PROP_MASS_B_BROKEN: g_value_set_double(value, self->params->mass_model.broken.b); break;
+    case PROP_MASS_A_HEAD: g_value_set_double(value, self->params->mass_model.head.a); break;
+    case PROP_MASS_B_HEAD: g_value_set_double(value, self->params->mass_model.head.b); break;
+    case PROP_MASS_MODEL_FILE: g_value_set_string(value, self->mass_model_file); break;
+    case PROP_BIAS_CORRECTION: g_value_set_enum(value, (gint)self->params->bias_correction); break;
+    case PROP_VISIBILITY_MODEL_FILE: g_value_set_string(value, self->visibility_model_file); break;
+    case PROP_BAND_EDGES: g_value_set_string(value, self->band_edges); break;
+    case PROP_HISTOGRAM_BIN_MM: g_value_set_double(value, self->params->histogram_bin_mm); break;
+    case PROP_ROLLING_BATCHES: g_value_set_uint(value, (guint)self->params->rolling_batches); break;
+    case PROP_TARGET_CI95: g_value_set_double(value, self->params->target_half_width_pct); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -108,22 +202,33 @@ static FILE* open_for_writing(GstRiceBatch* self, const gchar* location, const c
 static void close_files(BatchState* st) {
   if (st->report && st->report != stdout) std::fclose(st->report);
   if (st->grains && st->grains != stdout) std::fclose(st->grains);
-  st->report = st->grains = nullptr;
+  if (st->csv && st->csv != stdout) std::fclose(st->csv);
+  st->report = st->grains = st->csv = nullptr;
 }
 
 static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   GST_OBJECT_LOCK(self);
-  rice::BatchParams params;
+  rice::BatchParams params = *self->params;
   params.batch_grains = self->batch_grains;
   params.batch_seconds = self->batch_seconds;
   gchar* report_location = g_strdup(self->report_location);
   gchar* grains_location = g_strdup(self->grains_location);
+  gchar* csv_location = g_strdup(self->csv_location);
+  const std::string mass_model_file = self->mass_model_file ? self->mass_model_file : "";
+  const std::string visibility_model_file = self->visibility_model_file ? self->visibility_model_file : "";
   GST_OBJECT_UNLOCK(self);
 
   auto* st = new BatchState();
   gboolean ok = TRUE;
   try {
+    // A model file replaces the lines set by properties.
+    if (!mass_model_file.empty()) params.mass_model = rice::load_mass_model(mass_model_file);
+    if (params.bias_correction == rice::BiasCorrection::bayes) {
+      if (visibility_model_file.empty())
+        throw std::runtime_error("bias-correction=bayes needs visibility-model-file (made by rice-visibility)");
+      params.visibility = rice::load_visibility_model(visibility_model_file);
+    }
     st->accumulator = std::make_unique<rice::BatchAccumulator>(params);
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid batch settings: %s", e.what()), (nullptr));
@@ -137,8 +242,13 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     st->grains = open_for_writing(self, grains_location, "grains-location");
     ok = st->grains != nullptr;
   }
+  if (ok && csv_location && *csv_location) {
+    st->csv = open_for_writing(self, csv_location, "csv-location");
+    ok = st->csv != nullptr;
+  }
   g_free(report_location);
   g_free(grains_location);
+  g_free(csv_location);
   if (!ok) {
     close_files(st);
     delete st;
@@ -160,6 +270,11 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   const rice::BatchReport report = st->accumulator->close_batch(partial);
   const rice::ReportFields fields = rice::batch_report_fields(report);
   write_line(self, st->report, rice::to_json_line(fields), "batch report");
+  if (st->csv && !st->csv_header_written) {
+    write_line(self, st->csv, rice::csv_header(fields), "CSV header");
+    st->csv_header_written = true;
+  }
+  write_line(self, st->csv, rice::csv_row(fields), "CSV");
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
@@ -176,11 +291,19 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
 
 static rice::FrameTruthCounts truth_counts(const GstStructure* truth) {
   rice::FrameTruthCounts t;
-  guint singles = 0, broken = 0;
+  guint singles = 0, broken = 0, population = 0, population_broken = 0;
   gst_structure_get_uint(truth, "singles", &singles);
   gst_structure_get_uint(truth, "broken-singles", &broken);
+  gst_structure_get_uint(truth, "population", &population);
+  gst_structure_get_uint(truth, "population-broken", &population_broken);
+  gst_structure_get_double(truth, "singles-mass-mg", &t.singles_mass_mg);
+  gst_structure_get_double(truth, "broken-singles-mass-mg", &t.broken_mass_mg);
+  gst_structure_get_double(truth, "population-mass-mg", &t.population_mass_mg);
+  gst_structure_get_double(truth, "population-broken-mass-mg", &t.population_broken_mass_mg);
   t.singles = singles;
   t.broken = broken;
+  t.population = population;
+  t.population_broken = population_broken;
   return t;
 }
 
@@ -203,7 +326,8 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   const int64_t pts_ns = GST_CLOCK_TIME_IS_VALID(pts) ? (int64_t)pts : -1;
   st->last_pts = pts;
   st->accumulator->set_threshold_mm(frame->threshold_mm);
-  st->accumulator->begin_frame(pts_ns);
+  st->accumulator->set_head_length_mm(frame->head_length_mm);
+  st->accumulator->begin_frame(pts_ns, frame->width, frame->height);
 
   rice::FrameObjectCounts counts;
   for (guint i = 0; i < frame->n_objects; ++i) {
@@ -217,7 +341,15 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
       case RICE_OBJECT_STATUS_DUST: counts.dust++; break;
       default: break;
     }
-    if (o->status == RICE_OBJECT_STATUS_SINGLE) st->accumulator->add_grain(o->length_mm, rice_object_class(o));
+    if (o->status == RICE_OBJECT_STATUS_SINGLE) {
+      rice::GrainSample g;
+      g.length_mm = o->length_mm;
+      g.area_mm2 = o->area_mm2;
+      g.grain_class = rice_object_class(o);
+      g.bbox_width_px = o->bbox_width;
+      g.bbox_height_px = o->bbox_height;
+      st->accumulator->add_grain(g);
+    }
     if (st->grains) {
       rice::ObjectRecord r;
       r.frame = frame->frame_index;
@@ -262,6 +394,11 @@ static void gst_rice_batch_finalize(GObject* object) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
   g_free(self->report_location);
   g_free(self->grains_location);
+  g_free(self->csv_location);
+  g_free(self->mass_model_file);
+  g_free(self->visibility_model_file);
+  g_free(self->band_edges);
+  delete self->params;
   G_OBJECT_CLASS(gst_rice_batch_parent_class)->finalize(object);
 }
 
@@ -293,6 +430,80 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
       gobject_class, PROP_GRAINS_LOCATION,
       g_param_spec_string("grains-location", "Object report file",
                           "File that receives one JSON line per object of every frame; unset: none", nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CSV_LOCATION,
+      g_param_spec_string("csv-location", "Batch report CSV file",
+                          "File that receives the batch lines as CSV, a header row first, for spreadsheets (arrays "
+                          "in one cell, ';'-separated); unset: none",
+                          nullptr, flags));
+  const rice::BatchParams d;
+  g_object_class_install_property(
+      gobject_class, PROP_MASS_MODEL,
+      g_param_spec_enum("mass-model", "Mass model", "Which lines of eq. 4.12 turn area (mm^2) into mass (mg)",
+                        GST_TYPE_RICE_MASS_MODEL, (gint)d.mass_model.kind, flags));
+  struct MassProp {
+    guint id;
+    const char* name;
+    const char* nick;
+    const char* blurb;
+    double value;
+  };
+  const MassProp mass_props[] = {
+      {PROP_MASS_A, "mass-a", "Mass slope (mg/mm^2)", "Slope a of M = aA + b for every kernel with mass-model=both "
+       "(thesis Table 4.10, All/Both: 1.8065)", d.mass_model.both.a},
+      {PROP_MASS_B, "mass-b", "Mass intercept (mg)", "Intercept b with mass-model=both (Table 4.10, All/Both: -2.2819)",
+       d.mass_model.both.b},
+      {PROP_MASS_A_BROKEN, "mass-a-broken", "Broken mass slope (mg/mm^2)",
+       "Slope a for broken kernels with mass-model=by-class (Table 4.10, All/Broken: 1.8804)", d.mass_model.broken.a},
+      {PROP_MASS_B_BROKEN, "mass-b-broken", "Broken mass intercept (mg)",
+       "Intercept b for broken kernels with mass-model=by-class (Table 4.10, All/Broken: -2.3564)",
+       d.mass_model.broken.b},
+      {PROP_MASS_A_HEAD, "mass-a-head", "Head mass slope (mg/mm^2)",
+       "Slope a for head kernels with mass-model=by-class (Table 4.10, All/Head: 2.1805)", d.mass_model.head.a},
+      {PROP_MASS_B_HEAD, "mass-b-head", "Head mass intercept (mg)",
+       "Intercept b for head kernels with mass-model=by-class (Table 4.10, All/Head: -6.4688)", d.mass_model.head.b},
+  };
+  for (const MassProp& m : mass_props)
+    g_object_class_install_property(gobject_class, m.id,
+                                    g_param_spec_double(m.name, m.nick, m.blurb, -1000.0, 1000.0, m.value, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MASS_MODEL_FILE,
+      g_param_spec_string("mass-model-file", "Mass model file",
+                          "YAML mass model (from rice-mass-fit) replacing the mass-* properties; unset: the properties",
+                          nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BIAS_CORRECTION,
+      g_param_spec_enum("bias-correction", "Visibility-bias correction",
+                        "Correction of the bias towards short kernels (thesis §4.4); batch lines carry both the "
+                        "corrected and the uncorrected figures",
+                        GST_TYPE_RICE_BIAS_CORRECTION, (gint)d.bias_correction, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_VISIBILITY_MODEL_FILE,
+      g_param_spec_string("visibility-model-file", "Visibility model file",
+                          "YAML p(v|l) model (from rice-visibility), needed by bias-correction=bayes", nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BAND_EDGES,
+      g_param_spec_string("band-edges", "Length band edges",
+                          "Comma-separated increasing fractions of the whole-kernel length that split the kernels "
+                          "into bands reported by count and mass (USDA broken < 3/4; EU fine < 1/4, medium 1/4-1/2, "
+                          "large >= 1/2)",
+                          "0.25,0.5,0.75", flags));
+  g_object_class_install_property(
+      gobject_class, PROP_HISTOGRAM_BIN_MM,
+      g_param_spec_double("histogram-bin-mm", "Histogram bin (mm)",
+                          "Bin width of the length histogram in each batch line, 0 to 12 mm", 0.01, 6.0,
+                          d.histogram_bin_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_ROLLING_BATCHES,
+      g_param_spec_uint("rolling-batches", "Rolling batches",
+                        "The rolling figure pools this batch and the ones before it, this many in all; 0: off", 0,
+                        100000, (guint)d.rolling_batches, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TARGET_CI95,
+      g_param_spec_double("target-ci95", "Target 95 % half-width (points)",
+                          "A batch with fewer kernels than this half-width needs at its broken % carries a warning "
+                          "(thesis Table 4.1: 2,000 kernels give 1.34 points at 10 %)",
+                          0.01, 100.0, d.target_half_width_pct, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice batch statistics", "Filter/Analyzer/Video",
                                         "Reports broken % by count per batch of kernels, as JSON lines and bus "
                                         "messages (thesis §4.1)",
@@ -309,5 +520,10 @@ static void gst_rice_batch_init(GstRiceBatch* self) {
   self->batch_seconds = 0.0;
   self->report_location = nullptr;
   self->grains_location = nullptr;
+  self->csv_location = nullptr;
+  self->params = new rice::BatchParams();
+  self->mass_model_file = nullptr;
+  self->visibility_model_file = nullptr;
+  self->band_edges = g_strdup(rice::format_band_edges(self->params->band_edges).c_str());
   self->state = nullptr;
 }

@@ -25,16 +25,21 @@
 
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/chute_sim.h"
+#include "stats/mass_model.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
 #define GST_CAT_DEFAULT rice_sim_src_debug
 
 enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
-  PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE
+  PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
+  PROP_MASS_SCATTER
 };
 
 constexpr guint64 kDefaultSeed = 1;
+// Relative scatter of true kernel masses about the mass line: with masses of
+// 3 to 20 mg this gives an r^2 near Table 4.10's 0.92-0.93.
+constexpr double kDefaultMassScatter = 0.08;
 
 struct _GstRiceSimSrc {
   GstPushSrc parent;
@@ -42,8 +47,10 @@ struct _GstRiceSimSrc {
   rice::sim::SimParams params;
   guint64 seed;
   gint fps_n, fps_d;
+  gdouble mass_scatter;
   // Streaming state.
   std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
+  std::mt19937_64* mass_rng;  // true kernel masses, seeded from seed
   GstVideoInfo info;
   guint64 n_frames;
 };
@@ -75,6 +82,7 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
     case PROP_DUST: p.dust = g_value_get_double(value); break;
     case PROP_NOISE: p.noise = g_value_get_double(value); break;
     case PROP_HEAD_LENGTH_MM: p.head_length_mm = g_value_get_double(value); break;
+    case PROP_MASS_SCATTER: self->mass_scatter = g_value_get_double(value); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -100,6 +108,7 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_DUST: g_value_set_double(value, p.dust); break;
     case PROP_NOISE: g_value_set_double(value, p.noise); break;
     case PROP_HEAD_LENGTH_MM: g_value_set_double(value, p.head_length_mm); break;
+    case PROP_MASS_SCATTER: g_value_set_double(value, self->mass_scatter); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -145,6 +154,7 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
     return FALSE;
   }
   self->n_frames = 0;
+  self->mass_rng = new std::mt19937_64(seed ^ 0x6d617373ULL);  // "mass": a stream apart from the images'
   return TRUE;
 }
 
@@ -152,6 +162,8 @@ static gboolean gst_rice_sim_src_stop(GstBaseSrc* src) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
   delete self->simulator;
   self->simulator = nullptr;
+  delete self->mass_rng;
+  self->mass_rng = nullptr;
   return TRUE;
 }
 
@@ -166,28 +178,61 @@ static void gst_rice_sim_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstCl
   }
 }
 
-static void attach_truth(GstBuffer* buffer, const rice::sim::SimFrame& sim) {
+// The truth of one frame: every kernel at least partly in view with its true
+// mass; the singles (single and wholly in view: what the chain should
+// measure); and the population (centroid inside the frame: an unbiased
+// sample of the flow whatever the kernels touch).
+static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim::SimFrame& sim) {
   GstStructure* s = rice_buffer_add_sim_truth(buffer);
   if (!s) return;
-  guint singles = 0, broken_singles = 0;
+  GST_OBJECT_LOCK(self);
+  const double scatter = self->mass_scatter;
+  GST_OBJECT_UNLOCK(self);
+  // True masses come from the class lines of Table 4.10, so that the chain's
+  // default single line is, as in a mill, a model and not the truth.
+  rice::MassModel truth_model;
+  truth_model.kind = rice::MassModelKind::by_class;
+  guint singles = 0, broken_singles = 0, population = 0, population_broken = 0;
+  double singles_mass = 0, broken_singles_mass = 0, population_mass = 0, population_broken_mass = 0;
   GValue kernels = G_VALUE_INIT;
   gst_value_list_init(&kernels, (guint)sim.kernels.size());
   for (const rice::sim::KernelTruth& k : sim.kernels) {
+    const double mass = rice::simulated_kernel_mass_mg(
+        k.area_mm2, k.broken ? rice::GrainClass::broken : rice::GrainClass::head, truth_model, scatter,
+        *self->mass_rng);
     if (k.status == rice::sim::TruthStatus::single) {
       singles++;
-      broken_singles += k.broken;
+      singles_mass += mass;
+      if (k.broken) {
+        broken_singles++;
+        broken_singles_mass += mass;
+      }
+    }
+    if (k.centroid_px.x >= 0 && k.centroid_px.y >= 0 && k.centroid_px.x < sim.image.cols &&
+        k.centroid_px.y < sim.image.rows) {
+      population++;
+      population_mass += mass;
+      if (k.broken) {
+        population_broken++;
+        population_broken_mass += mass;
+      }
     }
     GValue v = G_VALUE_INIT;
     g_value_init(&v, GST_TYPE_STRUCTURE);
     GstStructure* ks = gst_structure_new("rice-sim-kernel", "id", G_TYPE_INT, k.id, "length-mm", G_TYPE_DOUBLE,
                                          k.length_mm, "width-mm", G_TYPE_DOUBLE, k.width_mm, "area-mm2", G_TYPE_DOUBLE,
-                                         k.area_mm2, "broken", G_TYPE_BOOLEAN, (gboolean)k.broken, "status",
-                                         G_TYPE_STRING, rice::sim::to_string(k.status), "x", G_TYPE_DOUBLE,
-                                         k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y, nullptr);
+                                         k.area_mm2, "mass-mg", G_TYPE_DOUBLE, mass, "broken", G_TYPE_BOOLEAN,
+                                         (gboolean)k.broken, "status", G_TYPE_STRING, rice::sim::to_string(k.status),
+                                         "x", G_TYPE_DOUBLE, k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y,
+                                         nullptr);
     g_value_take_boxed(&v, ks);
     gst_value_list_append_and_take_value(&kernels, &v);
   }
-  gst_structure_set(s, "singles", G_TYPE_UINT, singles, "broken-singles", G_TYPE_UINT, broken_singles, nullptr);
+  gst_structure_set(s, "singles", G_TYPE_UINT, singles, "broken-singles", G_TYPE_UINT, broken_singles,
+                    "singles-mass-mg", G_TYPE_DOUBLE, singles_mass, "broken-singles-mass-mg", G_TYPE_DOUBLE,
+                    broken_singles_mass, "population", G_TYPE_UINT, population, "population-broken", G_TYPE_UINT,
+                    population_broken, "population-mass-mg", G_TYPE_DOUBLE, population_mass,
+                    "population-broken-mass-mg", G_TYPE_DOUBLE, population_broken_mass, nullptr);
   gst_structure_take_value(s, "kernels", &kernels);
 }
 
@@ -224,7 +269,7 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   GST_BUFFER_OFFSET(buffer) = self->n_frames;
   GST_BUFFER_OFFSET_END(buffer) = self->n_frames + 1;
   self->n_frames++;
-  attach_truth(buffer, sim);
+  attach_truth(self, buffer, sim);
   *out = buffer;
   return GST_FLOW_OK;
 }
@@ -285,6 +330,12 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
       g_param_spec_double("head-length-mm", "Head-kernel length (mm)",
                           "Mean length of a whole kernel (US long grain: 6.6 mm)", 2.0, 20.0, d.head_length_mm, flags));
   g_object_class_install_property(
+      gobject_class, PROP_MASS_SCATTER,
+      g_param_spec_double("mass-scatter", "Mass scatter",
+                          "Relative standard deviation of the kernels' true masses about the mass lines of thesis "
+                          "Table 4.10 (by class), reported in the truth",
+                          0.0, 0.5, kDefaultMassScatter, flags));
+  g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
       g_param_spec_boolean("is-live", "Is live", "Behave like a camera: produce frames in real time", FALSE,
                            (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
@@ -309,6 +360,8 @@ static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
   self->fps_n = 20;
   self->fps_d = 1;
   self->simulator = nullptr;
+  self->mass_rng = nullptr;
+  self->mass_scatter = kDefaultMassScatter;
   gst_video_info_init(&self->info);
   self->n_frames = 0;
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);

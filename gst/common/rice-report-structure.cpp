@@ -13,6 +13,26 @@ void rice_structure_set_report_fields(GstStructure* s, const rice::ReportFields&
         break;
       case Kind::real: gst_structure_set(s, f.name, G_TYPE_DOUBLE, v.real, nullptr); break;
       case Kind::string: gst_structure_set(s, f.name, G_TYPE_STRING, v.string.c_str(), nullptr); break;
+      case Kind::real_array:
+      case Kind::unsigned_array: {
+        // Arrays become GstValueArray (gst_structure_get_array); NaN entries stay NaN.
+        GValue array = G_VALUE_INIT;
+        gst_value_array_init(&array, 0);
+        const size_t n = v.kind == Kind::real_array ? v.reals.size() : v.unsigneds.size();
+        for (size_t i = 0; i < n; ++i) {
+          GValue item = G_VALUE_INIT;
+          if (v.kind == Kind::real_array) {
+            g_value_init(&item, G_TYPE_DOUBLE);
+            g_value_set_double(&item, v.reals[i]);
+          } else {
+            g_value_init(&item, G_TYPE_UINT64);
+            g_value_set_uint64(&item, v.unsigneds[i]);
+          }
+          gst_value_array_append_and_take_value(&array, &item);
+        }
+        gst_structure_take_value(s, f.name, &array);
+        break;
+      }
     }
   }
 }

@@ -30,6 +30,30 @@ std::string json_quote(const char* s) {
   return out;
 }
 
+std::string json_array(const std::vector<double>& values, int significant_digits) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ',';
+    if (!std::isfinite(values[i])) {
+      out += "null";
+    } else {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.*g", significant_digits, values[i]);
+      out += buf;
+    }
+  }
+  return out + "]";
+}
+
+std::string json_array(const std::vector<uint64_t>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ',';
+    out += std::to_string(values[i]);
+  }
+  return out + "]";
+}
+
 void JsonLineWriter::key(const char* name) {
   if (!first_) body_ += ',';
   first_ = false;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace rice {
 
@@ -31,5 +32,9 @@ class JsonLineWriter {
 
 // Encodes s as a JSON string literal, with quotes.
 std::string json_quote(const char* s);
+
+// JSON arrays of numbers; NaN or infinite values are written as null.
+std::string json_array(const std::vector<double>& values, int significant_digits = 7);
+std::string json_array(const std::vector<uint64_t>& values);
 
 }  // namespace rice

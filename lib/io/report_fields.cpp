@@ -39,6 +39,18 @@ ReportValue ReportValue::of(const char* v) {
   return r;
 }
 ReportValue ReportValue::timestamp_ns(int64_t v) { return v < 0 ? null_value() : of(v); }
+ReportValue ReportValue::of(const std::vector<double>& v) {
+  ReportValue r;
+  r.kind = Kind::real_array;
+  r.reals = v;
+  return r;
+}
+ReportValue ReportValue::of(const std::vector<uint64_t>& v) {
+  ReportValue r;
+  r.kind = Kind::unsigned_array;
+  r.unsigneds = v;
+  return r;
+}
 
 ReportFields batch_report_fields(const BatchReport& r) {
   const bool have = r.measured > 0;
@@ -64,10 +76,36 @@ ReportFields batch_report_fields(const BatchReport& r) {
       {"clump", ReportValue::of(r.counts.clump)},
       {"dust", ReportValue::of(r.counts.dust)},
   };
+  f.push_back({"head_length_mm", ReportValue::of(r.head_length_mm)});
+  f.push_back({"mass_model", ReportValue::of(to_string(r.mass_model))});
+  f.push_back({"mass_mg", ReportValue::of(r.mass_mg)});
+  f.push_back({"broken_pct_mass", ReportValue::of(r.by_mass.pct)});
+  f.push_back({"broken_pct_mass_ci95", ReportValue::of(r.by_mass.half_width)});
+  f.push_back({"bias_correction", ReportValue::of(to_string(r.bias_correction))});
+  f.push_back({"broken_pct_count_corrected", ReportValue::of(r.by_count_corrected.pct)});
+  f.push_back({"broken_pct_count_corrected_ci95", ReportValue::of(r.by_count_corrected.half_width)});
+  f.push_back({"broken_pct_mass_corrected", ReportValue::of(r.by_mass_corrected.pct)});
+  f.push_back({"broken_pct_mass_corrected_ci95", ReportValue::of(r.by_mass_corrected.half_width)});
+  f.push_back({"band_edges", ReportValue::of(r.bands.edges)});
+  f.push_back({"band_pct_count", ReportValue::of(r.bands.pct_count)});
+  f.push_back({"band_pct_mass", ReportValue::of(r.bands.pct_mass)});
+  f.push_back({"length_histogram_bin_mm", ReportValue::of(r.histogram_bin_mm)});
+  f.push_back({"length_histogram", ReportValue::of(r.length_histogram)});
+  f.push_back({"rolling_batches", ReportValue::of(r.rolling_batches)});
+  f.push_back({"rolling_singles", ReportValue::of(r.rolling_singles)});
+  f.push_back({"rolling_broken_pct_count", ReportValue::of(r.rolling_broken_pct_count)});
+  f.push_back({"rolling_broken_pct_count_ci95", ReportValue::of(r.rolling_broken_pct_count_ci95)});
+  f.push_back({"rolling_broken_pct_mass", ReportValue::of(r.rolling_broken_pct_mass)});
+  f.push_back({"kernels_needed", ReportValue::of(r.kernels_needed)});
+  f.push_back({"warning", ReportValue::text_or_null(r.warning)});
   if (r.has_truth) {
     f.push_back({"truth_singles", ReportValue::of(r.truth.singles)});
     f.push_back({"truth_broken_count", ReportValue::of(r.truth.broken)});
     f.push_back({"truth_broken_pct_count", ReportValue::of(r.truth_broken_pct_count)});
+    f.push_back({"truth_broken_pct_mass", ReportValue::of(r.truth_broken_pct_mass)});
+    f.push_back({"truth_population", ReportValue::of(r.truth.population)});
+    f.push_back({"truth_population_broken_pct_count", ReportValue::of(r.truth_population_broken_pct_count)});
+    f.push_back({"truth_population_broken_pct_mass", ReportValue::of(r.truth_population_broken_pct_mass)});
   }
   return f;
 }

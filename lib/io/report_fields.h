@@ -13,13 +13,15 @@
 namespace rice {
 
 struct ReportValue {
-  enum class Kind { null, boolean, integer, unsigned_integer, real, string };
+  enum class Kind { null, boolean, integer, unsigned_integer, real, string, real_array, unsigned_array };
   Kind kind = Kind::null;
   bool boolean = false;
   int64_t integer = 0;
   uint64_t unsigned_integer = 0;
   double real = 0.0;  // NaN and infinities are stored as null
   std::string string;
+  std::vector<double> reals;         // real_array; NaN entries are written as null
+  std::vector<uint64_t> unsigneds;   // unsigned_array
 
   static ReportValue null_value() { return {}; }
   static ReportValue of(bool v);
@@ -28,6 +30,10 @@ struct ReportValue {
   static ReportValue of(double v);  // null if not finite
   static ReportValue of(const char* v);  // null if nullptr
   static ReportValue timestamp_ns(int64_t v);  // null if negative (unknown)
+  static ReportValue of(const std::vector<double>& v);
+  static ReportValue of(const std::vector<uint64_t>& v);
+  static ReportValue of(const std::string& v) { return of(v.c_str()); }
+  static ReportValue text_or_null(const std::string& v) { return v.empty() ? null_value() : of(v); }
 };
 
 struct ReportField {

@@ -15,6 +15,8 @@ std::string to_json_line(const ReportFields& fields) {
       case ReportValue::Kind::unsigned_integer: w.field(f.name, v.unsigned_integer); break;
       case ReportValue::Kind::real: w.field(f.name, v.real, 7); break;
       case ReportValue::Kind::string: w.field(f.name, v.string); break;
+      case ReportValue::Kind::real_array: w.raw_field(f.name, json_array(v.reals)); break;
+      case ReportValue::Kind::unsigned_array: w.raw_field(f.name, json_array(v.unsigneds)); break;
     }
   }
   return w.str();

@@ -2,11 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
 namespace rice {
+
+const char* to_string(BiasCorrection c) {
+  switch (c) {
+    case BiasCorrection::none: return "none";
+    case BiasCorrection::bayes: return "bayes";
+    case BiasCorrection::miles_lantuejoul: return "miles-lantuejoul";
+  }
+  return "none";
+}
+
+BiasCorrection parse_bias_correction(const std::string& name) {
+  if (name == "none") return BiasCorrection::none;
+  if (name == "bayes") return BiasCorrection::bayes;
+  if (name == "miles-lantuejoul") return BiasCorrection::miles_lantuejoul;
+  throw std::invalid_argument("bias correction must be none, bayes or miles-lantuejoul, not '" + name + "'");
+}
 
 ProportionInterval binomial_interval(uint64_t k, uint64_t n) {
   if (n == 0) throw std::invalid_argument("binomial_interval: sample size n is 0");
@@ -31,14 +48,26 @@ BatchAccumulator::BatchAccumulator(const BatchParams& params) : params_(params) 
     throw std::invalid_argument("batch_seconds must be a finite number >= 0");
   if (!(params.threshold_mm > 0.0) || !std::isfinite(params.threshold_mm))
     throw std::invalid_argument("threshold_mm must be a finite number > 0");
+  if (!(params.head_length_mm > 0.0) || !std::isfinite(params.head_length_mm))
+    throw std::invalid_argument("head_length_mm must be a finite number > 0");
+  if (!(params.histogram_bin_mm > 0.0) || !(params.histogram_max_mm > params.histogram_bin_mm))
+    throw std::invalid_argument("histogram bin width must be > 0 and below the histogram's extent");
+  if (!(params.target_half_width_pct > 0.0)) throw std::invalid_argument("target half-width must be > 0 points");
+  band_shares({}, params.band_edges, params.head_length_mm);  // validates the edges
 }
 
 void BatchAccumulator::set_threshold_mm(double threshold_mm) {
   if (threshold_mm > 0.0 && std::isfinite(threshold_mm)) params_.threshold_mm = threshold_mm;
 }
 
-void BatchAccumulator::begin_frame(int64_t pts_ns) {
+void BatchAccumulator::set_head_length_mm(double head_length_mm) {
+  if (head_length_mm > 0.0 && std::isfinite(head_length_mm)) params_.head_length_mm = head_length_mm;
+}
+
+void BatchAccumulator::begin_frame(int64_t pts_ns, int frame_width_px, int frame_height_px) {
   ++frames_;
+  frame_width_px_ = frame_width_px;
+  frame_height_px_ = frame_height_px;
   if (pts_ns >= 0) {
     if (first_pts_ns_ < 0) first_pts_ns_ = pts_ns;
     last_pts_ns_ = pts_ns;
@@ -58,16 +87,34 @@ void BatchAccumulator::add_truth(const FrameTruthCounts& t) {
   has_truth_ = true;
   truth_.singles += t.singles;
   truth_.broken += t.broken;
+  truth_.singles_mass_mg += t.singles_mass_mg;
+  truth_.broken_mass_mg += t.broken_mass_mg;
+  truth_.population += t.population;
+  truth_.population_broken += t.population_broken;
+  truth_.population_mass_mg += t.population_mass_mg;
+  truth_.population_broken_mass_mg += t.population_broken_mass_mg;
 }
 
-void BatchAccumulator::add_grain(double length_mm, GrainClass grain_class) {
-  if (!(length_mm >= 0.0) || grain_class == GrainClass::unknown) return;
-  lengths_mm_.push_back(length_mm);
-  if (grain_class == GrainClass::broken) ++broken_;
+void BatchAccumulator::add_grain(GrainSample g) {
+  if (!(g.length_mm >= 0.0) || !std::isfinite(g.length_mm) || g.grain_class == GrainClass::unknown) return;
+  g.mass_mg = params_.mass_model.mass_mg(std::isfinite(g.area_mm2) ? g.area_mm2 : 0.0, g.grain_class);
+  switch (params_.bias_correction) {
+    case BiasCorrection::none: g.weight = 1.0; break;
+    case BiasCorrection::bayes: g.weight = 1.0 / params_.visibility.p_visible(g.length_mm); break;  // eq. 4.7
+    case BiasCorrection::miles_lantuejoul: {
+      const double p = frame_width_px_ > 0 && frame_height_px_ > 0
+                           ? miles_lantuejoul_probability(g.bbox_width_px, g.bbox_height_px, frame_width_px_,
+                                                          frame_height_px_)
+                           : 1.0;
+      g.weight = 1.0 / std::max(p, 0.05);  // same floor as p(v|l): no unbounded weight
+      break;
+    }
+  }
+  grains_.push_back(g);
 }
 
 bool BatchAccumulator::full() const {
-  if (params_.batch_grains > 0 && lengths_mm_.size() >= params_.batch_grains) return true;
+  if (params_.batch_grains > 0 && grains_.size() >= params_.batch_grains) return true;
   if (params_.batch_seconds > 0.0 && first_pts_ns_ >= 0 &&
       static_cast<double>(last_pts_ns_ - first_pts_ns_) >= params_.batch_seconds * 1e9)
     return true;
@@ -80,37 +127,94 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
   r.partial = partial;
   r.frames = frames_;
   r.counts = counts_;
-  r.measured = lengths_mm_.size();
-  r.broken_count = broken_;
+  r.measured = grains_.size();
   r.threshold_mm = params_.threshold_mm;
+  r.head_length_mm = params_.head_length_mm;
   r.first_pts_ns = first_pts_ns_;
   r.last_pts_ns = last_pts_ns_;
-  if (r.measured > 0) {
-    r.interval = binomial_interval(broken_, r.measured);
-    r.broken_pct_count = r.interval.pct;
-    r.mean_length_mm =
-        std::accumulate(lengths_mm_.begin(), lengths_mm_.end(), 0.0) / static_cast<double>(r.measured);
-    std::vector<double>& v = lengths_mm_;
-    const size_t mid = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-    double median = v[mid];
-    if (v.size() % 2 == 0) {
-      const double below = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid));
-      median = 0.5 * (median + below);
-    }
-    r.median_length_mm = median;
+  r.mass_model = params_.mass_model.kind;
+  r.bias_correction = params_.bias_correction;
+  r.histogram_bin_mm = params_.histogram_bin_mm;
+
+  BatchSums sums;
+  for (const GrainSample& g : grains_) {
+    const bool broken = g.grain_class == GrainClass::broken;
+    sums.n++;
+    sums.broken += broken;
+    sums.mass += g.mass_mg;
+    if (broken) sums.broken_mass += g.mass_mg;
   }
+  r.broken_count = sums.broken;
+  r.mass_mg = sums.mass;
+  if (r.measured > 0) {
+    r.interval = binomial_interval(sums.broken, r.measured);
+    r.broken_pct_count = r.interval.pct;
+    std::vector<double> lengths;
+    lengths.reserve(grains_.size());
+    for (const GrainSample& g : grains_) lengths.push_back(g.length_mm);
+    r.mean_length_mm = std::accumulate(lengths.begin(), lengths.end(), 0.0) / static_cast<double>(r.measured);
+    const size_t mid = lengths.size() / 2;
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(mid), lengths.end());
+    double median = lengths[mid];
+    if (lengths.size() % 2 == 0)
+      median = 0.5 * (median + *std::max_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(mid)));
+    r.median_length_mm = median;
+    r.kernels_needed = kernels_needed(r.broken_pct_count, params_.target_half_width_pct);
+    if (r.measured < r.kernels_needed) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "%llu kernels: fewer than the %llu needed for +-%.2f points at %.1f %% broken (thesis Table 4.1)",
+                    static_cast<unsigned long long>(r.measured), static_cast<unsigned long long>(r.kernels_needed),
+                    params_.target_half_width_pct, r.broken_pct_count);
+      r.warning = buf;
+    }
+  } else {
+    r.warning = "no kernel measured in this batch";
+  }
+  r.by_mass = broken_share_by_mass(grains_, false);
+  r.by_count_corrected = broken_share_by_count(grains_, true);
+  r.by_mass_corrected = broken_share_by_mass(grains_, true);
+  r.bands = band_shares(grains_, params_.band_edges, params_.head_length_mm);
+  r.length_histogram = length_histogram(grains_, params_.histogram_bin_mm, params_.histogram_max_mm);
+
+  if (params_.rolling_batches > 0) {
+    history_.push_back(sums);
+    while (history_.size() > params_.rolling_batches) history_.pop_front();
+    BatchSums pooled;
+    for (const BatchSums& s : history_) {
+      pooled.n += s.n;
+      pooled.broken += s.broken;
+      pooled.mass += s.mass;
+      pooled.broken_mass += s.broken_mass;
+    }
+    r.rolling_batches = history_.size();
+    r.rolling_singles = pooled.n;
+    if (pooled.n > 0) {
+      const ProportionInterval pi = binomial_interval(pooled.broken, pooled.n);
+      r.rolling_broken_pct_count = pi.pct;
+      r.rolling_broken_pct_count_ci95 = pi.half_width;
+    }
+    if (pooled.mass > 0) r.rolling_broken_pct_mass = 100.0 * pooled.broken_mass / pooled.mass;
+  }
+
   r.has_truth = has_truth_;
   r.truth = truth_;
-  if (has_truth_ && truth_.singles > 0)
-    r.truth_broken_pct_count = 100.0 * static_cast<double>(truth_.broken) / static_cast<double>(truth_.singles);
+  if (has_truth_) {
+    if (truth_.singles > 0)
+      r.truth_broken_pct_count = 100.0 * static_cast<double>(truth_.broken) / static_cast<double>(truth_.singles);
+    if (truth_.singles_mass_mg > 0) r.truth_broken_pct_mass = 100.0 * truth_.broken_mass_mg / truth_.singles_mass_mg;
+    if (truth_.population > 0)
+      r.truth_population_broken_pct_count =
+          100.0 * static_cast<double>(truth_.population_broken) / static_cast<double>(truth_.population);
+    if (truth_.population_mass_mg > 0)
+      r.truth_population_broken_pct_mass = 100.0 * truth_.population_broken_mass_mg / truth_.population_mass_mg;
+  }
 
   frames_ = 0;
   counts_ = FrameObjectCounts{};
   has_truth_ = false;
   truth_ = FrameTruthCounts{};
-  broken_ = 0;
-  lengths_mm_.clear();
+  grains_.clear();
   first_pts_ns_ = -1;
   last_pts_ns_ = -1;
   return r;

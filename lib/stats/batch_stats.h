@@ -1,18 +1,42 @@
-// Batch statistics of §4.1: broken % by count over a batch of measured
-// single kernels, with its 95 % sampling interval.
+// Batch statistics of thesis §4.1, §4.4 and §4.5: broken % by count and by
+// mass over a batch of measured single kernels, with 95 % intervals, the
+// visibility-bias correction, length bands of the standards, the length
+// histogram and a rolling figure over the last batches.
 #pragma once
 
 #include <cstdint>
+#include <deque>
+#include <string>
 #include <vector>
 
 #include "../core/object.h"
+#include "batch_estimates.h"
+#include "mass_model.h"
+#include "visibility_model.h"
 
 namespace rice {
+
+enum class BiasCorrection {
+  none,              // the thesis's field trial found no correction best (chapter 6)
+  bayes,             // eq. 4.6-4.10 with a fitted p(v|l) (eq. 4.11)
+  miles_lantuejoul,  // eq. 2.23: the frame-edge term only, from each kernel's extents
+};
+const char* to_string(BiasCorrection correction);
+BiasCorrection parse_bias_correction(const std::string& name);  // throws std::invalid_argument
 
 struct BatchParams {
   uint64_t batch_grains = 25000;  // close a batch once it holds this many measured singles (0: no count limit)
   double batch_seconds = 0.0;     // close a batch once its frames span this long (0: no time limit)
   double threshold_mm = 4.95;     // tau of the length rule, reported with each batch
+  double head_length_mm = 6.6;    // whole-kernel length the bands are relative to
+  MassModel mass_model;           // eq. 4.12, Table 4.10 "All" by default
+  BiasCorrection bias_correction = BiasCorrection::none;
+  VisibilityModel visibility;     // p(v|l), used by BiasCorrection::bayes
+  std::vector<double> band_edges = {0.25, 0.5, 0.75};  // fractions of the whole-kernel length
+  double histogram_bin_mm = 0.25;
+  double histogram_max_mm = 12.0;
+  size_t rolling_batches = 10;           // the rolling figure pools the last N batches (0: off)
+  double target_half_width_pct = 1.34;   // warn when a batch is too small for this (Table 4.1: 2,000 kernels at 10 %)
 };
 
 // Counts of one frame's objects by status (what the batch saw, not only what it measured).
@@ -25,11 +49,18 @@ struct FrameObjectCounts {
   uint64_t dust = 0;
 };
 
-// Ground truth of a simulated frame: kernels the simulator marks single and
-// complete, and how many of them are broken.
+// Ground truth of a simulated frame: the kernels the simulator marks single
+// and complete (what the chain should measure), and the population (kernels
+// whose centroid lies in the frame, whatever they touch: the flow itself).
 struct FrameTruthCounts {
   uint64_t singles = 0;
   uint64_t broken = 0;
+  double singles_mass_mg = 0.0;
+  double broken_mass_mg = 0.0;
+  uint64_t population = 0;
+  uint64_t population_broken = 0;
+  double population_mass_mg = 0.0;
+  double population_broken_mass_mg = 0.0;
 };
 
 // 95 % interval of a binomial proportion, in percentage points.
@@ -55,28 +86,65 @@ struct BatchReport {
   double mean_length_mm = not_measured();
   double median_length_mm = not_measured();
   double threshold_mm = 0.0;
+  double head_length_mm = 0.0;
   int64_t first_pts_ns = -1;    // -1: unknown
   int64_t last_pts_ns = -1;
+
+  // By mass (§4.5).
+  MassModelKind mass_model = MassModelKind::both;
+  RatioEstimate by_mass;
+  double mass_mg = 0.0;         // total estimated mass of the measured kernels
+
+  // Visibility-bias correction (§4.4); equal to the uncorrected figures with none.
+  BiasCorrection bias_correction = BiasCorrection::none;
+  RatioEstimate by_count_corrected;
+  RatioEstimate by_mass_corrected;
+
+  BandShares bands;
+  double histogram_bin_mm = 0.0;
+  std::vector<uint64_t> length_histogram;
+
+  // Pooled over this and up to rolling_batches - 1 batches before it.
+  uint64_t rolling_batches = 0;
+  uint64_t rolling_singles = 0;
+  double rolling_broken_pct_count = not_measured();
+  double rolling_broken_pct_count_ci95 = not_measured();
+  double rolling_broken_pct_mass = not_measured();
+
+  uint64_t kernels_needed = 0;  // for target_half_width_pct at this batch's broken %
+  std::string warning;          // empty when there is nothing to warn about
+
   bool has_truth = false;       // the stream carried simulator truth
   FrameTruthCounts truth;
   double truth_broken_pct_count = not_measured();
+  double truth_broken_pct_mass = not_measured();
+  double truth_population_broken_pct_count = not_measured();
+  double truth_population_broken_pct_mass = not_measured();
 };
 
 // Gathers frames into batches. Batches hold whole frames: a batch closes at the
 // end of the frame in which it reached batch_grains or batch_seconds.
 class BatchAccumulator {
  public:
-  // Throws std::invalid_argument for a negative batch_seconds or non-positive threshold.
+  // Throws std::invalid_argument for nonsense parameters, naming them.
   explicit BatchAccumulator(const BatchParams& params);
 
-  // The tau in force (reported with the batch); ignored unless finite and > 0.
+  // The tau and whole-kernel length in force; ignored unless finite and > 0.
   void set_threshold_mm(double threshold_mm);
-  void begin_frame(int64_t pts_ns);
+  void set_head_length_mm(double head_length_mm);
+  // Frame size in pixels, for the Miles-Lantuejoul term.
+  void begin_frame(int64_t pts_ns, int frame_width_px = 0, int frame_height_px = 0);
   void add_counts(const FrameObjectCounts& counts);
   void add_truth(const FrameTruthCounts& truth);
-  // A measured single kernel; lengths that are NaN or negative are ignored
-  // and counted nowhere (the caller should not pass unmeasured kernels).
-  void add_grain(double length_mm, GrainClass grain_class);
+  // A measured single kernel; kernels with an unknown class or a length that
+  // is NaN or negative are ignored.
+  void add_grain(GrainSample grain);
+  void add_grain(double length_mm, GrainClass grain_class) {
+    GrainSample g;
+    g.length_mm = length_mm;
+    g.grain_class = grain_class;
+    add_grain(g);
+  }
 
   bool empty() const { return frames_ == 0; }
   bool full() const;
@@ -85,16 +153,21 @@ class BatchAccumulator {
   uint64_t batches_closed() const { return batch_index_; }
 
  private:
+  struct BatchSums {
+    uint64_t n = 0, broken = 0;
+    double mass = 0.0, broken_mass = 0.0;
+  };
   BatchParams params_;
   uint64_t batch_index_ = 0;
   uint64_t frames_ = 0;
+  int frame_width_px_ = 0, frame_height_px_ = 0;
   FrameObjectCounts counts_;
   bool has_truth_ = false;
   FrameTruthCounts truth_;
-  uint64_t broken_ = 0;
-  std::vector<double> lengths_mm_;
+  std::vector<GrainSample> grains_;
   int64_t first_pts_ns_ = -1;
   int64_t last_pts_ns_ = -1;
+  std::deque<BatchSums> history_;
 };
 
 }  // namespace rice

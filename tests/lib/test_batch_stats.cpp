@@ -116,8 +116,122 @@ TEST(BatchAccumulator, TruthAndCountsAccumulate) {
 TEST(BatchAccumulator, RejectsNonsenseParameters) {
   BatchParams p;
   p.batch_seconds = -1.0;
-  EXPECT_THROW(BatchAccumulator{p}, std::invalid_argument);
+  auto make = [](const BatchParams& q) { BatchAccumulator acc(q); };
+  EXPECT_THROW(make(p), std::invalid_argument);
   p = BatchParams{};
   p.threshold_mm = 0.0;
-  EXPECT_THROW(BatchAccumulator{p}, std::invalid_argument);
+  EXPECT_THROW(make(p), std::invalid_argument);
+  p = BatchParams{};
+  p.band_edges = {0.5, 0.25};
+  EXPECT_THROW(make(p), std::invalid_argument);
+}
+
+namespace {
+GrainSample grain(double length, double area, GrainClass c, double bw = 10, double bh = 10) {
+  GrainSample g;
+  g.length_mm = length;
+  g.area_mm2 = area;
+  g.grain_class = c;
+  g.bbox_width_px = bw;
+  g.bbox_height_px = bh;
+  return g;
+}
+}  // namespace
+
+TEST(BatchAccumulator, ByMassUsesTheMassModel) {
+  BatchParams p;
+  p.mass_model.kind = MassModelKind::both;
+  p.mass_model.both = {2.0, 0.0};  // mass = 2 A
+  BatchAccumulator acc(p);
+  acc.begin_frame(0);
+  acc.add_grain(grain(6.5, 10.0, GrainClass::head));   // 20 mg
+  acc.add_grain(grain(3.0, 5.0, GrainClass::broken));  // 10 mg
+  const BatchReport r = acc.close_batch(false);
+  EXPECT_NEAR(r.by_mass.pct, 100.0 * 10.0 / 30.0, 1e-9);
+  EXPECT_NEAR(r.mass_mg, 30.0, 1e-9);
+  EXPECT_NEAR(r.broken_pct_count, 50.0, 1e-9);
+}
+
+TEST(BatchAccumulator, BayesCorrectionWeighsByOneOverVisibility) {
+  // p(v|l) = 1 - 0.1 l: a 2 mm kernel is seen with 0.8, a 6 mm one with 0.4,
+  // so one of each observed stands for 1.25 broken and 2.5 head: 33.3 % broken.
+  BatchParams p;
+  p.bias_correction = BiasCorrection::bayes;
+  p.visibility.intercept = 1.0;
+  p.visibility.slope = -0.1;
+  BatchAccumulator acc(p);
+  acc.begin_frame(0);
+  acc.add_grain(grain(2.0, 3.0, GrainClass::broken));
+  acc.add_grain(grain(6.0, 10.0, GrainClass::head));
+  const BatchReport r = acc.close_batch(false);
+  EXPECT_NEAR(r.broken_pct_count, 50.0, 1e-9);  // uncorrected stays as it was
+  EXPECT_NEAR(r.by_count_corrected.pct, 100.0 * 1.25 / 3.75, 1e-9);
+  EXPECT_EQ(r.bias_correction, BiasCorrection::bayes);
+}
+
+TEST(BatchAccumulator, MilesLantuejoulWeighsByTheFrameArea) {
+  // 100 x 100 frame: a 10 x 10 box fits in 90 x 90 of 100 x 100 positions
+  // (0.81), a 50 x 50 box in 50 x 50 (0.25).
+  BatchParams p;
+  p.bias_correction = BiasCorrection::miles_lantuejoul;
+  BatchAccumulator acc(p);
+  acc.begin_frame(0, 100, 100);
+  acc.add_grain(grain(2.0, 3.0, GrainClass::broken, 10, 10));
+  acc.add_grain(grain(6.0, 10.0, GrainClass::head, 50, 50));
+  const BatchReport r = acc.close_batch(false);
+  EXPECT_NEAR(r.by_count_corrected.pct, 100.0 * (1 / 0.81) / (1 / 0.81 + 1 / 0.25), 1e-9);
+}
+
+TEST(BatchAccumulator, BandsHistogramAndWarning) {
+  BatchParams p;
+  p.head_length_mm = 8.0;  // bands at 2, 4, 6 mm
+  p.histogram_bin_mm = 1.0;
+  p.histogram_max_mm = 10.0;
+  BatchAccumulator acc(p);
+  acc.begin_frame(0);
+  for (double l : {1.0, 3.0, 3.5, 5.0, 7.0, 7.5, 20.0}) acc.add_grain(grain(l, 1.0, l < 6 ? GrainClass::broken : GrainClass::head));
+  const BatchReport r = acc.close_batch(false);
+  ASSERT_EQ(r.bands.pct_count.size(), 4u);
+  EXPECT_NEAR(r.bands.pct_count[0], 100.0 / 7, 1e-9);
+  EXPECT_NEAR(r.bands.pct_count[1], 200.0 / 7, 1e-9);
+  EXPECT_NEAR(r.bands.pct_count[2], 100.0 / 7, 1e-9);
+  EXPECT_NEAR(r.bands.pct_count[3], 300.0 / 7, 1e-9);
+  ASSERT_EQ(r.length_histogram.size(), 10u);
+  EXPECT_EQ(r.length_histogram[3], 2u);  // 3.0 and 3.5
+  EXPECT_EQ(r.length_histogram[9], 1u);  // 20 mm lands in the last bin
+  // 7 kernels are far fewer than the 4 * 57 * 43 / 1.34^2 = 5,460 needed.
+  EXPECT_EQ(r.kernels_needed, kernels_needed(r.broken_pct_count, 1.34));
+  EXPECT_FALSE(r.warning.empty());
+}
+
+TEST(BatchAccumulator, RollingPoolsTheLastBatches) {
+  BatchParams p;
+  p.rolling_batches = 2;
+  BatchAccumulator acc(p);
+  const std::vector<std::pair<int, int>> batches = {{10, 0}, {10, 5}, {10, 10}};  // (n, broken)
+  std::vector<BatchReport> reports;
+  for (const auto& [n, broken] : batches) {
+    acc.begin_frame(0);
+    for (int i = 0; i < n; ++i) acc.add_grain(grain(i < broken ? 3 : 6.5, 1, i < broken ? GrainClass::broken : GrainClass::head));
+    reports.push_back(acc.close_batch(false));
+  }
+  EXPECT_NEAR(reports[0].rolling_broken_pct_count, 0.0, 1e-9);
+  EXPECT_NEAR(reports[1].rolling_broken_pct_count, 25.0, 1e-9);
+  EXPECT_NEAR(reports[2].rolling_broken_pct_count, 75.0, 1e-9);  // (5 + 10) / 20
+  EXPECT_EQ(reports[2].rolling_batches, 2u);
+  EXPECT_EQ(reports[2].rolling_singles, 20u);
+}
+
+TEST(BatchAccumulator, PopulationTruth) {
+  BatchAccumulator acc(BatchParams{});
+  acc.begin_frame(0);
+  FrameTruthCounts t;
+  t.population = 40;
+  t.population_broken = 4;
+  t.population_mass_mg = 600;
+  t.population_broken_mass_mg = 30;
+  acc.add_truth(t);
+  const BatchReport r = acc.close_batch(true);
+  EXPECT_NEAR(r.truth_population_broken_pct_count, 10.0, 1e-12);
+  EXPECT_NEAR(r.truth_population_broken_pct_mass, 5.0, 1e-12);
 }

@@ -1,0 +1,28 @@
+// Reads one flat JSON object (as the report lines are): values that are
+// numbers, strings, true/false, null, or arrays of numbers/nulls.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rice {
+
+struct JsonValue {
+  enum class Kind { null, number, string, boolean, number_array };
+  Kind kind = Kind::null;
+  double number = 0.0;
+  std::string string;
+  bool boolean = false;
+  std::vector<double> numbers;  // null entries are NaN
+};
+
+using JsonObject = std::map<std::string, JsonValue>;
+
+// Throws std::invalid_argument with the position of the problem.
+JsonObject parse_json_line(const std::string& line);
+
+// The number under key, or NaN when absent or not a number.
+double json_number(const JsonObject& object, const std::string& key);
+
+}  // namespace rice

@@ -1,0 +1,103 @@
+#include "batch_estimates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rice {
+
+namespace {
+
+template <typename YX>
+RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weighted, YX yx) {
+  RatioEstimate r;
+  double swy = 0, swx = 0, sw = 0, sww = 0;
+  size_t n = 0;
+  for (const GrainSample& g : grains) {
+    if (g.grain_class == GrainClass::unknown) continue;
+    const double w = weighted ? g.weight : 1.0;
+    const auto [y, x] = yx(g);
+    swy += w * y;
+    swx += w * x;
+    sw += w;
+    sww += w * w;
+    ++n;
+  }
+  if (n == 0 || !(swx > 0)) return r;
+  const double ratio = swy / swx;
+  r.pct = 100.0 * ratio;
+  r.effective_n = sww > 0 ? sw * sw / sww : 0.0;
+  if (n < 2) return r;
+  double sz2 = 0;
+  for (const GrainSample& g : grains) {
+    if (g.grain_class == GrainClass::unknown) continue;
+    const double w = weighted ? g.weight : 1.0;
+    const auto [y, x] = yx(g);
+    const double z = w * (y - ratio * x);
+    sz2 += z * z;
+  }
+  const double nd = static_cast<double>(n);
+  const double variance = nd / (nd - 1.0) * sz2 / (swx * swx);
+  r.half_width = 100.0 * 2.0 * std::sqrt(variance);
+  return r;
+}
+
+bool is_broken(const GrainSample& g) { return g.grain_class == GrainClass::broken; }
+
+}  // namespace
+
+RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted) {
+  return ratio_estimate(grains, weighted,
+                        [](const GrainSample& g) { return std::pair<double, double>(is_broken(g) ? 1.0 : 0.0, 1.0); });
+}
+
+RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted) {
+  return ratio_estimate(grains, weighted, [](const GrainSample& g) {
+    return std::pair<double, double>(is_broken(g) ? g.mass_mg : 0.0, g.mass_mg);
+  });
+}
+
+BandShares band_shares(const std::vector<GrainSample>& grains, const std::vector<double>& edges,
+                       double whole_length_mm) {
+  for (size_t i = 0; i < edges.size(); ++i)
+    if (!(edges[i] > 0.0) || (i > 0 && !(edges[i] > edges[i - 1])))
+      throw std::invalid_argument("band edges must be positive and increasing");
+  if (!(whole_length_mm > 0.0)) throw std::invalid_argument("band_shares: whole-kernel length must be > 0 mm");
+  BandShares b;
+  b.edges = edges;
+  std::vector<double> count(edges.size() + 1, 0.0), mass(edges.size() + 1, 0.0);
+  double total_count = 0, total_mass = 0;
+  for (const GrainSample& g : grains) {
+    if (g.grain_class == GrainClass::unknown) continue;
+    const double rel = g.length_mm / whole_length_mm;
+    const size_t band = static_cast<size_t>(std::upper_bound(edges.begin(), edges.end(), rel) - edges.begin());
+    count[band] += 1.0;
+    mass[band] += g.mass_mg;
+    total_count += 1.0;
+    total_mass += g.mass_mg;
+  }
+  for (size_t i = 0; i < count.size(); ++i) {
+    b.pct_count.push_back(total_count > 0 ? 100.0 * count[i] / total_count : not_measured());
+    b.pct_mass.push_back(total_mass > 0 ? 100.0 * mass[i] / total_mass : not_measured());
+  }
+  return b;
+}
+
+std::vector<uint64_t> length_histogram(const std::vector<GrainSample>& grains, double bin_mm, double max_mm) {
+  if (!(bin_mm > 0.0) || !(max_mm > bin_mm)) throw std::invalid_argument("length_histogram: need 0 < bin_mm < max_mm");
+  const size_t bins = static_cast<size_t>(std::ceil(max_mm / bin_mm));
+  std::vector<uint64_t> h(bins, 0);
+  for (const GrainSample& g : grains) {
+    if (g.grain_class == GrainClass::unknown || !(g.length_mm >= 0.0)) continue;
+    h[std::min(bins - 1, static_cast<size_t>(g.length_mm / bin_mm))]++;
+  }
+  return h;
+}
+
+uint64_t kernels_needed(double pct, double half_width_pct) {
+  if (!(half_width_pct > 0.0)) throw std::invalid_argument("kernels_needed: half-width must be > 0 points");
+  if (!(pct >= 0.0 && pct <= 100.0)) throw std::invalid_argument("kernels_needed: share must be in [0, 100] %");
+  return static_cast<uint64_t>(std::ceil(4.0 * pct * (100.0 - pct) / (half_width_pct * half_width_pct)));
+}
+
+}  // namespace rice

@@ -1,0 +1,59 @@
+// The estimates of one batch from its measured kernels: broken % by count
+// and by mass (thesis §4.1, §4.5), optionally weighted against the
+// visibility bias (§4.4), the breakdown into length bands relative to the
+// whole-kernel length, and the length histogram.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "../core/object.h"
+
+namespace rice {
+
+// What a batch keeps of one measured single kernel.
+struct GrainSample {
+  double length_mm = 0.0;
+  double area_mm2 = 0.0;
+  GrainClass grain_class = GrainClass::unknown;
+  double bbox_width_px = 0.0;   // for the Miles-Lantuejoul edge term
+  double bbox_height_px = 0.0;
+  double mass_mg = 0.0;         // filled in by the batch from its mass model
+  double weight = 1.0;          // 1 / probability of being seen; 1 without correction
+};
+
+// A ratio estimate sum(w y) / sum(w x) in percent, with its 95 % half-width:
+// two standard errors (as the thesis's §4.1 formula) from the linearised
+// variance of a ratio estimator, n/(n-1) sum(w_i (y_i - R x_i))^2 / (sum w x)^2.
+// For unit weights and x = 1 it is the §4.1 binomial half-width up to n/(n-1).
+struct RatioEstimate {
+  double pct = not_measured();
+  double half_width = not_measured();
+  double effective_n = 0.0;  // Kish's (sum w)^2 / sum w^2
+};
+
+// Broken share by count: y = broken, x = 1, weighted.
+RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted);
+// Broken share by mass: y = mass if broken, x = mass, weighted.
+RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted);
+
+// Shares (percent, unweighted) of kernels, by count and by mass, in the
+// bands [0, e1), [e1, e2), ..., [ek, inf) of length / whole_length_mm.
+// Edges must be increasing and positive; throws std::invalid_argument.
+struct BandShares {
+  std::vector<double> edges;      // fractions of the whole-kernel length
+  std::vector<double> pct_count;  // edges.size() + 1 values
+  std::vector<double> pct_mass;
+};
+BandShares band_shares(const std::vector<GrainSample>& grains, const std::vector<double>& edges,
+                       double whole_length_mm);
+
+// Counts of lengths in bins of bin_mm from 0; the last bin also holds every
+// longer kernel (max_mm caps the histogram's extent).
+std::vector<uint64_t> length_histogram(const std::vector<GrainSample>& grains, double bin_mm, double max_mm);
+
+// Kernels needed for a 95 % half-width of half_width_pct points at a broken
+// share of pct percent: 4 pct (100 - pct) / half_width^2 (§4.1, Table 4.1).
+uint64_t kernels_needed(double pct, double half_width_pct);
+
+}  // namespace rice

@@ -1,0 +1,55 @@
+// The visibility bias of thesis §4.4: only kernels that are single and
+// wholly in view are measured, and short kernels are more often both. p(v|l)
+// is the probability that a kernel of length l is visible; the Bayes
+// correction (eq. 4.6-4.10) divides the observed length distribution p(l|v)
+// by it and renormalises.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rice {
+
+// The linear fit of p(v|l) (eq. 4.11 and Fig. 4.20.1), clamped to
+// [min_probability, 1] where it is applied: the fit is extrapolated beyond
+// the lengths it was fitted on, and a probability near 0 would give a kernel
+// an unbounded weight.
+struct VisibilityModel {
+  double intercept = 1.0;          // p(v|l) = intercept + slope * l
+  double slope = 0.0;              // per mm
+  double fitted_min_mm = 0.0;      // range of lengths the fit saw
+  double fitted_max_mm = 0.0;
+  double min_probability = 0.05;
+  double coverage = 0.0;           // of the flow the fit came from (for the record)
+  size_t kernels = 0;              // kernels the fit used
+  std::string source;              // what the labelled data was
+
+  double p_visible(double length_mm) const;
+};
+
+// One labelled kernel: its length and whether it was visible (single and complete).
+struct VisibilitySample {
+  double length_mm;
+  bool visible;
+};
+
+// Bins the samples by length (bin_mm wide), takes the visible share per bin
+// (the estimate of p(v|l) = p(l|v) p(v) / p(l), eq. 4.11) and fits a line to
+// the bin shares by least squares weighted by the bin counts. Bins with
+// fewer than min_bin_count kernels are left out. Throws std::invalid_argument
+// if fewer than two bins remain or bin_mm <= 0.
+VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& samples, double bin_mm = 0.25,
+                                     size_t min_bin_count = 20);
+
+// Model files (YAML, versioned). Throw std::runtime_error naming the file.
+VisibilityModel load_visibility_model(const std::string& path);
+void save_visibility_model(const std::string& path, const VisibilityModel& model);
+
+// Miles-Lantuejoul (thesis eq. 2.23, generalised from a square window of side
+// w and particle size l to a W x H frame and the particle's own extents): the
+// probability that a particle whose bounding box is box_w x box_h pixels,
+// placed uniformly at random, lies wholly inside a W x H frame:
+// (W - box_w)(H - box_h) / (W H), 0 when it cannot fit.
+double miles_lantuejoul_probability(double box_w_px, double box_h_px, double frame_w_px, double frame_h_px);
+
+}  // namespace rice

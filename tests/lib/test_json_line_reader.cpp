@@ -1,0 +1,42 @@
+#include "io/json_line_reader.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "io/report_json.h"
+
+using namespace rice;
+
+TEST(JsonLineReader, ReadsEveryKindOfValue) {
+  const JsonObject o = parse_json_line(R"({"a":1.5,"b":"x\"y","c":true,"d":null,"e":[1,null,-2e3],"f":false,"g":[]})");
+  EXPECT_DOUBLE_EQ(json_number(o, "a"), 1.5);
+  EXPECT_EQ(o.at("b").string, "x\"y");
+  EXPECT_TRUE(o.at("c").boolean);
+  EXPECT_EQ(o.at("d").kind, JsonValue::Kind::null);
+  ASSERT_EQ(o.at("e").numbers.size(), 3u);
+  EXPECT_TRUE(std::isnan(o.at("e").numbers[1]));
+  EXPECT_DOUBLE_EQ(o.at("e").numbers[2], -2000.0);
+  EXPECT_FALSE(o.at("f").boolean);
+  EXPECT_TRUE(o.at("g").numbers.empty());
+  EXPECT_TRUE(std::isnan(json_number(o, "missing")));
+}
+
+TEST(JsonLineReader, ReadsBackWhatTheReportWriterWrites) {
+  BatchReport r;
+  r.batch = 4;
+  r.measured = 10;
+  r.broken_pct_count = 12.5;
+  r.length_histogram = {1, 2, 3};
+  const JsonObject o = parse_json_line(batch_report_to_json(r));
+  EXPECT_DOUBLE_EQ(json_number(o, "batch"), 4);
+  EXPECT_DOUBLE_EQ(json_number(o, "broken_pct_count"), 12.5);
+  EXPECT_EQ(o.at("length_histogram").numbers, (std::vector<double>{1, 2, 3}));
+}
+
+TEST(JsonLineReader, RejectsBrokenLines) {
+  EXPECT_THROW(parse_json_line("{\"a\":"), std::invalid_argument);
+  EXPECT_THROW(parse_json_line("[1]"), std::invalid_argument);
+  EXPECT_THROW(parse_json_line("{\"a\":1"), std::invalid_argument);
+}

@@ -1,0 +1,150 @@
+// A small option parser for the project's command-line tools: --name VALUE or
+// --name=VALUE, typed targets, generated --help, errors that name the option.
+#pragma once
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace rice_cli {
+
+class Options {
+ public:
+  Options(std::string usage, std::string description) : usage_(std::move(usage)), description_(std::move(description)) {}
+
+  Options& real(const char* name, const char* metavar, double* target, const char* help) {
+    return add({name, metavar, Kind::real, target, help});
+  }
+  Options& integer(const char* name, const char* metavar, long long* target, const char* help) {
+    return add({name, metavar, Kind::integer, target, help});
+  }
+  Options& text(const char* name, const char* metavar, std::string* target, const char* help) {
+    return add({name, metavar, Kind::text, target, help});
+  }
+  Options& texts(const char* name, const char* metavar, std::vector<std::string>* target, const char* help) {
+    return add({name, metavar, Kind::texts, target, help});
+  }
+  Options& flag(const char* name, bool* target, const char* help) { return add({name, nullptr, Kind::flag, target, help}); }
+
+  // Parses argv[first..]; positional arguments go to positionals. Returns 0 to
+  // go on, or the exit code to return (0 after --help, 2 after an error).
+  int parse(int argc, char** argv, int first, std::vector<std::string>* positionals = nullptr, bool* stop = nullptr) {
+    if (stop) *stop = false;
+    for (int i = first; i < argc; ++i) {
+      std::string arg = argv[i];
+      if (arg == "--help" || arg == "-h") {
+        print_help();
+        if (stop) *stop = true;
+        return 0;
+      }
+      if (arg.rfind("--", 0) != 0) {
+        if (!positionals) return error("unexpected argument '" + arg + "'");
+        positionals->push_back(arg);
+        continue;
+      }
+      std::string name = arg.substr(2), value;
+      bool has_value = false;
+      const size_t eq = name.find('=');
+      if (eq != std::string::npos) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        has_value = true;
+      }
+      const Option* o = find(name);
+      if (!o) return error("unknown option --" + name);
+      if (o->kind == Kind::flag) {
+        if (has_value) return error("--" + name + " takes no value");
+        *static_cast<bool*>(o->target) = true;
+        continue;
+      }
+      if (!has_value) {
+        if (i + 1 >= argc) return error("--" + name + " needs a value");
+        value = argv[++i];
+      }
+      std::string why;
+      if (!set(*o, value, why)) return error("--" + name + ": " + why);
+    }
+    return 0;
+  }
+
+  void print_help() const {
+    std::printf("Usage: %s\n%s\n\nOptions:\n", usage_.c_str(), description_.c_str());
+    for (const Option& o : options_) {
+      std::string left = std::string("--") + o.name + (o.metavar ? std::string(" ") + o.metavar : "");
+      std::printf("  %-28s %s%s\n", left.c_str(), o.help, default_text(o).c_str());
+    }
+    std::printf("  %-28s %s\n", "--help", "show this help and exit");
+  }
+
+  int error(const std::string& message) const {
+    std::fprintf(stderr, "%s: %s (see --help)\n", program().c_str(), message.c_str());
+    return 2;
+  }
+
+ private:
+  enum class Kind { real, integer, text, texts, flag };
+  struct Option {
+    const char* name;
+    const char* metavar;
+    Kind kind;
+    void* target;
+    const char* help;
+  };
+  Options& add(Option o) {
+    options_.push_back(o);
+    return *this;
+  }
+  const Option* find(const std::string& name) const {
+    for (const Option& o : options_)
+      if (name == o.name) return &o;
+    return nullptr;
+  }
+  std::string program() const { return usage_.substr(0, usage_.find(' ')); }
+  static std::string default_text(const Option& o) {
+    char buf[64];
+    switch (o.kind) {
+      case Kind::real: std::snprintf(buf, sizeof buf, " [%g]", *static_cast<double*>(o.target)); return buf;
+      case Kind::integer: std::snprintf(buf, sizeof buf, " [%lld]", *static_cast<long long*>(o.target)); return buf;
+      case Kind::text: {
+        const std::string& s = *static_cast<std::string*>(o.target);
+        return s.empty() ? "" : " [" + s + "]";
+      }
+      default: return "";
+    }
+  }
+  static bool set(const Option& o, const std::string& value, std::string& why) {
+    char* end = nullptr;
+    errno = 0;
+    switch (o.kind) {
+      case Kind::real: {
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || *end || errno || !std::isfinite(v)) {
+          why = "'" + value + "' is not a number";
+          return false;
+        }
+        *static_cast<double*>(o.target) = v;
+        return true;
+      }
+      case Kind::integer: {
+        const long long v = std::strtoll(value.c_str(), &end, 10);
+        if (value.empty() || *end || errno) {
+          why = "'" + value + "' is not an integer";
+          return false;
+        }
+        *static_cast<long long*>(o.target) = v;
+        return true;
+      }
+      case Kind::text: *static_cast<std::string*>(o.target) = value; return true;
+      case Kind::texts: static_cast<std::vector<std::string>*>(o.target)->push_back(value); return true;
+      case Kind::flag: return true;
+    }
+    return false;
+  }
+  std::string usage_, description_;
+  std::vector<Option> options_;
+};
+
+}  // namespace rice_cli

@@ -1,0 +1,128 @@
+// rice-visibility: estimates p(v|l), the probability that a kernel of length l
+// is single and wholly in view (thesis §4.4, eq. 4.11), from labelled data,
+// and writes the model file ricebatch bias-correction=bayes reads.
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "common/cli.h"
+#include "io/thumbnail_folder.h"
+#include "length/kernel_measure.h"
+#include "sim/chute_sim.h"
+#include "stats/visibility_model.h"
+
+namespace {
+
+// Simulator truth: every kernel whose centroid is in the frame (the flow),
+// visible when the simulator drew it single and complete.
+std::vector<rice::VisibilitySample> from_simulator(const rice::sim::SimParams& p, uint64_t seed, long long frames) {
+  rice::sim::ChuteSimulator sim(p, seed);
+  std::vector<rice::VisibilitySample> samples;
+  for (long long f = 0; f < frames; ++f) {
+    const rice::sim::SimFrame frame = sim.next_frame();
+    for (const auto& k : frame.kernels) {
+      if (k.centroid_px.x < 0 || k.centroid_px.y < 0 || k.centroid_px.x >= p.width || k.centroid_px.y >= p.height)
+        continue;
+      samples.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
+    }
+  }
+  return samples;
+}
+
+// A labelled thumbnail folder: every connected region of every thumbnail is one
+// kernel (a person separates touching kernels by cutting them apart, as in
+// Exp. 4.8); visible when its folder is "single".
+std::vector<rice::VisibilitySample> from_thumbnails(const std::string& dir, double pixels_per_mm) {
+  std::vector<rice::VisibilitySample> samples;
+  rice::KernelMeasureParams mp;
+  mp.pixels_per_mm = pixels_per_mm;
+  for (const rice::LabelledThumbnail& t : rice::read_thumbnail_folder(dir)) {
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(t.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    for (const auto& c : contours) {
+      const double area_px = cv::contourArea(c) + static_cast<double>(c.size()) / 2 + 1;  // Pick: enough for length
+      const rice::KernelMeasure m = rice::measure_kernel(c, area_px, mp);
+      samples.push_back({m.length_mm, t.label == "single"});
+    }
+  }
+  return samples;
+}
+
+void print_bins(const std::vector<rice::VisibilitySample>& samples, double bin_mm, const rice::VisibilityModel& m) {
+  std::map<long, std::pair<size_t, size_t>> bins;
+  for (const auto& s : samples) {
+    auto& b = bins[static_cast<long>(s.length_mm / bin_mm)];
+    b.first++;
+    b.second += s.visible;
+  }
+  std::printf("%10s %8s %8s %10s %10s\n", "length mm", "kernels", "visible", "p(v|l)", "fit");
+  for (const auto& [i, c] : bins) {
+    const double l = (static_cast<double>(i) + 0.5) * bin_mm;
+    std::printf("%10.3f %8zu %8zu %10.4f %10.4f\n", l, c.first, c.second,
+                static_cast<double>(c.second) / static_cast<double>(c.first), m.p_visible(l));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  rice::sim::SimParams p;
+  double seed = 1, bin_mm = 0.25, pixels_per_mm = 12.0, min_probability = 0.05;
+  long long frames = 400, min_bin = 20;
+  std::string output, thumbnails;
+  bool quiet = false;
+  rice_cli::Options cli("rice-visibility [OPTION...]",
+                        "Estimates p(v|l), the probability that a kernel of length l is single and wholly in\n"
+                        "view (thesis §4.4), as a line fitted to the visible share per length bin (eq. 4.11),\n"
+                        "from the simulator's truth (default) or from a thumbnail folder labelled by status\n"
+                        "(--thumbnails), and writes the model file for ricebatch visibility-model-file.");
+  cli.text("output", "FILE", &output, "write the model to this YAML file")
+      .text("thumbnails", "DIR", &thumbnails, "fit from this labelled thumbnail folder instead of the simulator")
+      .real("pixels-per-mm", "V", &pixels_per_mm, "scale of the thumbnails")
+      .integer("frames", "N", &frames, "simulated frames")
+      .real("seed", "S", &seed, "simulator seed")
+      .real("coverage", "V", &p.coverage, "simulated coverage (thesis: 0.042 at 250 kg/h, 0.10 at 650 kg/h)")
+      .real("broken-fraction", "V", &p.broken_fraction, "simulated broken share by count")
+      .real("head-length", "MM", &p.head_length_mm, "simulated head-kernel length")
+      .real("bin-mm", "MM", &bin_mm, "length bin width of the fit")
+      .integer("min-bin", "N", &min_bin, "leave out bins with fewer kernels")
+      .real("min-probability", "P", &min_probability, "floor of p(v|l) where it is applied")
+      .flag("quiet", &quiet, "do not print the table of bins");
+  bool stop = false;
+  if (int rc = cli.parse(argc, argv, 1, nullptr, &stop); rc || stop) return rc;
+  if (frames < 1) return cli.error("--frames must be >= 1");
+  if (!(min_probability > 0 && min_probability <= 1)) return cli.error("--min-probability must be in (0, 1]");
+  try {
+    std::vector<rice::VisibilitySample> samples;
+    std::string source;
+    if (!thumbnails.empty()) {
+      samples = from_thumbnails(thumbnails, pixels_per_mm);
+      source = "thumbnail folder " + thumbnails;
+    } else {
+      rice::sim::validate(p);
+      samples = from_simulator(p, static_cast<uint64_t>(seed), frames);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "simulator truth: seed %.0f, %lld frames, coverage %g, broken %g, head %g mm", seed,
+                    frames, p.coverage, p.broken_fraction, p.head_length_mm);
+      source = buf;
+    }
+    rice::VisibilityModel m = rice::fit_visibility_model(samples, bin_mm, static_cast<size_t>(min_bin));
+    m.min_probability = min_probability;
+    m.coverage = thumbnails.empty() ? p.coverage : 0.0;
+    m.source = source;
+    if (!quiet) print_bins(samples, bin_mm, m);
+    std::printf("p(v|l) = %.5f %+.5f l  (fitted on %zu kernels, %.2f to %.2f mm; %s)\n", m.intercept, m.slope,
+                m.kernels, m.fitted_min_mm, m.fitted_max_mm, source.c_str());
+    if (!output.empty()) {
+      rice::save_visibility_model(output, m);
+      std::printf("wrote %s\n", output.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rice-visibility: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
