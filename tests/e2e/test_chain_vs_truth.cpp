@@ -13,11 +13,15 @@
 using namespace rice_test;
 
 namespace {
-const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=0";
+// mass-model=by-class: the simulator draws true masses about Table 4.10's class
+// lines, and the acceptance asks for masses that follow the model in use.
+const char* kChain =
+    "ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=0 mass-model=by-class";
 
 struct BatchFigures {
   guint64 singles = 0, broken = 0, truth_singles = 0, truth_broken = 0;
   double pct = NAN, truth_pct = NAN, ci95 = NAN;
+  double mass_pct = NAN, truth_mass_pct = NAN, population_pct = NAN, corrected_pct = NAN;
 };
 
 BatchFigures only_batch(const RunResult& r) {
@@ -33,6 +37,10 @@ BatchFigures only_batch(const RunResult& r) {
   gst_structure_get_double(s, "broken_pct_count", &b.pct);
   gst_structure_get_double(s, "truth_broken_pct_count", &b.truth_pct);
   gst_structure_get_double(s, "broken_pct_count_ci95", &b.ci95);
+  gst_structure_get_double(s, "broken_pct_mass", &b.mass_pct);
+  gst_structure_get_double(s, "truth_broken_pct_mass", &b.truth_mass_pct);
+  gst_structure_get_double(s, "truth_population_broken_pct_count", &b.population_pct);
+  gst_structure_get_double(s, "broken_pct_count_corrected", &b.corrected_pct);
   return b;
 }
 
@@ -55,6 +63,9 @@ TEST_P(ChainVsTruth, BrokenPercentWithinHalfAPointOfTruth) {
   ASSERT_GT(b.truth_singles, 2000u);
   EXPECT_NEAR(b.pct, b.truth_pct, 0.5) << "measured " << b.broken << "/" << b.singles << ", truth "
                                        << b.truth_broken << "/" << b.truth_singles;
+  // By mass (eq. 4.12, the class lines) against the true masses of the same
+  // kernels, drawn about those lines with 8 % scatter.
+  EXPECT_NEAR(b.mass_pct, b.truth_mass_pct, 0.5);
   // The chain measures about as many singles as the simulator made.
   EXPECT_NEAR(static_cast<double>(b.singles), static_cast<double>(b.truth_singles), 0.03 * b.truth_singles);
   // And the truth itself is near the requested share (binomial, 4 sigma).

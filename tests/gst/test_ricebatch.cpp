@@ -125,3 +125,63 @@ TEST(RiceBatch, NeedsRiceclassifyUpstream) {
   RunResult r = run_pipeline("ricesimsrc num-buffers=1 ! ricesegment ! ricesingles ! ricelength ! ricebatch ! fakesink");
   EXPECT_NE(r.error.find("riceclassify"), std::string::npos) << r.error;
 }
+
+TEST(RiceBatch, WritesCsvWithAHeaderRow) {
+  TempDir dir;
+  const std::string csv = dir.path + "/report.jsonl";  // removed by TempDir
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=6 seed=2 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch batch-grains=100 csv-location=" + csv + " ! fakesink");
+  ASSERT_EQ(r.error, "");
+  const std::vector<std::string> lines = read_lines(csv);
+  ASSERT_GE(lines.size(), 3u);  // header + at least two batches
+  EXPECT_EQ(lines[0].rfind("batch,partial,frames,objects,singles,broken_count,broken_pct_count", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("0,false,", 0), 0u) << lines[1];
+}
+
+TEST(RiceBatch, ReportsMassBandsHistogramAndRolling) {
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=8 seed=5 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch batch-grains=150 band-edges=0.5 histogram-bin-mm=0.5 rolling-batches=2 ! fakesink",
+      "rice-batch");
+  ASSERT_EQ(r.error, "");
+  ASSERT_GE(r.messages.size(), 2u);
+  const GstStructure* s = r.messages[1];
+  double mass = -1;
+  EXPECT_TRUE(gst_structure_get_double(s, "broken_pct_mass", &mass));
+  EXPECT_GE(mass, 0.0);
+  const GValue* bands = gst_structure_get_value(s, "band_pct_count");
+  ASSERT_NE(bands, nullptr);
+  EXPECT_EQ(gst_value_array_get_size(bands), 2u);  // one edge: two bands
+  const GValue* hist = gst_structure_get_value(s, "length_histogram");
+  ASSERT_NE(hist, nullptr);
+  EXPECT_EQ(gst_value_array_get_size(hist), 24u);  // 12 mm in 0.5 mm bins
+  guint64 rolling = 0, singles = 0, rolling_singles = 0;
+  gst_structure_get_uint64(s, "rolling_batches", &rolling);
+  gst_structure_get_uint64(s, "singles", &singles);
+  gst_structure_get_uint64(s, "rolling_singles", &rolling_singles);
+  EXPECT_EQ(rolling, 2u);
+  EXPECT_GT(rolling_singles, singles);
+  EXPECT_STREQ(gst_structure_get_string(s, "bias_correction"), "none");
+}
+
+TEST(RiceBatch, BayesWithoutAModelFileIsAnErrorAtStart) {
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=1 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch bias-correction=bayes ! fakesink");
+  EXPECT_NE(r.error.find("visibility-model-file"), std::string::npos) << r.error;
+  RunResult m = run_pipeline(
+      "ricesimsrc num-buffers=1 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! "
+      "ricebatch mass-model-file=/nonexistent/mass.yaml ! fakesink");
+  EXPECT_NE(m.error.find("/nonexistent/mass.yaml"), std::string::npos) << m.error;
+}
+
+TEST(RiceBatch, RefusesNonsenseBandEdges) {
+  GstElement* e = gst_element_factory_make("ricebatch", nullptr);
+  g_object_set(e, "band-edges", "0.75,0.5", nullptr);
+  gchar* edges = nullptr;
+  g_object_get(e, "band-edges", &edges, nullptr);
+  EXPECT_STREQ(edges, "0.25,0.5,0.75");
+  g_free(edges);
+  gst_object_unref(e);
+}
