@@ -36,7 +36,7 @@ struct Summary {
   int batches = 0;
   double err_uncorrected = 0, err_bayes = 0, err_ml = 0;        // mean (measured - population truth), points
   double abs_uncorrected = 0, abs_bayes = 0, abs_ml = 0;        // mean |error|
-  double truth_population = 0, uncorrected = 0, bayes = 0, ml = 0;
+  double truth_population = 0, uncorrected = 0, bayes = 0, ml = 0, truth_singles = 0;
   double mass_err_singles = 0, mass_abs_singles = 0;            // by-mass vs truth over the same singles
   double mass_err_population = 0;                               // bayes-corrected by-mass vs population by-mass
   int covers_uncorrected = 0, covers_bayes = 0, covers_ml = 0;  // interval covers the flow's share
@@ -48,6 +48,7 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
   const double truth = none.truth_population_broken_pct_count;
   s.batches++;
   s.truth_population += truth;
+  s.truth_singles += none.truth_broken_pct_count;
   s.uncorrected += none.broken_pct_count;
   s.bayes += bayes.by_count_corrected.pct;
   s.ml += ml.by_count_corrected.pct;
@@ -70,7 +71,7 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
 }  // namespace
 
 int run_batches(int argc, char** argv) {
-  std::string broken_list = "0.10,0.20", seed_list = "1,2";
+  std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class";
   double coverage = 0.10, train_seed = 1000, mass_scatter = 0.08;
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
@@ -87,7 +88,9 @@ int run_batches(int argc, char** argv) {
       .integer("batches", "N", &batches, "batches per seed and broken share")
       .integer("train-frames", "N", &train_frames, "frames of the p(v|l) training run")
       .real("train-seed", "S", &train_seed, "seed of the training run")
-      .real("mass-scatter", "V", &mass_scatter, "relative scatter of true masses about the mass lines");
+      .real("mass-scatter", "V", &mass_scatter, "relative scatter of true masses about the mass lines")
+      .text("mass-model", "both|by-class", &mass_model,
+            "lines the measurement uses (true masses follow the by-class lines of Table 4.10)");
   bool stop = false;
   if (int rc = cli.parse(argc, argv, 1, nullptr, &stop); rc || stop) return rc;
   std::vector<double> shares, seeds;
@@ -100,8 +103,9 @@ int run_batches(int argc, char** argv) {
   if (batch_grains < 1 || batches < 1 || train_frames < 1) return cli.error("counts must be >= 1");
 
   try {
-    std::printf("rice-eval batches: coverage %.3f, %lld kernels per batch, %lld batches per seed, seeds %s\n",
-                coverage, batch_grains, batches, seed_list.c_str());
+    std::printf("rice-eval batches: coverage %.3f, %lld kernels per batch, %lld batches per seed, seeds %s, "
+                "mass model %s\n",
+                coverage, batch_grains, batches, seed_list.c_str(), mass_model.c_str());
     for (double share : shares) {
       rice::sim::SimParams p;
       p.coverage = coverage;
@@ -120,6 +124,7 @@ int run_batches(int argc, char** argv) {
 
       rice::BatchParams bp;
       bp.batch_grains = static_cast<uint64_t>(batch_grains);
+      bp.mass_model.kind = rice::parse_mass_model_kind(mass_model);
       bp.rolling_batches = 0;
       rice::BatchParams bayes_p = bp, ml_p = bp;
       bayes_p.bias_correction = rice::BiasCorrection::bayes;
@@ -182,6 +187,8 @@ int run_batches(int argc, char** argv) {
       std::printf("  %-32s %10s %10s %10s %14s\n", "by count", "mean %", "mean err", "mean |err|", "covers flow");
       std::printf("  %-32s %10.2f %10s %10s %14s\n", "population truth (flow)", summary.truth_population / n, "", "",
                   "");
+      std::printf("  %-32s %10.2f %+10.2f %10s %14s\n", "truth over the simulator's singles", summary.truth_singles / n,
+                  (summary.truth_singles - summary.truth_population) / n, "", "");
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "uncorrected", summary.uncorrected / n,
                   summary.err_uncorrected / n, summary.abs_uncorrected / n, 100.0 * summary.covers_uncorrected / n);
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "bayes (eq. 4.6-4.10)", summary.bayes / n,
