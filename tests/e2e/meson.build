@@ -21,3 +21,27 @@ pipelines_env.set('RICE_BUILD', meson.project_build_root())
 test('test_pipelines', find_program('test_pipelines.sh'),
   args : [meson.project_source_root(), rice_sim_exe.full_path()],
   env : pipelines_env, suite : 'e2e', timeout : 600, depends : [gstrice, rice_sim_exe])
+
+stats_env = environment()
+stats_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+stats_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
+stats_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'stats.registry')
+test('test_stats_tools', find_program('test_stats_tools.sh'),
+  args : [meson.project_build_root()],
+  env : stats_env, suite : 'e2e', timeout : 600,
+  depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe])
+
+# From a GigE Vision camera: rice-fake-camera on 127.0.0.1 read by aravissrc
+# (the system's plugin). Not parallel: one camera listens on 127.0.0.1:3956.
+camera_env = environment()
+camera_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+camera_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
+camera_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'camera.registry')
+camera_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
+camera_env.set('RICE_FAKE_CAMERA', rice_fake_camera_exe.full_path())
+test_camera_exe = executable('test_camera', 'test_camera.cpp',
+  include_directories : [rice_gst_inc, include_directories('../gst')],
+  link_with : gst_test_support,
+  dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_camera', test_camera_exe, env : camera_env, suite : 'e2e', timeout : 300, is_parallel : false,
+  depends : [gstrice, rice_fake_camera_exe])

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The batch-statistics tools as a user runs them: rice-mass-fit on weighed
+# kernels, rice-visibility from the simulator, ricebatch with the Bayes
+# correction and a mass model file, rice-plot on the report.
+set -euo pipefail
+build=$1
+tools="$build/tools"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+for t in rice-mass-fit rice-visibility rice-plot; do
+  "$tools/$t" --help | grep -q "Usage" || fail "$t --help"
+done
+
+# Kernels on the lines M = 1.9 A - 2.4 (broken) and M = 2.2 A - 6.5 (head), exactly.
+{
+  echo "area_mm2,mass_mg,class"
+  for a in 2 3 4 5; do awk -v a="$a" 'BEGIN { printf "%g,%.6f,broken\n", a, 1.9 * a - 2.4 }'; done
+  for a in 9 10 11 12; do awk -v a="$a" 'BEGIN { printf "%g,%.6f,head\n", a, 2.2 * a - 6.5 }'; done
+} > "$tmp/weighed.csv"
+"$tools/rice-mass-fit" --kind by-class --output "$tmp/mass.yaml" "$tmp/weighed.csv" > "$tmp/fit.txt"
+grep -Eq '^broken +4 +1\.9000 +-2\.4000 +1\.0000' "$tmp/fit.txt" || fail "broken fit: $(cat "$tmp/fit.txt")"
+grep -Eq '^head +4 +2\.2000 +-6\.5000 +1\.0000' "$tmp/fit.txt" || fail "head fit: $(cat "$tmp/fit.txt")"
+grep -q "by-class" "$tmp/mass.yaml" || fail "model file kind"
+printf "area_mm2,mass_mg\n12,oops\n" > "$tmp/bad.csv"
+if "$tools/rice-mass-fit" "$tmp/bad.csv" 2> "$tmp/err"; then fail "bad CSV accepted"; fi
+grep -q "bad.csv:2: expected area_mm2" "$tmp/err" || fail "bad CSV message: $(cat "$tmp/err")"
+
+"$tools/rice-visibility" --frames 40 --coverage 0.10 --quiet --output "$tmp/visibility.yaml" > "$tmp/vis.txt"
+grep -q "p(v|l) = " "$tmp/vis.txt" || fail "rice-visibility output: $(cat "$tmp/vis.txt")"
+
+gst-launch-1.0 -q ricesimsrc num-buffers=30 seed=4 coverage=0.10 ! ricesegment ! ricesingles ! ricelength \
+  ! riceclassify ! ricebatch batch-grains=400 bias-correction=bayes visibility-model-file="$tmp/visibility.yaml" \
+    mass-model-file="$tmp/mass.yaml" report-location="$tmp/report.jsonl" ! fakesink
+grep -q '"bias_correction":"bayes"' "$tmp/report.jsonl" || fail "bayes not in the report"
+grep -q '"mass_model":"by-class"' "$tmp/report.jsonl" || fail "mass model file not used"
+
+"$tools/rice-plot" --batches "$tmp/b.png" --histogram "$tmp/h.png" "$tmp/report.jsonl" > /dev/null
+[ -s "$tmp/b.png" ] && [ -s "$tmp/h.png" ] || fail "plots not written"
+if "$tools/rice-plot" "$tmp/weighed.csv" 2> "$tmp/err"; then fail "rice-plot took a CSV"; fi
+echo "stats tools OK"
