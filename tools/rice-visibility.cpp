@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   long long frames = 400, min_bin = 20;
   std::string output, thumbnails;
   bool quiet = false;
+  std::string shape = "linear";
   rice_cli::Options cli("rice-visibility [OPTION...]",
                         "Estimates p(v|l), the probability that a kernel of length l is single and wholly in\n"
                         "view (thesis §4.4), as a line fitted to the visible share per length bin (eq. 4.11),\n"
@@ -90,11 +91,14 @@ int main(int argc, char** argv) {
       .real("bin-mm", "MM", &bin_mm, "length bin width of the fit")
       .integer("min-bin", "N", &min_bin, "leave out bins with fewer kernels")
       .real("min-probability", "P", &min_probability, "floor of p(v|l) where it is applied")
+      .text("shape", "linear|binned", &shape,
+            "linear: the thesis's line (eq. 4.11); binned: the bin shares interpolated, the line outside them")
       .flag("quiet", &quiet, "do not print the table of bins");
   bool stop = false;
   if (int rc = cli.parse(argc, argv, 1, nullptr, &stop); rc || stop) return rc;
   if (frames < 1) return cli.error("--frames must be >= 1");
   if (!(min_probability > 0 && min_probability <= 1)) return cli.error("--min-probability must be in (0, 1]");
+  if (shape != "linear" && shape != "binned") return cli.error("--shape must be linear or binned");
   try {
     std::vector<rice::VisibilitySample> samples;
     std::string source;
@@ -109,7 +113,9 @@ int main(int argc, char** argv) {
                     frames, p.coverage, p.broken_fraction, p.head_length_mm);
       source = buf;
     }
-    rice::VisibilityModel m = rice::fit_visibility_model(samples, bin_mm, static_cast<size_t>(min_bin));
+    rice::VisibilityModel m =
+        rice::fit_visibility_model(samples, bin_mm, static_cast<size_t>(min_bin),
+                                   shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear);
     m.min_probability = min_probability;
     m.coverage = thumbnails.empty() ? p.coverage : 0.0;
     m.source = source;

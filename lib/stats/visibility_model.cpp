@@ -14,12 +14,25 @@ constexpr int kVisibilityModelVersion = 1;
 }
 
 double VisibilityModel::p_visible(double length_mm) const {
-  const double p = intercept + slope * length_mm;
+  double p = intercept + slope * length_mm;
+  if (bin_mm > 0.0 && !bin_shares.empty()) {
+    const double x = (length_mm - first_bin_centre_mm) / bin_mm;  // position in bin-centre units
+    const long i = static_cast<long>(std::floor(x));
+    const long n = static_cast<long>(bin_shares.size());
+    auto share = [&](long k) { return k >= 0 && k < n ? bin_shares[static_cast<size_t>(k)] : NAN; };
+    const double a = share(i), b = share(i + 1), t = x - static_cast<double>(i);
+    if (std::isfinite(a) && std::isfinite(b))
+      p = a + (b - a) * t;
+    else if (std::isfinite(a) && t < 0.5)
+      p = a;
+    else if (std::isfinite(b) && t >= 0.5)
+      p = b;
+  }
   return std::clamp(p, min_probability, 1.0);
 }
 
 VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& samples, double bin_mm,
-                                     size_t min_bin_count) {
+                                     size_t min_bin_count, VisibilityShape shape) {
   if (!(bin_mm > 0.0)) throw std::invalid_argument("fit_visibility_model: bin width must be > 0 mm");
   std::map<long, std::pair<size_t, size_t>> bins;  // bin index -> (all, visible)
   double lo = INFINITY, hi = -INFINITY;
@@ -57,6 +70,17 @@ VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& sample
   m.fitted_min_mm = lo;
   m.fitted_max_mm = hi;
   m.kernels = kernels;
+  if (shape == VisibilityShape::binned) {
+    const long first = bins.begin()->first, last = bins.rbegin()->first;
+    m.bin_mm = bin_mm;
+    m.first_bin_centre_mm = (static_cast<double>(first) + 0.5) * bin_mm;
+    for (long i = first; i <= last; ++i) {
+      const auto it = bins.find(i);
+      m.bin_shares.push_back(it != bins.end() && it->second.first >= min_bin_count
+                                 ? static_cast<double>(it->second.second) / static_cast<double>(it->second.first)
+                                 : NAN);
+    }
+  }
   return m;
 }
 
@@ -84,6 +108,14 @@ VisibilityModel load_visibility_model(const std::string& path) {
   if (!root["coverage"].empty()) m.coverage = static_cast<double>(root["coverage"]);
   if (!root["kernels"].empty()) m.kernels = static_cast<size_t>(static_cast<double>(root["kernels"]));
   if (!root["source"].empty()) m.source = static_cast<std::string>(root["source"]);
+  if (!root["bin_mm"].empty()) {
+    m.bin_mm = static_cast<double>(root["bin_mm"]);
+    m.first_bin_centre_mm = static_cast<double>(root["first_bin_centre_mm"]);
+    for (const auto& v : root["bin_shares"]) {
+      const double share = static_cast<double>(v);
+      m.bin_shares.push_back(share < 0 ? NAN : share);  // -1 marks a bin without a share
+    }
+  }
   if (!std::isfinite(m.intercept) || !std::isfinite(m.slope) || !(m.min_probability > 0.0 && m.min_probability <= 1.0))
     throw std::runtime_error("visibility model file '" + path + "': intercept, slope must be finite and "
                              "min_probability in (0, 1]");
@@ -104,6 +136,11 @@ void save_visibility_model(const std::string& path, const VisibilityModel& m) {
   fs << "fitted_min_mm" << m.fitted_min_mm << "fitted_max_mm" << m.fitted_max_mm;
   fs << "min_probability" << m.min_probability << "coverage" << m.coverage;
   fs << "kernels" << static_cast<double>(m.kernels) << "source" << m.source;
+  if (m.bin_mm > 0.0 && !m.bin_shares.empty()) {
+    fs << "bin_mm" << m.bin_mm << "first_bin_centre_mm" << m.first_bin_centre_mm << "bin_shares" << "[";
+    for (double v : m.bin_shares) fs << (std::isfinite(v) ? v : -1.0);
+    fs << "]";
+  }
 }
 
 double miles_lantuejoul_probability(double box_w, double box_h, double frame_w, double frame_h) {

@@ -24,8 +24,17 @@ struct VisibilityModel {
   size_t kernels = 0;              // kernels the fit used
   std::string source;              // what the labelled data was
 
+  // Optional binned shape (a departure from the thesis's line, measured in
+  // docs/statistics.md): the visible share of each length bin, interpolated
+  // linearly between bin centres; the line is used outside the bins.
+  double bin_mm = 0.0;              // 0: no bins, the line only
+  double first_bin_centre_mm = 0.0;
+  std::vector<double> bin_shares;   // NaN for a bin with too few kernels (the line is used there)
+
   double p_visible(double length_mm) const;
 };
+
+enum class VisibilityShape { linear, binned };
 
 // One labelled kernel: its length and whether it was visible (single and complete).
 struct VisibilitySample {
@@ -39,7 +48,7 @@ struct VisibilitySample {
 // fewer than min_bin_count kernels are left out. Throws std::invalid_argument
 // if fewer than two bins remain or bin_mm <= 0.
 VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& samples, double bin_mm = 0.25,
-                                     size_t min_bin_count = 20);
+                                     size_t min_bin_count = 20, VisibilityShape shape = VisibilityShape::linear);
 
 // Model files (YAML, versioned). Throw std::runtime_error naming the file.
 VisibilityModel load_visibility_model(const std::string& path);

@@ -60,3 +60,22 @@ TEST(MilesLantuejoul, FractionOfPositionsInsideTheFrame) {
   // The thesis's square form (1 - l/w)^2 for a square box of side l.
   EXPECT_DOUBLE_EQ(miles_lantuejoul_probability(25, 25, 100, 100), (1 - 0.25) * (1 - 0.25));
 }
+
+TEST(VisibilityModel, BinnedShapeInterpolatesTheBinShares) {
+  // Two bins of 1 mm: [1, 2) all 40 visible, [2, 3) 10 of 40 visible.
+  std::vector<VisibilitySample> samples;
+  for (int i = 0; i < 40; ++i) samples.push_back({1.5, true});
+  for (int i = 0; i < 40; ++i) samples.push_back({2.5, i < 10});
+  const VisibilityModel m = fit_visibility_model(samples, 1.0, 20, VisibilityShape::binned);
+  EXPECT_DOUBLE_EQ(m.p_visible(1.5), 1.0);
+  EXPECT_DOUBLE_EQ(m.p_visible(2.5), 0.25);
+  EXPECT_DOUBLE_EQ(m.p_visible(2.0), 0.625);  // halfway between the centres
+  // Outside the bins, the line through the two shares (1.0 at 1.5, 0.25 at 2.5), clamped.
+  EXPECT_DOUBLE_EQ(m.p_visible(0.5), 1.0);
+  EXPECT_DOUBLE_EQ(m.p_visible(3.0), 0.05);  // the line gives -0.125 there
+  const std::string path = testing::TempDir() + "visibility_binned.yaml";
+  save_visibility_model(path, m);
+  const VisibilityModel back = load_visibility_model(path);
+  EXPECT_DOUBLE_EQ(back.p_visible(2.0), 0.625);
+  std::remove(path.c_str());
+}

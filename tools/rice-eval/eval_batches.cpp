@@ -71,7 +71,7 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
 }  // namespace
 
 int run_batches(int argc, char** argv) {
-  std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class";
+  std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class", shape = "linear";
   double coverage = 0.10, train_seed = 1000, mass_scatter = 0.08;
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
@@ -89,6 +89,7 @@ int run_batches(int argc, char** argv) {
       .integer("train-frames", "N", &train_frames, "frames of the p(v|l) training run")
       .real("train-seed", "S", &train_seed, "seed of the training run")
       .real("mass-scatter", "V", &mass_scatter, "relative scatter of true masses about the mass lines")
+      .text("visibility-shape", "linear|binned", &shape, "shape of the fitted p(v|l) (see rice-visibility --shape)")
       .text("mass-model", "both|by-class", &mass_model,
             "lines the measurement uses (true masses follow the by-class lines of Table 4.10)");
   bool stop = false;
@@ -104,8 +105,8 @@ int run_batches(int argc, char** argv) {
 
   try {
     std::printf("rice-eval batches: coverage %.3f, %lld kernels per batch, %lld batches per seed, seeds %s, "
-                "mass model %s\n",
-                coverage, batch_grains, batches, seed_list.c_str(), mass_model.c_str());
+                "mass model %s, p(v|l) %s\n",
+                coverage, batch_grains, batches, seed_list.c_str(), mass_model.c_str(), shape.c_str());
     for (double share : shares) {
       rice::sim::SimParams p;
       p.coverage = coverage;
@@ -120,7 +121,8 @@ int run_batches(int argc, char** argv) {
             if (k.centroid_px.x >= 0 && k.centroid_px.y >= 0 && k.centroid_px.x < p.width && k.centroid_px.y < p.height)
               training.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
       }
-      const rice::VisibilityModel visibility = rice::fit_visibility_model(training);
+      const rice::VisibilityModel visibility = rice::fit_visibility_model(
+          training, 0.25, 20, shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear);
 
       rice::BatchParams bp;
       bp.batch_grains = static_cast<uint64_t>(batch_grains);
