@@ -19,6 +19,7 @@ gst_check_dep = dependency('gstreamer-check-1.0', version : '>= 1.20', required 
 
 subdir('gst')
 subdir('tools')
+subdir('examples')
 if get_option('tests').allowed()
   subdir('tests')
 endif

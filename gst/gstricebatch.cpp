@@ -15,6 +15,13 @@
  * flushed as they are written: a killed pipeline loses at most the batch in
  * progress. Field names: docs/reports.md.
  *
+ * The files are written by a thread of ricebatch's own, so that a slow disk
+ * never holds up the streaming thread of a live camera; a batch's bus message
+ * is posted once its line is on disk, and the batch in progress at end of
+ * stream is written before EOS passes on. A write that fails (a full disk) is
+ * an element error naming the file. Every buffer leaves with the latest batch
+ * figures attached (RICE_BATCH_FIGURES_META_NAME, for riceoverlay).
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 -q ricesimsrc num-buffers=400 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout grains-location=grains.jsonl ! fakesink
@@ -22,11 +29,18 @@
  */
 #include "gstricebatch.h"
 
+#include <atomic>
 #include <cerrno>
+#include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "common/rice-report-structure.h"
 #include "common/rice-element.h"
@@ -74,14 +88,114 @@ static GType gst_rice_bias_correction_get_type(void) {
 
 constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
 
+// Writes the report files on a thread of its own, so that a slow or stalled
+// disk never holds up the streaming thread (a live camera would drop frames).
+// A job's lines are written and flushed before its bus message, if any, is
+// posted. The queue is bounded: a disk slower than the stream for long holds
+// the streaming thread back rather than losing lines.
+class ReportWriter {
+ public:
+  struct Job {
+    FILE* file = nullptr;
+    const char* what = "";      // "batch report line", ... for the error message
+    const char* location = "";  // the file's name, for the error message
+    std::vector<std::string> lines;
+    GstMessage* message = nullptr;  // posted after the lines are written
+  };
+
+  explicit ReportWriter(GstElement* element) : element_(element), thread_([this] { run(); }) {}
+  ~ReportWriter() {  // writes what is queued, then joins
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void push(Job job) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    space_.wait(lock, [this] { return jobs_.size() < kMaxJobs; });
+    jobs_.push_back(std::move(job));
+    wake_.notify_all();
+  }
+  // Waits until every job queued so far is written.
+  void drain() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+  }
+  bool failed() const { return failed_.load(); }
+
+ private:
+  static constexpr size_t kMaxJobs = 4096;  // about 3 minutes of frames at 20 fps
+  void run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+      if (jobs_.empty()) break;
+      Job job = std::move(jobs_.front());
+      jobs_.pop_front();
+      busy_ = true;
+      space_.notify_all();
+      lock.unlock();
+      write(job);
+      lock.lock();
+      busy_ = false;
+      if (jobs_.empty()) idle_.notify_all();
+    }
+    idle_.notify_all();
+  }
+  void write(Job& job) {
+    if (job.file && !failed_.load()) {
+      bool ok = true;
+      for (const std::string& line : job.lines)
+        ok = ok && std::fputs(line.c_str(), job.file) >= 0 && std::fputc('\n', job.file) != EOF;
+      ok = ok && std::fflush(job.file) == 0;
+      if (!ok) {
+        const int err = errno;
+        failed_ = true;
+        if (err == ENOSPC)
+          GST_ELEMENT_ERROR(element_, RESOURCE, NO_SPACE_LEFT,
+                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            (nullptr));
+        else
+          GST_ELEMENT_ERROR(element_, RESOURCE, WRITE,
+                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            (nullptr));
+      }
+    }
+    if (job.message) gst_element_post_message(element_, job.message);
+  }
+
+  GstElement* element_;
+  std::mutex mutex_;
+  std::condition_variable wake_, space_, idle_;
+  std::deque<Job> jobs_;
+  bool stopping_ = false;
+  bool busy_ = false;
+  std::atomic<bool> failed_{false};
+  std::thread thread_;  // last: starts once the members above exist
+};
+
+// The figures riceoverlay draws: those of the last closed batch.
+struct LatestFigures {
+  bool has_batch = false;
+  guint64 batch = 0, kernels = 0;
+  double broken_pct = NAN, ci95 = NAN;
+  bool partial = false;
+};
+
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
   FILE* report = nullptr;
   FILE* grains = nullptr;
   FILE* csv = nullptr;
+  std::string report_location, grains_location, csv_location;
   bool csv_header_written = false;
   guint64 frames_seen = 0;
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
+  LatestFigures latest;
+  guint64 kernels_in_progress = 0;
+  std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
 };
 
 struct _GstRiceBatch {
@@ -246,6 +360,9 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     st->csv = open_for_writing(self, csv_location, "csv-location");
     ok = st->csv != nullptr;
   }
+  st->report_location = report_location ? report_location : "";
+  st->grains_location = grains_location ? grains_location : "";
+  st->csv_location = csv_location ? csv_location : "";
   g_free(report_location);
   g_free(grains_location);
   g_free(csv_location);
@@ -254,27 +371,41 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     delete st;
     return FALSE;
   }
+  st->writer = std::make_unique<ReportWriter>(GST_ELEMENT(self));
   self->state = st;
   return TRUE;
 }
 
-static void write_line(GstRiceBatch* self, FILE* f, const std::string& line, const char* what) {
-  if (!f) return;
-  if (std::fputs(line.c_str(), f) < 0 || std::fputc('\n', f) == EOF || std::fflush(f) != 0)
-    GST_ELEMENT_WARNING(self, RESOURCE, WRITE, ("Could not write the %s line: %s", what, std::strerror(errno)),
-                        (nullptr));
+// Queues lines for the writer thread; message (may be NULL) is posted once they are written.
+static void write_lines(BatchState* st, FILE* f, const std::string& location, std::vector<std::string> lines,
+                        const char* what, GstMessage* message = nullptr) {
+  ReportWriter::Job job;
+  job.file = f;
+  job.what = what;
+  job.location = location.c_str();
+  job.lines = std::move(lines);
+  job.message = message;
+  st->writer->push(std::move(job));
 }
 
 static void emit_batch(GstRiceBatch* self, bool partial) {
   BatchState* st = self->state;
   const rice::BatchReport report = st->accumulator->close_batch(partial);
   const rice::ReportFields fields = rice::batch_report_fields(report);
-  write_line(self, st->report, rice::to_json_line(fields), "batch report");
-  if (st->csv && !st->csv_header_written) {
-    write_line(self, st->csv, rice::csv_header(fields), "CSV header");
+  st->latest.has_batch = true;
+  st->latest.batch = report.batch;
+  st->latest.kernels = report.measured;
+  st->latest.broken_pct = report.broken_pct_count;
+  st->latest.ci95 = report.measured > 0 ? report.interval.half_width : NAN;
+  st->latest.partial = partial;
+  st->kernels_in_progress = 0;
+  if (st->csv) {
+    std::vector<std::string> csv_lines;
+    if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
     st->csv_header_written = true;
+    csv_lines.push_back(rice::csv_row(fields));
+    write_lines(st, st->csv, st->csv_location, std::move(csv_lines), "CSV line");
   }
-  write_line(self, st->csv, rice::csv_row(fields), "CSV");
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
@@ -284,7 +415,9 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
                     (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
                     G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
                     nullptr);
-  gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
+  // The message goes out once the report line is on disk.
+  write_lines(st, st->report, st->report_location, {rice::to_json_line(fields)}, "batch report line",
+              gst_message_new_element(GST_OBJECT(self), s));
   GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
                   report.batch, report.measured, report.broken_pct_count);
 }
@@ -330,6 +463,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   st->accumulator->begin_frame(pts_ns, frame->width, frame->height);
 
   rice::FrameObjectCounts counts;
+  std::vector<std::string> object_lines;
   for (guint i = 0; i < frame->n_objects; ++i) {
     const RiceObject* o = &frame->objects[i];
     counts.objects++;
@@ -349,6 +483,9 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
       g.bbox_width_px = o->bbox_width;
       g.bbox_height_px = o->bbox_height;
       st->accumulator->add_grain(g);
+      // What the accumulator counts (it skips unclassified kernels and missing lengths).
+      if (g.grain_class != rice::GrainClass::unknown && std::isfinite(g.length_mm) && g.length_mm >= 0)
+        st->kernels_in_progress++;
     }
     if (st->grains) {
       rice::ObjectRecord r;
@@ -363,26 +500,38 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
       r.area_mm2 = o->area_mm2;
       r.grain_class = rice_object_class(o);
       r.p_broken = o->p_broken;
-      write_line(self, st->grains, rice::object_record_to_json(r), "object");
+      object_lines.push_back(rice::object_record_to_json(r));
     }
   }
   st->accumulator->add_counts(counts);
   if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));
+  if (st->grains) write_lines(st, st->grains, st->grains_location, std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
-  return GST_FLOW_OK;
+  if (GstStructure* figures = rice_buffer_add_batch_figures(buffer)) {
+    const LatestFigures& f = st->latest;
+    gst_structure_set(figures, "has-batch", G_TYPE_BOOLEAN, (gboolean)f.has_batch, "batch", G_TYPE_UINT64, f.batch,
+                      "kernels", G_TYPE_UINT64, f.kernels, "broken-pct", G_TYPE_DOUBLE, f.broken_pct,
+                      "broken-pct-ci95", G_TYPE_DOUBLE, f.ci95, "partial", G_TYPE_BOOLEAN, (gboolean)f.partial,
+                      "kernels-in-progress", G_TYPE_UINT64, st->kernels_in_progress, nullptr);
+  }
+  // A report file that could not be written stops the stream (the error is on the bus).
+  return st->writer->failed() ? GST_FLOW_ERROR : GST_FLOW_OK;
 }
 
 static gboolean gst_rice_batch_sink_event(GstBaseTransform* trans, GstEvent* event) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
-  if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state && !self->state->accumulator->empty())
-    emit_batch(self, true);
+  if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state) {
+    if (!self->state->accumulator->empty()) emit_batch(self, true);
+    self->state->writer->drain();  // every line on disk, every message posted, before EOS passes on
+  }
   return GST_BASE_TRANSFORM_CLASS(gst_rice_batch_parent_class)->sink_event(trans, event);
 }
 
 static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (self->state) {
+    self->state->writer.reset();  // writes what is still queued
     close_files(self->state);
     delete self->state;
     self->state = nullptr;

@@ -2,29 +2,111 @@
  * SECTION:element-riceclassify
  * @title: riceclassify
  *
- * Classifies each measured kernel as head or broken by the length rule of
- * thesis §4.1: broken when its length is below tau, where tau is
- * broken-threshold-mm if set, else three quarters of head-length-mm. The
- * posterior p_broken of the length rule is 1 or 0.
+ * Classifies each measured kernel as head or broken.
  *
- * ## Example launch line
+ * - method=length (default): the length rule of thesis §4.1, broken when its
+ *   length is below tau (broken-threshold-mm if set, else three quarters of
+ *   head-length-mm); p_broken is 1 or 0.
+ * - method=shape: the K-NN shape posterior of chapter 5 (CCDC, VEL, CH
+ *   features of the calibrated contour, one K-NN estimator per feature,
+ *   combined by eq. 2.37) from model-file; p_broken is the posterior of the
+ *   broken class and the kernel is broken when it exceeds 1/2.
+ * - method=cascade: as the thesis recommends (chapter 5, Fig. 5.1), kernels
+ *   further than margin-mm from tau go by length, the marginal ones by shape.
+ *
+ * Model files are written by rice-train (from labelled kernel thumbnails or a
+ * feature CSV). A missing, corrupt or wrong-version model is an element error
+ * when the element starts.
+ *
+ * ## Example launch lines
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify method=cascade model-file=shape.yml.gz margin-mm=0.5 ! ricebatch report-location=/dev/stdout ! fakesink
  * ]|
  */
 #include "gstriceclassify.h"
 
+#include <memory>
+#include <string>
+
+#include "classify/cascade_rule.h"
 #include "classify/length_rule.h"
+#include "classify/shape_model_file.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "shape/signature_start.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_classify_debug);
 #define GST_CAT_DEFAULT rice_classify_debug
 
-enum { PROP_0, PROP_HEAD_LENGTH_MM, PROP_BROKEN_THRESHOLD_MM };
+enum {
+  PROP_0,
+  PROP_HEAD_LENGTH_MM,
+  PROP_BROKEN_THRESHOLD_MM,
+  PROP_METHOD,
+  PROP_MODEL_FILE,
+  PROP_ESTIMATOR,
+  PROP_K,
+  PROP_MARGIN_MM
+};
+
+#define DEFAULT_METHOD rice::ClassifyMethod::length
+#define DEFAULT_ESTIMATOR rice::KnnEstimator::prop  // §5.2 Exp. 5.5: PROP did best on 6,000 kernels (Table 5.4)
+#define DEFAULT_K 0                                 // the model's own K
+
+#define GST_TYPE_RICE_CLASSIFY_METHOD (gst_rice_classify_method_get_type())
+#define GST_TYPE_RICE_KNN_ESTIMATOR (gst_rice_knn_estimator_get_type())
+
+/* Values are those of rice::ClassifyMethod. */
+static GType gst_rice_classify_method_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {(gint)rice::ClassifyMethod::length, "Length rule: broken below tau (thesis §4.1)", "length"},
+        {(gint)rice::ClassifyMethod::shape, "Shape posterior of the K-NN model (thesis chapter 5)", "shape"},
+        {(gint)rice::ClassifyMethod::cascade,
+         "Length outside tau +- margin-mm, shape within it (thesis chapter 5, Fig. 5.1)", "cascade"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceClassifyMethod", values));
+  }
+  return type;
+}
+
+/* Values are those of rice::KnnEstimator. */
+static GType gst_rice_knn_estimator_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {(gint)rice::KnnEstimator::prop, "PROP: neighbour proportions (eq. 2.38)", "prop"},
+        {(gint)rice::KnnEstimator::wprop, "WPROP: Atiya's weighted neighbours (eq. 2.39)", "wprop"},
+        {(gint)rice::KnnEstimator::votingsplit, "VOTINGSPLIT table (§5.1.1)", "votingsplit"},
+        {(gint)rice::KnnEstimator::rank, "RANK table (§5.1.2)", "rank"},
+        {(gint)rice::KnnEstimator::distance, "DISTANCE table (§5.1.3)", "distance"},
+        {(gint)rice::KnnEstimator::confmat, "CONFMAT confusion matrix (§5.1.4)", "confmat"},
+        {(gint)rice::KnnEstimator::distance_votingsplit, "DISTANCE+VOTINGSPLIT (§5.1.5)", "distance-votingsplit"},
+        {(gint)rice::KnnEstimator::rank_votingsplit, "RANK+VOTINGSPLIT (§5.1.5)", "rank-votingsplit"},
+        {(gint)rice::KnnEstimator::confmat_rank, "CONFMAT+RANK (§5.1.5)", "confmat-rank"},
+        {(gint)rice::KnnEstimator::confmat_rank_votingsplit, "CONFMAT+RANK+VOTINGSPLIT (§5.1.5)",
+         "confmat-rank-votingsplit"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceKnnEstimator", values));
+  }
+  return type;
+}
+
+struct RiceClassifySettings {
+  rice::CascadeParams cascade;
+  rice::ClassifyMethod method = DEFAULT_METHOD;
+  std::string model_file;
+  rice::KnnEstimator estimator = DEFAULT_ESTIMATOR;
+  int k = DEFAULT_K;
+};
 
 struct _GstRiceClassify {
   GstRiceStage parent;
-  rice::LengthRuleParams params;  // under GST_OBJECT_LOCK
+  RiceClassifySettings settings;                   // under GST_OBJECT_LOCK
+  std::shared_ptr<const rice::ShapeModel> model;  // loaded in start(), under GST_OBJECT_LOCK
 };
 
 G_DEFINE_TYPE(GstRiceClassify, gst_rice_classify, GST_TYPE_RICE_STAGE);
@@ -33,9 +115,15 @@ GST_ELEMENT_REGISTER_DEFINE(riceclassify, "riceclassify", GST_RANK_NONE, GST_TYP
 static void gst_rice_classify_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceClassify* self = GST_RICE_CLASSIFY(object);
   GST_OBJECT_LOCK(self);
+  RiceClassifySettings& s = self->settings;
   switch (prop_id) {
-    case PROP_HEAD_LENGTH_MM: self->params.head_length_mm = g_value_get_double(value); break;
-    case PROP_BROKEN_THRESHOLD_MM: self->params.broken_threshold_mm = g_value_get_double(value); break;
+    case PROP_HEAD_LENGTH_MM: s.cascade.length.head_length_mm = g_value_get_double(value); break;
+    case PROP_BROKEN_THRESHOLD_MM: s.cascade.length.broken_threshold_mm = g_value_get_double(value); break;
+    case PROP_METHOD: s.method = (rice::ClassifyMethod)g_value_get_enum(value); break;
+    case PROP_MODEL_FILE: s.model_file = g_value_get_string(value) ? g_value_get_string(value) : ""; break;
+    case PROP_ESTIMATOR: s.estimator = (rice::KnnEstimator)g_value_get_enum(value); break;
+    case PROP_K: s.k = (int)g_value_get_uint(value); break;
+    case PROP_MARGIN_MM: s.cascade.margin_mm = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -44,12 +132,70 @@ static void gst_rice_classify_set_property(GObject* object, guint prop_id, const
 static void gst_rice_classify_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceClassify* self = GST_RICE_CLASSIFY(object);
   GST_OBJECT_LOCK(self);
+  const RiceClassifySettings& s = self->settings;
   switch (prop_id) {
-    case PROP_HEAD_LENGTH_MM: g_value_set_double(value, self->params.head_length_mm); break;
-    case PROP_BROKEN_THRESHOLD_MM: g_value_set_double(value, self->params.broken_threshold_mm); break;
+    case PROP_HEAD_LENGTH_MM: g_value_set_double(value, s.cascade.length.head_length_mm); break;
+    case PROP_BROKEN_THRESHOLD_MM: g_value_set_double(value, s.cascade.length.broken_threshold_mm); break;
+    case PROP_METHOD: g_value_set_enum(value, (gint)s.method); break;
+    case PROP_MODEL_FILE: g_value_set_string(value, s.model_file.empty() ? nullptr : s.model_file.c_str()); break;
+    case PROP_ESTIMATOR: g_value_set_enum(value, (gint)s.estimator); break;
+    case PROP_K: g_value_set_uint(value, (guint)s.k); break;
+    case PROP_MARGIN_MM: g_value_set_double(value, s.cascade.margin_mm); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
+}
+
+/* Loads the model when the method needs one; an element error otherwise. */
+static gboolean gst_rice_classify_start(GstBaseTransform* trans) {
+  GstRiceClassify* self = GST_RICE_CLASSIFY(trans);
+  GST_OBJECT_LOCK(self);
+  const RiceClassifySettings s = self->settings;
+  self->model.reset();
+  GST_OBJECT_UNLOCK(self);
+  if (s.method == rice::ClassifyMethod::length) return TRUE;
+  if (s.model_file.empty()) {
+    GST_ELEMENT_ERROR(self, RESOURCE, NOT_FOUND,
+                      ("method=%s needs a shape model: set model-file (rice-train writes one)",
+                       s.method == rice::ClassifyMethod::shape ? "shape" : "cascade"),
+                      (nullptr));
+    return FALSE;
+  }
+  try {
+    auto model = std::make_shared<const rice::ShapeModel>(rice::load_shape_model(s.model_file));
+    const bool tabulated = s.estimator != rice::KnnEstimator::prop && s.estimator != rice::KnnEstimator::wprop;
+    if (tabulated && s.k != 0 && s.k != model->k())
+      throw std::runtime_error(std::string(rice::to_string(s.estimator)) + " was tabulated for K = " +
+                               std::to_string(model->k()) + " in '" + s.model_file + "'; set k=0 or k=" +
+                               std::to_string(model->k()) + ", or retrain with --k " + std::to_string(s.k));
+    if (s.k > 0 && static_cast<size_t>(s.k) > model->spaces.front().training().size())
+      throw std::runtime_error("k=" + std::to_string(s.k) + " exceeds the " +
+                               std::to_string(model->spaces.front().training().size()) + " training kernels of '" +
+                               s.model_file + "'");
+    GST_INFO_OBJECT(self, "loaded shape model '%s': %zu features, %zu training kernels, K = %d", s.model_file.c_str(),
+                    model->features.size(), model->spaces.front().training().size(), model->k());
+    GST_OBJECT_LOCK(self);
+    self->model = model;
+    GST_OBJECT_UNLOCK(self);
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, READ, ("Cannot use the shape model: %s", e.what()), (nullptr));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean gst_rice_classify_stop(GstBaseTransform* trans) {
+  GstRiceClassify* self = GST_RICE_CLASSIFY(trans);
+  GST_OBJECT_LOCK(self);
+  self->model.reset();
+  GST_OBJECT_UNLOCK(self);
+  return TRUE;
+}
+
+static RiceGrainClass to_rice_class(rice::GrainClass c) {
+  return c == rice::GrainClass::broken ? RICE_GRAIN_CLASS_BROKEN
+         : c == rice::GrainClass::head ? RICE_GRAIN_CLASS_HEAD
+                                       : RICE_GRAIN_CLASS_UNKNOWN;
 }
 
 static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* buffer) {
@@ -62,49 +208,116 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
     return GST_FLOW_ERROR;
   }
   GST_OBJECT_LOCK(self);
-  const rice::LengthRuleParams params = self->params;
+  const RiceClassifySettings s = self->settings;
+  const std::shared_ptr<const rice::ShapeModel> model = self->model;
   GST_OBJECT_UNLOCK(self);
-
-  for (guint i = 0; i < frame->n_objects; ++i) {
-    RiceObject* o = &frame->objects[i];
-    if (o->status != RICE_OBJECT_STATUS_SINGLE) continue;
-    const rice::GrainClass c = rice::classify_by_length(o->length_mm, params);
-    o->grain_class = c == rice::GrainClass::broken ? RICE_GRAIN_CLASS_BROKEN
-                     : c == rice::GrainClass::head ? RICE_GRAIN_CLASS_HEAD
-                                                   : RICE_GRAIN_CLASS_UNKNOWN;
-    // The length rule is certain of its own decision.
-    o->p_broken = c == rice::GrainClass::unknown ? o->p_broken : (c == rice::GrainClass::broken ? 1.0 : 0.0);
+  if (s.method != rice::ClassifyMethod::length && !model) {
+    GST_ELEMENT_ERROR(self, CORE, STATE_CHANGE, ("method changed to shape or cascade after start: no model loaded"),
+                      (nullptr));
+    return GST_FLOW_ERROR;
   }
-  frame->threshold_mm = params.threshold_mm();
+
+  try {
+    for (guint i = 0; i < frame->n_objects; ++i) {
+      RiceObject* o = &frame->objects[i];
+      if (o->status != RICE_OBJECT_STATUS_SINGLE) continue;
+      if (!rice::needs_shape(s.method, o->length_mm, s.cascade)) {
+        const rice::GrainClass c = rice::classify_by_length(o->length_mm, s.cascade.length);
+        o->grain_class = to_rice_class(c);
+        // The length rule is certain of its own decision.
+        o->p_broken = c == rice::GrainClass::unknown ? o->p_broken : (c == rice::GrainClass::broken ? 1.0 : 0.0);
+        continue;
+      }
+      if (o->contour_length == 0) continue;
+      const std::vector<cv::Point2d> contour_mm =
+          rice::contour_in_mm(rice_frame_object_contour(frame, o), frame->pixels_per_mm);
+      const rice::Posterior p = rice::shape_posterior(*model, contour_mm, s.estimator, s.k);
+      o->p_broken = p[static_cast<size_t>(model->broken_class)];
+      o->grain_class = to_rice_class(rice::classify_by_posterior(o->p_broken));
+      GST_TRACE_OBJECT(self, "object %u: %.3f mm, shape p_broken %.4f", o->id, o->length_mm, o->p_broken);
+    }
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, LIBRARY, FAILED, ("Shape classification failed: %s", e.what()), (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  frame->threshold_mm = s.cascade.length.threshold_mm();
   frame->stages |= RICE_STAGE_CLASSIFY;
   rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
+}
+
+static void gst_rice_classify_finalize(GObject* object) {
+  GstRiceClassify* self = GST_RICE_CLASSIFY(object);
+  self->settings.~RiceClassifySettings();
+  self->model.~shared_ptr();
+  G_OBJECT_CLASS(gst_rice_classify_parent_class)->finalize(object);
 }
 
 static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
   GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
   gobject_class->set_property = gst_rice_classify_set_property;
   gobject_class->get_property = gst_rice_classify_get_property;
-  const rice::LengthRuleParams d;
+  gobject_class->finalize = gst_rice_classify_finalize;
+  const rice::CascadeParams d;
   const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
+  const auto ready_flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
   g_object_class_install_property(
       gobject_class, PROP_HEAD_LENGTH_MM,
       g_param_spec_double("head-length-mm", "Head-kernel length (mm)",
                           "Mean length of a whole kernel of the variety; tau is three quarters of it "
                           "(thesis §4.1) unless broken-threshold-mm is set",
-                          0.1, 100.0, d.head_length_mm, flags));
+                          0.1, 100.0, d.length.head_length_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_BROKEN_THRESHOLD_MM,
       g_param_spec_double("broken-threshold-mm", "Broken threshold tau (mm)",
                           "Kernels shorter than this are broken; 0 means 0.75 x head-length-mm (thesis §4.1)", 0.0,
-                          100.0, d.broken_threshold_mm, flags));
+                          100.0, d.length.broken_threshold_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_METHOD,
+      g_param_spec_enum("method", "Classification method",
+                        "length: the §4.1 length rule; shape: the chapter 5 K-NN shape posterior (needs "
+                        "model-file); cascade: length for kernels further than margin-mm from tau, shape for the "
+                        "others (chapter 5, Fig. 5.1)",
+                        GST_TYPE_RICE_CLASSIFY_METHOD, (gint)DEFAULT_METHOD, ready_flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MODEL_FILE,
+      g_param_spec_string("model-file", "Shape model file",
+                          "Shape model written by rice-train (training kernels, labels, CCDC/VEL/CH feature "
+                          "definition, tabulated statistics of thesis §5.1); read at start by method=shape|cascade",
+                          nullptr, ready_flags));
+  g_object_class_install_property(
+      gobject_class, PROP_ESTIMATOR,
+      g_param_spec_enum("estimator", "K-NN posterior estimator",
+                        "Posterior estimator of each feature's K-NN system (thesis §2.6.3, §5.1); default PROP, the "
+                        "best on 6,000 Sona Masoori kernels (Exp. 5.5, Table 5.4)",
+                        GST_TYPE_RICE_KNN_ESTIMATOR, (gint)DEFAULT_ESTIMATOR, ready_flags));
+  g_object_class_install_property(
+      gobject_class, PROP_K,
+      g_param_spec_uint("k", "Neighbours K",
+                        "Nearest neighbours per query; 0 uses the model's K (the tabulated estimators only work "
+                        "with it; thesis Exp. 5.1 used K = 3)",
+                        0, 1000, DEFAULT_K, ready_flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MARGIN_MM,
+      g_param_spec_double("margin-mm", "Cascade margin (mm)",
+                          "method=cascade: kernels within this many mm of tau are classified by shape, the others "
+                          "by length. No thesis value; 0.5 mm is three times the largest mean length error of "
+                          "PARALLELPRINCIPALAXIS (Exp. 3.9)",
+                          0.0, 100.0, d.margin_mm, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel classification",
                                         "Filter/Analyzer/Video",
                                         "Classifies measured kernels as head or broken by the length rule (thesis "
-                                        "§4.1)",
+                                        "§4.1), a K-NN shape posterior (chapter 5) or a cascade of both",
                                         "rice-broken project");
+  GST_BASE_TRANSFORM_CLASS(klass)->start = gst_rice_classify_start;
+  GST_BASE_TRANSFORM_CLASS(klass)->stop = gst_rice_classify_stop;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_classify_process;
   GST_DEBUG_CATEGORY_INIT(rice_classify_debug, "riceclassify", 0, "rice kernel classification");
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_CLASSIFY_METHOD, (GstPluginAPIFlags)0);
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_KNN_ESTIMATOR, (GstPluginAPIFlags)0);
 }
 
-static void gst_rice_classify_init(GstRiceClassify* self) { new (&self->params) rice::LengthRuleParams(); }
+static void gst_rice_classify_init(GstRiceClassify* self) {
+  new (&self->settings) RiceClassifySettings();
+  new (&self->model) std::shared_ptr<const rice::ShapeModel>();
+}

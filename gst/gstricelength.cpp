@@ -2,18 +2,23 @@
  * SECTION:element-ricelength
  * @title: ricelength
  *
- * Measures each single kernel in millimetres: the PARALLELPRINCIPALAXIS length
- * of thesis §2.4 (eq. 2.21-2.22), the width along the minor axis, and the
- * area, using pixels-per-mm. Objects that are not single are left unmeasured.
+ * Measures each single kernel in millimetres: its length under one of the
+ * seven definitions of thesis §2.4 / §3.4 (property definition, default the
+ * PARALLELPRINCIPALAXIS length of eq. 2.21-2.22 that §3.4 recommends), the
+ * width along the minor axis, the area and the perimeter, using
+ * pixels-per-mm. Objects that are not single are left unmeasured (NaN).
+ * docs/length.md compares the definitions on simulated kernels.
  * Each measured kernel also becomes a GstVideoRegionOfInterestMeta of type
  * "rice-grain".
  *
  * ## Example launch line
  * |[
- * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength pixels-per-mm=12 ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength pixels-per-mm=12 definition=parallel-principal-axis ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
  * ]|
  */
 #include "gstricelength.h"
+
+#include <limits>
 
 #include "length/kernel_measure.h"
 #include "meta/rice-frame-meta-impl.h"
@@ -21,7 +26,35 @@
 GST_DEBUG_CATEGORY_STATIC(rice_length_debug);
 #define GST_CAT_DEFAULT rice_length_debug
 
-enum { PROP_0, PROP_PIXELS_PER_MM };
+enum { PROP_0, PROP_PIXELS_PER_MM, PROP_DEFINITION };
+
+#define GST_TYPE_RICE_LENGTH_DEFINITION (gst_rice_length_definition_get_type())
+
+/* The length definitions as a GEnum; values are those of rice::LengthDefinition. */
+static GType gst_rice_length_definition_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {(gint)rice::LengthDefinition::principal_axis,
+         "PRINCIPALAXIS: major axis of the ellipse of inertia (thesis §2.4)", "principal-axis"},
+        {(gint)rice::LengthDefinition::parallel_principal_axis,
+         "PARALLELPRINCIPALAXIS: boundary projected on the principal axis (thesis eq. 2.21-2.22)",
+         "parallel-principal-axis"},
+        {(gint)rice::LengthDefinition::longest_chord, "LONGESTCHORD: longest chord between boundary pixels",
+         "longest-chord"},
+        {(gint)rice::LengthDefinition::longest_centroid_chord,
+         "LONGESTCENTROIDCHORD: longest boundary chord through the centroid", "longest-centroid-chord"},
+        {(gint)rice::LengthDefinition::rotating_calipers, "ROTATINGCALIPERS: Feret diameter", "rotating-calipers"},
+        {(gint)rice::LengthDefinition::bounding_box, "BOUNDINGBOX: longer side of the axis-aligned box",
+         "bounding-box"},
+        {(gint)rice::LengthDefinition::minimum_bounding_box,
+         "MINIMUMBOUNDINGBOX: longer side of the minimum-area rectangle", "minimum-bounding-box"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceLengthDefinition", values));
+  }
+  return type;
+}
 
 struct _GstRiceLength {
   GstRiceStage parent;
@@ -36,6 +69,7 @@ static void gst_rice_length_set_property(GObject* object, guint prop_id, const G
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
     case PROP_PIXELS_PER_MM: self->params.pixels_per_mm = g_value_get_double(value); break;
+    case PROP_DEFINITION: self->params.definition = (rice::LengthDefinition)g_value_get_enum(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -46,6 +80,7 @@ static void gst_rice_length_get_property(GObject* object, guint prop_id, GValue*
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
     case PROP_PIXELS_PER_MM: g_value_set_double(value, self->params.pixels_per_mm); break;
+    case PROP_DEFINITION: g_value_set_enum(value, (gint)self->params.definition); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -67,16 +102,21 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {
       RiceObject* o = &frame->objects[i];
-      if (o->status != RICE_OBJECT_STATUS_SINGLE || o->contour_length == 0) continue;
+      if (o->status != RICE_OBJECT_STATUS_SINGLE || o->contour_length == 0) {
+        o->perimeter_mm = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
       const rice::KernelMeasure m = rice::measure_kernel(rice_frame_object_contour(frame, o), o->area_px, params);
       o->length_mm = m.length_mm;
       o->width_mm = m.width_mm;
       o->area_mm2 = m.area_mm2;
+      o->perimeter_mm = m.perimeter_mm;
       o->length_x0 = m.length_end0.x;
       o->length_y0 = m.length_end0.y;
       o->length_x1 = m.length_end1.x;
       o->length_y1 = m.length_end1.y;
-      GST_TRACE_OBJECT(self, "object %u: %.3f x %.3f mm", o->id, o->length_mm, o->width_mm);
+      GST_TRACE_OBJECT(self, "object %u: %.3f x %.3f mm (%s)", o->id, o->length_mm, o->width_mm,
+                       rice::to_string(params.definition));
     }
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Length measurement failed: %s", e.what()), (nullptr));
@@ -100,9 +140,18 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
                           "measures into millimetres (12 at the thesis's set-up: 99 px for 8.2 mm)",
                           0.01, 10000.0, d.pixels_per_mm,
                           (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
+  g_object_class_install_property(
+      gobject_class, PROP_DEFINITION,
+      g_param_spec_enum("definition", "Length definition",
+                        "Which of the seven length definitions of thesis §2.4 gives length-mm (pixels turned into "
+                        "mm); default PARALLELPRINCIPALAXIS, which thesis §3.4 recommends (Tables 3.10-3.12); "
+                        "docs/length.md compares them on simulated kernels",
+                        GST_TYPE_RICE_LENGTH_DEFINITION, (gint)d.definition,
+                        (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_LENGTH_DEFINITION, (GstPluginAPIFlags)0);
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel length", "Filter/Analyzer/Video",
-                                        "Measures length, width and area of single kernels in mm "
-                                        "(PARALLELPRINCIPALAXIS, thesis §2.4)",
+                                        "Measures length, width, area and perimeter of single kernels in mm "
+                                        "(seven length definitions, thesis §2.4)",
                                         "rice-broken project");
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_length_process;
   GST_DEBUG_CATEGORY_INIT(rice_length_debug, "ricelength", 0, "rice kernel length");

@@ -2,17 +2,21 @@
  * SECTION:element-ricesegment
  * @title: ricesegment
  *
- * Finds the objects of a monochrome frame of rice on a dark background:
- * SMOOTHHYBRIDHIST thresholding (thesis §3.3.1: Otsu per tile, the empty-tile
- * peak detector, a Gaussian over the tile thresholds, interpolated per pixel)
- * and the post filters of §3.3.2 (holes filled, 8-connected objects, dust,
- * clumps and edge-touching objects flagged). The objects and their contours
+ * Finds the objects of a monochrome frame of rice on a dark background: one
+ * of the nine contour-extraction methods of thesis §2.3 / §3.3 (`method`,
+ * default SMOOTHHYBRIDHIST, §3.3.1: Otsu per tile, the empty-tile peak
+ * detector, a Gaussian over the tile thresholds, interpolated per pixel; chosen
+ * by Experiments 3.6 and 3.7, see docs/segmentation.md) and the post filters of
+ * §3.3.2 (holes filled, 8-connected objects, dust, clumps and edge-touching
+ * objects flagged). Every method keeps the empty-frame guarantee: a frame whose
+ * tiles show no two-peak histogram (§3.3.1) yields no object. The objects and their contours
  * travel with the buffer in a RiceFrameMeta for the next stages. The pixels
  * pass through untouched.
  *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc num-buffers=10 ! ricesegment method=canny canny-sigma=1.5 ! fakesink
  * ]|
  */
 #include "gstricesegment.h"
@@ -23,18 +27,45 @@
 #include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "segment/post_filters.h"
-#include "segment/smooth_hybrid_hist.h"
+#include "segment/segmenter.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_segment_debug);
 #define GST_CAT_DEFAULT rice_segment_debug
 
 enum { PROP_0, PROP_TILES_X, PROP_TILES_Y, PROP_PEAK_ETA, PROP_SMOOTH_KERNEL, PROP_SMOOTH_SIGMA, PROP_DUST_AREA,
-       PROP_CLUMP_AREA };
+       PROP_CLUMP_AREA, PROP_METHOD, PROP_WINDOW, PROP_NIBLACK_K, PROP_SAUVOLA_K, PROP_SAUVOLA_RANGE, PROP_LOG_SIGMA,
+       PROP_LOG_THRESHOLD, PROP_CANNY_SIGMA, PROP_CANNY_LOW, PROP_CANNY_HIGH };
+
+#define GST_TYPE_RICE_SEGMENT_METHOD (gst_rice_segment_method_get_type())
+
+// The GEnum of the method property; values are rice::SegmentMethod's.
+static GType gst_rice_segment_method_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {(gint)rice::SegmentMethod::naive, "NAIVETHRESH: global threshold halfway between the class means", "naive"},
+        {(gint)rice::SegmentMethod::globalhist, "GLOBALHIST: Otsu's global threshold", "globalhist"},
+        {(gint)rice::SegmentMethod::minerror, "MINERRORTHRESH: Kittler-Illingworth minimum-error threshold",
+         "minerror"},
+        {(gint)rice::SegmentMethod::hybridhist, "HYBRIDHIST: Otsu per tile, empty tiles background (§3.3.1)",
+         "hybridhist"},
+        {(gint)rice::SegmentMethod::smoothhybridhist,
+         "SMOOTHHYBRIDHIST: Otsu per tile, Gaussian-smoothed and interpolated (§3.3.1)", "smoothhybridhist"},
+        {(gint)rice::SegmentMethod::localvar, "LOCALVAR: Niblack local threshold (eq. 2.17)", "localvar"},
+        {(gint)rice::SegmentMethod::localvarratio, "LOCALVARRATIO: Sauvola local threshold, integral images",
+         "localvarratio"},
+        {(gint)rice::SegmentMethod::log, "EDGELOG: Laplacian of Gaussian, edges filled", "log"},
+        {(gint)rice::SegmentMethod::canny, "EDGECANNY: Canny edges, closed and filled", "canny"},
+        {0, nullptr, nullptr}};
+    g_once_init_leave(&type, g_enum_register_static("GstRiceSegmentMethod", values));
+  }
+  return type;
+}
 
 struct _GstRiceSegment {
   GstRiceStage parent;
   // Settings, under GST_OBJECT_LOCK.
-  rice::SmoothHybridHistParams threshold_params;
+  rice::SegmentParams segment_params;
   rice::PostFilterParams filter_params;
   // Streaming state.
   guint64 frame_index;
@@ -48,21 +79,54 @@ static void gst_rice_segment_set_property(GObject* object, guint prop_id, const 
   GstRiceSegment* self = GST_RICE_SEGMENT(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_TILES_X: self->threshold_params.tiles_x = g_value_get_int(value); break;
-    case PROP_TILES_Y: self->threshold_params.tiles_y = g_value_get_int(value); break;
-    case PROP_PEAK_ETA: self->threshold_params.peak_eta = g_value_get_double(value) / 100.0; break;
+    case PROP_TILES_X: self->segment_params.tiles.tiles_x = g_value_get_int(value); break;
+    case PROP_TILES_Y: self->segment_params.tiles.tiles_y = g_value_get_int(value); break;
+    case PROP_PEAK_ETA: self->segment_params.tiles.peak_eta = g_value_get_double(value) / 100.0; break;
     case PROP_SMOOTH_KERNEL: {
       const int k = g_value_get_int(value);
       if (k % 2 == 0) {
         GST_OBJECT_UNLOCK(self);
         RICE_WARN_REFUSED(self, "smooth-kernel", "%d is even; the Gaussian needs an odd size (kept %d)", k,
-                          self->threshold_params.smooth_kernel);
+                          self->segment_params.tiles.smooth_kernel);
         return;
       }
-      self->threshold_params.smooth_kernel = k;
+      self->segment_params.tiles.smooth_kernel = k;
       break;
     }
-    case PROP_SMOOTH_SIGMA: self->threshold_params.smooth_sigma = g_value_get_double(value); break;
+    case PROP_SMOOTH_SIGMA: self->segment_params.tiles.smooth_sigma = g_value_get_double(value); break;
+    case PROP_METHOD: self->segment_params.method = (rice::SegmentMethod)g_value_get_enum(value); break;
+    case PROP_WINDOW: {
+      const int w = g_value_get_int(value);
+      if (w % 2 == 0) {
+        GST_OBJECT_UNLOCK(self);
+        RICE_WARN_REFUSED(self, "window", "%d is even; the window needs a centre pixel (kept %d)", w,
+                          self->segment_params.local.window_px);
+        return;
+      }
+      self->segment_params.local.window_px = w;
+      break;
+    }
+    case PROP_NIBLACK_K: self->segment_params.local.niblack_k = g_value_get_double(value); break;
+    case PROP_SAUVOLA_K: self->segment_params.local.sauvola_k = g_value_get_double(value); break;
+    case PROP_SAUVOLA_RANGE: self->segment_params.local.sauvola_range = g_value_get_double(value); break;
+    case PROP_LOG_SIGMA: self->segment_params.edge.log_sigma = g_value_get_double(value); break;
+    case PROP_LOG_THRESHOLD: self->segment_params.edge.log_threshold = g_value_get_double(value); break;
+    case PROP_CANNY_SIGMA: self->segment_params.edge.canny_sigma = g_value_get_double(value); break;
+    case PROP_CANNY_LOW:
+    case PROP_CANNY_HIGH: {
+      const double v = g_value_get_double(value);
+      const double low = prop_id == PROP_CANNY_LOW ? v : self->segment_params.edge.canny_low;
+      const double high = prop_id == PROP_CANNY_HIGH ? v : self->segment_params.edge.canny_high;
+      if (low > high) {
+        GST_OBJECT_UNLOCK(self);
+        RICE_WARN_REFUSED(self, prop_id == PROP_CANNY_LOW ? "canny-low" : "canny-high",
+                          "canny-low (%g) must not exceed canny-high (%g); kept the old value", low, high);
+        return;
+      }
+      self->segment_params.edge.canny_low = low;
+      self->segment_params.edge.canny_high = high;
+      break;
+    }
     case PROP_DUST_AREA: self->filter_params.dust_area_px = g_value_get_double(value); break;
     case PROP_CLUMP_AREA: self->filter_params.clump_area_px = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -74,11 +138,21 @@ static void gst_rice_segment_get_property(GObject* object, guint prop_id, GValue
   GstRiceSegment* self = GST_RICE_SEGMENT(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_TILES_X: g_value_set_int(value, self->threshold_params.tiles_x); break;
-    case PROP_TILES_Y: g_value_set_int(value, self->threshold_params.tiles_y); break;
-    case PROP_PEAK_ETA: g_value_set_double(value, self->threshold_params.peak_eta * 100.0); break;
-    case PROP_SMOOTH_KERNEL: g_value_set_int(value, self->threshold_params.smooth_kernel); break;
-    case PROP_SMOOTH_SIGMA: g_value_set_double(value, self->threshold_params.smooth_sigma); break;
+    case PROP_TILES_X: g_value_set_int(value, self->segment_params.tiles.tiles_x); break;
+    case PROP_TILES_Y: g_value_set_int(value, self->segment_params.tiles.tiles_y); break;
+    case PROP_PEAK_ETA: g_value_set_double(value, self->segment_params.tiles.peak_eta * 100.0); break;
+    case PROP_SMOOTH_KERNEL: g_value_set_int(value, self->segment_params.tiles.smooth_kernel); break;
+    case PROP_SMOOTH_SIGMA: g_value_set_double(value, self->segment_params.tiles.smooth_sigma); break;
+    case PROP_METHOD: g_value_set_enum(value, (gint)self->segment_params.method); break;
+    case PROP_WINDOW: g_value_set_int(value, self->segment_params.local.window_px); break;
+    case PROP_NIBLACK_K: g_value_set_double(value, self->segment_params.local.niblack_k); break;
+    case PROP_SAUVOLA_K: g_value_set_double(value, self->segment_params.local.sauvola_k); break;
+    case PROP_SAUVOLA_RANGE: g_value_set_double(value, self->segment_params.local.sauvola_range); break;
+    case PROP_LOG_SIGMA: g_value_set_double(value, self->segment_params.edge.log_sigma); break;
+    case PROP_LOG_THRESHOLD: g_value_set_double(value, self->segment_params.edge.log_threshold); break;
+    case PROP_CANNY_SIGMA: g_value_set_double(value, self->segment_params.edge.canny_sigma); break;
+    case PROP_CANNY_LOW: g_value_set_double(value, self->segment_params.edge.canny_low); break;
+    case PROP_CANNY_HIGH: g_value_set_double(value, self->segment_params.edge.canny_high); break;
     case PROP_DUST_AREA: g_value_set_double(value, self->filter_params.dust_area_px); break;
     case PROP_CLUMP_AREA: g_value_set_double(value, self->filter_params.clump_area_px); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -96,7 +170,7 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   GstRiceSegment* self = GST_RICE_SEGMENT(stage);
   GstVideoFilter* filter = GST_VIDEO_FILTER(stage);
   GST_OBJECT_LOCK(self);
-  const rice::SmoothHybridHistParams threshold_params = self->threshold_params;
+  const rice::SegmentParams segment_params = self->segment_params;
   const rice::PostFilterParams filter_params = self->filter_params;
   GST_OBJECT_UNLOCK(self);
 
@@ -111,7 +185,7 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
                      (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0));
   std::vector<rice::SegmentedObject> objects;
   try {
-    rice::segment_smooth_hybrid_hist(gray, threshold_params, self->binary);
+    rice::segment_frame(gray, segment_params, self->binary);
     objects = rice::extract_objects(self->binary, filter_params);
   } catch (const std::exception& e) {
     gst_video_frame_unmap(&frame);
@@ -120,7 +194,8 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   }
   gst_video_frame_unmap(&frame);
 
-  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %zu objects", self->frame_index, objects.size());
+  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %zu objects (%s)", self->frame_index, objects.size(),
+                 rice::thesis_name(segment_params.method));
   rice_buffer_set_frame(buffer, rice_frame_new(self->frame_index, width, height, objects));
   self->frame_index++;
   return GST_FLOW_OK;
@@ -136,7 +211,10 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   gobject_class->set_property = gst_rice_segment_set_property;
   gobject_class->get_property = gst_rice_segment_get_property;
   gobject_class->finalize = gst_rice_segment_finalize;
-  const rice::SmoothHybridHistParams t;
+  const rice::SegmentParams defaults;
+  const rice::SmoothHybridHistParams& t = defaults.tiles;
+  const rice::LocalThresholdParams& l = defaults.local;
+  const rice::EdgeParams& e = defaults.edge;
   const rice::PostFilterParams f;
   const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
   g_object_class_install_property(
@@ -151,7 +229,9 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
       gobject_class, PROP_PEAK_ETA,
       g_param_spec_double("peak-eta", "Peak threshold (%)",
                           "Minimum height of a histogram peak, in percent of a tile's pixels; a tile without two "
-                          "peaks is empty and borrows its neighbours' threshold (thesis §3.3.1: 0.2 %)",
+                          "peaks is empty (smoothhybridhist: borrows its neighbours' threshold; hybridhist: "
+                          "background), a frame without a two-peak tile yields no object, whatever the method "
+                          "(thesis §3.3.1: 0.2 %)",
                           0.0, 100.0, t.peak_eta * 100.0, flags));
   g_object_class_install_property(
       gobject_class, PROP_SMOOTH_KERNEL,
@@ -174,17 +254,79 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
                           "Objects with more pixels are clumps (thesis §3.3.2: 2500 px at 12 px/mm, over two kernels)",
                           0.0, 1e9, f.clump_area_px, flags));
 
+  g_object_class_install_property(
+      gobject_class, PROP_METHOD,
+      g_param_spec_enum("method", "Segmentation method",
+                        "Contour-extraction method of thesis §2.3 / §3.3; default smoothhybridhist, the thesis's best "
+                        "of the nine in Exp. 3.6 and 3.7 (Tables 3.7, 3.8), none better in ours "
+                        "(docs/segmentation.md)",
+                        GST_TYPE_RICE_SEGMENT_METHOD, (gint)defaults.method, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_WINDOW,
+      g_param_spec_int("window", "Local window (px)",
+                       "Side of the square window of localvar and localvarratio, odd, in pixels (thesis: no value; "
+                       "51 px, about two kernel widths at 12 px/mm)",
+                       1, 4095, l.window_px, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_NIBLACK_K,
+      g_param_spec_double("niblack-k", "Niblack k",
+                          "k of localvar, t = mu + k sigma on the negative image (thesis eq. 2.17: usually -0.2)",
+                          -10.0, 10.0, l.niblack_k, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SAUVOLA_K,
+      g_param_spec_double("sauvola-k", "Sauvola k",
+                          "k of localvarratio, t = mu (1 + k (sigma / R - 1)) on the negative image (thesis gives "
+                          "none; 0.5, Sauvola and Pietikainen's)",
+                          -10.0, 10.0, l.sauvola_k, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SAUVOLA_RANGE,
+      g_param_spec_double("sauvola-range", "Sauvola R (grey levels)",
+                          "Dynamic range R of the standard deviation for localvarratio, in grey levels (thesis eq. "
+                          "2.18: 128)",
+                          0.001, 1e6, l.sauvola_range, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_LOG_SIGMA,
+      g_param_spec_double("log-sigma", "LoG sigma (px)",
+                          "Standard deviation of the Gaussian of the log method, in pixels (thesis §2.3: tunable, "
+                          "no value; 2 px)",
+                          0.01, 100.0, e.log_sigma, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_LOG_THRESHOLD,
+      g_param_spec_double("log-threshold", "LoG threshold (grey levels/px^2)",
+                          "The log method's foreground is where the Laplacian of Gaussian is below minus this, in "
+                          "grey levels per px^2 (no thesis value; 0.25: a 4 grey-level step at sigma 2)",
+                          0.0, 1e6, e.log_threshold, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CANNY_SIGMA,
+      g_param_spec_double("canny-sigma", "Canny sigma (px)",
+                          "Standard deviation of the Gaussian before Canny, in pixels, 0 for none (thesis §2.3: "
+                          "tunable, no value; 1 px)",
+                          0.0, 100.0, e.canny_sigma, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CANNY_LOW,
+      g_param_spec_double("canny-low", "Canny low threshold",
+                          "Lower hysteresis threshold of canny on the L2 3x3 Sobel gradient magnitude (4x the step "
+                          "height at a sharp edge); at most canny-high (no thesis value; 50)",
+                          0.0, 1e6, e.canny_low, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_CANNY_HIGH,
+      g_param_spec_double("canny-high", "Canny high threshold",
+                          "Upper hysteresis threshold of canny on the L2 3x3 Sobel gradient magnitude; at least "
+                          "canny-low (no thesis value; 100, a 25 grey-level step)",
+                          0.0, 1e6, e.canny_high, flags));
+
   gst_element_class_set_static_metadata(element_class, "Rice segmentation", "Filter/Analyzer/Video",
-                                        "Finds rice kernels on a dark background (SMOOTHHYBRIDHIST and the "
-                                        "post filters of thesis §3.3)",
+                                        "Finds rice kernels on a dark background (nine contour-extraction "
+                                        "methods, default SMOOTHHYBRIDHIST, and the post filters of thesis §3.3)",
                                         "rice-broken project");
   trans_class->start = gst_rice_segment_start;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_segment_process;
   GST_DEBUG_CATEGORY_INIT(rice_segment_debug, "ricesegment", 0, "rice segmentation");
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_SEGMENT_METHOD, (GstPluginAPIFlags)0);
 }
 
 static void gst_rice_segment_init(GstRiceSegment* self) {
-  new (&self->threshold_params) rice::SmoothHybridHistParams();
+  new (&self->segment_params) rice::SegmentParams();
   new (&self->filter_params) rice::PostFilterParams();
   new (&self->binary) cv::Mat();
   self->frame_index = 0;

@@ -33,7 +33,7 @@ GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
 enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
   PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
-  PROP_MASS_SCATTER
+  PROP_MASS_SCATTER, PROP_TUMBLING
 };
 
 constexpr guint64 kDefaultSeed = 1;
@@ -83,6 +83,7 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
     case PROP_NOISE: p.noise = g_value_get_double(value); break;
     case PROP_HEAD_LENGTH_MM: p.head_length_mm = g_value_get_double(value); break;
     case PROP_MASS_SCATTER: self->mass_scatter = g_value_get_double(value); break;
+    case PROP_TUMBLING: p.tumbling_fraction = g_value_get_double(value); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -109,6 +110,7 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_NOISE: g_value_set_double(value, p.noise); break;
     case PROP_HEAD_LENGTH_MM: g_value_set_double(value, p.head_length_mm); break;
     case PROP_MASS_SCATTER: g_value_set_double(value, self->mass_scatter); break;
+    case PROP_TUMBLING: g_value_set_double(value, p.tumbling_fraction); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -224,7 +226,7 @@ static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim
                                          k.area_mm2, "mass-mg", G_TYPE_DOUBLE, mass, "broken", G_TYPE_BOOLEAN,
                                          (gboolean)k.broken, "status", G_TYPE_STRING, rice::sim::to_string(k.status),
                                          "x", G_TYPE_DOUBLE, k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y,
-                                         nullptr);
+                                         "tilt-deg", G_TYPE_DOUBLE, k.tilt_rad * 180.0 / G_PI, nullptr);
     g_value_take_boxed(&v, ks);
     gst_value_list_append_and_take_value(&kernels, &v);
   }
@@ -335,6 +337,13 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
                           "Relative standard deviation of the kernels' true masses about the mass lines of thesis "
                           "Table 4.10 (by class), reported in the truth",
                           0.0, 0.5, kDefaultMassScatter, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TUMBLING,
+      g_param_spec_double("tumbling", "Tumbling share",
+                          "Share of kernels (0 to 1) tilted out of the glass plane by a random tilt of 0 to 90 degrees "
+                          "and seen foreshortened by cos(tilt) along their length (thesis §4.3: 0.02 on the first "
+                          "prototype); the truth keeps the true length and reports tilt-deg. Default 0: all flat",
+                          0.0, 1.0, d.tumbling_fraction, flags));
   g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
       g_param_spec_boolean("is-live", "Is live", "Behave like a camera: produce frames in real time", FALSE,

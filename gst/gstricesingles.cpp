@@ -9,25 +9,44 @@
  * concave junction between two kernels) is "touching". Objects flagged by
  * ricesegment's post filters become "edge", "clump" or "dust".
  *
+ * With thumbnails-location=DIR, every object is also written as a small
+ * binary PNG into DIR/<status>/f<frame>_o<id>.png (thesis Exp. 4.8 and 5.4:
+ * labelled sets are built by sorting such thumbnails), so that a person can
+ * correct the labels by moving files between folders; rice-labels reads such
+ * a folder back.
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc num-buffers=20 ! ricesegment ! ricesingles thumbnails-location=/tmp/thumbs ! fakesink
  * ]|
  */
 #include "gstricesingles.h"
 
+#include <glib/gstdio.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <system_error>
+
 #include "common/rice-element.h"
+#include "io/thumbnail_folder.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "singles/lwc.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_singles_debug);
 #define GST_CAT_DEFAULT rice_singles_debug
 
-enum { PROP_0, PROP_MAX_LENGTH_MM, PROP_MAX_WIDTH_MM, PROP_CORNER_THRESHOLD, PROP_CORNER_WINDOW, PROP_PIXELS_PER_MM };
+enum {
+  PROP_0, PROP_MAX_LENGTH_MM, PROP_MAX_WIDTH_MM, PROP_CORNER_THRESHOLD, PROP_CORNER_WINDOW, PROP_PIXELS_PER_MM,
+  PROP_THUMBNAILS_LOCATION
+};
 
 struct _GstRiceSingles {
   GstRiceStage parent;
   rice::LwcParams params;  // under GST_OBJECT_LOCK
+  gchar* thumbnails_location;  // under GST_OBJECT_LOCK; NULL: no thumbnails
 };
 
 G_DEFINE_TYPE(GstRiceSingles, gst_rice_singles, GST_TYPE_RICE_STAGE);
@@ -52,6 +71,12 @@ static void gst_rice_singles_set_property(GObject* object, guint prop_id, const 
       break;
     }
     case PROP_PIXELS_PER_MM: self->params.pixels_per_mm = g_value_get_double(value); break;
+    case PROP_THUMBNAILS_LOCATION: {
+      g_free(self->thumbnails_location);
+      const gchar* location = g_value_get_string(value);
+      self->thumbnails_location = location && *location ? g_strdup(location) : nullptr;
+      break;
+    }
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -66,6 +91,7 @@ static void gst_rice_singles_get_property(GObject* object, guint prop_id, GValue
     case PROP_CORNER_THRESHOLD: g_value_set_double(value, self->params.corner_threshold * 100.0); break;
     case PROP_CORNER_WINDOW: g_value_set_int(value, self->params.corner_window); break;
     case PROP_PIXELS_PER_MM: g_value_set_double(value, self->params.pixels_per_mm); break;
+    case PROP_THUMBNAILS_LOCATION: g_value_set_string(value, self->thumbnails_location); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -77,6 +103,7 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
   if (!frame) return GST_FLOW_ERROR;
   GST_OBJECT_LOCK(self);
   const rice::LwcParams params = self->params;
+  const std::string thumbnails = self->thumbnails_location ? self->thumbnails_location : "";
   GST_OBJECT_UNLOCK(self);
 
   guint singles = 0;
@@ -97,10 +124,48 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Singles detection failed: %s", e.what()), (nullptr));
     return GST_FLOW_ERROR;
   }
+  if (!thumbnails.empty()) {
+    try {
+      for (guint i = 0; i < frame->n_objects; ++i) {
+        const RiceObject* o = &frame->objects[i];
+        if (o->contour_length == 0) continue;
+        rice::write_thumbnail(thumbnails, rice::to_string(rice_object_status(o)), frame->frame_index, o->id,
+                              rice::thumbnail_mask(rice_frame_object_contour(frame, o)));
+      }
+    } catch (const std::exception& e) {
+      GST_ELEMENT_ERROR(self, RESOURCE, WRITE, ("Could not write kernel thumbnails: %s", e.what()), (nullptr));
+      return GST_FLOW_ERROR;
+    }
+  }
   frame->stages |= RICE_STAGE_SINGLES;
   GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %u of %u objects single", frame->frame_index, singles,
                  frame->n_objects);
   return GST_FLOW_OK;
+}
+
+// The thumbnails folder must exist (or be creatable) and be writable before the first frame.
+static gboolean gst_rice_singles_start(GstBaseTransform* trans) {
+  GstRiceSingles* self = GST_RICE_SINGLES(trans);
+  GST_OBJECT_LOCK(self);
+  const std::string location = self->thumbnails_location ? self->thumbnails_location : "";
+  GST_OBJECT_UNLOCK(self);
+  if (location.empty()) return TRUE;
+  std::error_code ec;
+  std::filesystem::create_directories(location, ec);
+  if (ec || !std::filesystem::is_directory(location) || g_access(location.c_str(), W_OK) != 0) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
+                      ("Cannot write kernel thumbnails into '%s': %s", location.c_str(),
+                       ec ? ec.message().c_str() : "not a writable folder"),
+                      ("thumbnails-location must name a folder this process can create and write"));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static void gst_rice_singles_finalize(GObject* object) {
+  GstRiceSingles* self = GST_RICE_SINGLES(object);
+  g_free(self->thumbnails_location);
+  G_OBJECT_CLASS(gst_rice_singles_parent_class)->finalize(object);
 }
 
 static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
@@ -140,8 +205,20 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
                                         "Filter/Analyzer/Video",
                                         "Marks each object single, touching, edge, clump or dust (LWC, thesis §4.2)",
                                         "rice-broken project");
+  g_object_class_install_property(
+      gobject_class, PROP_THUMBNAILS_LOCATION,
+      g_param_spec_string("thumbnails-location", "Thumbnails folder",
+                          "Folder into which every object is written as a binary PNG, DIR/<status>/f<frame>_o<id>.png, "
+                          "for labelling by moving files (thesis Exp. 4.8, 5.4); created at start; default none",
+                          nullptr,
+                          (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
+  gobject_class->finalize = gst_rice_singles_finalize;
+  GST_BASE_TRANSFORM_CLASS(klass)->start = gst_rice_singles_start;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_singles_process;
   GST_DEBUG_CATEGORY_INIT(rice_singles_debug, "ricesingles", 0, "rice single-kernel detection");
 }
 
-static void gst_rice_singles_init(GstRiceSingles* self) { new (&self->params) rice::LwcParams(); }
+static void gst_rice_singles_init(GstRiceSingles* self) {
+  new (&self->params) rice::LwcParams();
+  self->thumbnails_location = nullptr;
+}

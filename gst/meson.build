@@ -13,6 +13,7 @@ rice_gst_sources = files(
   'gstriceclassify.cpp',
   'gstricebatch.cpp',
   'gstricesimsrc.cpp',
+  'gstriceoverlay.cpp',
 )
 
 rice_gst_inc = include_directories('.')
@@ -28,5 +29,13 @@ gstrice = shared_module('gstrice',
 
 # The per-frame record, readable by appliances with only this header.
 install_headers('meta/rice-frame-meta.h', subdir : 'gstreamer-1.0/gst/rice')
+# Its pkg-config file: cflags for <gst/rice/rice-frame-meta.h>, and where the plugin is.
+import('pkgconfig').generate(
+  name : 'gstreamer-rice-1.0',
+  filebase : 'gstreamer-rice-1.0',
+  description : 'Per-frame record of the rice GStreamer plugin (header only; the plugin registers the meta)',
+  subdirs : 'gstreamer-1.0',
+  requires : ['gstreamer-1.0'],
+  variables : ['pluginsdir=${libdir}/gstreamer-1.0'])
 
 rice_plugin_dir = meson.current_build_dir()

@@ -4,6 +4,7 @@
 #include "gstriceclassify.h"
 #include "gstricebatch.h"
 #include "gstricelength.h"
+#include "gstriceoverlay.h"
 #include "gstricesegment.h"
 #include "gstricesimsrc.h"
 #include "gstricesingles.h"
@@ -24,6 +25,7 @@ static gboolean plugin_init(GstPlugin* plugin) {
   ok |= GST_ELEMENT_REGISTER(riceclassify, plugin);
   ok |= GST_ELEMENT_REGISTER(ricebatch, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesimsrc, plugin);
+  ok |= GST_ELEMENT_REGISTER(riceoverlay, plugin);
   return ok;
 }
 

@@ -10,6 +10,9 @@ packages=(
   libopencv-dev
   libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # GigE Vision cameras: aravissrc is in libaravis-0.8-0 (the
+  # GStreamer plugin); pkg-config aravis-0.8 also needs libusb-1.0-0-dev.
+  libaravis-0.8-0 libaravis-dev libusb-1.0-0-dev
 )
 
 missing=()

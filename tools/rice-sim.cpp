@@ -71,6 +71,10 @@ std::vector<Option> make_options(Settings& s) {
        "kernel body grey level at full illumination, above the background"},
       {"rim-level", "N", Kind::integer, &p.rim_level,
        "grey level of the brighter kernel rim at full illumination"},
+      {"tumbling-fraction", "V", Kind::real, &p.tumbling_fraction,
+       "share of kernels tilted out of the glass plane (0 to 90 degrees) and seen foreshortened, in [0, 1] "
+       "(thesis §4.3: 0.02)"},
+      {"max-tilt-deg", "DEG", Kind::real, &p.max_tilt_deg, "largest tilt of a tumbling kernel, in [0, 90] degrees"},
       {"supersample", "N", Kind::integer, &p.supersample,
        "anti-aliasing factor: kernels are drawn at N x N subpixels per pixel, 1..16"},
       {"raw", "FILE", Kind::text, &s.raw_name,
@@ -110,7 +114,8 @@ void print_help(const std::vector<Option>& options) {
       "dark-field strobe (bright kernels on a dark background) as DIR/frame_%%05d.png,\n"
       "and their ground truth as JSON Lines, one line per kernel at least partly in\n"
       "view: frame, id, length_mm (Feret), width_mm, area_mm2, broken, status\n"
-      "(single, touching or edge), x and y (centroid, pixels), angle_rad.\n\n"
+      "(single, touching or edge), x and y (centroid, pixels), angle_rad, tilt_rad\n"
+      "(tumbling, 0 when flat; the lengths are those of the kernel lying flat).\n\n"
       "Options (--name VALUE or --name=VALUE):\n");
   for (const auto& o : options) {
     std::string left = std::string("  --") + o.name;
@@ -217,9 +222,9 @@ void write_truth_line(std::FILE* out, uint64_t frame, const rice::sim::KernelTru
   std::fprintf(out,
                "{\"frame\":%" PRIu64
                ",\"id\":%d,\"length_mm\":%.6g,\"width_mm\":%.6g,\"area_mm2\":%.6g,"
-               "\"broken\":%s,\"status\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"angle_rad\":%.6g}\n",
+               "\"broken\":%s,\"status\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"angle_rad\":%.6g,\"tilt_rad\":%.6g}\n",
                frame, k.id, k.length_mm, k.width_mm, k.area_mm2, k.broken ? "true" : "false",
-               rice::sim::to_string(k.status), k.centroid_px.x, k.centroid_px.y, k.angle_rad);
+               rice::sim::to_string(k.status), k.centroid_px.x, k.centroid_px.y, k.angle_rad, k.tilt_rad);
 }
 
 // "--coverage: " for a library message naming SimParams.coverage.

@@ -26,7 +26,7 @@ G_BEGIN_DECLS
 #define RICE_FRAME_META_API_NAME "RiceFrameMetaAPI"
 #define RICE_FRAME_META_IMPL_NAME "RiceFrameMeta"
 /* Bumped whenever RiceFrame or RiceObject change layout. */
-#define RICE_FRAME_VERSION 1
+#define RICE_FRAME_VERSION 2
 
 /* Status of an object after singles detection (thesis §4.2, §3.3.2). */
 typedef enum {
@@ -67,6 +67,8 @@ typedef struct {
   gdouble length_x0, length_y0, length_x1, length_y1; /* measured length line, pixels */
   guint32 contour_offset;   /* first point of the outer contour in RiceFrame.contour_xy */
   guint32 contour_length;   /* number of contour points */
+  gdouble perimeter_mm;     /* outline length, set by ricelength (NaN for the objects it does not
+                               measure; 0 before it ran). Since RICE_FRAME_VERSION 2. */
 } RiceObject;
 
 typedef struct {
@@ -81,6 +83,7 @@ typedef struct {
   RiceObject *objects;
   guint n_points;
   gint32 *contour_xy;       /* n_points (x, y) pairs, 8-connected outer contours */
+  gdouble head_length_mm;   /* whole-kernel length riceclassify used (tau's reference), 0 before it ran */
 } RiceFrame;
 
 typedef struct {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "length_measure.h"
+#include "perimeter.h"
 #include "principal_axis.h"
 
 namespace rice {
@@ -13,11 +15,19 @@ KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMe
   if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");
   const AxisMeasure axis = parallel_principal_axis(contour);
   KernelMeasure m;
-  m.length_mm = axis.length / params.pixels_per_mm;
+  if (params.definition == LengthDefinition::parallel_principal_axis) {
+    m.length_mm = axis.length / params.pixels_per_mm;
+    m.length_end0 = axis.length_end0;
+    m.length_end1 = axis.length_end1;
+  } else {
+    const LengthMeasure length = measure_length(contour, params.definition);
+    m.length_mm = length.length / params.pixels_per_mm;
+    m.length_end0 = length.end0;
+    m.length_end1 = length.end1;
+  }
   m.width_mm = axis.width / params.pixels_per_mm;
   m.area_mm2 = area_px / (params.pixels_per_mm * params.pixels_per_mm);
-  m.length_end0 = axis.length_end0;
-  m.length_end1 = axis.length_end1;
+  m.perimeter_mm = perimeter_px(contour) / params.pixels_per_mm;
   return m;
 }
 

@@ -173,6 +173,11 @@ AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_m
   // Ellipse of inertia (§2.4): the major axis is the eigenvector of the
   // covariance with the larger eigenvalue.
   measure.angle_rad = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
+  const double half_sum = 0.5 * (moments.mu20 + moments.mu02);
+  const double half_difference = 0.5 * (moments.mu20 - moments.mu02);
+  const double lambda_max = half_sum + std::hypot(half_difference, moments.mu11);
+  constexpr double kUnitSquareVariance = 1.0 / 12.0;
+  measure.inertia_length = 4.0 * std::sqrt(lambda_max / moments.count + kUnitSquareVariance);
   const double cos_phi = std::cos(measure.angle_rad);
   const double sin_phi = std::sin(measure.angle_rad);
 

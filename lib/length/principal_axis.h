@@ -15,6 +15,12 @@ struct AxisMeasure {
   cv::Point2d centroid;    // centre of the region (ellipse of inertia)
   cv::Point2d length_end0; // ends of the length line through the centroid,
   cv::Point2d length_end1; // along the principal axis
+  // PRINCIPALAXIS (§2.4, Fig. 2.5.1): the major-axis length of the ellipse of
+  // inertia, 4 sqrt(lambda_max), lambda_max the larger eigenvalue of the
+  // covariance of the pixel squares (that of the pixel centres plus 1/12, a
+  // unit square's variance). Exactly 2a for an ellipse of semi-axis a in the
+  // continuum; 2 L / sqrt(3) for a thin L-long bar.
+  double inertia_length = 0.0;
 };
 
 // Principal axis from the second central moments of the region bounded by the

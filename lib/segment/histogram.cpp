@@ -1,5 +1,6 @@
 #include "histogram.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -98,7 +99,16 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
 
   const bool found_left = peaks.left_bin >= 0;
   const bool found_right = peaks.right_bin >= 0;
-  if (found_left && found_right && peaks.left_bin != peaks.right_bin) {
+  // Two distinct maxima are two peaks only with a valley between them (see the
+  // header): the bumpy top of one broad background peak is not two classes.
+  bool valley = false;
+  if (found_left && found_right && peaks.left_bin < peaks.right_bin) {
+    const double lower_peak = std::min(smoothed[peaks.left_bin], smoothed[peaks.right_bin]);
+    for (int i = peaks.left_bin + 1; i < peaks.right_bin && !valley; ++i) {
+      valley = smoothed[i] <= kPeakValleyFraction * lower_peak;
+    }
+  }
+  if (valley) {
     peaks.count = 2;
   } else if (found_left || found_right) {
     peaks.count = 1;

@@ -16,6 +16,9 @@ using Histogram256 = std::array<uint32_t, 256>;
 // the threshold sits halfway across the gap.
 int otsu_threshold(const Histogram256& histogram);
 
+// The valley between two peaks must dip to this share of the lower peak.
+constexpr double kPeakValleyFraction = 0.5;
+
 // Result of the empty-image peak detector of §3.3.1.
 struct HistogramPeaks {
   int count = 0;        // 0, 1 or 2
@@ -43,6 +46,16 @@ struct HistogramPeaks {
 // bin 1. So a background clipped at 0 or kernels saturated at 255 still make
 // a peak, a constant or saturated image has one peak and an exactly flat
 // histogram none. A frame with two peaks has them at left_bin < right_bin.
+// Valley (a departure from the thesis): the two maxima found by the scans
+// count as two peaks only if the smoothed histogram between them dips to at
+// most kPeakValleyFraction of the lower one. The scans alone stop at the first
+// local maximum from each side, and the top of one broad background peak (a
+// plate with dust: grey levels 10 to 40 in a tile, a few per cent of bin noise
+// on each bin) has many: the thesis's test then calls an empty dusty tile
+// non-empty, Otsu splits its dust texture, and the low threshold spreads to
+// the neighbouring tiles (measured in docs/segmentation.md). A kernel and its
+// background are separated by a valley of a few edge pixels per bin.
+// Otherwise count is 1 and left_bin, right_bin are still reported.
 // Throws std::invalid_argument unless 0 <= eta < 1.
 HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta);
 

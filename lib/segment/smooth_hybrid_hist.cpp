@@ -104,10 +104,6 @@ AxisInterpolation axis_interpolation(int length, int tiles) {
 
 }  // namespace
 
-int tile_edge(int length, int tiles, int index) {
-  return static_cast<int>(static_cast<int64_t>(index) * length / tiles);
-}
-
 cv::Size tile_grid_size(cv::Size frame, const SmoothHybridHistParams& params) {
   validate(params);
   return cv::Size(std::min(params.tiles_x, std::max(frame.width, 1)),
@@ -119,47 +115,8 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   const cv::Size grid = tile_grid_size(gray.size(), params);
   const int tiles_x = grid.width;
   const int tiles_y = grid.height;
-  const int tile_count = tiles_x * tiles_y;
 
-  // One pass over the frame, row by row through row pointers (gray may be a
-  // strided view). Four interleaved partial histograms per tile break the
-  // store-to-load dependency when neighbouring pixels share a grey level
-  // (flat dark background), which otherwise dominates the cost. The partials
-  // cover one row of tiles (32 KB for 8 tiles, cache-resident) and are merged
-  // when the row of tiles is done.
-  constexpr int kPartials = 4;
-  std::vector<uint32_t> partial(static_cast<size_t>(tiles_x) * kPartials * 256);
-  std::vector<Histogram256> histograms(tile_count);
-  std::vector<int> col_start(tiles_x + 1);
-  for (int t = 0; t <= tiles_x; ++t) col_start[t] = tile_edge(gray.cols, tiles_x, t);
-  for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
-    std::fill(partial.begin(), partial.end(), 0u);
-    const int y0 = tile_edge(gray.rows, tiles_y, tile_row);
-    const int y1 = tile_edge(gray.rows, tiles_y, tile_row + 1);
-    for (int y = y0; y < y1; ++y) {
-      const uint8_t* row = gray.ptr<uint8_t>(y);
-      for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
-        uint32_t* h0 = &partial[static_cast<size_t>(tile_col) * kPartials * 256];
-        uint32_t* h1 = h0 + 256;
-        uint32_t* h2 = h0 + 512;
-        uint32_t* h3 = h0 + 768;
-        int x = col_start[tile_col];
-        const int x1 = col_start[tile_col + 1];
-        for (; x + 4 <= x1; x += 4) {
-          ++h0[row[x]];
-          ++h1[row[x + 1]];
-          ++h2[row[x + 2]];
-          ++h3[row[x + 3]];
-        }
-        for (; x < x1; ++x) ++h0[row[x]];
-      }
-    }
-    for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
-      const uint32_t* h = &partial[static_cast<size_t>(tile_col) * kPartials * 256];
-      Histogram256& histogram = histograms[tile_row * tiles_x + tile_col];
-      for (int i = 0; i < 256; ++i) histogram[i] = h[i] + h[i + 256] + h[i + 512] + h[i + 768];
-    }
-  }
+  const std::vector<Histogram256> histograms = compute_tile_histograms(gray, grid);
 
   TileThresholds thresholds;
   thresholds.otsu.create(tiles_y, tiles_x, CV_32F);
@@ -281,14 +238,18 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
     for (const LinearPiece& piece : pieces) {
       const double base = column_threshold[piece.lower];
       const double slope = (column_threshold[piece.lower + 1] - base) * piece.inv_span;
-      int32_t value = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
+      const int32_t first = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
       const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
       // Bounds in locals: the byte stores below may alias any memory, which
-      // would otherwise force re-reading them and stop vectorisation.
+      // would otherwise force re-reading them and stop vectorisation. The value
+      // is first + k * step rather than a running sum: inside the piece it stays
+      // within the grid's [0, 255] range, whereas one more step after the last
+      // pixel may exceed 2^31 (steep pieces of tiny tiles; found by the fuzz test).
+      const int begin = piece.begin;
       const int end = piece.end;
-      for (int x = piece.begin; x < end; ++x) {
+      for (int x = begin; x < end; ++x) {
+        const int32_t value = first + (x - begin) * step;
         threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
-        value += step;
       }
     }
     const uint8_t* in = gray.ptr<uint8_t>(y);

@@ -26,6 +26,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "tile_histograms.h"  // tile_edge
+
 namespace rice {
 
 struct SmoothHybridHistParams {
@@ -44,10 +46,6 @@ struct TileThresholds {
   cv::Mat smoothed;      // CV_32F tiles_y x tiles_x; after the Gaussian (all NaN when !any_foreground)
   bool any_foreground = false;  // false: the frame is empty and yields no object
 };
-
-// First pixel of tile `index` (0..tiles) along an axis of `length` pixels cut
-// into `tiles` near-equal tiles: floor(index * length / tiles).
-int tile_edge(int length, int tiles, int index);
 
 // The tile grid used for a frame: (min(tiles_x, width), min(tiles_y, height)).
 // Throws std::invalid_argument for invalid parameters.

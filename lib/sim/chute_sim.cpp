@@ -364,6 +364,8 @@ void validate(const SimParams& p) {
           "SimParams.kernel_level must be > background_level and <= 255");
   require(p.rim_level >= 0 && p.rim_level <= 255, "SimParams.rim_level must be in [0, 255]");
   require(p.supersample >= 1 && p.supersample <= 16, "SimParams.supersample must be in [1, 16]");
+  require(finite_in(p.tumbling_fraction, 0.0, 1.0), "SimParams.tumbling_fraction must be in [0, 1]");
+  require(finite_in(p.max_tilt_deg, 0.0, 90.0), "SimParams.max_tilt_deg must be in [0, 90] degrees");
 }
 
 ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
@@ -494,14 +496,25 @@ SimFrame ChuteSimulator::next_frame() {
       outline = head_outline(length, width, shape);
     }
 
+    // §4.3: a tumbling kernel is seen foreshortened along its axis (x of the outline).
+    double tilt = 0.0;
+    if (p.tumbling_fraction > 0.0 && uniform01(rng_) < p.tumbling_fraction) {
+      tilt = uniform(rng_, 0.0, p.max_tilt_deg * kPi / 180.0);
+    }
+    const double foreshortening = std::cos(tilt);
+
     RenderedKernel kernel;
     kernel.polygon_px.reserve(outline.size());
+    std::vector<cv::Point2d> flat_polygon_px;  // as if lying flat: the truth's measures
+    flat_polygon_px.reserve(outline.size());
     const double ca = std::cos(angle);
     const double sa = std::sin(angle);
     for (const auto& v : outline) {
       const double x = (mirror_x ? -v.x : v.x) * ppm;
       const double y = (mirror_y ? -v.y : v.y) * ppm;
-      kernel.polygon_px.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
+      flat_polygon_px.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
+      const double seen_x = x * foreshortening;
+      kernel.polygon_px.emplace_back(cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y);
     }
     kernel.roi = pixel_bounds(kernel.polygon_px, 1);
     kernel.in_frame = kernel.roi & frame;
@@ -518,12 +531,13 @@ SimFrame ChuteSimulator::next_frame() {
     truth.id = next_kernel_id_++;
     // Measured on the placed polygon, so that length and angle come from the
     // same caliper; a rotation and a scale change them by rounding only.
-    const FeretMeasure feret_px = feret_measure(kernel.polygon_px);
+    const FeretMeasure feret_px = feret_measure(flat_polygon_px);
     truth.length_mm = feret_px.length / ppm;
     truth.width_mm = feret_px.width / ppm;
     truth.area_mm2 = polygon_area(outline);
     truth.broken = broken;
     truth.centroid_px = polygon_centroid(kernel.polygon_px);
+    truth.tilt_rad = tilt;
     truth.angle_rad = std::fmod(feret_px.angle_rad + 2.0 * kPi, kPi);
     if (truth.angle_rad >= kPi) truth.angle_rad = 0.0;  // rounding of fmod just below pi
 

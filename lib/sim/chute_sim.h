@@ -30,6 +30,12 @@ struct SimParams {
   int rim_level = 235;                 // brighter rim grey level at full illumination
   int supersample = 4;                 // anti-aliasing: rendered at this factor and area-averaged
   bool render_truth_mask = false;      // also produce the truth foreground mask
+  // §4.3 tumbling: this share of kernels is tilted out of the glass plane by
+  // a tilt uniform in [0, max_tilt_deg] and seen foreshortened along its
+  // length by cos(tilt) (the thesis's first prototype: 2 %). 0: every kernel
+  // lies flat (and the random sequence is that of a simulator without tumbling).
+  double tumbling_fraction = 0.0;
+  double max_tilt_deg = 90.0;
 };
 
 enum class TruthStatus { single, touching, edge };
@@ -45,6 +51,9 @@ struct KernelTruth {
   cv::Point2d centroid_px;    // centroid of the outline in image pixels
   double angle_rad = 0.0;     // orientation of the length axis
                               // (image coordinates, from +x towards +y, in [0, pi))
+  double tilt_rad = 0.0;      // tumbling (§4.3): tilt out of the glass plane, 0 = flat. The outline seen is
+                              // foreshortened by cos(tilt) along the kernel's axis; length_mm, width_mm,
+                              // area_mm2 and angle_rad stay those of the kernel lying flat.
 };
 
 struct SimFrame {

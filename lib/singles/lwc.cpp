@@ -1,5 +1,6 @@
 #include "lwc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -87,6 +88,7 @@ LwcResult detect_single(ContourView contour, const LwcParams& params) {
     }
     // covered / window_area > corner_threshold, in integers.
     if (covered > corner_limit) ++result.corner_count;
+    result.max_corner_coverage = std::max(result.max_corner_coverage, covered / window_area);
   }
 
   result.single = !result.too_long && !result.too_wide && result.corner_count == 0;

@@ -18,6 +18,8 @@ struct LwcResult {
   double length_px = 0.0;     // rough PARALLELPRINCIPALAXIS length
   double width_px = 0.0;
   int corner_count = 0;       // perimeter pixels whose window coverage exceeded the threshold
+  double max_corner_coverage = 0.0;  // largest window coverage over the perimeter pixels, in [0, 1]: the object
+                                     // has a corner at any threshold below it (parameter sweeps, Exp. 4.3)
   bool too_long = false;
   bool too_wide = false;
 };

@@ -4,4 +4,10 @@ if benchmark_dep.found()
   bench_chain = executable('bench_chain', 'bench_chain.cpp',
     dependencies : [rice_dep, opencv_dep, benchmark_dep, threads_dep])
   benchmark('bench_chain', bench_chain, timeout : 600)
+  bench_segment = executable('bench_segment', 'bench_segment.cpp',
+    dependencies : [rice_dep, opencv_dep, benchmark_dep, threads_dep])
+  benchmark('bench_segment', bench_segment, timeout : 600)
+  bench_knn = executable('bench_knn', 'bench_knn.cpp',
+    dependencies : [rice_dep, opencv_dep, benchmark_dep, threads_dep])
+  benchmark('bench_knn', bench_knn, timeout : 600)
 endif

@@ -45,3 +45,18 @@ test_camera_exe = executable('test_camera', 'test_camera.cpp',
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_camera', test_camera_exe, env : camera_env, suite : 'e2e', timeout : 300, is_parallel : false,
   depends : [gstrice, rice_fake_camera_exe])
+
+# Recording: the pipeline scripts against this build, decoded back with uridecodebin.
+recording_env = environment()
+recording_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+recording_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
+recording_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'recording.registry')
+recording_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
+recording_env.set('RICE_BUILD', meson.project_build_root())
+recording_env.set('RICE_SOURCE_ROOT', meson.project_source_root())
+test_recording_exe = executable('test_recording', 'test_recording.cpp',
+  include_directories : [rice_gst_inc, include_directories('../gst')],
+  link_with : gst_test_support,
+  dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_recording', test_recording_exe, env : recording_env, suite : 'e2e', timeout : 300,
+  depends : [gstrice])

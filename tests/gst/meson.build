@@ -6,7 +6,9 @@ gst_tests = [
   'test_riceclassify',
   'test_ricebatch',
   'test_ricesimsrc',
+  'test_ricesimsrc_tumbling',
   'test_rice_frame_meta',
+  'test_riceoverlay',
 ]
 
 gtest_nomain_dep = dependency('gtest', main : false)

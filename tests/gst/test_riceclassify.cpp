@@ -44,3 +44,167 @@ TEST(RiceClassify, NeedsRicelengthUpstream) {
       "riceclassify ! fakesink");
   EXPECT_NE(r.error.find("ricelength"), std::string::npos) << r.error;
 }
+
+// ---------------------------------------------------------------------------
+// method=shape and method=cascade (thesis chapter 5) with a model that
+// rice-train writes from thumbnails drawn here: whole kernels are ellipses,
+// broken ones ellipses cut straight across (sharp corners).
+#include <glib/gstdio.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+
+// Filled kernel mask: an ellipse of full length len_px, width 24 px, cut to
+// keep_px of its length (keep_px >= len_px: whole), rotated by angle_deg.
+void draw_kernel(cv::Mat& img, cv::Point2d centre, double len_px, double keep_px, double angle_deg, int value) {
+  cv::Mat k = cv::Mat::zeros(140, 140, CV_8UC1);
+  cv::ellipse(k, cv::RotatedRect({70, 70}, {static_cast<float>(len_px), 24.f}, 0.f), 255, cv::FILLED);
+  if (keep_px < len_px) k.colRange(static_cast<int>(70 - len_px / 2 + keep_px), 140).setTo(0);
+  const cv::Mat rot = cv::getRotationMatrix2D({70, 70}, angle_deg, 1.0);
+  cv::warpAffine(k, k, rot, k.size(), cv::INTER_NEAREST);
+  // Centre the kept part on centre.
+  const cv::Moments m = cv::moments(k, true);
+  const cv::Point shift(static_cast<int>(std::lround(centre.x - m.m10 / m.m00)),
+                        static_cast<int>(std::lround(centre.y - m.m01 / m.m00)));
+  for (int y = 0; y < k.rows; ++y)
+    for (int x = 0; x < k.cols; ++x)
+      if (k.at<uint8_t>(y, x)) {
+        const int ix = x + shift.x, iy = y + shift.y;
+        if (ix >= 0 && iy >= 0 && ix < img.cols && iy < img.rows) img.at<uint8_t>(iy, ix) = static_cast<uint8_t>(value);
+      }
+}
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    gchar* p = g_dir_make_tmp("rice-classify-XXXXXX", nullptr);
+    path = p;
+    g_free(p);
+  }
+  ~TempDir() { std::system(("rm -rf '" + path + "'").c_str()); }
+};
+
+std::string rice_train() { return std::string(g_getenv("RICE_EXPECTED_PLUGIN_DIR")) + "/../tools/rice-train"; }
+
+// 30 whole and 30 broken thumbnails of lengths around tau and above, then
+// rice-train on them; returns the model path.
+std::string train_model(const TempDir& dir) {
+  for (const char* label : {"broken", "head"}) g_mkdir_with_parents((dir.path + "/thumbs/" + label).c_str(), 0755);
+  for (int i = 0; i < 60; ++i) {
+    const bool broken = i % 2 == 0;
+    cv::Mat mask = cv::Mat::zeros(120, 120, CV_8UC1);
+    const double len = broken ? 90 + (i % 5) * 4 : 56 + (i % 7) * 4;  // whole: 4.7-6.7 mm
+    const double keep = broken ? 52 + (i % 6) * 3 : len;              // broken: 4.3-5.6 mm
+    draw_kernel(mask, {60, 60}, len, keep, 13.0 * i, 255);
+    char name[64];
+    std::snprintf(name, sizeof name, "/thumbs/%s/f%06d_o%04d.png", broken ? "broken" : "head", i, 0);
+    cv::imwrite(dir.path + name, mask);
+  }
+  const std::string model = dir.path + "/model.yml";
+  const std::string cmd = rice_train() + " --thumbnails " + dir.path + "/thumbs --pixels-per-mm 12 --output " + model +
+                          " 2> " + dir.path + "/train.log";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return model;
+}
+
+// A 5.2 mm piece cut from a long kernel (length rule: head, shape: broken) at
+// x = 100, a whole 5.2 mm kernel (head either way) at x = 300, and a whole
+// 6.6 mm kernel at x = 500.
+cv::Mat marginal_frame() {
+  cv::Mat img(200, 600, CV_8UC1, cv::Scalar(15));
+  draw_kernel(img, {100, 100}, 100, 62.4, 20, 200);
+  draw_kernel(img, {300, 100}, 62.4, 62.4, -35, 200);
+  draw_kernel(img, {500, 100}, 79.2, 79.2, 75, 200);
+  return img;
+}
+
+}  // namespace
+
+TEST(RiceClassifyShape, ShapeCatchesTheCutKernelThatLengthCallsHead) {
+  TempDir dir;
+  const std::string model = train_model(dir);
+  const cv::Mat img = marginal_frame();
+  GstBuffer* by_length = run_chain("ricesegment ! ricesingles ! ricelength ! riceclassify", img);
+  ASSERT_NE(object_at_x(frame_of(by_length), 100), nullptr);
+  EXPECT_GT(object_at_x(frame_of(by_length), 100)->length_mm, 4.95);
+  EXPECT_EQ(object_at_x(frame_of(by_length), 100)->grain_class, RICE_GRAIN_CLASS_HEAD);
+  gst_buffer_unref(by_length);
+
+  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength ! riceclassify method=shape model-file=" + model, img);
+  const RiceFrame* f = frame_of(out);
+  const RiceObject* cut = object_at_x(f, 100);
+  const RiceObject* whole = object_at_x(f, 300);
+  ASSERT_NE(cut, nullptr);
+  ASSERT_NE(whole, nullptr);
+  EXPECT_EQ(cut->grain_class, RICE_GRAIN_CLASS_BROKEN);
+  EXPECT_GT(cut->p_broken, 0.5);
+  EXPECT_LT(cut->p_broken, 1.0);  // a posterior, never certain (Omega)
+  EXPECT_EQ(whole->grain_class, RICE_GRAIN_CLASS_HEAD);
+  EXPECT_LT(whole->p_broken, 0.5);
+  EXPECT_GT(whole->p_broken, 0.0);
+  gst_buffer_unref(out);
+}
+
+TEST(RiceClassifyShape, CascadeUsesLengthOutsideTheMargin) {
+  TempDir dir;
+  const std::string model = train_model(dir);
+  GstBuffer* out = run_chain(
+      "ricesegment ! ricesingles ! ricelength ! riceclassify method=cascade margin-mm=0.5 estimator=rank-votingsplit "
+      "model-file=" + model,
+      marginal_frame());
+  const RiceFrame* f = frame_of(out);
+  // 5.2 mm is within 0.5 mm of tau = 4.95: shape decides; 6.6 mm is not: length, p_broken exactly 0.
+  EXPECT_EQ(object_at_x(f, 100)->grain_class, RICE_GRAIN_CLASS_BROKEN);
+  EXPECT_GT(object_at_x(f, 100)->p_broken, 0.5);
+  EXPECT_EQ(object_at_x(f, 500)->grain_class, RICE_GRAIN_CLASS_HEAD);
+  EXPECT_EQ(object_at_x(f, 500)->p_broken, 0.0);
+  gst_buffer_unref(out);
+}
+
+namespace {
+std::string start_error(const std::string& classify) {
+  return run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesegment ! "
+                      "ricesingles ! ricelength ! " + classify + " ! fakesink")
+      .error;
+}
+}  // namespace
+
+TEST(RiceClassifyShape, ModelProblemsAreErrorsAtStartNamingTheFile) {
+  EXPECT_NE(start_error("riceclassify method=shape").find("model-file"), std::string::npos);
+  const std::string missing = start_error("riceclassify method=cascade model-file=/nonexistent/shape.yml");
+  EXPECT_NE(missing.find("/nonexistent/shape.yml"), std::string::npos) << missing;
+  TempDir dir;
+  const std::string bad = dir.path + "/v9.yml";
+  std::ofstream(bad) << "%YAML:1.0\n---\nformat: \"rice-shape-model\"\nversion: 9\n";
+  const std::string wrong = start_error("riceclassify method=shape model-file=" + bad);
+  EXPECT_NE(wrong.find("version 9"), std::string::npos) << wrong;
+  EXPECT_NE(wrong.find(bad), std::string::npos) << wrong;
+  const std::string corrupt = dir.path + "/corrupt.yml";
+  std::ofstream(corrupt) << "\x01\x02 not yaml [";
+  EXPECT_NE(start_error("riceclassify method=shape model-file=" + corrupt).find(corrupt), std::string::npos);
+  // The length rule needs no model.
+  EXPECT_EQ(start_error("riceclassify model-file=/nonexistent/shape.yml"), "");
+}
+
+TEST(RiceClassifyShape, PropertiesAreRegisteredEnums) {
+  GstElement* e = gst_element_factory_make("riceclassify", nullptr);
+  ASSERT_NE(e, nullptr);
+  GParamSpec* method = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "method");
+  ASSERT_NE(method, nullptr);
+  EXPECT_TRUE(G_IS_PARAM_SPEC_ENUM(method));
+  gint m = -1;
+  g_object_get(e, "method", &m, nullptr);
+  EXPECT_EQ(m, 0);  // length by default
+  gst_util_set_object_arg(G_OBJECT(e), "estimator", "confmat-rank-votingsplit");
+  gchar* k = nullptr;
+  guint kk = 99;
+  g_object_get(e, "k", &kk, nullptr);
+  EXPECT_EQ(kk, 0u);
+  g_free(k);
+  gst_object_unref(e);
+}

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -65,4 +67,66 @@ TEST(RiceLength, NeedsRicesinglesUpstream) {
   RunResult r = run_pipeline(
       "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesegment ! ricelength ! fakesink");
   EXPECT_NE(r.error.find("ricesingles"), std::string::npos) << r.error;
+}
+
+namespace {
+// A dark frame with one bright 72 x 24 pixel rectangle: 6 x 2 mm at 12 px/mm.
+cv::Mat rectangle_frame() {
+  cv::Mat img(200, 300, CV_8UC1, cv::Scalar(15));
+  cv::rectangle(img, cv::Rect(100, 80, 72, 24), cv::Scalar(200), cv::FILLED);
+  return img;
+}
+
+double measured_length(const std::string& length_properties) {
+  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength " + length_properties, rectangle_frame());
+  const RiceFrame* f = frame_of(out);
+  EXPECT_EQ(f->n_objects, 1u);
+  const double length = f->n_objects ? f->objects[0].length_mm : NAN;
+  gst_buffer_unref(out);
+  return length;
+}
+}  // namespace
+
+TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToParallelPrincipalAxis) {
+  GstElement* e = gst_element_factory_make("ricelength", nullptr);
+  ASSERT_NE(e, nullptr);
+  GParamSpec* spec = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "definition");
+  ASSERT_NE(spec, nullptr);
+  ASSERT_TRUE(G_IS_PARAM_SPEC_ENUM(spec));
+  GEnumClass* enum_class = G_PARAM_SPEC_ENUM(spec)->enum_class;
+  EXPECT_EQ(enum_class->n_values, 7u);
+  const GEnumValue* def = g_enum_get_value(enum_class, G_PARAM_SPEC_ENUM(spec)->default_value);
+  ASSERT_NE(def, nullptr);
+  EXPECT_STREQ(def->value_nick, "parallel-principal-axis");
+  for (const char* nick : {"principal-axis", "longest-chord", "longest-centroid-chord", "rotating-calipers",
+                           "bounding-box", "minimum-bounding-box"})
+    EXPECT_NE(g_enum_get_value_by_nick(enum_class, nick), nullptr) << nick;
+  gst_object_unref(e);
+}
+
+TEST(RiceLength, DefinitionChoosesTheLength) {
+  // The union of the pixel squares is a 72 x 24 rectangle: 6 mm along its
+  // axis and its box, sqrt(72^2 + 24^2) / 12 mm across the Feret diagonal.
+  EXPECT_NEAR(measured_length(""), 6.0, 1e-9);
+  EXPECT_NEAR(measured_length("definition=bounding-box"), 6.0, 1e-9);
+  EXPECT_NEAR(measured_length("definition=rotating-calipers"), std::hypot(72.0, 24.0) / 12.0, 1e-5);
+  EXPECT_NEAR(measured_length("definition=principal-axis"), 2.0 * 6.0 / std::sqrt(3.0), 1e-9);
+}
+
+TEST(RiceLength, PerimeterOfSinglesNaNForOthers) {
+  // 2 (71 + 23) axial steps, 4 turns, plus pi (lib/length/perimeter.h), over 12 px/mm.
+  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", rectangle_frame());
+  EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, (0.980 * 188 - 0.091 * 4 + M_PI) / 12.0, 1e-9);
+  gst_buffer_unref(out);
+  out = run_chain("ricesegment ! ricesingles max-width-mm=1 ! ricelength", rectangle_frame());
+  EXPECT_EQ(frame_of(out)->objects[0].status, RICE_OBJECT_STATUS_TOUCHING);
+  EXPECT_TRUE(std::isnan(frame_of(out)->objects[0].perimeter_mm));
+  gst_buffer_unref(out);
+}
+
+TEST(RiceLength, UnknownDefinitionIsRefused) {
+  RunResult r = run_pipeline(
+      "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesegment ! ricesingles ! "
+      "ricelength definition=feret ! fakesink");
+  EXPECT_NE(r.error, "");
 }

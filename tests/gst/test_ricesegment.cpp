@@ -175,3 +175,83 @@ TEST(RiceSegment, RefusesNonsenseProperties) {
   EXPECT_EQ(k, 7);
   gst_object_unref(e);
 }
+
+// Every method of the method property (thesis §2.3 / §3.3) on the same frames.
+class RiceSegmentMethod : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RiceSegmentMethod, FindsEachDrawnKernel) {
+  const std::string desc = std::string("ricesegment method=") + GetParam();
+  Harness t(desc.c_str(), 640, 480);
+  GstBuffer* out = t.run(draw_ellipses(640, 480, kFiveKernels));
+  const RiceFrame* f = frame_of(out);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->n_objects, kFiveKernels.size()) << GetParam();
+  for (const Ellipse& e : kFiveKernels) {
+    bool found = false;
+    for (guint i = 0; i < f->n_objects; ++i) {
+      const RiceObject& o = f->objects[i];
+      // Edge methods fill up to a pixel outside the drawn edge: within 2 px of the centre, area within 25 %.
+      const double analytic = M_PI / 4 * e.axes.width * e.axes.height;
+      if (std::hypot(o.centroid_x - e.centre.x, o.centroid_y - e.centre.y) < 2.0 &&
+          std::fabs(o.area_px - analytic) < 0.25 * analytic)
+        found = true;
+    }
+    EXPECT_TRUE(found) << GetParam() << ": no object at " << e.centre;
+  }
+  gst_buffer_unref(out);
+}
+
+TEST_P(RiceSegmentMethod, EmptyFrameYieldsNoObject) {
+  const std::string desc = std::string("ricesegment method=") + GetParam();
+  cv::Mat noise(480, 640, CV_8UC1);
+  cv::randn(noise, 15, 3);
+  for (const cv::Mat& frame : {noise, cv::Mat(480, 640, CV_8UC1, cv::Scalar(15)),
+                               cv::Mat(480, 640, CV_8UC1, cv::Scalar(255))}) {
+    Harness t(desc.c_str(), 640, 480);
+    GstBuffer* out = t.run(frame);
+    EXPECT_EQ(frame_of(out)->n_objects, 0u) << GetParam();
+    gst_buffer_unref(out);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, RiceSegmentMethod,
+                         ::testing::Values("naive", "globalhist", "minerror", "hybridhist", "smoothhybridhist",
+                                           "localvar", "localvarratio", "log", "canny"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
+
+TEST(RiceSegment, MethodIsAnEnumDefaultingToSmoothHybridHist) {
+  GstElement* e = gst_element_factory_make("ricesegment", nullptr);
+  ASSERT_NE(e, nullptr);
+  GParamSpec* spec = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "method");
+  ASSERT_NE(spec, nullptr);
+  ASSERT_TRUE(G_IS_PARAM_SPEC_ENUM(spec));
+  GEnumClass* enum_class = G_PARAM_SPEC_ENUM(spec)->enum_class;
+  EXPECT_EQ(enum_class->n_values, 9u);
+  GEnumValue* def = g_enum_get_value(enum_class, G_PARAM_SPEC_ENUM(spec)->default_value);
+  ASSERT_NE(def, nullptr);
+  EXPECT_STREQ(def->value_nick, "smoothhybridhist");
+  gst_util_set_object_arg(G_OBJECT(e), "method", "canny");
+  gint m = -1;
+  g_object_get(e, "method", &m, nullptr);
+  EXPECT_STREQ(g_enum_get_value(enum_class, m)->value_nick, "canny");
+  gst_object_unref(e);
+}
+
+TEST(RiceSegment, RefusesAnEvenWindowAndCannyLowAboveHigh) {
+  GstElement* e = gst_element_factory_make("ricesegment", nullptr);
+  ASSERT_NE(e, nullptr);
+  g_object_set(e, "window", 50, nullptr);
+  gint w = 0;
+  g_object_get(e, "window", &w, nullptr);
+  EXPECT_EQ(w, 51);
+  g_object_set(e, "canny-low", 150.0, nullptr);  // above canny-high = 100: refused
+  gdouble low = 0;
+  g_object_get(e, "canny-low", &low, nullptr);
+  EXPECT_EQ(low, 50.0);
+  gst_object_unref(e);
+}
+
+TEST(RiceSegment, AnUnknownMethodFailsToParse) {
+  RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8 ! ricesegment method=otsu ! fakesink");
+  EXPECT_NE(r.error, "");
+}

@@ -61,3 +61,58 @@ TEST(RiceSingles, NeedsRicesegmentUpstream) {
   RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesingles ! fakesink");
   EXPECT_NE(r.error.find("ricesegment"), std::string::npos) << r.error;
 }
+
+#include <glib/gstdio.h>
+
+#include <filesystem>
+
+namespace {
+struct ThumbDir {
+  std::string path;
+  ThumbDir() {
+    gchar* p = g_dir_make_tmp("rice-thumbs-XXXXXX", nullptr);
+    path = p;
+    g_free(p);
+  }
+  ~ThumbDir() { std::filesystem::remove_all(path); }
+};
+}  // namespace
+
+TEST(RiceSinglesThumbnails, OnePngPerObjectInItsStatusFolder) {
+  ThumbDir dir;
+  const cv::Mat img = draw_ellipses(400, 300,
+                                    {{{100, 100}, {79, 24}, 20},                            // single
+                                     {{250, 200}, {79, 24}, 0}, {{250, 222}, {79, 24}, 0},  // touching pair
+                                     {{10, 150}, {79, 24}, 0}});                            // cut by the edge
+  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir.path, img);
+  const RiceFrame* f = frame_of(out);
+  ASSERT_EQ(f->n_objects, 3u);
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (guint i = 0; i < f->n_objects; ++i) {
+    const RiceObject& o = f->objects[i];
+    const char* label = o.status == RICE_OBJECT_STATUS_SINGLE     ? "single"
+                        : o.status == RICE_OBJECT_STATUS_TOUCHING ? "touching"
+                                                                  : "edge";
+    char name[64];
+    std::snprintf(name, sizeof name, "f%06llu_o%04u.png", (unsigned long long)f->frame_index, o.id);
+    EXPECT_TRUE(fs::exists(fs::path(dir.path) / label / name)) << label << "/" << name;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 3);
+  EXPECT_TRUE(fs::is_directory(fs::path(dir.path) / "single"));
+  EXPECT_TRUE(fs::is_directory(fs::path(dir.path) / "touching"));
+  EXPECT_TRUE(fs::is_directory(fs::path(dir.path) / "edge"));
+  gst_buffer_unref(out);
+}
+
+TEST(RiceSinglesThumbnails, UnwritableFolderIsAnErrorAtStartNamingThePath) {
+  ThumbDir dir;
+  const std::string file = dir.path + "/plain-file";
+  g_file_set_contents(file.c_str(), "x", 1, nullptr);
+  const std::string location = file + "/thumbs";
+  RunResult r = run_pipeline(
+      "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesegment ! "
+      "ricesingles thumbnails-location=" + location + " ! fakesink");
+  EXPECT_NE(r.error.find(location), std::string::npos) << r.error;
+}

@@ -417,3 +417,73 @@ TEST(ChuteSimulator, IlluminationFallsOffTowardsTheCorners) {
 }
 
 }  // namespace
+
+TEST(ChuteSimulatorTumbling, NoTumblingByDefaultAndTheSameFramesAsBefore) {
+  SimParams with_zero;
+  with_zero.tumbling_fraction = 0.0;
+  EXPECT_EQ(SimParams{}.tumbling_fraction, 0.0);
+  ChuteSimulator a(SimParams{}, 5), b(with_zero, 5);
+  for (int f = 0; f < 2; ++f) {
+    const SimFrame fa = a.next_frame(), fb = b.next_frame();
+    EXPECT_EQ(cv::countNonZero(fa.image != fb.image), 0);
+    for (const auto& k : fa.kernels) EXPECT_EQ(k.tilt_rad, 0.0);
+  }
+}
+
+TEST(ChuteSimulatorTumbling, ShareAndRangeOfTilts) {
+  SimParams p;
+  p.tumbling_fraction = 0.3;
+  p.max_tilt_deg = 60.0;
+  ChuteSimulator sim(p, 8);
+  int tilted = 0, total = 0;
+  for (int f = 0; f < 6; ++f) {
+    for (const auto& k : sim.next_frame().kernels) {
+      ++total;
+      tilted += k.tilt_rad > 0.0;
+      EXPECT_GE(k.tilt_rad, 0.0);
+      EXPECT_LE(k.tilt_rad, 60.0 * kPi / 180.0 + 1e-12);
+    }
+  }
+  ASSERT_GT(total, 200);
+  // Binomial: within 4 standard deviations of 30 %.
+  EXPECT_NEAR(static_cast<double>(tilted) / total, 0.3, 4.0 * std::sqrt(0.3 * 0.7 / total));
+}
+
+TEST(ChuteSimulatorTumbling, TiltedKernelIsForeshortenedButTruthKeepsItsTrueSize) {
+  // Scaling the outline by cos(tilt) along its axis scales its area by
+  // cos(tilt): the seen footprint of a single kernel is area_mm2 * cos(tilt),
+  // while area_mm2 and length_mm stay those of the kernel lying flat.
+  SimParams p;
+  p.tumbling_fraction = 1.0;
+  p.max_tilt_deg = 70.0;
+  p.coverage = 0.03;
+  p.broken_fraction = 0.0;
+  p.render_truth_mask = true;
+  ChuteSimulator sim(p, 31);
+  const double px_per_mm2 = p.pixels_per_mm * p.pixels_per_mm;
+  int checked = 0;
+  for (int f = 0; f < 4; ++f) {
+    const SimFrame frame = sim.next_frame();
+    const Components components(frame.truth_mask);
+    for (const auto& k : frame.kernels) {
+      if (k.status != TruthStatus::single || !centroid_in_frame(k, p)) continue;
+      const double seen_px = k.area_mm2 * std::cos(k.tilt_rad) * px_per_mm2;
+      if (seen_px < 300.0) continue;  // steep tilts leave a few pixels: quantisation dominates
+      const int label = components.at(k.centroid_px);
+      ASSERT_GT(label, 0);
+      EXPECT_NEAR(components.area(label), seen_px, std::max(0.04 * seen_px, 8.0)) << k.id;
+      EXPECT_GT(k.length_mm, 0.8 * p.head_length_mm);  // the true length, not the seen one
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 30);
+}
+
+TEST(ChuteSimulatorTumbling, InvalidTumblingParamsNameTheField) {
+  SimParams p;
+  p.tumbling_fraction = 1.5;
+  EXPECT_NE(message_of(p).find("tumbling_fraction"), std::string::npos);
+  p.tumbling_fraction = 0.1;
+  p.max_tilt_deg = 100.0;
+  EXPECT_NE(message_of(p).find("max_tilt_deg"), std::string::npos);
+}

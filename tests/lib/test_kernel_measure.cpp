@@ -1,5 +1,6 @@
 #include "length/kernel_measure.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -30,6 +31,30 @@ TEST(KernelMeasure, RectangleInMillimetres) {
   // The length line runs along the long side, through the centre.
   EXPECT_NEAR(std::abs(m.length_end1.x - m.length_end0.x), 72.0, 1.0);
   EXPECT_NEAR(m.length_end0.y, 20 + 11.5, 1e-6);
+}
+
+TEST(KernelMeasure, DefaultDefinitionIsParallelPrincipalAxis) {
+  EXPECT_EQ(KernelMeasureParams{}.definition, LengthDefinition::parallel_principal_axis);
+}
+
+TEST(KernelMeasure, DefinitionChoosesTheLength) {
+  // 72 x 24 pixels: the Feret diameter (rotating calipers) is the diagonal,
+  // sqrt(72^2 + 24^2) px = 6.325 mm at 12 px/mm; the bounding box is 6 mm.
+  const Contour c = rectangle_boundary(10, 20, 72, 24);
+  KernelMeasureParams p;
+  p.definition = LengthDefinition::rotating_calipers;
+  const KernelMeasure feret = measure_kernel(c, 72.0 * 24.0, p);
+  EXPECT_NEAR(feret.length_mm, std::hypot(72.0, 24.0) / 12.0, 1e-6);
+  EXPECT_NEAR(cv::norm(feret.length_end1 - feret.length_end0), std::hypot(72.0, 24.0), 1e-4);
+  EXPECT_NEAR(feret.width_mm, 2.0, 1e-9);  // the width stays the minor-axis extent
+  p.definition = LengthDefinition::bounding_box;
+  EXPECT_NEAR(measure_kernel(c, 72.0 * 24.0, p).length_mm, 6.0, 1e-9);
+}
+
+TEST(KernelMeasure, PerimeterInMillimetres) {
+  // 2 (71 + 23) axial steps, 4 turns, plus pi (perimeter.h), over 12 px/mm.
+  const KernelMeasure m = measure_kernel(rectangle_boundary(10, 20, 72, 24), 72.0 * 24.0, KernelMeasureParams{});
+  EXPECT_NEAR(m.perimeter_mm, (0.980 * 188 - 0.091 * 4 + 3.14159265358979) / 12.0, 1e-9);
 }
 
 TEST(KernelMeasure, RejectsBadInput) {

@@ -285,3 +285,14 @@ TEST(Lwc, RejectsInvalidParametersNamingThem) {
 }
 
 }  // namespace
+
+TEST(Lwc, MaxCornerCoverageIsTheLargestWindowShare) {
+  // Straight-edged rectangle: 28 / 49 on its edges (see above); the L notch: 37 / 49.
+  cv::Mat rectangle = cv::Mat::zeros(60, 100, CV_8UC1);
+  cv::rectangle(rectangle, cv::Rect(20, 20, 60, 20), cv::Scalar(255), cv::FILLED);
+  EXPECT_NEAR(detect(rectangle).max_corner_coverage, 28.0 / 49.0, 1e-12);
+  cv::Mat l_shape = cv::Mat::zeros(80, 80, CV_8UC1);
+  cv::rectangle(l_shape, cv::Rect(20, 20, 30, 10), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(l_shape, cv::Rect(20, 30, 10, 20), cv::Scalar(255), cv::FILLED);
+  EXPECT_NEAR(detect(l_shape).max_corner_coverage, 37.0 / 49.0, 1e-12);
+}

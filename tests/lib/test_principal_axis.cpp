@@ -253,3 +253,17 @@ TEST(ParallelPrincipalAxis, RejectsAnEmptyContour) {
 }
 
 }  // namespace
+
+TEST(ParallelPrincipalAxis, InertiaLengthOfABlockIsTwoLengthsOverRootThree) {
+  // PRINCIPALAXIS: variance of the 40 x 8 pixel squares along x is 40^2 / 12,
+  // so the ellipse of inertia is 4 sqrt(40^2 / 12) = 80 / sqrt 3 long.
+  cv::Mat binary = cv::Mat::zeros(30, 60, CV_8UC1);
+  cv::rectangle(binary, cv::Rect(10, 10, 40, 8), cv::Scalar(255), cv::FILLED);
+  EXPECT_NEAR(parallel_principal_axis(outer_contour(binary)).inertia_length, 80.0 / std::sqrt(3.0), 1e-9);
+}
+
+TEST(ParallelPrincipalAxis, InertiaLengthOfAnEllipseIsItsMajorAxis) {
+  // Continuum: 2a exactly; the rasterisation adds up to about a pixel.
+  const cv::Mat mask = ellipse_mask(cv::Size(120, 120), 60.3, 59.6, 40.0, 12.0, 35.0);
+  EXPECT_NEAR(parallel_principal_axis(outer_contour(mask)).inertia_length, 80.0, 1.0);
+}

@@ -8,6 +8,15 @@
 namespace {
 
 const rice_eval::Subcommand kSubcommands[] = {
+    {"length", "quantisation (Tables 3.3-3.5) and length definitions (Tables 3.10-3.12)", rice_eval::run_length},
+    {"singles", "LWC single-kernel detection against truth (Exp. 4.2-4.4, Tables 4.2-4.4)", rice_eval::run_singles},
+    {"tumbling", "foreshortening of tumbling kernels (Exp. 4.5, 4.6, Table 4.5)", rice_eval::run_tumbling},
+    {"segment", "contour extraction: Exp. 3.6, 3.7 (Tables 3.6-3.9)", rice_eval::run_segment},
+    {"batches", "batch statistics against truth: bias correction, by mass, interval coverage (§4.1, §4.4, §4.5)",
+     rice_eval::run_batches},
+    {"knn", "K-NN posterior estimators, ten-fold cross-validation (Tables 5.1, 5.2)", rice_eval::run_knn},
+    {"cascade", "length rule vs length-then-shape cascade on simulated flows (chapter 5, Fig. 5.1)",
+     rice_eval::run_cascade},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 

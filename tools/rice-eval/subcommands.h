@@ -12,4 +12,11 @@ struct Subcommand {
 
 // The registered subcommands, in the order `rice-eval --help` lists them.
 // Add a subcommand: declare its run function here and add a row in main.cpp.
+int run_length(int argc, char** argv);  // eval_length.cpp: thesis §3.2, §3.4
+int run_singles(int argc, char** argv);   // eval_singles.cpp: thesis §4.2
+int run_tumbling(int argc, char** argv);  // eval_tumbling.cpp: thesis §4.3
+int run_segment(int argc, char** argv);  // eval_segment.cpp: thesis §3.3.3
+int run_batches(int argc, char** argv);  // eval_batches.cpp: thesis §4.1, §4.4, §4.5
+int run_knn(int argc, char** argv);  // eval_knn.cpp: thesis §5.1 (Tables 5.1, 5.2)
+int run_cascade(int argc, char** argv);  // eval_cascade.cpp: thesis chapter 5 cascade (Fig. 5.1)
 }  // namespace rice_eval

@@ -1,0 +1,35 @@
+// Enclosing length measures (§2.4, Fig. 2.7): ROTATINGCALIPERS (Feret
+// diameter), BOUNDINGBOX and MINIMUMBOUNDINGBOX, all of the object's pixel
+// squares.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "../core/object.h"
+#include "length_measure.h"
+
+namespace rice {
+
+// Convex hull of the corners of the boundary pixels' squares (pixel (x, y)
+// covers [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5]). Throws
+// std::invalid_argument for an empty contour.
+std::vector<cv::Point2d> pixel_square_hull(ContourView contour);
+
+// Feret diameter of the pixel squares: the widest opening of a caliper around
+// the object, the largest distance between two hull vertices (every pair is
+// checked, which gives what the rotating-calipers sweep gives). For a w x h
+// pixel rectangle: sqrt(w^2 + h^2).
+LengthMeasure rotating_calipers(ContourView contour);
+
+// Longer side of the axis-aligned box around the pixel squares: max(w, h) of
+// cv::boundingRect. end0/end1 span the box's middle line along that side.
+LengthMeasure bounding_box(ContourView contour);
+
+// Longer side of the minimum-area rectangle around the pixel squares
+// (cv::minAreaRect, Toussaint's rotating rectangle). end0/end1 span the
+// rectangle's middle line along that side.
+LengthMeasure minimum_bounding_box(ContourView contour);
+
+}  // namespace rice

@@ -1,0 +1,48 @@
+#include "length_measure.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "chords.h"
+#include "enclosing_box.h"
+#include "principal_axis.h"
+
+namespace rice {
+
+double pixel_extent_along(cv::Point2d direction) {
+  const double norm = std::hypot(direction.x, direction.y);
+  if (norm == 0.0) return 1.0;
+  return (std::abs(direction.x) + std::abs(direction.y)) / norm;
+}
+
+LengthMeasure measure_length(ContourView contour, LengthDefinition definition) {
+  if (contour.empty()) throw std::invalid_argument("measure_length: contour is empty");
+  switch (definition) {
+    case LengthDefinition::principal_axis: {
+      const AxisMeasure axis = parallel_principal_axis(contour);
+      const cv::Point2d along(std::cos(axis.angle_rad), std::sin(axis.angle_rad));
+      LengthMeasure m;
+      m.length = axis.inertia_length;
+      m.end0 = axis.centroid - 0.5 * m.length * along;
+      m.end1 = axis.centroid + 0.5 * m.length * along;
+      return m;
+    }
+    case LengthDefinition::parallel_principal_axis: {
+      const AxisMeasure axis = parallel_principal_axis(contour);
+      LengthMeasure m;
+      m.length = axis.length;
+      m.end0 = axis.length_end0;
+      m.end1 = axis.length_end1;
+      return m;
+    }
+    case LengthDefinition::longest_chord: return longest_chord(contour);
+    case LengthDefinition::longest_centroid_chord:
+      return longest_centroid_chord(contour, parallel_principal_axis(contour).centroid);
+    case LengthDefinition::rotating_calipers: return rotating_calipers(contour);
+    case LengthDefinition::bounding_box: return bounding_box(contour);
+    case LengthDefinition::minimum_bounding_box: return minimum_bounding_box(contour);
+  }
+  throw std::invalid_argument("measure_length: unknown length definition");
+}
+
+}  // namespace rice

@@ -1,0 +1,308 @@
+// End to end from a GigE Vision camera: rice-fake-camera (Aravis's fake
+// device on 127.0.0.1, serving simulated chute frames) read by aravissrc,
+// measured by the whole chain, and checked against the simulator's truth.
+// Cameras are opened by address only (no discovery broadcast), on loopback
+// only; every camera process is killed however the test ends (destructor,
+// parent-death signal, and the camera's own --timeout).
+#include <gtest/gtest.h>
+
+#include <glib/gstdio.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gst_test_support.h"
+
+using namespace rice_test;
+
+namespace {
+
+const char* kAddress = "127.0.0.1";
+
+std::string temp_dir() {
+  gchar* d = g_dir_make_tmp("rice-camera-XXXXXX", nullptr);
+  std::string s = d;
+  g_free(d);
+  return s;
+}
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(l);
+  return lines;
+}
+
+// The integer after "key": in a flat JSON line.
+long long json_int(const std::string& line, const std::string& key) {
+  const size_t at = line.find("\"" + key + "\":");
+  if (at == std::string::npos) return -1;
+  return std::atoll(line.c_str() + at + key.size() + 3);
+}
+
+void die_with_parent(gpointer) { prctl(PR_SET_PDEATHSIG, SIGKILL); }
+
+// A rice-fake-camera process, killed when this goes out of scope.
+class CameraProcess {
+ public:
+  explicit CameraProcess(std::vector<std::string> args) : dir_(temp_dir()) {
+    truth_ = dir_ + "/truth.jsonl";
+    const std::string ready = dir_ + "/ready";
+    std::vector<std::string> argv = {std::getenv("RICE_FAKE_CAMERA"), "--address", kAddress, "--ready-file", ready,
+                                     "--truth", truth_, "--timeout", "150"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<gchar*> c_argv;
+    for (auto& a : argv) c_argv.push_back(const_cast<gchar*>(a.c_str()));
+    c_argv.push_back(nullptr);
+    GError* err = nullptr;
+    if (!g_spawn_async(nullptr, c_argv.data(), nullptr, G_SPAWN_DO_NOT_REAP_CHILD, die_with_parent, nullptr, &pid_,
+                       &err)) {
+      ADD_FAILURE() << "could not start rice-fake-camera: " << (err ? err->message : "?");
+      if (err) g_error_free(err);
+      pid_ = 0;
+      return;
+    }
+    // Rendering the cycle takes a few seconds; the camera says when it listens.
+    for (int i = 0; i < 1200 && !g_file_test(ready.c_str(), G_FILE_TEST_EXISTS); ++i) {
+      if (exited()) break;
+      g_usleep(50 * 1000);
+    }
+    ready_ = g_file_test(ready.c_str(), G_FILE_TEST_EXISTS);
+  }
+  ~CameraProcess() { kill_now(SIGTERM); }
+  bool ready() const { return ready_; }
+  const std::string& truth_file() const { return truth_; }
+  void kill_now(int sig) {
+    if (pid_ <= 0) return;
+    kill(pid_, sig);
+    for (int i = 0; i < 100; ++i) {  // 5 s, then SIGKILL
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+        pid_ = 0;
+        return;
+      }
+      g_usleep(50 * 1000);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = 0;
+  }
+
+ private:
+  bool exited() {
+    if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+      pid_ = 0;
+      return true;
+    }
+    return false;
+  }
+  std::string dir_, truth_;
+  GPid pid_ = 0;
+  bool ready_ = false;
+};
+
+struct Truth {
+  unsigned long long frames = 0, singles = 0, broken = 0;
+};
+
+Truth cycle_truth(const std::string& path) {
+  Truth t;
+  for (const std::string& l : read_lines(path)) {
+    t.frames++;
+    t.singles += json_int(l, "singles");
+    t.broken += json_int(l, "broken_singles");
+  }
+  return t;
+}
+
+// What a pipeline run saw.
+struct LiveRun {
+  std::string error, error_source;
+  std::vector<GstStructure*> batches;
+  std::vector<GstClockTime> source_pts, sink_pts;
+  gboolean live = FALSE;
+  GstClockTime min_latency = GST_CLOCK_TIME_NONE;
+  bool latency_answered = false;
+  ~LiveRun() {
+    for (auto* s : batches) gst_structure_free(s);
+  }
+};
+
+GstPadProbeReturn record_pts(GstPad*, GstPadProbeInfo* info, gpointer data) {
+  auto* v = static_cast<std::vector<GstClockTime>*>(data);
+  v->push_back(GST_BUFFER_PTS(GST_PAD_PROBE_INFO_BUFFER(info)));
+  return GST_PAD_PROBE_OK;
+}
+
+// Runs description (with elements named "camera" and "sink") until EOS or
+// an error; on_batch is called after each rice-batch message (may stop early
+// by returning false: then the camera is left to the caller).
+LiveRun run_live(const std::string& description, const std::function<void(size_t)>& on_batch = nullptr,
+                 GstClockTime timeout = 90 * GST_SECOND) {
+  LiveRun r;
+  GError* err = nullptr;
+  GstElement* pipeline = gst_parse_launch(description.c_str(), &err);
+  if (!pipeline || err) {
+    r.error = std::string("parse: ") + (err ? err->message : "?");
+    if (err) g_error_free(err);
+    return r;
+  }
+  GstElement* camera = gst_bin_get_by_name(GST_BIN(pipeline), "camera");
+  GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
+  GstPad* src_pad = gst_element_get_static_pad(camera, "src");
+  GstPad* sink_pad = gst_element_get_static_pad(sink, "sink");
+  gst_pad_add_probe(src_pad, GST_PAD_PROBE_TYPE_BUFFER, record_pts, &r.source_pts, nullptr);
+  gst_pad_add_probe(sink_pad, GST_PAD_PROBE_TYPE_BUFFER, record_pts, &r.sink_pts, nullptr);
+  GstBus* bus = gst_element_get_bus(pipeline);
+  gst_element_set_state(pipeline, GST_STATE_PLAYING);
+  const GstClockTime deadline = gst_util_get_timestamp() + timeout;
+  for (;;) {
+    const GstClockTime now = gst_util_get_timestamp();
+    if (now >= deadline) {
+      r.error = "timeout";
+      break;
+    }
+    GstMessage* msg = gst_bus_timed_pop_filtered(
+        bus, 100 * GST_MSECOND, (GstMessageType)(GST_MESSAGE_EOS | GST_MESSAGE_ERROR | GST_MESSAGE_ELEMENT));
+    if (!r.latency_answered && r.sink_pts.size() > 5) {
+      GstQuery* q = gst_query_new_latency();
+      if (gst_element_query(pipeline, q)) {
+        r.latency_answered = true;
+        gst_query_parse_latency(q, &r.live, &r.min_latency, nullptr);
+      }
+      gst_query_unref(q);
+    }
+    if (!msg) continue;
+    if (GST_MESSAGE_TYPE(msg) == GST_MESSAGE_ERROR) {
+      GError* e = nullptr;
+      gchar* dbg = nullptr;
+      gst_message_parse_error(msg, &e, &dbg);
+      gchar* path = gst_object_get_path_string(GST_MESSAGE_SRC(msg));
+      r.error = std::string(e ? e->message : "error") + (dbg ? std::string(" | ") + dbg : "");
+      r.error_source = path ? path : "";
+      g_free(path);
+      if (e) g_error_free(e);
+      g_free(dbg);
+      gst_message_unref(msg);
+      break;
+    }
+    if (GST_MESSAGE_TYPE(msg) == GST_MESSAGE_EOS) {
+      gst_message_unref(msg);
+      break;
+    }
+    const GstStructure* s = gst_message_get_structure(msg);
+    if (s && gst_structure_has_name(s, "rice-batch")) {
+      r.batches.push_back(gst_structure_copy(s));
+      if (on_batch) on_batch(r.batches.size());
+    }
+    gst_message_unref(msg);
+  }
+  gst_element_set_state(pipeline, GST_STATE_NULL);
+  gst_object_unref(src_pad);
+  gst_object_unref(sink_pad);
+  gst_object_unref(camera);
+  gst_object_unref(sink);
+  gst_object_unref(bus);
+  gst_object_unref(pipeline);
+  return r;
+}
+
+std::string camera_source(const std::string& format = "GRAY8") {
+  return std::string("aravissrc name=camera camera-name=") + kAddress +
+         " ! video/x-raw,format=" + format + ",width=1360,height=1024,framerate=20/1";
+}
+
+const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify";
+
+}  // namespace
+
+// The integration test: 300 live frames from the camera through the
+// whole chain; the batch against the truth of the frames served.
+TEST(Camera, BatchReportFromTheCameraMatchesTheSimulatorTruth) {
+  CameraProcess camera({"--frames", "100", "--coverage", "0.03", "--seed", "11"});
+  ASSERT_TRUE(camera.ready()) << "rice-fake-camera did not start";
+  const Truth cycle = cycle_truth(camera.truth_file());
+  ASSERT_EQ(cycle.frames, 100u);
+  const std::string report = temp_dir() + "/batches.jsonl";
+  // 300 consecutive frames of a 100-frame cycle hold each frame exactly 3 times,
+  // whichever frame the stream starts on.
+  const LiveRun r = run_live(std::string("aravissrc name=camera camera-name=") + kAddress +
+                             " num-buffers=300 ! video/x-raw,format=GRAY8,width=1360,height=1024,framerate=20/1 ! " +
+                             kChain + " ! ricebatch batch-grains=0 report-location=" + report +
+                             " ! fakesink name=sink sync=false");
+  ASSERT_EQ(r.error, "");
+  ASSERT_EQ(r.sink_pts.size(), 300u);
+  // No frame lost between camera and aravissrc: the camera's timestamps are one
+  // frame period (50 ms) apart, never two.
+  for (size_t i = 1; i < r.source_pts.size(); ++i) {
+    const double gap_ms = (double)(r.source_pts[i] - r.source_pts[i - 1]) / GST_MSECOND;
+    EXPECT_GT(gap_ms, 25.0) << "frame " << i;
+    EXPECT_LT(gap_ms, 75.0) << "frame " << i << ": a frame was dropped";
+  }
+  // Timestamps pass through the chain unchanged.
+  EXPECT_EQ(r.sink_pts, r.source_pts);
+  // The elements answer the latency query of a live pipeline.
+  EXPECT_TRUE(r.latency_answered);
+  EXPECT_TRUE(r.live);
+
+  ASSERT_EQ(r.batches.size(), 1u);
+  guint64 singles = 0, broken = 0, frames = 0;
+  double pct = NAN;
+  gst_structure_get_uint64(r.batches[0], "singles", &singles);
+  gst_structure_get_uint64(r.batches[0], "broken_count", &broken);
+  gst_structure_get_uint64(r.batches[0], "frames", &frames);
+  gst_structure_get_double(r.batches[0], "broken_pct_count", &pct);
+  EXPECT_EQ(frames, 300u);
+  const double truth_singles = 3.0 * cycle.singles;
+  const double truth_pct = 100.0 * cycle.broken / cycle.singles;
+  ASSERT_GT(truth_singles, 2000.0);
+  // The foundation's acceptance: within 0.5 points of the truth, about as many singles.
+  EXPECT_NEAR(pct, truth_pct, 0.5) << "measured " << broken << "/" << singles << ", truth " << 3 * cycle.broken << "/"
+                                   << truth_singles;
+  EXPECT_NEAR((double)singles, truth_singles, 0.03 * truth_singles);
+  // And the report file holds the same batch.
+  const auto lines = read_lines(report);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(json_int(lines[0], "singles"), (long long)singles);
+}
+
+// Unplugging the camera mid-run: an error that names the camera, and every
+// batch completed before it already in the report file.
+TEST(Camera, UnpluggedCameraIsAnErrorNamingItAndCompleteBatchesAreOnDisk) {
+  auto camera = std::make_unique<CameraProcess>(std::vector<std::string>{"--frames", "20", "--seed", "3"});
+  ASSERT_TRUE(camera->ready());
+  const std::string report = temp_dir() + "/batches.jsonl";
+  const LiveRun r = run_live(
+      camera_source() + " ! " + kChain + " ! ricebatch batch-grains=300 report-location=" + report +
+          " ! fakesink name=sink sync=false",
+      [&](size_t n) {
+        if (n == 3) camera->kill_now(SIGKILL);  // the cable is pulled after the third batch
+      },
+      60 * GST_SECOND);
+  EXPECT_NE(r.error, "timeout");
+  ASSERT_NE(r.error, "") << "no error after the camera went away";
+  EXPECT_NE((r.error + r.error_source).find(kAddress), std::string::npos)
+      << "the error does not name the camera: " << r.error << " from " << r.error_source;
+  ASSERT_GE(r.batches.size(), 3u);
+  const auto lines = read_lines(report);
+  EXPECT_EQ(lines.size(), r.batches.size());
+  for (const std::string& l : lines) EXPECT_NE(l.find("\"partial\":false"), std::string::npos) << l;
+}
+
+// Colour video is refused with a message naming the accepted formats.
+TEST(Camera, ColourCapsAreRefusedNamingTheAcceptedFormats) {
+  RunResult r = run_pipeline("videotestsrc num-buffers=2 ! video/x-raw,format=RGB,width=64,height=48 ! " +
+                             std::string(kChain) + " ! fakesink");
+  EXPECT_NE(r.error.find("GRAY8"), std::string::npos) << r.error;
+}

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "segment/tile_histograms.h"
+
+namespace {
+
+using rice::compute_tile_histograms;
+using rice::Histogram256;
+
+TEST(TileEdge, CutsAnAxisIntoNearEqualTiles) {
+  // 10 px in 3 tiles: floor(10 i / 3) = 0, 3, 6, 10.
+  EXPECT_EQ(rice::tile_edge(10, 3, 0), 0);
+  EXPECT_EQ(rice::tile_edge(10, 3, 1), 3);
+  EXPECT_EQ(rice::tile_edge(10, 3, 2), 6);
+  EXPECT_EQ(rice::tile_edge(10, 3, 3), 10);
+}
+
+TEST(TileHistograms, CountEachTilesPixelsByGreyLevel) {
+  // 4x2 frame, 2x1 tiles: left tile holds levels 1,2,1,2, right tile 7,7,7,9.
+  const cv::Mat gray = (cv::Mat_<uint8_t>(2, 4) << 1, 2, 7, 7, 1, 2, 7, 9);
+  const auto h = compute_tile_histograms(gray, cv::Size(2, 1));
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0][1], 2u);
+  EXPECT_EQ(h[0][2], 2u);
+  EXPECT_EQ(std::accumulate(h[0].begin(), h[0].end(), 0u), 4u);
+  EXPECT_EQ(h[1][7], 3u);
+  EXPECT_EQ(h[1][9], 1u);
+  const Histogram256 total = rice::sum_histograms(h);
+  EXPECT_EQ(total[7], 3u);
+  EXPECT_EQ(std::accumulate(total.begin(), total.end(), 0u), 8u);
+}
+
+TEST(TileHistograms, HonourTheStrideOfAView) {
+  cv::Mat big(10, 10, CV_8UC1, cv::Scalar(200));
+  big(cv::Rect(2, 2, 5, 3)).setTo(4);
+  const auto h = compute_tile_histograms(big(cv::Rect(2, 2, 5, 3)), cv::Size(1, 1));
+  EXPECT_EQ(h[0][4], 15u);
+  EXPECT_EQ(h[0][200], 0u);
+}
+
+TEST(TileHistograms, RefuseBadInput) {
+  EXPECT_THROW(compute_tile_histograms(cv::Mat(), cv::Size(1, 1)), std::invalid_argument);
+  EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_16UC1), cv::Size(1, 1)), std::invalid_argument);
+  EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_8UC1), cv::Size(5, 1)), std::invalid_argument);
+  EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_8UC1), cv::Size(0, 1)), std::invalid_argument);
+  EXPECT_THROW(rice::any_tile_has_two_peaks({}, 1.5), std::invalid_argument);
+}
+
+TEST(AnyTileHasTwoPeaks, OneKernelInOneTileMakesTheFrameNonEmpty) {
+  cv::Mat gray(1024, 1360, CV_8UC1);
+  cv::randn(gray, 14, 2);
+  const cv::Size grid(8, 8);
+  EXPECT_FALSE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, grid), 0.002));
+  // One 80x24 kernel (about 1,500 px) in one 170x128 tile: 7 % of the tile,
+  // but 0.1 % of the frame, below eta for the frame's own histogram.
+  cv::ellipse(gray, cv::Point(85, 64), cv::Size(40, 12), 0, 0, 360, cv::Scalar(185), cv::FILLED);
+  EXPECT_TRUE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, grid), 0.002));
+}
+
+TEST(AnyTileHasTwoPeaks, ADustyPlateWithoutKernelsIsEmpty) {
+  // A broad textured background (mean 24, sd 7, correlated): one peak with a
+  // bumpy top, which the valley test keeps from counting as two.
+  cv::Mat texture(1024, 1360, CV_32F);
+  cv::randn(texture, 0, 1);
+  cv::GaussianBlur(texture, texture, cv::Size(0, 0), 2.0);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(texture, mean, sd);
+  cv::Mat gray;
+  texture.convertTo(gray, CV_8UC1, 7.0 / sd[0], 24.0 - 7.0 * mean[0] / sd[0]);
+  EXPECT_FALSE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, cv::Size(8, 8)), 0.002));
+}
+
+}  // namespace

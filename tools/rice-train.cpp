@@ -1,0 +1,192 @@
+// rice-train: trains the shape model riceclassify uses (method=shape|cascade)
+// from labelled kernel thumbnails or from feature CSV files (thesis chapter 5).
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "classify/shape_model_file.h"
+#include "io/thumbnail_folder.h"
+#include "knn/feature_csv.h"
+#include "shape/shape_features.h"
+#include "shape/signature_start.h"
+
+namespace {
+
+const char* kHelp =
+    "Usage: rice-train --output MODEL.yml[.gz] (--thumbnails DIR | --feature-csv NAME=FILE ...) [OPTION...]\n"
+    "Trains the K-NN shape model of thesis chapter 5 that `riceclassify method=shape`\n"
+    "or `method=cascade` reads: the training vectors of each shape feature, their\n"
+    "labels, the feature definition, the WPROP weights and the tabulated statistics\n"
+    "(§5.1), in a versioned OpenCV FileStorage file.\n\n"
+    "Training data, one of:\n"
+    "  --thumbnails DIR       labelled kernel thumbnails, DIR/<label>/f*_o*.png binary\n"
+    "                         masks (ricesingles writes them; a person sorts singles into\n"
+    "                         label folders); the features are computed from each\n"
+    "                         thumbnail's contour in mm\n"
+    "  --feature-csv NAME=FILE  precomputed feature vectors, rows `label,v1,...,vn`; NAME\n"
+    "                         is the shape feature (ccdc, vel or ch) and n its size;\n"
+    "                         repeat per feature, same rows in the same order\n\n"
+    "Options:\n"
+    "  --output FILE          the model file (.yml, .yml.gz or .json)\n"
+    "  --pixels-per-mm X      scale of the thumbnails (required with --thumbnails)\n"
+    "  --features LIST        with --thumbnails: features, comma separated (default\n"
+    "                         ccdc,ch,vel: Exp. 5.5)\n"
+    "  --size N               with --thumbnails: elements per feature (default 16, Exp. 5.5)\n"
+    "  --labels LIST          with --thumbnails: label folders to train on, comma\n"
+    "                         separated (default broken,head); other folders are ignored\n"
+    "  --broken-label NAME    the class riceclassify reports as broken (default broken)\n"
+    "  --k N                  neighbours of the tabulated statistics (default 3, Exp. 5.1)\n"
+    "  --omega X              model-failure share (default 0.01, §5.1.6)\n"
+    "  --write-csv DIR        also write the feature vectors as DIR/<feature>.csv (the\n"
+    "                         input of `rice-eval knn`)\n"
+    "  -h, --help             this help\n";
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string part;
+  while (std::getline(ss, part, sep))
+    if (!part.empty()) out.push_back(part);
+  return out;
+}
+
+int usage_error(const std::string& m) {
+  std::fprintf(stderr, "rice-train: %s (see rice-train --help)\n", m.c_str());
+  return 2;
+}
+
+double number(const std::string& option, const std::string& v, double min, double max) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end || !(x >= min && x <= max))
+    throw std::invalid_argument(option + " needs a number in [" + std::to_string(min) + ", " + std::to_string(max) +
+                                "], not '" + v + "'");
+  return x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string output, thumbnails, write_csv, broken_label = "broken";
+  std::vector<std::pair<std::string, std::string>> csvs;
+  std::vector<std::string> labels = {"broken", "head"}, feature_names = {"ccdc", "ch", "vel"};
+  double pixels_per_mm = 0.0;
+  int size = 16;
+  rice::KnnModelParams params;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        std::fputs(kHelp, stdout);
+        return 0;
+      } else if (a == "--output") {
+        output = value();
+      } else if (a == "--thumbnails") {
+        thumbnails = value();
+      } else if (a == "--feature-csv") {
+        const std::string v = value();
+        const size_t eq = v.find('=');
+        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--feature-csv needs NAME=FILE");
+        csvs.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+      } else if (a == "--pixels-per-mm") {
+        pixels_per_mm = number(a, value(), 1e-3, 1e5);
+      } else if (a == "--features") {
+        feature_names = split(value(), ',');
+      } else if (a == "--size") {
+        size = static_cast<int>(number(a, value(), 2, 4096));
+      } else if (a == "--labels") {
+        labels = split(value(), ',');
+      } else if (a == "--broken-label") {
+        broken_label = value();
+      } else if (a == "--k") {
+        params.k = static_cast<int>(number(a, value(), 1, 1000));
+      } else if (a == "--omega") {
+        params.omega = number(a, value(), 1e-9, 1 - 1e-9);
+      } else if (a == "--write-csv") {
+        write_csv = value();
+      } else {
+        throw std::invalid_argument("unknown option '" + a + "'");
+      }
+    }
+    if (output.empty()) throw std::invalid_argument("--output is required");
+    if (thumbnails.empty() == csvs.empty()) throw std::invalid_argument("give either --thumbnails or --feature-csv");
+    if (!thumbnails.empty() && !(pixels_per_mm > 0)) throw std::invalid_argument("--thumbnails needs --pixels-per-mm");
+    if (labels.empty() || feature_names.empty()) throw std::invalid_argument("--labels and --features need names");
+  } catch (const std::invalid_argument& e) {
+    return usage_error(e.what());
+  }
+
+  try {
+    std::vector<rice::ShapeFeatureSpec> features;
+    std::vector<rice::LabelledVectors> spaces;
+    std::vector<std::string> class_names;
+    std::vector<std::string> row_labels;
+    if (!thumbnails.empty()) {
+      for (const auto& n : feature_names) features.push_back({rice::shape_feature_from_string(n), size});
+      spaces.resize(features.size());
+      class_names = labels;
+      std::vector<std::string> skipped;
+      size_t used = 0;
+      for (const rice::LabelledThumbnail& t : rice::read_thumbnail_folder(thumbnails, &skipped)) {
+        const auto it = std::find(labels.begin(), labels.end(), t.label);
+        if (it == labels.end()) continue;
+        try {
+          const std::vector<cv::Point2d> contour_mm =
+              rice::contour_in_mm(rice::thumbnail_contour(t.mask), pixels_per_mm);
+          for (size_t f = 0; f < features.size(); ++f)
+            spaces[f].add(rice::compute_shape_feature(contour_mm, features[f]), static_cast<int>(it - labels.begin()));
+        } catch (const std::exception& e) {
+          throw std::runtime_error("thumbnail '" + t.path + "': " + e.what());
+        }
+        row_labels.push_back(t.label);
+        ++used;
+      }
+      for (const auto& s : skipped) std::fprintf(stderr, "rice-train: skipped %s (not f<frame>_o<id>.png)\n", s.c_str());
+      for (size_t j = 0; j < labels.size(); ++j) {
+        size_t n = 0;
+        for (int l : spaces.front().labels) n += l == static_cast<int>(j);
+        if (n == 0) throw std::runtime_error("no thumbnail in '" + thumbnails + "/" + labels[j] + "'");
+        std::fprintf(stderr, "rice-train: %zu kernels labelled %s\n", n, labels[j].c_str());
+      }
+      std::fprintf(stderr, "rice-train: %zu kernels in all\n", used);
+    } else {
+      std::vector<rice::FeatureCsv> files;
+      for (const auto& [name, path] : csvs) {
+        files.push_back(rice::read_feature_csv(path));
+        features.push_back({rice::shape_feature_from_string(name), static_cast<int>(files.back().rows.front().size())});
+      }
+      spaces = rice::labelled_feature_spaces(files, &class_names);
+      row_labels = files.front().labels;
+    }
+    for (auto& s : spaces) s.num_classes = static_cast<int>(class_names.size());
+    const rice::ShapeModel model = rice::train_shape_model(class_names, broken_label, features, spaces, params);
+    rice::save_shape_model(output, model);
+    std::fprintf(stderr, "rice-train: wrote %s (%zu kernels, %zu features, K = %d)\n", output.c_str(),
+                 spaces.front().size(), features.size(), params.k);
+    if (!write_csv.empty()) {
+      for (size_t f = 0; f < features.size(); ++f) {
+        const std::string path = write_csv + "/" + rice::to_string(features[f].feature) + ".csv";
+        std::ofstream out(path);
+        if (!out) throw std::runtime_error("cannot write '" + path + "'");
+        for (size_t r = 0; r < spaces[f].size(); ++r) {
+          out << row_labels[r];
+          for (int d = 0; d < spaces[f].dim; ++d) out << ',' << spaces[f].row(r)[d];
+          out << '\n';
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rice-train: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
