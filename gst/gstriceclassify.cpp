@@ -26,6 +26,7 @@
  */
 #include "gstriceclassify.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,7 @@
 #include "classify/length_rule.h"
 #include "classify/shape_model_file.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "stats/head_length_estimator.h"
 #include "shape/signature_start.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_classify_debug);
@@ -46,7 +48,8 @@ enum {
   PROP_MODEL_FILE,
   PROP_ESTIMATOR,
   PROP_K,
-  PROP_MARGIN_MM
+  PROP_MARGIN_MM,
+  PROP_HEAD_LENGTH_AUTO
 };
 
 #define DEFAULT_METHOD rice::ClassifyMethod::length
@@ -101,12 +104,14 @@ struct RiceClassifySettings {
   std::string model_file;
   rice::KnnEstimator estimator = DEFAULT_ESTIMATOR;
   int k = DEFAULT_K;
+  bool head_length_auto = false;
 };
 
 struct _GstRiceClassify {
   GstRiceStage parent;
   RiceClassifySettings settings;                   // under GST_OBJECT_LOCK
   std::shared_ptr<const rice::ShapeModel> model;  // loaded in start(), under GST_OBJECT_LOCK
+  rice::HeadLengthEstimator* head_length;         // streaming state: the whole-kernel length seen so far
 };
 
 G_DEFINE_TYPE(GstRiceClassify, gst_rice_classify, GST_TYPE_RICE_STAGE);
@@ -124,6 +129,7 @@ static void gst_rice_classify_set_property(GObject* object, guint prop_id, const
     case PROP_ESTIMATOR: s.estimator = (rice::KnnEstimator)g_value_get_enum(value); break;
     case PROP_K: s.k = (int)g_value_get_uint(value); break;
     case PROP_MARGIN_MM: s.cascade.margin_mm = g_value_get_double(value); break;
+    case PROP_HEAD_LENGTH_AUTO: s.head_length_auto = g_value_get_boolean(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -141,6 +147,7 @@ static void gst_rice_classify_get_property(GObject* object, guint prop_id, GValu
     case PROP_ESTIMATOR: g_value_set_enum(value, (gint)s.estimator); break;
     case PROP_K: g_value_set_uint(value, (guint)s.k); break;
     case PROP_MARGIN_MM: g_value_set_double(value, s.cascade.margin_mm); break;
+    case PROP_HEAD_LENGTH_AUTO: g_value_set_boolean(value, s.head_length_auto); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -148,6 +155,9 @@ static void gst_rice_classify_get_property(GObject* object, guint prop_id, GValu
 
 /* Loads the model when the method needs one; an element error otherwise. */
 static gboolean gst_rice_classify_start(GstBaseTransform* trans) {
+  // A new stream: the whole-kernel length is learnt again.
+  delete GST_RICE_CLASSIFY(trans)->head_length;
+  GST_RICE_CLASSIFY(trans)->head_length = new rice::HeadLengthEstimator();
   GstRiceClassify* self = GST_RICE_CLASSIFY(trans);
   GST_OBJECT_LOCK(self);
   const RiceClassifySettings s = self->settings;
@@ -208,9 +218,16 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
     return GST_FLOW_ERROR;
   }
   GST_OBJECT_LOCK(self);
-  const RiceClassifySettings s = self->settings;
+  RiceClassifySettings s = self->settings;
   const std::shared_ptr<const rice::ShapeModel> model = self->model;
   GST_OBJECT_UNLOCK(self);
+  if (s.head_length_auto) {
+    // The estimate from the kernels before this frame; head-length-mm until there are enough.
+    const double estimate = self->head_length->estimate();
+    if (std::isfinite(estimate)) s.cascade.length.head_length_mm = estimate;
+    for (guint i = 0; i < frame->n_objects; ++i)
+      if (frame->objects[i].status == RICE_OBJECT_STATUS_SINGLE) self->head_length->add(frame->objects[i].length_mm);
+  }
   if (s.method != rice::ClassifyMethod::length && !model) {
     GST_ELEMENT_ERROR(self, CORE, STATE_CHANGE, ("method changed to shape or cascade after start: no model loaded"),
                       (nullptr));
@@ -241,6 +258,7 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
     return GST_FLOW_ERROR;
   }
   frame->threshold_mm = s.cascade.length.threshold_mm();
+  frame->head_length_mm = s.cascade.length.head_length_mm;
   frame->stages |= RICE_STAGE_CLASSIFY;
   rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
@@ -250,6 +268,7 @@ static void gst_rice_classify_finalize(GObject* object) {
   GstRiceClassify* self = GST_RICE_CLASSIFY(object);
   self->settings.~RiceClassifySettings();
   self->model.~shared_ptr();
+  delete self->head_length;
   G_OBJECT_CLASS(gst_rice_classify_parent_class)->finalize(object);
 }
 
@@ -304,6 +323,14 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
                           "by length. No thesis value; 0.5 mm is three times the largest mean length error of "
                           "PARALLELPRINCIPALAXIS (Exp. 3.9)",
                           0.0, 100.0, d.margin_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_HEAD_LENGTH_AUTO,
+      g_param_spec_boolean("head-length-auto", "Whole-kernel length from the stream",
+                           "Estimate the variety's whole-kernel length from the kernels seen so far (the median of "
+                           "the upper length mode of the last 5,000 kernels), so that tau follows a change of "
+                           "variety; head-length-mm is used until 200 kernels have been seen. The estimate in use "
+                           "is head_length_mm in every batch line",
+                           FALSE, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel classification",
                                         "Filter/Analyzer/Video",
                                         "Classifies measured kernels as head or broken by the length rule (thesis "
@@ -320,4 +347,5 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
 static void gst_rice_classify_init(GstRiceClassify* self) {
   new (&self->settings) RiceClassifySettings();
   new (&self->model) std::shared_ptr<const rice::ShapeModel>();
+  self->head_length = new rice::HeadLengthEstimator();
 }

@@ -21,7 +21,7 @@ class Chart {
  public:
   Chart(int width, int height, double x0, double x1, double y0, double y1)
       : img_(height, width, CV_8UC3, cv::Scalar(255, 255, 255)), x0_(x0), x1_(x1), y0_(y0), y1_(y1) {
-    area_ = cv::Rect(80, 40, width - 110, height - 100);
+    area_ = cv::Rect(80, 56, width - 110, height - 116);
     if (!(x1_ > x0_)) x1_ = x0_ + 1;
     if (!(y1_ > y0_)) y1_ = y0_ + 1;
   }
@@ -31,15 +31,18 @@ class Chart {
   }
   void axes(const std::string& title, const std::string& xlabel, const std::string& ylabel) {
     cv::rectangle(img_, area_, cv::Scalar(0, 0, 0), 1);
-    text(title, {area_.x, 28}, 0.6);
+    text(title, {area_.x, 22}, 0.6);
     text(xlabel, {area_.x + area_.width / 2 - 60, area_.y + area_.height + 45}, 0.5);
-    text(ylabel, {8, area_.y - 10}, 0.5);
-    for (int k = 0; k <= 5; ++k) {
-      const double y = y0_ + (y1_ - y0_) * k / 5.0, x = x0_ + (x1_ - x0_) * k / 5.0;
-      const cv::Point py = at(x0_, y), px = at(x, y0_);
+    text(ylabel, {8, area_.y - 8}, 0.5);
+    const double ystep = nice_step(y1_ - y0_), xstep = nice_step(x1_ - x0_);
+    for (double y = std::ceil(y0_ / ystep) * ystep; y <= y1_ + 1e-9; y += ystep) {
+      const cv::Point py = at(x0_, y);
       cv::line(img_, py, py + cv::Point(-5, 0), cv::Scalar(0, 0, 0));
-      cv::line(img_, px, px + cv::Point(0, 5), cv::Scalar(0, 0, 0));
       text(number(y), py + cv::Point(-70, 5), 0.45);
+    }
+    for (double x = std::ceil(x0_ / xstep) * xstep; x <= x1_ + 1e-9; x += xstep) {
+      const cv::Point px = at(x, y0_);
+      cv::line(img_, px, px + cv::Point(0, 5), cv::Scalar(0, 0, 0));
       text(number(x), px + cv::Point(-15, 22), 0.45);
     }
   }
@@ -58,7 +61,14 @@ class Chart {
   bool save(const std::string& path) const { return cv::imwrite(path, img_); }
 
  private:
+  // 1, 2 or 5 times a power of ten, giving about five ticks over the range.
+  static double nice_step(double range) {
+    const double raw = range / 5.0, p = std::pow(10.0, std::floor(std::log10(raw)));
+    const double m = raw / p;
+    return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
+  }
   static std::string number(double v) {
+    if (std::abs(v) < 1e-12) v = 0;
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4g", v);
     return buf;

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   long long frames = 400, min_bin = 20;
   std::string output, thumbnails;
   bool quiet = false;
-  std::string shape = "linear";
+  std::string shape = "binned";
   rice_cli::Options cli("rice-visibility [OPTION...]",
                         "Estimates p(v|l), the probability that a kernel of length l is single and wholly in\n"
                         "view (thesis §4.4), as a line fitted to the visible share per length bin (eq. 4.11),\n"
@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
       .integer("min-bin", "N", &min_bin, "leave out bins with fewer kernels")
       .real("min-probability", "P", &min_probability, "floor of p(v|l) where it is applied")
       .text("shape", "linear|binned", &shape,
-            "linear: the thesis's line (eq. 4.11); binned: the bin shares interpolated, the line outside them")
+            "binned: the bin shares interpolated, the line outside them (measured better: docs/statistics.md); "
+            "linear: the thesis's line alone (eq. 4.11)")
       .flag("quiet", &quiet, "do not print the table of bins");
   bool stop = false;
   if (int rc = cli.parse(argc, argv, 1, nullptr, &stop); rc || stop) return rc;

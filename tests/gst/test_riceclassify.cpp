@@ -208,3 +208,23 @@ TEST(RiceClassifyShape, PropertiesAreRegisteredEnums) {
   g_free(k);
   gst_object_unref(e);
 }
+
+// head-length-auto: a 7.5 mm variety measured with the 6.6 mm default learns
+// its whole-kernel length, and tau follows; the estimate is in each batch line.
+TEST(RiceClassify, HeadLengthAutoFollowsTheVariety) {
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=40 seed=3 head-length-mm=7.5 broken-fraction=0.2 ! ricesegment clump-area=4000 ! "
+      "ricesingles max-length-mm=9.5 ! ricelength ! riceclassify head-length-auto=true head-length-mm=6.6 ! "
+      "ricebatch batch-grains=400 ! fakesink",
+      "rice-batch");
+  ASSERT_EQ(r.error, "");
+  ASSERT_GE(r.messages.size(), 3u);
+  double first = 0, last = 0, tau = 0;
+  gst_structure_get_double(r.messages.front(), "head_length_mm", &first);
+  gst_structure_get_double(r.messages[r.messages.size() - 2], "head_length_mm", &last);
+  gst_structure_get_double(r.messages[r.messages.size() - 2], "threshold_mm", &tau);
+  EXPECT_NEAR(last, 7.5, 0.15);
+  EXPECT_NEAR(tau, 0.75 * last, 1e-9);
+  // Until 200 kernels are seen, head-length-mm stands in.
+  EXPECT_LT(first, last);
+}

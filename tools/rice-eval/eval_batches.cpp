@@ -71,7 +71,7 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
 }  // namespace
 
 int run_batches(int argc, char** argv) {
-  std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class", shape = "linear";
+  std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class", shape = "binned";
   double coverage = 0.10, train_seed = 1000, mass_scatter = 0.08;
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
