@@ -9,28 +9,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/cli.h"
+#include "common/sim_visibility.h"
 #include "io/thumbnail_folder.h"
 #include "length/kernel_measure.h"
 #include "sim/chute_sim.h"
 #include "stats/visibility_model.h"
 
 namespace {
-
-// Simulator truth: every kernel whose centroid is in the frame (the flow),
-// visible when the simulator drew it single and complete.
-std::vector<rice::VisibilitySample> from_simulator(const rice::sim::SimParams& p, uint64_t seed, long long frames) {
-  rice::sim::ChuteSimulator sim(p, seed);
-  std::vector<rice::VisibilitySample> samples;
-  for (long long f = 0; f < frames; ++f) {
-    const rice::sim::SimFrame frame = sim.next_frame();
-    for (const auto& k : frame.kernels) {
-      if (k.centroid_px.x < 0 || k.centroid_px.y < 0 || k.centroid_px.x >= p.width || k.centroid_px.y >= p.height)
-        continue;
-      samples.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
-    }
-  }
-  return samples;
-}
 
 // A labelled thumbnail folder: every connected region of every thumbnail is one
 // kernel (a person separates touching kernels by cutting them apart, as in
@@ -108,7 +93,7 @@ int main(int argc, char** argv) {
       source = "thumbnail folder " + thumbnails;
     } else {
       rice::sim::validate(p);
-      samples = from_simulator(p, static_cast<uint64_t>(seed), frames);
+      samples = rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(seed), frames);
       char buf[200];
       std::snprintf(buf, sizeof buf, "simulator truth: seed %.0f, %lld frames, coverage %g, broken %g, head %g mm", seed,
                     frames, p.coverage, p.broken_fraction, p.head_length_mm);

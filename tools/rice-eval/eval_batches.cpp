@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../common/cli.h"
+#include "../common/sim_visibility.h"
 #include "classify/length_rule.h"
 #include "length/kernel_measure.h"
 #include "segment/post_filters.h"
@@ -113,14 +114,8 @@ int run_batches(int argc, char** argv) {
       p.broken_fraction = share;
       rice::sim::validate(p);
       // p(v|l) from a training run's truth.
-      std::vector<rice::VisibilitySample> training;
-      {
-        rice::sim::ChuteSimulator sim(p, static_cast<uint64_t>(train_seed));
-        for (long long f = 0; f < train_frames; ++f)
-          for (const auto& k : sim.next_frame().kernels)
-            if (k.centroid_px.x >= 0 && k.centroid_px.y >= 0 && k.centroid_px.x < p.width && k.centroid_px.y < p.height)
-              training.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
-      }
+      const std::vector<rice::VisibilitySample> training =
+          rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(train_seed), train_frames);
       const rice::VisibilityModel visibility = rice::fit_visibility_model(
           training, 0.25, 20, shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear);
 
@@ -153,7 +148,7 @@ int run_batches(int argc, char** argv) {
               truth.singles_mass_mg += mass;
               if (k.broken) truth.broken++, truth.broken_mass_mg += mass;
             }
-            if (k.centroid_px.x >= 0 && k.centroid_px.y >= 0 && k.centroid_px.x < p.width && k.centroid_px.y < p.height) {
+            if (rice_cli::centroid_in_frame(k, p)) {
               truth.population++;
               truth.population_mass_mg += mass;
               if (k.broken) truth.population_broken++, truth.population_broken_mass_mg += mass;
