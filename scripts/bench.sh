@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
-# make bench: runs the benchmarks on one core (taskset), prints medians and ratios.
+# make bench: runs every benchmark on one core (taskset), printing medians and
+# ratios to the baselines measured in the same run. Extra arguments go to each
+# benchmark (e.g. --benchmark_filter=Chain).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
+shift || true
 runner=""
 command -v taskset >/dev/null && runner="taskset -c 0"
-$runner "$build/tests/bench/bench_chain" "${@:2}"
+for bench in bench_chain bench_segment bench_knn; do
+  exe="$build/tests/bench/$bench"
+  [ -x "$exe" ] || { echo "bench: $exe not built" >&2; exit 1; }
+  echo "== $bench"
+  $runner "$exe" --benchmark_color=false "$@"
+done
