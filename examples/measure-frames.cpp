@@ -30,14 +30,14 @@ int main(int argc, char** argv) {
     sim_params.coverage = 0.03;
     rice::sim::ChuteSimulator sim(sim_params, 5);
 
-    const rice::SegmentParams segment;        // SMOOTHHYBRIDHIST, thesis §3.3.1
-    const rice::PostFilterParams filters;     // dust, clump, edge, §3.3.2
-    const rice::LwcParams singles;            // Length-Width-Corner, §4.2
-    rice::KernelMeasureParams measure;        // PARALLELPRINCIPALAXIS, §2.4
+    const rice::SegmentParams segment;     // SMOOTHHYBRIDHIST, thesis §3.3.1
+    const rice::PostFilterParams filters;  // dust, clump, edge, §3.3.2
+    const rice::LwcParams singles;         // Length-Width-Corner, §4.2
+    rice::KernelMeasureParams measure;     // PARALLELPRINCIPALAXIS, §2.4
     measure.pixels_per_mm = sim_params.pixels_per_mm;
-    const rice::LengthRuleParams rule;        // tau = 3/4 of 6.6 mm, §4.1
+    const rice::LengthRuleParams rule;  // tau = 3/4 of 6.6 mm, §4.1
     rice::BatchParams batch_params;
-    batch_params.batch_grains = 0;            // one batch over every frame
+    batch_params.batch_grains = 0;  // one batch over every frame
     rice::BatchAccumulator batch(batch_params);
 
     unsigned long long truth_singles = 0, truth_broken = 0;

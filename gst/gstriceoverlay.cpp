@@ -14,7 +14,8 @@
  *
  * ## Example launch line
  * |[
- * gst-launch-1.0 ricesimsrc num-buffers=200 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=1000 ! riceoverlay line-width=2 ! videoconvert ! autovideosink
+ * gst-launch-1.0 ricesimsrc num-buffers=200 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch
+ * batch-grains=1000 ! riceoverlay line-width=2 ! videoconvert ! autovideosink
  * ]|
  */
 #include "gstriceoverlay.h"
@@ -66,17 +67,17 @@ constexpr int kDefaultGray16SignificantBits = 16;
 
 struct _GstRiceOverlay {
   GstVideoFilter parent;
-  rice::OverlayStyle style;    // under GST_OBJECT_LOCK
+  rice::OverlayStyle style;     // under GST_OBJECT_LOCK
   int gray16_significant_bits;  // under GST_OBJECT_LOCK
 };
 
 G_DEFINE_TYPE(GstRiceOverlay, gst_rice_overlay, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE(riceoverlay, "riceoverlay", GST_RANK_NONE, GST_TYPE_RICE_OVERLAY);
 
-#define RICE_OVERLAY_SINK_CAPS \
+#define RICE_OVERLAY_SINK_CAPS                                                        \
   "video/x-raw, format = (string) { GRAY8, GRAY16_LE }, width = (int) [ 1, 32767 ], " \
   "height = (int) [ 1, 32767 ], framerate = (fraction) [ 0/1, MAX ]"
-#define RICE_OVERLAY_SRC_CAPS \
+#define RICE_OVERLAY_SRC_CAPS                                                   \
   "video/x-raw, format = (string) { BGRx, RGBx }, width = (int) [ 1, 32767 ], " \
   "height = (int) [ 1, 32767 ], framerate = (fraction) [ 0/1, MAX ]"
 
@@ -92,12 +93,24 @@ static void gst_rice_overlay_set_property(GObject* object, guint prop_id, const 
     return;
   }
   switch (prop_id) {
-    case PROP_LINE_WIDTH: self->style.line_width_px = (int)g_value_get_uint(value); break;
-    case PROP_FILL: self->style.fill = g_value_get_boolean(value); break;
-    case PROP_LEGEND: self->style.legend = g_value_get_boolean(value); break;
-    case PROP_GRAY16_SIGNIFICANT_BITS: self->gray16_significant_bits = (int)g_value_get_uint(value); break;
-    case PROP_COLOUR_LENGTH_LINE: self->style.length_line = rice::overlay_colour_from_rgb(g_value_get_uint(value)); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_LINE_WIDTH:
+      self->style.line_width_px = (int)g_value_get_uint(value);
+      break;
+    case PROP_FILL:
+      self->style.fill = g_value_get_boolean(value);
+      break;
+    case PROP_LEGEND:
+      self->style.legend = g_value_get_boolean(value);
+      break;
+    case PROP_GRAY16_SIGNIFICANT_BITS:
+      self->gray16_significant_bits = (int)g_value_get_uint(value);
+      break;
+    case PROP_COLOUR_LENGTH_LINE:
+      self->style.length_line = rice::overlay_colour_from_rgb(g_value_get_uint(value));
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -112,12 +125,24 @@ static void gst_rice_overlay_get_property(GObject* object, guint prop_id, GValue
     return;
   }
   switch (prop_id) {
-    case PROP_LINE_WIDTH: g_value_set_uint(value, (guint)self->style.line_width_px); break;
-    case PROP_FILL: g_value_set_boolean(value, self->style.fill); break;
-    case PROP_LEGEND: g_value_set_boolean(value, self->style.legend); break;
-    case PROP_GRAY16_SIGNIFICANT_BITS: g_value_set_uint(value, (guint)self->gray16_significant_bits); break;
-    case PROP_COLOUR_LENGTH_LINE: g_value_set_uint(value, colour_to_uint(self->style.length_line)); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_LINE_WIDTH:
+      g_value_set_uint(value, (guint)self->style.line_width_px);
+      break;
+    case PROP_FILL:
+      g_value_set_boolean(value, self->style.fill);
+      break;
+    case PROP_LEGEND:
+      g_value_set_boolean(value, self->style.legend);
+      break;
+    case PROP_GRAY16_SIGNIFICANT_BITS:
+      g_value_set_uint(value, (guint)self->gray16_significant_bits);
+      break;
+    case PROP_COLOUR_LENGTH_LINE:
+      g_value_set_uint(value, colour_to_uint(self->style.length_line));
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -241,8 +266,8 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   const rice::OverlayStyle d;
   g_object_class_install_property(
       gobject_class, PROP_LINE_WIDTH,
-      g_param_spec_uint("line-width", "Line width (px)", "Width of the outlines and the length lines, in pixels", 1,
-                        32, (guint)d.line_width_px, flags));
+      g_param_spec_uint("line-width", "Line width (px)", "Width of the outlines and the length lines, in pixels", 1, 32,
+                        (guint)d.line_width_px, flags));
   g_object_class_install_property(
       gobject_class, PROP_FILL,
       g_param_spec_boolean("fill", "Tint objects", "Tint every object's pixels with its colour, not only its outline",
@@ -263,17 +288,21 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
       gobject_class, PROP_COLOUR_LENGTH_LINE,
       g_param_spec_uint("colour-length-line", "Length line colour",
                         "0xRRGGBB of the measured length drawn along each single kernel (thesis Fig. 6.1 draws it "
-                        "green)",
+                        "green; default 0xFFFF00, yellow, to stand out from the green heads)",
                         0, 0xFFFFFF, colour_to_uint(d.length_line), flags));
   for (guint i = 0; i < G_N_ELEMENTS(kColourProperties); ++i) {
     const ColourProperty& p = kColourProperties[i];
+    const guint colour = colour_to_uint(d.colours[(int)p.category]);
+    gchar* blurb = g_strdup_printf("%s; default 0x%06X", p.blurb, colour);  // gst-inspect shows defaults in decimal
     g_object_class_install_property(
         gobject_class, PROP_COLOUR_FIRST + i,
-        g_param_spec_uint(p.name, p.nick, p.blurb, 0, 0xFFFFFF, colour_to_uint(d.colours[(int)p.category]), flags));
+        g_param_spec_uint(p.name, p.nick, g_intern_string(blurb), 0, 0xFFFFFF, colour, flags));
+    g_free(blurb);
   }
   GstCaps* sink_caps = gst_caps_from_string(RICE_OVERLAY_SINK_CAPS);
   GstCaps* src_caps = gst_caps_from_string(RICE_OVERLAY_SRC_CAPS);
-  gst_element_class_add_pad_template(element_class, gst_pad_template_new("sink", GST_PAD_SINK, GST_PAD_ALWAYS, sink_caps));
+  gst_element_class_add_pad_template(element_class,
+                                     gst_pad_template_new("sink", GST_PAD_SINK, GST_PAD_ALWAYS, sink_caps));
   gst_element_class_add_pad_template(element_class, gst_pad_template_new("src", GST_PAD_SRC, GST_PAD_ALWAYS, src_caps));
   gst_caps_unref(sink_caps);
   gst_caps_unref(src_caps);

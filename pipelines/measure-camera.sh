@@ -4,7 +4,7 @@
 # network interface.
 usage() {
   cat <<USAGE
-usage: $0 [-e EXPOSURE_US] [-G GAIN_DB] [-p PACKET_SIZE] [-f FPS] [-W WIDTH] [-H HEIGHT] [-m FORMAT]
+usage: $0 [-e EXPOSURE_US] [-G GAIN_DB] [-p PACKET_SIZE] [-f FPS] [-W WIDTH] [-H HEIGHT]
           [-n FRAMES] [-g BATCH_GRAINS] [-o REPORT] [-k GRAINS] [-r RAW.mkv] ADDRESS
   ADDRESS          the camera's IPv4 address, e.g. 192.168.1.50
   -e EXPOSURE_US   exposure time in microseconds (default: as the camera is set)
@@ -12,23 +12,23 @@ usage: $0 [-e EXPOSURE_US] [-G GAIN_DB] [-p PACKET_SIZE] [-f FPS] [-W WIDTH] [-H
   -p PACKET_SIZE   GigE Vision packet size in bytes, at most the path MTU (default: the camera's)
   -f FPS           frame rate (default 20)
   -W WIDTH -H HEIGHT  frame size (default 1360 x 1024)
-  -m FORMAT        mono8 or mono16 (Mono10/12/16 cameras; default mono8)
   -n FRAMES        stop after this many frames (default: run until Ctrl-C)
   -g BATCH_GRAINS  kernels per batch (default 25000)
   -o REPORT        batch report file (default /dev/stdout)
   -k GRAINS        per-object report file (default: none)
-  -r RAW.mkv       also record the raw frames losslessly (Matroska, Mono8 only) for measure-recording.sh
+  -r RAW.mkv       also record the raw frames losslessly (Matroska) for measure-recording.sh
+The camera is read as Mono8 (GRAY8), the format the chain measures.
 Ctrl-C stops cleanly: the batch in progress is written with "partial": true.
 Environment: PIXELS_PER_MM (12), HEAD_LENGTH_MM (6.6), RICE_BUILD (./build).
 USAGE
 }
 set -euo pipefail
-exposure="" gain="" packet="" fps=20 width=1360 height=1024 format=mono8 frames="" batch=25000
+exposure="" gain="" packet="" fps=20 width=1360 height=1024 frames="" batch=25000
 report=/dev/stdout grains="" raw=""
-while getopts "e:G:p:f:W:H:m:n:g:o:k:r:h" opt; do
+while getopts "e:G:p:f:W:H:n:g:o:k:r:h" opt; do
   case $opt in
     e) exposure=$OPTARG ;; G) gain=$OPTARG ;; p) packet=$OPTARG ;; f) fps=$OPTARG ;;
-    W) width=$OPTARG ;; H) height=$OPTARG ;; m) format=$OPTARG ;; n) frames=$OPTARG ;;
+    W) width=$OPTARG ;; H) height=$OPTARG ;; n) frames=$OPTARG ;;
     g) batch=$OPTARG ;; o) report=$OPTARG ;; k) grains=$OPTARG ;; r) raw=$OPTARG ;;
     h) usage; exit 0 ;; *) usage >&2; exit 2 ;;
   esac
@@ -41,21 +41,13 @@ if ! [[ $address =~ ^([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})$ ]];
   echo "$0: '$address' is not an IPv4 address (open the camera by address: a name makes Aravis broadcast)" >&2
   exit 2
 fi
-case $format in
-  mono8) caps_format=GRAY8 ;;
-  mono16) caps_format=GRAY16_LE ;;
-  *) echo "$0: -m must be mono8 or mono16, not '$format'" >&2; exit 2 ;;
-esac
-if [ -n "$raw" ] && [ "$format" != mono8 ]; then
-  echo "$0: -r records Mono8 only (Matroska holds no 16-bit grey); use -m mono8" >&2; exit 2
-fi
 # The source element is named after the camera, so that its errors name it.
 src="aravissrc name=camera-$address camera-name=$address"
 [ -n "$exposure" ] && src="$src exposure=$exposure"
 [ -n "$gain" ] && src="$src gain=$gain"
 [ -n "$packet" ] && src="$src packet-size=$packet"
 [ -n "$frames" ] && src="$src num-buffers=$frames"
-caps="video/x-raw,format=$caps_format,width=$width,height=$height,framerate=$fps/1"
+caps="video/x-raw,format=GRAY8,width=$width,height=$height,framerate=$fps/1"
 chain=$(rice_chain "$report" "$grains" "$batch")
 if [ -n "$raw" ]; then
   # shellcheck disable=SC2086

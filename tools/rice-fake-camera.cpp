@@ -25,6 +25,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/cli.h"
 #include "sim/chute_sim.h"
@@ -74,11 +75,14 @@ void fill_frame(ArvBuffer* buffer, void* data, guint32 /*exposure_time_us*/, gui
   int type = -1;
   if (pixel_format == ARV_PIXEL_FORMAT_MONO_8) type = CV_8UC1;
   if (pixel_format == ARV_PIXEL_FORMAT_MONO_16) type = CV_16UC1;
+  if (pixel_format == ARV_PIXEL_FORMAT_RGB_8_PACKED) type = CV_8UC3;
   const cv::Mat& src = cycle->frames[cycle->served.fetch_add(1) % cycle->frames.size()];
   if (type < 0) {
     if (!cycle->warned_format.exchange(true))
-      std::fprintf(stderr, "rice-fake-camera: the client chose pixel format 0x%08x; this camera serves Mono8 and "
-                   "Mono16 only: frames left black\n", (unsigned)pixel_format);
+      std::fprintf(stderr,
+                   "rice-fake-camera: the client chose pixel format 0x%08x; this camera serves Mono8, "
+                   "Mono16 and RGB8 only: frames left black\n",
+                   (unsigned)pixel_format);
     return;
   }
   cv::Mat out(height, width, type, dst);
@@ -86,12 +90,18 @@ void fill_frame(ArvBuffer* buffer, void* data, guint32 /*exposure_time_us*/, gui
   const cv::Rect region = cv::Rect(x, y, width, height) & cv::Rect(0, 0, src.cols, src.rows);
   if (region.area() == 0) return;
   if ((region.width != width || region.height != height) && !cycle->warned_size.exchange(true))
-    std::fprintf(stderr, "rice-fake-camera: the client asked for %dx%d at (%d, %d); the frames are %dx%d: "
-                 "the rest is black\n", width, height, x, y, src.cols, src.rows);
+    std::fprintf(stderr,
+                 "rice-fake-camera: the client asked for %dx%d at (%d, %d); the frames are %dx%d: "
+                 "the rest is black\n",
+                 width, height, x, y, src.cols, src.rows);
   cv::Mat part = src(region);
   cv::Mat target = out(cv::Rect(region.x - x, region.y - y, region.width, region.height));
   if (part.type() == type) {
     part.copyTo(target);
+  } else if (type == CV_8UC3) {  // a colour camera looking at the same scene
+    cv::Mat grey8;
+    part.convertTo(grey8, CV_8U, part.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
+    cv::cvtColor(grey8, target, cv::COLOR_GRAY2RGB);
   } else if (type == CV_16UC1) {
     part.convertTo(target, CV_16U, 257.0);  // full 16-bit range
   } else {
@@ -151,7 +161,8 @@ std::vector<cv::Mat> png_frames(const Settings& s, bool mono16) {
     if (image.depth() != CV_8U && image.depth() != CV_16U)
       throw std::runtime_error(path.string() + " is neither 8-bit nor 16-bit greyscale");
     if (image.depth() == CV_16U && !mono16)
-      throw std::runtime_error(path.string() + " is 16-bit: serve it with --pixel-format mono16 (Mono8 would drop "
+      throw std::runtime_error(path.string() +
+                               " is 16-bit: serve it with --pixel-format mono16 (Mono8 would drop "
                                "its low bits)");
     if (!frames.empty() && image.size() != frames[0].size())
       throw std::runtime_error(path.string() + " is not the size of the first frame");
@@ -183,7 +194,8 @@ int main(int argc, char** argv) {
       .integer("width", "PX", &s.width, "frame width, 1..2048 (the fake sensor's size)")
       .integer("height", "PX", &s.height, "frame height, 1..2048")
       .real("fps", "HZ", &s.fps, "frame rate")
-      .text("pixel-format", "mono8|mono16", &s.pixel_format, "pixel format served by default")
+      .text("pixel-format", "mono8|mono16|rgb8", &s.pixel_format,
+            "pixel format served by default (rgb8: a colour camera, to test refusals)")
       .integer("significant-bits", "N", &s.significant_bits,
                "mono16 from 8-bit frames: scale 0..255 to 0..2^N-1, N in 9..16 (12: a Mono12 camera)")
       .integer("frames", "N", &s.frames, "frames in the cycle (simulator), or at most this many PNGs (0: all)")
@@ -200,10 +212,10 @@ int main(int argc, char** argv) {
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
 
-  const bool mono16 = s.pixel_format == "mono16";
-  if (!mono16 && s.pixel_format != "mono8") return options.error("--pixel-format must be mono8 or mono16");
-  if (s.width < 1 || s.width > ARV_FAKE_CAMERA_SENSOR_WIDTH || s.height < 1 ||
-      s.height > ARV_FAKE_CAMERA_SENSOR_HEIGHT)
+  const bool mono16 = s.pixel_format == "mono16", rgb8 = s.pixel_format == "rgb8";
+  if (!mono16 && !rgb8 && s.pixel_format != "mono8")
+    return options.error("--pixel-format must be mono8, mono16 or rgb8");
+  if (s.width < 1 || s.width > ARV_FAKE_CAMERA_SENSOR_WIDTH || s.height < 1 || s.height > ARV_FAKE_CAMERA_SENSOR_HEIGHT)
     return options.error("--width and --height must be in 1..2048 (the fake sensor is 2048 x 2048)");
   if (!(s.fps > 0.0 && s.fps <= 1000.0)) return options.error("--fps must be in (0, 1000]");
   if (s.significant_bits < 9 || s.significant_bits > 16) return options.error("--significant-bits must be in 9..16");
@@ -222,8 +234,7 @@ int main(int argc, char** argv) {
     if (s.png_folder.empty()) {
       FILE* truth = nullptr;
       if (!s.truth_file.empty() && !(truth = std::fopen(s.truth_file.c_str(), "w"))) {
-        std::fprintf(stderr, "rice-fake-camera: could not write %s: %s\n", s.truth_file.c_str(),
-                     std::strerror(errno));
+        std::fprintf(stderr, "rice-fake-camera: could not write %s: %s\n", s.truth_file.c_str(), std::strerror(errno));
         return 1;
       }
       cycle.frames = simulated_frames(s, mono16, truth);
@@ -266,11 +277,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(camera);
+  // The check took control of the device; give it back at once rather than
+  // after the heartbeat timeout, so that the first real client is not refused.
+  arv_fake_camera_set_control_channel_privilege(fake, 0);
   const cv::Size size = cycle.frames[0].size();
   arv_fake_camera_write_register(fake, ARV_FAKE_CAMERA_REGISTER_WIDTH, (guint32)size.width);
   arv_fake_camera_write_register(fake, ARV_FAKE_CAMERA_REGISTER_HEIGHT, (guint32)size.height);
   arv_fake_camera_write_register(fake, ARV_FAKE_CAMERA_REGISTER_PIXEL_FORMAT,
-                                 mono16 ? ARV_PIXEL_FORMAT_MONO_16 : ARV_PIXEL_FORMAT_MONO_8);
+                                 mono16 ? ARV_PIXEL_FORMAT_MONO_16
+                                 : rgb8 ? ARV_PIXEL_FORMAT_RGB_8_PACKED
+                                        : ARV_PIXEL_FORMAT_MONO_8);
   arv_fake_camera_write_register(fake, ARV_FAKE_CAMERA_REGISTER_ACQUISITION_FRAME_PERIOD_US,
                                  (guint32)(1e6 / s.fps + 0.5));
   arv_fake_camera_set_fill_pattern(fake, fill_frame, &cycle);
@@ -280,7 +296,11 @@ int main(int argc, char** argv) {
   g_unix_signal_add(SIGTERM, quit_loop, loop);
   if (s.timeout_s > 0.0) g_timeout_add((guint)(s.timeout_s * 1000.0), quit_loop, loop);
   std::printf("rice-fake-camera: serving %zu frames of %dx%d %s at %g fps on %s (serial %s)\n", cycle.frames.size(),
-              size.width, size.height, mono16 ? "Mono16" : "Mono8", s.fps, s.address.c_str(), s.serial.c_str());
+              size.width, size.height,
+              mono16 ? "Mono16"
+              : rgb8 ? "RGB8"
+                     : "Mono8",
+              s.fps, s.address.c_str(), s.serial.c_str());
   std::fflush(stdout);
   if (!s.ready_file.empty()) {
     FILE* ready = std::fopen(s.ready_file.c_str(), "w");

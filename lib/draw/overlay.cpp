@@ -18,7 +18,8 @@ cv::Scalar to_scalar(OverlayColour c, OverlayChannelOrder order) {
 
 void check_output(const cv::Mat& out, const char* function) {
   if (out.empty() || out.type() != CV_8UC4)
-    throw std::invalid_argument(std::string(function) + ": the output image must be a non-empty CV_8UC4 (BGRx or "
+    throw std::invalid_argument(std::string(function) +
+                                ": the output image must be a non-empty CV_8UC4 (BGRx or "
                                 "RGBx) image");
 }
 
@@ -84,14 +85,22 @@ void draw_legend(cv::Mat& out, OverlayChannelOrder order, const OverlayLegend& l
 
 const char* to_string(OverlayCategory category) {
   switch (category) {
-    case OverlayCategory::head: return "head";
-    case OverlayCategory::broken: return "broken";
-    case OverlayCategory::single: return "single";
-    case OverlayCategory::touching: return "touching";
-    case OverlayCategory::clump: return "clump";
-    case OverlayCategory::edge: return "edge";
-    case OverlayCategory::dust: return "dust";
-    case OverlayCategory::unknown: return "unknown";
+    case OverlayCategory::head:
+      return "head";
+    case OverlayCategory::broken:
+      return "broken";
+    case OverlayCategory::single:
+      return "single";
+    case OverlayCategory::touching:
+      return "touching";
+    case OverlayCategory::clump:
+      return "clump";
+    case OverlayCategory::edge:
+      return "edge";
+    case OverlayCategory::dust:
+      return "dust";
+    case OverlayCategory::unknown:
+      return "unknown";
   }
   return "unknown";
 }
@@ -102,11 +111,16 @@ OverlayCategory overlay_category(ObjectStatus status, GrainClass grain_class) {
       if (grain_class == GrainClass::head) return OverlayCategory::head;
       if (grain_class == GrainClass::broken) return OverlayCategory::broken;
       return OverlayCategory::single;
-    case ObjectStatus::touching: return OverlayCategory::touching;
-    case ObjectStatus::clump: return OverlayCategory::clump;
-    case ObjectStatus::edge: return OverlayCategory::edge;
-    case ObjectStatus::dust: return OverlayCategory::dust;
-    case ObjectStatus::unknown: return OverlayCategory::unknown;
+    case ObjectStatus::touching:
+      return OverlayCategory::touching;
+    case ObjectStatus::clump:
+      return OverlayCategory::clump;
+    case ObjectStatus::edge:
+      return OverlayCategory::edge;
+    case ObjectStatus::dust:
+      return OverlayCategory::dust;
+    case ObjectStatus::unknown:
+      return OverlayCategory::unknown;
   }
   return OverlayCategory::unknown;
 }
@@ -170,8 +184,8 @@ std::vector<std::string> overlay_legend_lines(const OverlayLegend& legend) {
   char text[160];
   if (legend.has_batch) {
     std::snprintf(text, sizeof text, "batch %llu%s: %.2f %% broken +/- %.2f (%llu kernels)",
-                  static_cast<unsigned long long>(legend.batch), legend.partial ? " (partial)" : "",
-                  legend.broken_pct, legend.ci95_half_width, static_cast<unsigned long long>(legend.kernels));
+                  static_cast<unsigned long long>(legend.batch), legend.partial ? " (partial)" : "", legend.broken_pct,
+                  legend.ci95_half_width, static_cast<unsigned long long>(legend.kernels));
   } else {
     std::snprintf(text, sizeof text, "no batch reported yet");
   }

@@ -20,14 +20,14 @@ enum class OverlayChannelOrder { bgrx, rgbx };
 
 // What an object is drawn as; one colour each.
 enum class OverlayCategory {
-  head,          // measured single, head kernel
-  broken,        // measured single, broken kernel
-  single,        // single but not classified (riceclassify has not run)
-  touching,      // two or more kernels (LWC, §4.2); Fig. 6.1: red
-  clump,         // obvious clump by area (§3.3.2); Fig. 6.1: dark blue
-  edge,          // touching the frame border; Fig. 6.1: light blue
-  dust,          // smaller than a kernel fragment (§3.3.2)
-  unknown,       // singles detection has not run
+  head,      // measured single, head kernel
+  broken,    // measured single, broken kernel
+  single,    // single but not classified (riceclassify has not run)
+  touching,  // two or more kernels (LWC, §4.2); Fig. 6.1: red
+  clump,     // obvious clump by area (§3.3.2); Fig. 6.1: dark blue
+  edge,      // touching the frame border; Fig. 6.1: light blue
+  dust,      // smaller than a kernel fragment (§3.3.2)
+  unknown,   // singles detection has not run
 };
 constexpr int kOverlayCategoryCount = 8;
 const char* to_string(OverlayCategory category);
@@ -43,7 +43,7 @@ OverlayColour overlay_colour_from_rgb(uint32_t rgb);
 
 struct OverlayObject {
   OverlayCategory category = OverlayCategory::unknown;
-  ContourView contour;         // outer boundary, pixel coordinates (not owned)
+  ContourView contour;  // outer boundary, pixel coordinates (not owned)
   bool has_length_line = false;
   cv::Point2d length_from, length_to;  // the measured length, pixel coordinates
 };
@@ -51,12 +51,12 @@ struct OverlayObject {
 // The figures of the corner legend, as ricebatch last reported them; the
 // overlay draws them and computes none.
 struct OverlayLegend {
-  bool has_batch = false;         // a batch has been reported
-  uint64_t batch = 0;             // index of that batch (0-based)
-  uint64_t kernels = 0;           // measured kernels in it
-  double broken_pct = 0.0;        // broken % by count
-  double ci95_half_width = 0.0;   // its 95 % half-width (§4.1)
-  bool partial = false;           // the batch closed early (end of stream)
+  bool has_batch = false;            // a batch has been reported
+  uint64_t batch = 0;                // index of that batch (0-based)
+  uint64_t kernels = 0;              // measured kernels in it
+  double broken_pct = 0.0;           // broken % by count
+  double ci95_half_width = 0.0;      // its 95 % half-width (§4.1)
+  bool partial = false;              // the batch closed early (end of stream)
   uint64_t kernels_in_progress = 0;  // measured kernels of the batch now filling
 };
 

@@ -39,6 +39,8 @@ camera_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins
 camera_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'camera.registry')
 camera_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
 camera_env.set('RICE_FAKE_CAMERA', rice_fake_camera_exe.full_path())
+camera_env.set('RICE_BUILD', meson.project_build_root())
+camera_env.set('RICE_SOURCE_ROOT', meson.project_source_root())
 test_camera_exe = executable('test_camera', 'test_camera.cpp',
   include_directories : [rice_gst_inc, include_directories('../gst')],
   link_with : gst_test_support,

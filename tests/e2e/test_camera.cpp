@@ -60,8 +60,15 @@ class CameraProcess {
   explicit CameraProcess(std::vector<std::string> args) : dir_(temp_dir()) {
     truth_ = dir_ + "/truth.jsonl";
     const std::string ready = dir_ + "/ready";
-    std::vector<std::string> argv = {std::getenv("RICE_FAKE_CAMERA"), "--address", kAddress, "--ready-file", ready,
-                                     "--truth", truth_, "--timeout", "150"};
+    std::vector<std::string> argv = {std::getenv("RICE_FAKE_CAMERA"),
+                                     "--address",
+                                     kAddress,
+                                     "--ready-file",
+                                     ready,
+                                     "--truth",
+                                     truth_,
+                                     "--timeout",
+                                     "150"};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<gchar*> c_argv;
     for (auto& a : argv) c_argv.push_back(const_cast<gchar*>(a.c_str()));
@@ -145,7 +152,7 @@ GstPadProbeReturn record_pts(GstPad*, GstPadProbeInfo* info, gpointer data) {
   return GST_PAD_PROBE_OK;
 }
 
-// Runs description (with elements named "camera" and "sink") until EOS or
+// Runs description (with elements named "camera-127.0.0.1" and "sink") until EOS or
 // an error; on_batch is called after each rice-batch message (may stop early
 // by returning false: then the camera is left to the caller).
 LiveRun run_live(const std::string& description, const std::function<void(size_t)>& on_batch = nullptr,
@@ -158,7 +165,7 @@ LiveRun run_live(const std::string& description, const std::function<void(size_t
     if (err) g_error_free(err);
     return r;
   }
-  GstElement* camera = gst_bin_get_by_name(GST_BIN(pipeline), "camera");
+  GstElement* camera = gst_bin_get_by_name(GST_BIN(pipeline), (std::string("camera-") + kAddress).c_str());
   GstElement* sink = gst_bin_get_by_name(GST_BIN(pipeline), "sink");
   GstPad* src_pad = gst_element_get_static_pad(camera, "src");
   GstPad* sink_pad = gst_element_get_static_pad(sink, "sink");
@@ -219,7 +226,9 @@ LiveRun run_live(const std::string& description, const std::function<void(size_t
 }
 
 std::string camera_source(const std::string& format = "GRAY8") {
-  return std::string("aravissrc name=camera camera-name=") + kAddress +
+  // Named after the camera, as pipelines/measure-camera.sh names it, so that
+  // aravissrc's errors (which do not say the address) name the camera.
+  return std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
          " ! video/x-raw,format=" + format + ",width=1360,height=1024,framerate=20/1";
 }
 
@@ -237,19 +246,21 @@ TEST(Camera, BatchReportFromTheCameraMatchesTheSimulatorTruth) {
   const std::string report = temp_dir() + "/batches.jsonl";
   // 300 consecutive frames of a 100-frame cycle hold each frame exactly 3 times,
   // whichever frame the stream starts on.
-  const LiveRun r = run_live(std::string("aravissrc name=camera camera-name=") + kAddress +
-                             " num-buffers=300 ! video/x-raw,format=GRAY8,width=1360,height=1024,framerate=20/1 ! " +
-                             kChain + " ! ricebatch batch-grains=0 report-location=" + report +
-                             " ! fakesink name=sink sync=false");
+  const LiveRun r =
+      run_live(std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
+               " num-buffers=300 ! video/x-raw,format=GRAY8,width=1360,height=1024,framerate=20/1 ! " + kChain +
+               " ! ricebatch batch-grains=0 report-location=" + report + " ! fakesink name=sink sync=true");
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.sink_pts.size(), 300u);
-  // No frame lost between camera and aravissrc: the camera's timestamps are one
-  // frame period (50 ms) apart, never two.
-  for (size_t i = 1; i < r.source_pts.size(); ++i) {
-    const double gap_ms = (double)(r.source_pts[i] - r.source_pts[i - 1]) / GST_MSECOND;
-    EXPECT_GT(gap_ms, 25.0) << "frame " << i;
-    EXPECT_LT(gap_ms, 75.0) << "frame " << i << ": a frame was dropped";
-  }
+  // No frame lost between camera and aravissrc: the camera's timestamps span
+  // 299 frame periods of 50 ms; each frame lost would add one. (Single gaps
+  // jitter with the machine's load: the fake device catches up on a late
+  // frame with an early one.)
+  ASSERT_EQ(r.source_pts.size(), 300u);
+  const double span_ms = (double)(r.source_pts.back() - r.source_pts.front()) / GST_MSECOND;
+  // A late first or last frame shortens the span by its delay; a lost one lengthens it by 50 ms.
+  EXPECT_LT(span_ms, 299 * 50.0 + 25.0) << "frames were dropped";
+  EXPECT_GT(span_ms, 299 * 50.0 - 50.0);
   // Timestamps pass through the chain unchanged.
   EXPECT_EQ(r.sink_pts, r.source_pts);
   // The elements answer the latency query of a live pipeline.
@@ -300,9 +311,30 @@ TEST(Camera, UnpluggedCameraIsAnErrorNamingItAndCompleteBatchesAreOnDisk) {
   for (const std::string& l : lines) EXPECT_NE(l.find("\"partial\":false"), std::string::npos) << l;
 }
 
-// Colour video is refused with a message naming the accepted formats.
-TEST(Camera, ColourCapsAreRefusedNamingTheAcceptedFormats) {
-  RunResult r = run_pipeline("videotestsrc num-buffers=2 ! video/x-raw,format=RGB,width=64,height=48 ! " +
-                             std::string(kChain) + " ! fakesink");
-  EXPECT_NE(r.error.find("GRAY8"), std::string::npos) << r.error;
+// pipelines/measure-camera.sh, as docs/field.md tells users to run it, against the camera.
+TEST(Camera, MeasureCameraScriptWritesTheReport) {
+  CameraProcess camera({"--frames", "20"});
+  ASSERT_TRUE(camera.ready());
+  const std::string report = temp_dir() + "/batches.jsonl";
+  const std::string script = std::string(std::getenv("RICE_SOURCE_ROOT")) + "/pipelines/measure-camera.sh";
+  gchar* argv[] = {const_cast<gchar*>(script.c_str()),
+                   const_cast<gchar*>("-n"),
+                   const_cast<gchar*>("60"),
+                   const_cast<gchar*>("-g"),
+                   const_cast<gchar*>("0"),
+                   const_cast<gchar*>("-e"),
+                   const_cast<gchar*>("5000"),
+                   const_cast<gchar*>("-o"),
+                   const_cast<gchar*>(report.c_str()),
+                   const_cast<gchar*>(kAddress),
+                   nullptr};
+  gchar* err = nullptr;
+  gint status = -1;
+  ASSERT_TRUE(g_spawn_sync(nullptr, argv, nullptr, G_SPAWN_DEFAULT, nullptr, nullptr, nullptr, &err, &status, nullptr));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err;
+  g_free(err);
+  const auto lines = read_lines(report);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(json_int(lines[0], "frames"), 60);
+  EXPECT_GT(json_int(lines[0], "singles"), 500);
 }

@@ -104,10 +104,12 @@ Decoded decode(const std::string& path) {
     }
     gst_element_set_state(pipeline, GST_STATE_PLAYING);
     GstBus* bus = gst_element_get_bus(pipeline);
-    GstMessage* m = gst_bus_timed_pop_filtered(bus, 60 * GST_SECOND,
-                                               (GstMessageType)(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
-    if (!m) d.error = "timeout";
-    else if (GST_MESSAGE_TYPE(m) == GST_MESSAGE_ERROR) d.error = "decoding error";
+    GstMessage* m =
+        gst_bus_timed_pop_filtered(bus, 60 * GST_SECOND, (GstMessageType)(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+    if (!m)
+      d.error = "timeout";
+    else if (GST_MESSAGE_TYPE(m) == GST_MESSAGE_ERROR)
+      d.error = "decoding error";
     if (m) gst_message_unref(m);
     gst_object_unref(bus);
   }
@@ -136,10 +138,10 @@ TEST(Recording, AnnotatedWebmDecodesBackWithItsFramesSizeAndDuration) {
   const std::string dir = temp_dir();
   const std::string video = dir + "/annotated.webm", report = dir + "/batches.jsonl";
   std::string err;
-  ASSERT_EQ(run_script({source_root() + "/pipelines/record-annotated.sh", "-S", "-n", "40", "-g", "300", "-o", report,
-                        video},
-                       &err),
-            0)
+  ASSERT_EQ(
+      run_script({source_root() + "/pipelines/record-annotated.sh", "-S", "-n", "40", "-g", "300", "-o", report, video},
+                 &err),
+      0)
       << err;
   expect_clip(video, 40, 1360, 1024, 20.0);
   // The report is written as usual beside the video.

@@ -45,8 +45,8 @@ cv::Vec4b pixel(GstBuffer* buf, const GstVideoInfo* info, int x, int y) {
 TEST(RiceOverlay, DrawsAHeadKernelWithItsLengthLineInRgbx) {
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 150}, {80, 24}, 0}}, 15, 200);
   GstVideoInfo info;
-  GstBuffer* out = run_overlay(std::string(kMeasure) + " ! riceoverlay legend=false", img,
-                               "video/x-raw,format=RGBx", &info);
+  GstBuffer* out =
+      run_overlay(std::string(kMeasure) + " ! riceoverlay legend=false", img, "video/x-raw,format=RGBx", &info);
   ASSERT_NE(out, nullptr);
   EXPECT_EQ(GST_VIDEO_INFO_FORMAT(&info), GST_VIDEO_FORMAT_RGBx);
   EXPECT_EQ(GST_VIDEO_INFO_WIDTH(&info), 400);
@@ -77,8 +77,8 @@ TEST(RiceOverlay, BrokenKernelInThePropertyColourInBgrx) {
 TEST(RiceOverlay, HonoursThePlaneStrides) {
   const cv::Mat img = draw_ellipses(1361, 100, {{{1300, 50}, {80, 24}, 0}}, 15, 200);
   GstVideoInfo info;
-  GstBuffer* out = run_overlay(std::string(kMeasure) + " ! riceoverlay legend=false", img, "video/x-raw,format=BGRx",
-                               &info);
+  GstBuffer* out =
+      run_overlay(std::string(kMeasure) + " ! riceoverlay legend=false", img, "video/x-raw,format=BGRx", &info);
   ASSERT_NE(out, nullptr);
   EXPECT_EQ(GST_VIDEO_INFO_WIDTH(&info), 1361);
   EXPECT_EQ(pixel(out, &info, 1360, 99), cv::Vec4b(15, 15, 15, 255));
@@ -111,14 +111,14 @@ TEST(RiceOverlay, LegendReadsTheFiguresRicebatchAttached) {
 }
 
 TEST(RiceOverlay, WithoutTheChainUpstreamIsAnErrorSayingWhatToAdd) {
-  RunResult r = run_pipeline(
-      "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! riceoverlay ! fakesink");
+  RunResult r =
+      run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! riceoverlay ! fakesink");
   EXPECT_NE(r.error.find("ricesegment"), std::string::npos) << r.error;
 }
 
 TEST(RiceOverlay, RefusesColourInput) {
-  RunResult r = run_pipeline(
-      "videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! riceoverlay ! fakesink");
+  RunResult r =
+      run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! riceoverlay ! fakesink");
   EXPECT_NE(r.error, "");
 }
 

@@ -20,7 +20,9 @@ Contour square(int x0, int y0, int x1, int y1) {
 
 cv::Vec4b px(const cv::Mat& m, int x, int y) { return m.at<cv::Vec4b>(y, x); }
 
-cv::Mat grey_frame(int value, int width = 40, int height = 40) { return cv::Mat(height, width, CV_8UC1, cv::Scalar(value)); }
+cv::Mat grey_frame(int value, int width = 40, int height = 40) {
+  return cv::Mat(height, width, CV_8UC1, cv::Scalar(value));
+}
 
 OverlayStyle no_legend() {
   OverlayStyle s;
@@ -72,10 +74,12 @@ TEST(Overlay, TintsTheObjectAndOutlinesItInItsColourInEitherByteOrder) {
     render_grey_background(grey_frame(200), out, order);
     draw_overlay(out, order, {o}, OverlayLegend{}, no_legend());
     // Inside: each byte is 200 * colour / 255: (200, 110, 0); 140 * 200 / 255 = 109.8.
-    const cv::Vec4b inside = order == OverlayChannelOrder::bgrx ? cv::Vec4b(0, 110, 200, 255) : cv::Vec4b(200, 110, 0, 255);
+    const cv::Vec4b inside =
+        order == OverlayChannelOrder::bgrx ? cv::Vec4b(0, 110, 200, 255) : cv::Vec4b(200, 110, 0, 255);
     EXPECT_EQ(px(out, 15, 15), inside);
     // The boundary carries the colour itself.
-    const cv::Vec4b outline = order == OverlayChannelOrder::bgrx ? cv::Vec4b(0, 140, 255, 255) : cv::Vec4b(255, 140, 0, 255);
+    const cv::Vec4b outline =
+        order == OverlayChannelOrder::bgrx ? cv::Vec4b(0, 140, 255, 255) : cv::Vec4b(255, 140, 0, 255);
     EXPECT_EQ(px(out, 10, 15), outline);
     EXPECT_EQ(px(out, 19, 19), outline);
     // Outside: untouched.
@@ -183,7 +187,8 @@ TEST(Overlay, ColourFromRgb) {
 
 TEST(Overlay, RefusesWrongImagesAndLineWidths) {
   cv::Mat bgr(10, 10, CV_8UC3);
-  EXPECT_THROW(draw_overlay(bgr, OverlayChannelOrder::bgrx, {}, OverlayLegend{}, OverlayStyle{}), std::invalid_argument);
+  EXPECT_THROW(draw_overlay(bgr, OverlayChannelOrder::bgrx, {}, OverlayLegend{}, OverlayStyle{}),
+               std::invalid_argument);
   cv::Mat out(10, 10, CV_8UC4);
   OverlayStyle style;
   style.line_width_px = 0;
