@@ -1,10 +1,8 @@
 # End-to-end tests: the whole chain against the simulator's truth.
-e2e_env = environment()
-e2e_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
-e2e_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
-e2e_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'e2e.registry')
-e2e_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
-e2e_env.set('RICE_SIM', rice_sim_exe.full_path())
+e2e_env = environment(gst_isolated_env + {
+  'GST_REGISTRY_1_0' : meson.current_build_dir() / 'e2e.registry',
+  'RICE_SIM' : rice_sim_exe.full_path(),
+})
 
 exe = executable('test_chain_vs_truth', 'test_chain_vs_truth.cpp',
   include_directories : [rice_gst_inc, include_directories('../gst')],
@@ -22,10 +20,7 @@ test('test_pipelines', find_program('test_pipelines.sh'),
   args : [meson.project_source_root(), rice_sim_exe.full_path()],
   env : pipelines_env, suite : 'e2e', timeout : 600, depends : [gstrice, rice_sim_exe])
 
-stats_env = environment()
-stats_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
-stats_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
-stats_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'stats.registry')
+stats_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'stats.registry'})
 test('test_stats_tools', find_program('test_stats_tools.sh'),
   args : [meson.project_build_root()],
   env : stats_env, suite : 'e2e', timeout : 600,
@@ -33,14 +28,12 @@ test('test_stats_tools', find_program('test_stats_tools.sh'),
 
 # From a GigE Vision camera: rice-fake-camera on 127.0.0.1 read by aravissrc
 # (the system's plugin). Not parallel: one camera listens on 127.0.0.1:3956.
-camera_env = environment()
-camera_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
-camera_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
-camera_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'camera.registry')
-camera_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
-camera_env.set('RICE_FAKE_CAMERA', rice_fake_camera_exe.full_path())
-camera_env.set('RICE_BUILD', meson.project_build_root())
-camera_env.set('RICE_SOURCE_ROOT', meson.project_source_root())
+camera_env = environment(gst_isolated_env + {
+  'GST_REGISTRY_1_0' : meson.current_build_dir() / 'camera.registry',
+  'RICE_FAKE_CAMERA' : rice_fake_camera_exe.full_path(),
+  'RICE_BUILD' : meson.project_build_root(),
+  'RICE_SOURCE_ROOT' : meson.project_source_root(),
+})
 test_camera_exe = executable('test_camera', 'test_camera.cpp',
   include_directories : [rice_gst_inc, include_directories('../gst')],
   link_with : gst_test_support,
@@ -49,13 +42,11 @@ test('test_camera', test_camera_exe, env : camera_env, suite : 'e2e', timeout : 
   depends : [gstrice, rice_fake_camera_exe])
 
 # Recording: the pipeline scripts against this build, decoded back with uridecodebin.
-recording_env = environment()
-recording_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
-recording_env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
-recording_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'recording.registry')
-recording_env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
-recording_env.set('RICE_BUILD', meson.project_build_root())
-recording_env.set('RICE_SOURCE_ROOT', meson.project_source_root())
+recording_env = environment(gst_isolated_env + {
+  'GST_REGISTRY_1_0' : meson.current_build_dir() / 'recording.registry',
+  'RICE_BUILD' : meson.project_build_root(),
+  'RICE_SOURCE_ROOT' : meson.project_source_root(),
+})
 test_recording_exe = executable('test_recording', 'test_recording.cpp',
   include_directories : [rice_gst_inc, include_directories('../gst')],
   link_with : gst_test_support,

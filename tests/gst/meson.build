@@ -13,6 +13,14 @@ gst_tests = [
 
 gtest_nomain_dep = dependency('gtest', main : false)
 gst_system_plugins_dir = gst_dep.get_variable(pkgconfig : 'pluginsdir')
+# An isolated registry: this build's plugin, the system's stock plugins, no
+# other copy of ours (GUIDE convention 7). Each test adds its own registry file.
+gst_isolated_env = {
+  'GST_PLUGIN_SYSTEM_PATH_1_0' : '',
+  'GST_PLUGIN_PATH_1_0' : rice_plugin_dir + ':' + gst_system_plugins_dir,
+  'RICE_EXPECTED_PLUGIN_DIR' : rice_plugin_dir,
+}
+
 gst_test_support = static_library('gst_test_support', 'gst_test_support.cpp',
   include_directories : rice_gst_inc,
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
@@ -22,12 +30,6 @@ foreach t : gst_tests
     include_directories : rice_gst_inc,
     link_with : gst_test_support,
     dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
-  env = environment()
-  # An isolated registry: this build's plugin, the system's stock plugins, no
-  # other copy of ours (GUIDE convention 7).
-  env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
-  env.set('GST_PLUGIN_PATH_1_0', rice_plugin_dir + ':' + gst_system_plugins_dir)
-  env.set('GST_REGISTRY_1_0', meson.current_build_dir() / t + '.registry')
-  env.set('RICE_EXPECTED_PLUGIN_DIR', rice_plugin_dir)
+  env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
   test(t, exe, env : env, suite : 'gst', timeout : 300, depends : gstrice)
 endforeach
