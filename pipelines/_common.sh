@@ -12,3 +12,19 @@ rice_chain() {
   [ -n "$grains" ] && chain="$chain grains-location=$grains"
   echo "$chain"
 }
+# The camera source: aravissrc opened by its IPv4 address (a name makes Aravis
+# broadcast a discovery) and named after it, so that its errors name the
+# camera. Empty settings are left to the camera. Exits 2 on a bad address.
+rice_camera_source() {
+  local address="$1" exposure="$2" gain="$3" packet="$4" frames="$5"
+  if ! [[ $address =~ ^[0-9]{1,3}\.[0-9]{1,3}\.[0-9]{1,3}\.[0-9]{1,3}$ ]]; then
+    echo "$0: '$address' is not an IPv4 address (open the camera by address: a name makes Aravis broadcast)" >&2
+    exit 2
+  fi
+  local src="aravissrc name=camera-$address camera-name=$address"
+  [ -n "$exposure" ] && src="$src exposure=$exposure"
+  [ -n "$gain" ] && src="$src gain=$gain"
+  [ -n "$packet" ] && src="$src packet-size=$packet"
+  [ -n "$frames" ] && src="$src num-buffers=$frames"
+  echo "$src"
+}

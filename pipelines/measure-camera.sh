@@ -37,16 +37,7 @@ shift $((OPTIND - 1))
 [ $# -eq 1 ] || { usage >&2; exit 2; }
 address=$1
 . "$(dirname "$0")/_common.sh"
-if ! [[ $address =~ ^([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})$ ]]; then
-  echo "$0: '$address' is not an IPv4 address (open the camera by address: a name makes Aravis broadcast)" >&2
-  exit 2
-fi
-# The source element is named after the camera, so that its errors name it.
-src="aravissrc name=camera-$address camera-name=$address"
-[ -n "$exposure" ] && src="$src exposure=$exposure"
-[ -n "$gain" ] && src="$src gain=$gain"
-[ -n "$packet" ] && src="$src packet-size=$packet"
-[ -n "$frames" ] && src="$src num-buffers=$frames"
+src=$(rice_camera_source "$address" "$exposure" "$gain" "$packet" "$frames") || exit 2
 caps="video/x-raw,format=GRAY8,width=$width,height=$height,framerate=$fps/1"
 chain=$(rice_chain "$report" "$grains" "$batch")
 if [ -n "$raw" ]; then

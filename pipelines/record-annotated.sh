@@ -53,15 +53,7 @@ case $video in
   *) echo "$0: VIDEO must end in .webm or .mp4, not '$video'" >&2; exit 2 ;;
 esac
 if [ -n "$address" ]; then
-  if ! [[ $address =~ ^[0-9]{1,3}\.[0-9]{1,3}\.[0-9]{1,3}\.[0-9]{1,3}$ ]]; then
-    echo "$0: '$address' is not an IPv4 address (open the camera by address: a name makes Aravis broadcast)" >&2
-    exit 2
-  fi
-  src="aravissrc name=camera-$address camera-name=$address"
-  [ -n "$exposure" ] && src="$src exposure=$exposure"
-  [ -n "$gain" ] && src="$src gain=$gain"
-  [ -n "$packet" ] && src="$src packet-size=$packet"
-  [ -n "$frames" ] && src="$src num-buffers=$frames"
+  src=$(rice_camera_source "$address" "$exposure" "$gain" "$packet" "$frames") || exit 2
   # Measurement first: a slow encoder loses video frames, never measured ones.
   video_queue="queue leaky=downstream max-size-buffers=20 max-size-bytes=0 max-size-time=0"
 else
