@@ -1,6 +1,7 @@
 # librice: the framework-free algorithms (no GStreamer headers here).
 rice_lib_sources = files(
   'core/object.cpp',
+  'calib/calibration.cpp',
   'segment/histogram.cpp',
   'segment/smooth_hybrid_hist.cpp',
   'segment/post_filters.cpp',
@@ -56,6 +57,7 @@ rice_lib_sources = files(
 
 rice_lib_headers = {
   'core' : files('core/object.h'),
+  'calib' : files('calib/calibration.h'),
   'segment' : files('segment/histogram.h', 'segment/smooth_hybrid_hist.h', 'segment/post_filters.h',
                     'segment/tile_histograms.h', 'segment/global_threshold.h', 'segment/hybrid_hist.h',
                     'segment/local_threshold.h', 'segment/edge_segment.h', 'segment/segmenter.h',
