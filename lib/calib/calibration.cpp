@@ -17,6 +17,22 @@ class UniformScale final : public PlaneModel {
   double mm_per_px_;
 };
 
+// A model seen through a resampling of the frame: new px = old px * scale.
+class ScaledFrame final : public PlaneModel {
+ public:
+  ScaledFrame(std::shared_ptr<const PlaneModel> base, double sx, double sy) : base_(std::move(base)), sx_(sx), sy_(sy) {}
+  CalibrationMethod method() const override { return base_->method(); }
+  cv::Point2d to_mm(cv::Point2d px) const override { return base_->to_mm(cv::Point2d(px.x / sx_, px.y / sy_)); }
+  cv::Matx22d jacobian(cv::Point2d px) const override {
+    const cv::Matx22d j = base_->jacobian(cv::Point2d(px.x / sx_, px.y / sy_));
+    return cv::Matx22d(j(0, 0) / sx_, j(0, 1) / sy_, j(1, 0) / sx_, j(1, 1) / sy_);
+  }
+
+ private:
+  std::shared_ptr<const PlaneModel> base_;
+  double sx_, sy_;
+};
+
 struct MethodName {
   CalibrationMethod method;
   const char* nick;
@@ -81,6 +97,15 @@ Calibration::Calibration(std::shared_ptr<const PlaneModel> model, cv::Size image
 void Calibration::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
   mm.resize(px.size());
   for (size_t i = 0; i < px.size(); ++i) mm[i] = model_->to_mm(px[i]);
+}
+
+Calibration Calibration::scaled(double sx, double sy) const {
+  if (!std::isfinite(sx) || !std::isfinite(sy) || sx <= 0 || sy <= 0)
+    throw std::invalid_argument("Calibration::scaled: scale factors must be finite and > 0");
+  if (sx == 1.0 && sy == 1.0) return *this;
+  cv::Size size = image_size_;
+  if (!size.empty()) size = cv::Size((int)std::lround(size.width * sx), (int)std::lround(size.height * sy));
+  return Calibration(std::make_shared<ScaledFrame>(model_, sx, sy), size, size.empty());
 }
 
 double Calibration::pixel_area_mm2(cv::Point2d px) const { return std::abs(cv::determinant(jacobian(px))); }

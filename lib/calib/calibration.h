@@ -71,6 +71,12 @@ class Calibration {
   // Mean scale in px per mm at px: 1 / sqrt(pixel_area_mm2(px)).
   double pixels_per_mm_at(cv::Point2d px) const;
 
+  // The same view seen in a frame resampled by (sx, sy) (a videoscale
+  // downstream of the calibration): a point p of the new frame is the point
+  // (p.x / sx, p.y / sy) of the calibrated one. Throws std::invalid_argument
+  // unless sx, sy are finite and > 0.
+  Calibration scaled(double sx, double sy) const;
+
  private:
   Calibration(std::shared_ptr<const PlaneModel> model, cv::Size image_size, bool any_size);
   std::shared_ptr<const PlaneModel> model_;
