@@ -342,6 +342,12 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
       if (visibility_model_file.empty())
         throw std::runtime_error("bias-correction=bayes needs visibility-model-file (made by rice-visibility)");
       params.visibility = rice::load_visibility_model(visibility_model_file);
+      const rice::VisibilityModel& v = params.visibility;
+      if (v.bin_kernels.empty() && v.var_intercept == 0.0 && v.var_slope == 0.0)
+        GST_ELEMENT_WARNING(self, LIBRARY, SETTINGS,
+                            ("Visibility model file %s carries no fit uncertainty", visibility_model_file.c_str()),
+                            ("the corrected figures' intervals leave out the model term (..._ci95_model = 0); "
+                             "refit it with rice-visibility"));
     }
     st->accumulator = std::make_unique<rice::BatchAccumulator>(params);
   } catch (const std::exception& e) {

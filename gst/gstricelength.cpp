@@ -5,8 +5,15 @@
  * Measures each single kernel in millimetres: its length under one of the
  * seven definitions of thesis §2.4 / §3.4 (property definition, default the
  * PARALLELPRINCIPALAXIS length of eq. 2.21-2.22 that §3.4 recommends), the
- * width along the minor axis, the area and the perimeter, using
- * pixels-per-mm. Objects that are not single are left unmeasured (NaN).
+ * width along the minor axis, the area (eq. 4.13) and the perimeter.
+ * Objects that are not single are left unmeasured (NaN).
+ *
+ * The boundary is found to sub-pixel precision in the grey frame by default
+ * (property boundary; docs/length.md measures both models). When ricecalib
+ * runs upstream, each kernel's contour is mapped to millimetres through the
+ * calibration before measuring (thesis §3.0.1: calibrate the contour, not the
+ * image) and pixels-per-mm is not used; without it the scale is
+ * pixels-per-mm everywhere in the frame.
  * docs/length.md compares the definitions on simulated kernels.
  * Each measured kernel also becomes a GstVideoRegionOfInterestMeta of type
  * "rice-grain".
@@ -21,12 +28,20 @@
 #include <limits>
 
 #include "length/kernel_measure.h"
+#include "meta/rice-calibration-meta.h"
 #include "meta/rice-frame-meta-impl.h"
+
+static_assert((int)rice::CalibrationMethod::uniform == RICE_CALIBRATION_UNIFORM &&
+                  (int)rice::CalibrationMethod::prm == RICE_CALIBRATION_PRM &&
+                  (int)rice::CalibrationMethod::lse == RICE_CALIBRATION_LSE &&
+                  (int)rice::CalibrationMethod::slse == RICE_CALIBRATION_SLSE &&
+                  (int)rice::CalibrationMethod::bdm == RICE_CALIBRATION_BDM,
+              "RiceCalibrationMethod mirrors rice::CalibrationMethod");
 
 GST_DEBUG_CATEGORY_STATIC(rice_length_debug);
 #define GST_CAT_DEFAULT rice_length_debug
 
-enum { PROP_0, PROP_PIXELS_PER_MM, PROP_DEFINITION };
+enum { PROP_0, PROP_PIXELS_PER_MM, PROP_DEFINITION, PROP_BOUNDARY };
 
 #define GST_TYPE_RICE_LENGTH_DEFINITION (gst_rice_length_definition_get_type())
 
@@ -56,6 +71,24 @@ static GType gst_rice_length_definition_get_type(void) {
   return type;
 }
 
+#define GST_TYPE_RICE_LENGTH_BOUNDARY (gst_rice_length_boundary_get_type())
+
+/* The boundary models as a GEnum; values are those of rice::BoundaryModel. */
+static GType gst_rice_length_boundary_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {(gint)rice::BoundaryModel::subpixel,
+         "Sub-pixel edge: each boundary point moved to the grey-level edge before measuring", "subpixel"},
+        {(gint)rice::BoundaryModel::pixel_squares,
+         "Pixel squares: the object as the union of its pixels (the thesis's measure)", "pixel-squares"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceLengthBoundary", values));
+  }
+  return type;
+}
+
 struct _GstRiceLength {
   GstRiceStage parent;
   rice::KernelMeasureParams params;  // under GST_OBJECT_LOCK
@@ -70,6 +103,7 @@ static void gst_rice_length_set_property(GObject* object, guint prop_id, const G
   switch (prop_id) {
     case PROP_PIXELS_PER_MM: self->params.pixels_per_mm = g_value_get_double(value); break;
     case PROP_DEFINITION: self->params.definition = (rice::LengthDefinition)g_value_get_enum(value); break;
+    case PROP_BOUNDARY: self->params.boundary = (rice::BoundaryModel)g_value_get_enum(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -81,6 +115,7 @@ static void gst_rice_length_get_property(GObject* object, guint prop_id, GValue*
   switch (prop_id) {
     case PROP_PIXELS_PER_MM: g_value_set_double(value, self->params.pixels_per_mm); break;
     case PROP_DEFINITION: g_value_set_enum(value, (gint)self->params.definition); break;
+    case PROP_BOUNDARY: g_value_set_enum(value, (gint)self->params.boundary); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -99,6 +134,17 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   const rice::KernelMeasureParams params = self->params;
   GST_OBJECT_UNLOCK(self);
 
+  const rice::Calibration* fitted = rice_buffer_get_calibration(buffer);
+  const rice::Calibration calibration = fitted ? *fitted : rice::Calibration::uniform(params.pixels_per_mm);
+  GstVideoFrame video;
+  if (!gst_video_frame_map(&video, &GST_VIDEO_FILTER(self)->in_info, buffer, GST_MAP_READ)) {
+    GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Could not map the frame for reading"), (nullptr));
+    return GST_FLOW_ERROR;
+  }
+  const int cv_type = GST_VIDEO_FRAME_FORMAT(&video) == GST_VIDEO_FORMAT_GRAY16_LE ? CV_16UC1 : CV_8UC1;
+  const cv::Mat gray(GST_VIDEO_FRAME_HEIGHT(&video), GST_VIDEO_FRAME_WIDTH(&video), cv_type,
+                     GST_VIDEO_FRAME_PLANE_DATA(&video, 0), (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(&video, 0));
+  bool ok = true;
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {
       RiceObject* o = &frame->objects[i];
@@ -106,7 +152,8 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
         o->perimeter_mm = std::numeric_limits<double>::quiet_NaN();
         continue;
       }
-      const rice::KernelMeasure m = rice::measure_kernel(rice_frame_object_contour(frame, o), o->area_px, params);
+      const rice::KernelMeasure m =
+          rice::measure_kernel(gray, rice_frame_object_contour(frame, o), o->area_px, params, calibration);
       o->length_mm = m.length_mm;
       o->width_mm = m.width_mm;
       o->area_mm2 = m.area_mm2;
@@ -115,14 +162,18 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
       o->length_y0 = m.length_end0.y;
       o->length_x1 = m.length_end1.x;
       o->length_y1 = m.length_end1.y;
-      GST_TRACE_OBJECT(self, "object %u: %.3f x %.3f mm (%s)", o->id, o->length_mm, o->width_mm,
-                       rice::to_string(params.definition));
+      GST_TRACE_OBJECT(self, "object %u: %.3f x %.3f mm (%s, %s)", o->id, o->length_mm, o->width_mm,
+                       rice::to_string(params.definition), rice::to_string(calibration.method()));
     }
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Length measurement failed: %s", e.what()), (nullptr));
-    return GST_FLOW_ERROR;
+    ok = false;
   }
-  frame->pixels_per_mm = params.pixels_per_mm;
+  gst_video_frame_unmap(&video);
+  if (!ok) return GST_FLOW_ERROR;
+  // The scale at the frame centre: the figure appliances read; the measures used the whole calibration.
+  frame->pixels_per_mm = calibration.pixels_per_mm_at(cv::Point2d((frame->width - 1) / 2.0, (frame->height - 1) / 2.0));
+  frame->calibration_method = (guint32)calibration.method();
   frame->stages |= RICE_STAGE_LENGTH;
   rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
@@ -137,7 +188,8 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
       gobject_class, PROP_PIXELS_PER_MM,
       g_param_spec_double("pixels-per-mm", "Pixels per mm",
                           "Image scale on the chute plane, in pixels per millimetre, used to turn pixel "
-                          "measures into millimetres (12 at the thesis's set-up: 99 px for 8.2 mm)",
+                          "measures into millimetres when no ricecalib runs upstream (12 at the thesis's set-up: "
+                          "99 px for 8.2 mm); a calibration from ricecalib replaces it",
                           0.01, 10000.0, d.pixels_per_mm,
                           (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   g_object_class_install_property(
@@ -148,7 +200,16 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
                         "docs/length.md compares them on simulated kernels",
                         GST_TYPE_RICE_LENGTH_DEFINITION, (gint)d.definition,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
+  g_object_class_install_property(
+      gobject_class, PROP_BOUNDARY,
+      g_param_spec_enum("boundary", "Boundary model",
+                        "What a kernel's boundary is: subpixel finds the grey-level edge between the boundary "
+                        "pixels and their background neighbours (default: measured closest to the true lengths, "
+                        "docs/length.md); pixel-squares measures the union of the object's pixels",
+                        GST_TYPE_RICE_LENGTH_BOUNDARY, (gint)d.boundary,
+                        (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_LENGTH_DEFINITION, (GstPluginAPIFlags)0);
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_LENGTH_BOUNDARY, (GstPluginAPIFlags)0);
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel length", "Filter/Analyzer/Video",
                                         "Measures length, width, area and perimeter of single kernels in mm "
                                         "(seven length definitions, thesis §2.4)",

@@ -13,10 +13,18 @@
  * travel with the buffer in a RiceFrameMeta for the next stages. The pixels
  * pass through untouched.
  *
+ * GRAY8 and GRAY16_LE (Mono10/12/16 cameras through aravissrc) are accepted.
+ * A 16-bit frame is binned over its own occupied range, [min, max], into 256
+ * bins of 2^shift counts (lib/segment/grey_binning.h): the thresholds are found
+ * on the full 16-bit range (a Mono12 frame's 0..4095 gets bins of 16 counts,
+ * content within 256 counts a bin per count), and the parameters in grey levels
+ * are in those bins (docs/segmentation.md, "16-bit frames").
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
  * gst-launch-1.0 ricesimsrc num-buffers=10 ! ricesegment method=canny canny-sigma=1.5 ! fakesink
+ * gst-launch-1.0 aravissrc camera-name=192.168.1.20 ! video/x-raw,format=GRAY16_LE ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=report.jsonl ! fakesink
  * ]|
  */
 #include "gstricesegment.h"
@@ -26,6 +34,7 @@
 #include "common/rice-element.h"
 #include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "segment/grey_binning.h"
 #include "segment/post_filters.h"
 #include "segment/segmenter.h"
 
@@ -180,9 +189,16 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
     return GST_FLOW_ERROR;
   }
   const int width = GST_VIDEO_FRAME_WIDTH(&frame), height = GST_VIDEO_FRAME_HEIGHT(&frame);
-  // A view of the plane with its own stride: no copy.
-  const cv::Mat gray(height, width, CV_8UC1, GST_VIDEO_FRAME_PLANE_DATA(&frame, 0),
+  // A view of the plane with its own stride: no copy. GRAY16_LE is host order
+  // on the little-endian machines we build for (GStreamer's GRAY16_LE).
+  const bool sixteen_bit = GST_VIDEO_FRAME_FORMAT(&frame) == GST_VIDEO_FORMAT_GRAY16_LE;
+  const cv::Mat gray(height, width, sixteen_bit ? CV_16UC1 : CV_8UC1, GST_VIDEO_FRAME_PLANE_DATA(&frame, 0),
                      (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0));
+  if (sixteen_bit && gst_debug_category_get_threshold(GST_CAT_DEFAULT) >= GST_LEVEL_LOG) {
+    const rice::GreyBinning binning = rice::occupied_range_binning(gray);
+    GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": 16-bit levels from %d in bins of %d counts", self->frame_index,
+                   binning.offset, 1 << binning.shift);
+  }
   std::vector<rice::SegmentedObject> objects;
   try {
     rice::segment_frame(gray, segment_params, self->binary);

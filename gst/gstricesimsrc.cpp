@@ -25,6 +25,7 @@
 
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/chute_sim.h"
+#include "sim/target_render.h"
 #include "stats/mass_model.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
@@ -33,8 +34,25 @@ GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
 enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
   PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
-  PROP_MASS_SCATTER, PROP_TUMBLING
+  PROP_MASS_SCATTER, PROP_TUMBLING, PROP_SCENE, PROP_LENS, PROP_LENS_OVERRIDES, PROP_TARGET_ROTATION_DEG
 };
+
+typedef enum { RICE_SIM_SCENE_RICE = 0, RICE_SIM_SCENE_TARGET = 1 } RiceSimScene;
+
+#define GST_TYPE_RICE_SIM_SCENE (gst_rice_sim_scene_get_type())
+static GType gst_rice_sim_scene_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {RICE_SIM_SCENE_RICE, "A flow of rice kernels (with truth meta)", "rice"},
+        {RICE_SIM_SCENE_TARGET, "The dot-grid calibration target of thesis §3.1.1 (1 mm dots, 2 mm pitch), static",
+         "target"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceSimScene", values));
+  }
+  return type;
+}
 
 constexpr guint64 kDefaultSeed = 1;
 // Relative scatter of true kernel masses about the mass line: with masses of
@@ -48,7 +66,12 @@ struct _GstRiceSimSrc {
   guint64 seed;
   gint fps_n, fps_d;
   gdouble mass_scatter;
+  gint scene;                    // RiceSimScene
+  gchar* lens;                   // lens preset name (lib/sim/lens_model.h)
+  GstStructure* lens_overrides;  // optional fields replacing the preset's values
+  gdouble target_rotation_deg;
   // Streaming state.
+  cv::Mat* target_image;  // scene=target: the rendered target, sent every frame
   std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
   std::mt19937_64* mass_rng;  // true kernel masses, seeded from seed
   GstVideoInfo info;
@@ -84,6 +107,18 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
     case PROP_HEAD_LENGTH_MM: p.head_length_mm = g_value_get_double(value); break;
     case PROP_MASS_SCATTER: self->mass_scatter = g_value_get_double(value); break;
     case PROP_TUMBLING: p.tumbling_fraction = g_value_get_double(value); break;
+    case PROP_SCENE: self->scene = g_value_get_enum(value); break;
+    case PROP_LENS:
+      g_free(self->lens);
+      self->lens = g_value_dup_string(value);
+      break;
+    case PROP_LENS_OVERRIDES: {
+      if (self->lens_overrides) gst_structure_free(self->lens_overrides);
+      const GstStructure* o = gst_value_get_structure(value);
+      self->lens_overrides = o ? gst_structure_copy(o) : nullptr;
+      break;
+    }
+    case PROP_TARGET_ROTATION_DEG: self->target_rotation_deg = g_value_get_double(value); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -111,6 +146,10 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_HEAD_LENGTH_MM: g_value_set_double(value, p.head_length_mm); break;
     case PROP_MASS_SCATTER: g_value_set_double(value, self->mass_scatter); break;
     case PROP_TUMBLING: g_value_set_double(value, p.tumbling_fraction); break;
+    case PROP_SCENE: g_value_set_enum(value, self->scene); break;
+    case PROP_LENS: g_value_set_string(value, self->lens); break;
+    case PROP_LENS_OVERRIDES: gst_value_set_structure(value, self->lens_overrides); break;
+    case PROP_TARGET_ROTATION_DEG: g_value_set_double(value, self->target_rotation_deg); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -142,16 +181,62 @@ static gboolean gst_rice_sim_src_set_caps(GstBaseSrc* src, GstCaps* caps) {
   return TRUE;
 }
 
+// The lens preset with the overrides' fields in place of its values. Throws
+// std::invalid_argument naming an unknown preset or field.
+static rice::sim::LensParams lens_from_settings(const gchar* preset, const GstStructure* overrides,
+                                                double pixels_per_mm) {
+  rice::sim::LensParams lens = rice::sim::lens_preset(preset ? preset : "none", pixels_per_mm);
+  if (!overrides) return lens;
+  struct Field {
+    const char* name;
+    double* value;
+  };
+  const Field fields[] = {{"focal-px", &lens.focal_px},     {"k1", &lens.k1}, {"k2", &lens.k2},
+                          {"k3", &lens.k3},                 {"p1", &lens.p1}, {"p2", &lens.p2},
+                          {"tilt-x-deg", &lens.tilt_x_deg}, {"tilt-y-deg", &lens.tilt_y_deg}};
+  for (int i = 0; i < gst_structure_n_fields(overrides); ++i) {
+    const char* name = gst_structure_nth_field_name(overrides, i);
+    bool known = false;
+    for (const Field& f : fields) {
+      if (std::strcmp(name, f.name) != 0) continue;
+      if (!gst_structure_get_double(overrides, name, f.value))
+        throw std::invalid_argument(std::string("lens-overrides field ") + name + " must be a double");
+      known = true;
+    }
+    if (!known)
+      throw std::invalid_argument(std::string("lens-overrides has an unknown field \"") + name +
+                                  "\" (known: focal-px, k1, k2, k3, p1, p2, tilt-x-deg, tilt-y-deg)");
+  }
+  return lens;
+}
+
 static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
   GST_OBJECT_LOCK(self);
-  const rice::sim::SimParams params = self->params;
+  rice::sim::SimParams params = self->params;
   const guint64 seed = self->seed;
+  const gint scene = self->scene;
+  const std::string lens_name = self->lens ? self->lens : "none";
+  GstStructure* overrides = self->lens_overrides ? gst_structure_copy(self->lens_overrides) : nullptr;
+  const double target_rotation_deg = self->target_rotation_deg;
   GST_OBJECT_UNLOCK(self);
   try {
+    params.lens = lens_from_settings(lens_name.c_str(), overrides, params.pixels_per_mm);
+    if (overrides) gst_structure_free(overrides);
+    overrides = nullptr;
+    if (scene == RICE_SIM_SCENE_TARGET) {
+      rice::sim::TargetRenderParams t;
+      t.width = params.width;
+      t.height = params.height;
+      t.lens = params.lens;
+      t.rotation_deg = target_rotation_deg;
+      t.noise = params.noise;
+      self->target_image = new cv::Mat(rice::sim::render_target(t, seed).image);
+    }
     self->simulator = new std::unique_ptr<rice::sim::ChuteSimulator>(
         std::make_unique<rice::sim::ChuteSimulator>(params, seed));
   } catch (const std::exception& e) {
+    if (overrides) gst_structure_free(overrides);
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid simulator settings: %s", e.what()), (nullptr));
     return FALSE;
   }
@@ -164,6 +249,8 @@ static gboolean gst_rice_sim_src_stop(GstBaseSrc* src) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
   delete self->simulator;
   self->simulator = nullptr;
+  delete self->target_image;
+  self->target_image = nullptr;
   delete self->mass_rng;
   self->mass_rng = nullptr;
   return TRUE;
@@ -242,7 +329,11 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(psrc);
   if (!self->simulator || GST_VIDEO_INFO_FORMAT(&self->info) == GST_VIDEO_FORMAT_UNKNOWN)
     return GST_FLOW_NOT_NEGOTIATED;
-  rice::sim::SimFrame sim = (*self->simulator)->next_frame();
+  rice::sim::SimFrame sim;
+  if (self->target_image)
+    sim.image = *self->target_image;
+  else
+    sim = (*self->simulator)->next_frame();
   const int width = GST_VIDEO_INFO_WIDTH(&self->info), height = GST_VIDEO_INFO_HEIGHT(&self->info);
   if (sim.image.cols != width || sim.image.rows != height) {
     GST_ELEMENT_ERROR(self, CORE, NEGOTIATION, ("Simulator frame %dx%d does not match caps %dx%d", sim.image.cols,
@@ -271,13 +362,22 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   GST_BUFFER_OFFSET(buffer) = self->n_frames;
   GST_BUFFER_OFFSET_END(buffer) = self->n_frames + 1;
   self->n_frames++;
-  attach_truth(self, buffer, sim);
+  if (!self->target_image) attach_truth(self, buffer, sim);
   *out = buffer;
   return GST_FLOW_OK;
 }
 
+static void gst_rice_sim_src_finalize(GObject* object) {
+  GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
+  self->params.~SimParams();
+  g_free(self->lens);
+  if (self->lens_overrides) gst_structure_free(self->lens_overrides);
+  G_OBJECT_CLASS(gst_rice_sim_src_parent_class)->finalize(object);
+}
+
 static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
   GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  gobject_class->finalize = gst_rice_sim_src_finalize;
   GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
   GstBaseSrcClass* base_class = GST_BASE_SRC_CLASS(klass);
   gobject_class->set_property = gst_rice_sim_src_set_property;
@@ -345,6 +445,32 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
                           "prototype); the truth keeps the true length and reports tilt-deg. Default 0: all flat",
                           0.0, 1.0, d.tumbling_fraction, flags));
   g_object_class_install_property(
+      gobject_class, PROP_SCENE,
+      g_param_spec_enum("scene", "Scene",
+                        "What the camera sees: the rice flow, or the dot-grid calibration target (for ricecalib "
+                        "mode=calibrate; no truth meta)",
+                        GST_TYPE_RICE_SIM_SCENE, RICE_SIM_SCENE_RICE, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_LENS,
+      g_param_spec_string("lens", "Lens",
+                          "Camera model the scene is seen through (lib/sim/lens_model.h): none (a uniform "
+                          "pixels-per-mm), 8mm (strong barrel distortion and a slight tilt, like the thesis's "
+                          "8 mm lens, Table 3.2) or 16mm (mild). pixels-per-mm is the scale at the image centre",
+                          "none", flags));
+  g_object_class_install_property(
+      gobject_class, PROP_LENS_OVERRIDES,
+      g_param_spec_boxed("lens-overrides", "Lens overrides",
+                         "Values replacing the lens preset's, as a structure with any of the double fields "
+                         "focal-px, k1, k2, k3 (radial), p1, p2 (tangential, thesis eq. 2.8-2.9), tilt-x-deg, "
+                         "tilt-y-deg (chute plane tilt), e.g. \"lens, k1=(double)-0.05, tilt-x-deg=(double)1.0\"",
+                         GST_TYPE_STRUCTURE, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_TARGET_ROTATION_DEG,
+      g_param_spec_double("target-rotation-deg", "Target rotation (degrees)",
+                          "scene=target: rotation of the target's rows from the image x axis", -360.0, 360.0, 0.0,
+                          flags));
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_SCENE, (GstPluginAPIFlags)0);
+  g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
       g_param_spec_boolean("is-live", "Is live", "Behave like a camera: produce frames in real time", FALSE,
                            (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
@@ -371,6 +497,11 @@ static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
   self->simulator = nullptr;
   self->mass_rng = nullptr;
   self->mass_scatter = kDefaultMassScatter;
+  self->scene = RICE_SIM_SCENE_RICE;
+  self->lens = g_strdup("none");
+  self->lens_overrides = nullptr;
+  self->target_rotation_deg = 0.0;
+  self->target_image = nullptr;
   gst_video_info_init(&self->info);
   self->n_frames = 0;
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);

@@ -13,7 +13,9 @@
  * binary PNG into DIR/<status>/f<frame>_o<id>.png (thesis Exp. 4.8 and 5.4:
  * labelled sets are built by sorting such thumbnails), so that a person can
  * correct the labels by moving files between folders; rice-labels reads such
- * a folder back.
+ * a folder back. A thumbnail is the object's mask drawn from its contour, not
+ * its pixels, so it is the same 8-bit binary PNG from GRAY8 and GRAY16_LE
+ * frames.
  *
  * ## Example launch line
  * |[

@@ -7,6 +7,8 @@ rice_gst_sources = files(
   'common/rice-stage.cpp',
   'common/rice-report-structure.cpp',
   'meta/rice-frame-meta.cpp',
+  'meta/rice-calibration-meta.cpp',
+  'gstricecalib.cpp',
   'gstricesegment.cpp',
   'gstricesingles.cpp',
   'gstricelength.cpp',

@@ -1,6 +1,7 @@
 /* The "rice" plugin: broken-rice measurement elements. */
 #include <gst/gst.h>
 
+#include "gstricecalib.h"
 #include "gstriceclassify.h"
 #include "gstricebatch.h"
 #include "gstricelength.h"
@@ -8,6 +9,7 @@
 #include "gstricesegment.h"
 #include "gstricesimsrc.h"
 #include "gstricesingles.h"
+#include "meta/rice-calibration-meta.h"
 #include "meta/rice-frame-meta-impl.h"
 
 #ifndef PACKAGE
@@ -18,7 +20,9 @@ static gboolean plugin_init(GstPlugin* plugin) {
   // Register the meta API type so that appliances can look it up by name.
   rice_frame_meta_get_info();
   rice_sim_truth_meta_register();
+  rice_calibration_meta_get_info();
   gboolean ok = FALSE;
+  ok |= GST_ELEMENT_REGISTER(ricecalib, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesegment, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesingles, plugin);
   ok |= GST_ELEMENT_REGISTER(ricelength, plugin);

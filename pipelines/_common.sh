@@ -12,6 +12,14 @@ rice_chain() {
   [ -n "$grains" ] && chain="$chain grains-location=$grains"
   echo "$chain"
 }
+# The formats the chain measures: GRAY8 (Mono8 cameras) and GRAY16_LE (what
+# aravissrc gives Mono10, Mono12 and Mono16 cameras alike). Exits 2 otherwise.
+rice_check_gray_format() {
+  case "$1" in
+    GRAY8|GRAY16_LE) ;;
+    *) echo "$0: -F must be GRAY8 or GRAY16_LE, the formats the chain measures (got '$1')" >&2; exit 2 ;;
+  esac
+}
 # The camera source: aravissrc opened by its IPv4 address (a name makes Aravis
 # broadcast a discovery) and named after it, so that its errors name the
 # camera. Empty settings are left to the camera. Exits 2 on a bad address.

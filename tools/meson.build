@@ -3,6 +3,9 @@ rice_sim_exe = executable('rice-sim', 'rice-sim.cpp',
   dependencies : [rice_dep, opencv_dep],
   install : true)
 
+rice_calib_exe = executable('rice-calib', 'rice-calib.cpp',
+  include_directories : include_directories('.'), dependencies : [rice_dep, opencv_dep], install : true)
+
 # rice-eval: one source file per subcommand under tools/rice-eval/.
 rice_eval_sources = files(
   'rice-eval/main.cpp',
@@ -13,6 +16,7 @@ rice_eval_sources = files(
   'rice-eval/eval_length.cpp',
   'rice-eval/eval_singles.cpp',
   'rice-eval/eval_tumbling.cpp',
+  'rice-eval/eval_calibration.cpp',
 )
 rice_train_exe = executable('rice-train', 'rice-train.cpp',
   dependencies : [rice_dep, opencv_dep],

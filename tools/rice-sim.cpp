@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/chute_sim.h"
+#include "sim/lens_model.h"
+#include "sim/target_render.h"
 
 namespace {
 
@@ -35,7 +38,32 @@ struct Settings {
   std::string truth_name = "truth.jsonl";
   std::string raw_name;
   bool help = false;
+  // Lens (lens_model.h): a preset, then any coefficient given overrides it (NaN: not given).
+  std::string lens = "none";
+  double focal_px = NAN, k1 = NAN, k2 = NAN, k3 = NAN, p1 = NAN, p2 = NAN, tilt_x_deg = NAN, tilt_y_deg = NAN;
+  // Calibration target (target_render.h) instead of rice frames.
+  bool target = false;
+  std::string target_name = "target.png";
+  rice::sim::TargetRenderParams target_params;
+  double offset_x_mm = 0.0, offset_y_mm = 0.0, target_width_mm = 0.0, target_height_mm = 0.0;
 };
+
+// The lens of the settings: the preset at --pixels-per-mm, then the coefficients given.
+rice::sim::LensParams lens_of(const Settings& s) {
+  rice::sim::LensParams l = rice::sim::lens_preset(s.lens, s.params.pixels_per_mm);
+  auto take = [](double given, double& field) {
+    if (!std::isnan(given)) field = given;
+  };
+  take(s.focal_px, l.focal_px);
+  take(s.k1, l.k1);
+  take(s.k2, l.k2);
+  take(s.k3, l.k3);
+  take(s.p1, l.p1);
+  take(s.p2, l.p2);
+  take(s.tilt_x_deg, l.tilt_x_deg);
+  take(s.tilt_y_deg, l.tilt_y_deg);
+  return l;
+}
 
 std::vector<Option> make_options(Settings& s) {
   rice::sim::SimParams& p = s.params;
@@ -81,6 +109,31 @@ std::vector<Option> make_options(Settings& s) {
        "also write every frame into DIR/FILE as raw Mono8, rows unpadded, frames back to back"},
       {"truth-mask", nullptr, Kind::flag, &p.render_truth_mask,
        "also write mask_%05d.png: 255 where kernels cover at least half a pixel"},
+      {"lens", "PRESET", Kind::text, &s.lens,
+       "camera lens: none, 8mm or 16mm (Table 3.2; lib/sim/lens_model.h); kernels are placed on the plane in mm"},
+      {"focal-px", "PX", Kind::real, &s.focal_px, "lens focal length in pixels (overrides the preset's)"},
+      {"k1", "V", Kind::real, &s.k1, "radial distortion k1 (eq. 2.8; overrides the preset's)"},
+      {"k2", "V", Kind::real, &s.k2, "radial distortion k2"},
+      {"k3", "V", Kind::real, &s.k3, "radial distortion k3"},
+      {"p1", "V", Kind::real, &s.p1, "tangential distortion p1"},
+      {"p2", "V", Kind::real, &s.p2, "tangential distortion p2"},
+      {"tilt-x-deg", "DEG", Kind::real, &s.tilt_x_deg, "tilt of the chute plane about the image x axis"},
+      {"tilt-y-deg", "DEG", Kind::real, &s.tilt_y_deg, "tilt of the chute plane about the image y axis"},
+      {"target", nullptr, Kind::flag, &s.target,
+       "write one image of the dot-grid calibration target (§3.1.1) as DIR/--target-name instead of rice frames, "
+       "and its dots' truth (column, row, x_mm, y_mm, u, v) as --truth"},
+      {"target-name", "FILE", Kind::text, &s.target_name, "file name of the target image inside DIR"},
+      {"pitch-mm", "MM", Kind::real, &s.target_params.pitch_mm, "target: dot pitch"},
+      {"dot-diameter-mm", "MM", Kind::real, &s.target_params.dot_diameter_mm, "target: dot diameter"},
+      {"rotation-deg", "DEG", Kind::real, &s.target_params.rotation_deg, "target: rotation of its rows from x"},
+      {"offset-x-mm", "MM", Kind::real, &s.offset_x_mm, "target: plane x of its dot (0, 0)"},
+      {"offset-y-mm", "MM", Kind::real, &s.offset_y_mm, "target: plane y of its dot (0, 0)"},
+      {"target-width-mm", "MM", Kind::real, &s.target_width_mm, "target: printed width, 0 = larger than the view"},
+      {"target-height-mm", "MM", Kind::real, &s.target_height_mm, "target: printed height, 0 = larger than the view"},
+      {"missing-dots", "N", Kind::integer, &s.target_params.missing_dots, "target: dots left out at random"},
+      {"target-dust", "V", Kind::real, &s.target_params.dust, "target: dark specks (3..40 px) per 10,000 pixels"},
+      {"target-noise", "V", Kind::real, &s.target_params.noise, "target: grey-level noise standard deviation"},
+      {"bit-depth", "N", Kind::integer, &s.target_params.bit_depth, "target: 8 or 16 bits per pixel"},
       {"help", nullptr, Kind::flag, &s.help, "show this help and exit"},
   };
 }
@@ -89,6 +142,7 @@ std::string default_text(const Option& o) {
   char buffer[64];
   switch (o.kind) {
     case Kind::real:
+      if (std::isnan(*static_cast<double*>(o.target))) return "";
       std::snprintf(buffer, sizeof buffer, "%g", *static_cast<double*>(o.target));
       break;
     case Kind::integer:
@@ -250,6 +304,46 @@ int fail(const std::string& message, int code) {
   return code;
 }
 
+// --target: one image of the calibration target and the truth of its dots.
+int write_target(Settings& settings) {
+  rice::sim::TargetRenderParams& t = settings.target_params;
+  t.width = settings.params.width;
+  t.height = settings.params.height;
+  t.lens = settings.params.lens;
+  t.offset_mm = {settings.offset_x_mm, settings.offset_y_mm};
+  t.target_size_mm = {settings.target_width_mm, settings.target_height_mm};
+  rice::sim::RenderedTarget target;
+  try {
+    target = rice::sim::render_target(t, settings.seed);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what(), 2);
+  }
+  namespace fs = std::filesystem;
+  const fs::path folder(settings.output);
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  const fs::path image_path = folder / settings.target_name;
+  bool written = false;
+  try {
+    written = cv::imwrite(image_path.string(), target.image);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) return fail("cannot write '" + image_path.string() + "'", 1);
+  const fs::path truth_path = folder / settings.truth_name;
+  std::FILE* truth = std::fopen(truth_path.c_str(), "w");
+  if (!truth) return fail("cannot write '" + truth_path.string() + "': " + std::strerror(errno), 1);
+  for (const auto& d : target.dots)
+    std::fprintf(truth,
+                 "{\"column\":%d,\"row\":%d,\"x_mm\":%.6f,\"y_mm\":%.6f,\"u\":%.4f,\"v\":%.4f,\"complete\":%s}\n",
+                 d.lattice.x, d.lattice.y, d.plane_mm.x, d.plane_mm.y, d.image_px.x, d.image_px.y,
+                 d.complete ? "true" : "false");
+  if (std::fclose(truth) != 0) return fail("cannot write '" + truth_path.string() + "'", 1);
+  std::printf("rice-sim: wrote the target (%zu dots, lens %s) to %s\n", target.dots.size(), settings.lens.c_str(),
+              image_path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -272,10 +366,16 @@ int main(int argc, char** argv) {
     return fail("--raw must be a file name, without a folder", 2);
   }
   try {
+    settings.params.lens = lens_of(settings);
+  } catch (const std::invalid_argument& e) {
+    return fail(std::string("--lens: ") + e.what(), 2);
+  }
+  try {
     rice::sim::validate(settings.params);
   } catch (const std::invalid_argument& e) {
     return fail(option_for_message(e.what()) + e.what(), 2);
   }
+  if (settings.target) return write_target(settings);
 
   namespace fs = std::filesystem;
   const fs::path folder(settings.output);

@@ -24,13 +24,15 @@ std::vector<rice::VisibilitySample> from_thumbnails(const std::string& dir, doub
   std::vector<rice::VisibilitySample> samples;
   rice::KernelMeasureParams mp;
   mp.pixels_per_mm = pixels_per_mm;
+  int64_t group = 0;  // the regions of one thumbnail (a touching pair cut apart) are one draw
   for (const rice::LabelledThumbnail& t : rice::read_thumbnail_folder(dir)) {
+    ++group;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(t.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     for (const auto& c : contours) {
       const double area_px = cv::contourArea(c) + static_cast<double>(c.size()) / 2 + 1;  // Pick: enough for length
       const rice::KernelMeasure m = rice::measure_kernel(c, area_px, mp);
-      samples.push_back({m.length_mm, t.label == "single"});
+      samples.push_back({m.length_mm, t.label == "single", group});
     }
   }
   return samples;
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
   long long frames = 400, min_bin = 20;
   std::string output, thumbnails;
   bool quiet = false;
-  std::string shape = "binned";
+  std::string shape = "binned", labels = "chain";
   rice_cli::Options cli("rice-visibility [OPTION...]",
                         "Estimates p(v|l), the probability that a kernel of length l is single and wholly in\n"
                         "view (thesis §4.4), as a line fitted to the visible share per length bin (eq. 4.11),\n"
@@ -76,6 +78,9 @@ int main(int argc, char** argv) {
       .real("bin-mm", "MM", &bin_mm, "length bin width of the fit")
       .integer("min-bin", "N", &min_bin, "leave out bins with fewer kernels")
       .real("min-probability", "P", &min_probability, "floor of p(v|l) where it is applied")
+      .text("labels", "chain|truth", &labels,
+            "with the simulator: visible when the library chain measured the kernel as single, at the length it "
+            "measured (what ricebatch sees; docs/statistics.md), or when the simulator drew it single (true length)")
       .text("shape", "linear|binned", &shape,
             "binned: the bin shares interpolated, the line outside them (measured better: docs/statistics.md); "
             "linear: the thesis's line alone (eq. 4.11)")
@@ -85,6 +90,7 @@ int main(int argc, char** argv) {
   if (frames < 1) return cli.error("--frames must be >= 1");
   if (!(min_probability > 0 && min_probability <= 1)) return cli.error("--min-probability must be in (0, 1]");
   if (shape != "linear" && shape != "binned") return cli.error("--shape must be linear or binned");
+  if (labels != "chain" && labels != "truth") return cli.error("--labels must be chain or truth");
   try {
     std::vector<rice::VisibilitySample> samples;
     std::string source;
@@ -93,10 +99,13 @@ int main(int argc, char** argv) {
       source = "thumbnail folder " + thumbnails;
     } else {
       rice::sim::validate(p);
-      samples = rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(seed), frames);
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "simulator truth: seed %.0f, %lld frames, coverage %g, broken %g, head %g mm", seed,
-                    frames, p.coverage, p.broken_fraction, p.head_length_mm);
+      samples = rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(seed), frames,
+                                                            rice_cli::parse_visibility_labels(labels));
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "simulator, %s labels: seed %.0f, %lld frames, coverage %g, broken %g, head %g mm",
+                    labels == "chain" ? "chain" : "truth", seed, frames, p.coverage, p.broken_fraction,
+                    p.head_length_mm);
       source = buf;
     }
     rice::VisibilityModel m =

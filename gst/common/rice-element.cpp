@@ -19,9 +19,9 @@ gboolean rice_element_check_caps_event(GstBaseTransform* trans, GstEvent* event)
   if (!ok) {
     gchar* got = caps ? gst_caps_to_string(caps) : g_strdup("(none)");
     GST_ELEMENT_ERROR(trans, CORE, NEGOTIATION,
-                      ("%s accepts only video/x-raw,format=" RICE_MEASURING_FORMATS
-                       " (monochrome 8-bit); got %s. Put videoconvert before it, or set the camera "
-                       "to Mono8.",
+                      ("%s accepts only video/x-raw,format=GRAY8 (monochrome 8-bit) or "
+                       "video/x-raw,format=GRAY16_LE (monochrome 10 to 16 bits, little-endian); got %s. "
+                       "Set the camera to Mono8, Mono12 or Mono16, or put videoconvert before it.",
                        GST_ELEMENT_NAME(trans), got),
                       (nullptr));
     g_free(got);
@@ -48,6 +48,20 @@ gboolean rice_element_answer_incompatible_caps_query(GstPadDirection direction, 
   gst_query_set_caps_result(query, answer);
   gst_caps_unref(answer);
   return TRUE;
+}
+
+void rice_element_extend_unfiltered_caps_answer(GstPadDirection /*direction*/, GstQuery* query) {
+  if (GST_QUERY_TYPE(query) != GST_QUERY_CAPS) return;
+  GstCaps* filter = nullptr;
+  gst_query_parse_caps(query, &filter);
+  if (filter) return;
+  GstCaps* answer = nullptr;
+  gst_query_parse_caps_result(query, &answer);
+  if (!answer || gst_caps_is_any(answer)) return;  // empty too: colour upstream empties the default answer
+  GstCaps* extended = gst_caps_copy(answer);
+  extended = gst_caps_merge(extended, gst_caps_from_string("video/x-raw"));
+  gst_query_set_caps_result(query, extended);
+  gst_caps_unref(extended);
 }
 
 gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* caps, gboolean* accepted) {

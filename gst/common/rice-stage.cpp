@@ -15,7 +15,9 @@ static gboolean gst_rice_stage_sink_event(GstBaseTransform* trans, GstEvent* eve
 
 static gboolean gst_rice_stage_query(GstBaseTransform* trans, GstPadDirection direction, GstQuery* query) {
   if (rice_element_answer_incompatible_caps_query(direction, query)) return TRUE;
-  return GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->query(trans, direction, query);
+  const gboolean answered = GST_BASE_TRANSFORM_CLASS(gst_rice_stage_parent_class)->query(trans, direction, query);
+  if (answered) rice_element_extend_unfiltered_caps_answer(direction, query);
+  return answered;
 }
 
 static gboolean gst_rice_stage_accept_caps(GstBaseTransform* trans, GstPadDirection direction, GstCaps* caps) {

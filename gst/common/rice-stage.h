@@ -1,6 +1,7 @@
 /* GstRiceStage: the abstract base of the measuring elements. It owns what is
- * the same in each of them: GRAY8 pad templates, the caps checks that name
- * the accepted format, in-place operation, and the lookup of the per-frame
+ * the same in each of them: GRAY8 and GRAY16_LE pad templates (the buffer
+ * format is GST_VIDEO_FILTER(stage)->in_info), the caps checks that name
+ * the accepted formats, in-place operation, and the lookup of the per-frame
  * record left by the stages upstream. A subclass implements process(). */
 #pragma once
 

@@ -26,6 +26,7 @@ RiceFrame* rice_frame_copy(const RiceFrame* src) {
   f->pixels_per_mm = src->pixels_per_mm;
   f->threshold_mm = src->threshold_mm;
   f->head_length_mm = src->head_length_mm;
+  f->calibration_method = src->calibration_method;
   if (src->n_objects) std::memcpy(f->objects, src->objects, sizeof(RiceObject) * src->n_objects);
   if (src->n_points) std::memcpy(f->contour_xy, src->contour_xy, sizeof(gint32) * 2 * src->n_points);
   return f;

@@ -52,6 +52,18 @@ typedef enum {
   RICE_STAGE_CLASSIFY = 1 << 3
 } RiceStage;
 
+/* How ricelength turned pixels into millimetres (thesis §3.1): UNIFORM is
+ * pixels-per-mm everywhere (no ricecalib upstream), the others a fitted
+ * calibration from ricecalib. pixels_per_mm is then the scale at the frame
+ * centre. */
+typedef enum {
+  RICE_CALIBRATION_UNIFORM = 0,
+  RICE_CALIBRATION_PRM = 1,
+  RICE_CALIBRATION_LSE = 2,
+  RICE_CALIBRATION_SLSE = 3,
+  RICE_CALIBRATION_BDM = 4
+} RiceCalibrationMethod;
+
 typedef struct {
   guint32 id;               /* index of the object in its frame */
   gint32 status;            /* RiceObjectStatus */
@@ -77,13 +89,14 @@ typedef struct {
   guint32 stages;           /* RiceStage bits */
   guint64 frame_index;      /* 0-based index of the buffer in the stream (ricesegment's count) */
   gint32 width, height;     /* frame size in pixels */
-  gdouble pixels_per_mm;    /* scale used by ricelength, 0 before it ran */
+  gdouble pixels_per_mm;    /* scale used by ricelength (at the frame centre when calibrated), 0 before it ran */
   gdouble threshold_mm;     /* broken-length threshold tau used by riceclassify, 0 before it ran */
   guint n_objects;
   RiceObject *objects;
   guint n_points;
   gint32 *contour_xy;       /* n_points (x, y) pairs, 8-connected outer contours */
   gdouble head_length_mm;   /* whole-kernel length riceclassify used (tau's reference), 0 before it ran */
+  guint32 calibration_method; /* how ricelength turned pixels into mm: RiceCalibrationMethod */
 } RiceFrame;
 
 typedef struct {

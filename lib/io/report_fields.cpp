@@ -84,8 +84,10 @@ ReportFields batch_report_fields(const BatchReport& r) {
   f.push_back({"bias_correction", ReportValue::of(to_string(r.bias_correction))});
   f.push_back({"broken_pct_count_corrected", ReportValue::of(r.by_count_corrected.pct)});
   f.push_back({"broken_pct_count_corrected_ci95", ReportValue::of(r.by_count_corrected.half_width)});
+  f.push_back({"broken_pct_count_corrected_ci95_model", ReportValue::of(r.by_count_corrected.model_half_width)});
   f.push_back({"broken_pct_mass_corrected", ReportValue::of(r.by_mass_corrected.pct)});
   f.push_back({"broken_pct_mass_corrected_ci95", ReportValue::of(r.by_mass_corrected.half_width)});
+  f.push_back({"broken_pct_mass_corrected_ci95_model", ReportValue::of(r.by_mass_corrected.model_half_width)});
   f.push_back({"band_edges", ReportValue::of(r.bands.edges)});
   f.push_back({"band_pct_count", ReportValue::of(r.bands.pct_count)});
   f.push_back({"band_pct_mass", ReportValue::of(r.bands.pct_mass)});

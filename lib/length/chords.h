@@ -6,6 +6,7 @@
 
 #include "../core/object.h"
 #include "length_measure.h"
+#include "plane_outline.h"
 
 namespace rice {
 
@@ -22,5 +23,12 @@ LengthMeasure longest_chord(ContourView contour);
 // whose boundary surrounds its centroid), the pair whose line passes closest
 // is taken. Throws std::invalid_argument for an empty contour.
 LengthMeasure longest_centroid_chord(ContourView contour, cv::Point2d centroid);
+
+// The same on an outline in any measuring plane (plane_outline.h): chords
+// between its points grown by one cell's extent along them (none on a
+// sub-pixel boundary), in the plane's units. The centroid chord passes within
+// outline.centroid_tolerance (half a pixel) of outline.centroid.
+LengthMeasure longest_chord(const PlaneOutline& outline);
+LengthMeasure longest_centroid_chord(const PlaneOutline& outline);
 
 }  // namespace rice

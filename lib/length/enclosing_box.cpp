@@ -2,33 +2,63 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
 namespace rice {
 
+namespace {
+
+// Convex hull of points (found on float copies relative to the first point,
+// exact for pixel corners; the vertices returned are the double points).
+std::vector<cv::Point2d> hull_of(const std::vector<cv::Point2d>& points) {
+  if (points.size() < 3) return points;
+  std::vector<cv::Point2f> local;
+  local.reserve(points.size());
+  for (const cv::Point2d& p : points)
+    local.emplace_back(static_cast<float>(p.x - points[0].x), static_cast<float>(p.y - points[0].y));
+  std::vector<int> indices;
+  cv::convexHull(local, indices, false, false);
+  std::vector<cv::Point2d> hull;
+  hull.reserve(indices.size());
+  for (int i : indices) hull.push_back(points[static_cast<size_t>(i)]);
+  return hull.empty() ? std::vector<cv::Point2d>{points[0]} : hull;
+}
+
+}  // namespace
+
 std::vector<cv::Point2d> pixel_square_hull(ContourView contour) {
   if (contour.empty()) throw std::invalid_argument("pixel_square_hull: contour is empty");
-  std::vector<cv::Point> centres(contour.begin(), contour.end());
-  std::vector<cv::Point> centre_hull;
-  cv::convexHull(centres, centre_hull);
-  if (centre_hull.empty()) centre_hull.push_back(contour[0]);
-  // The hull of the squares is the hull of the centre hull's vertices' corners.
-  std::vector<cv::Point2f> corners;
-  corners.reserve(4 * centre_hull.size());
-  for (const cv::Point& c : centre_hull) {
-    for (const float dx : {-0.5f, 0.5f})
-      for (const float dy : {-0.5f, 0.5f}) corners.emplace_back(c.x + dx, c.y + dy);
+  return cell_hull(pixel_square_points(contour));
+}
+
+std::vector<cv::Point2d> cell_hull(const PlaneOutline& outline) {
+  if (outline.points.empty()) throw std::invalid_argument("cell_hull: the outline has no point");
+  // The hull of the cells is the hull of the point hull's vertices' corners.
+  const std::vector<cv::Point2d> point_hull = hull_of(outline.points);
+  const cv::Point2d half_x(0.5 * outline.cell(0, 0), 0.5 * outline.cell(1, 0));
+  const cv::Point2d half_y(0.5 * outline.cell(0, 1), 0.5 * outline.cell(1, 1));
+  if (half_x == cv::Point2d() && half_y == cv::Point2d()) return point_hull;
+  std::vector<cv::Point2d> corners;
+  corners.reserve(4 * point_hull.size());
+  for (const cv::Point2d& c : point_hull) {
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0}) corners.push_back(c + sx * half_x + sy * half_y);
   }
-  std::vector<cv::Point2f> hull;
-  cv::convexHull(corners, hull);
-  return std::vector<cv::Point2d>(hull.begin(), hull.end());
+  return hull_of(corners);
 }
 
 LengthMeasure rotating_calipers(ContourView contour) {
-  const std::vector<cv::Point2d> hull = pixel_square_hull(contour);
+  if (contour.empty()) throw std::invalid_argument("rotating_calipers: contour is empty");
+  return rotating_calipers(pixel_square_points(contour));
+}
+
+LengthMeasure rotating_calipers(const PlaneOutline& outline) {
+  const std::vector<cv::Point2d> hull = cell_hull(outline);
   LengthMeasure m;
+  m.end0 = m.end1 = hull[0];
   for (size_t i = 0; i < hull.size(); ++i) {
     for (size_t j = i + 1; j < hull.size(); ++j) {
       const double d = cv::norm(hull[j] - hull[i]);
@@ -44,39 +74,71 @@ LengthMeasure rotating_calipers(ContourView contour) {
 
 LengthMeasure bounding_box(ContourView contour) {
   if (contour.empty()) throw std::invalid_argument("bounding_box: contour is empty");
-  std::vector<cv::Point> points(contour.begin(), contour.end());
-  const cv::Rect box = cv::boundingRect(points);  // width = x_max - x_min + 1: the pixel squares
-  const cv::Point2d centre(box.x - 0.5 + 0.5 * box.width, box.y - 0.5 + 0.5 * box.height);
+  return bounding_box(pixel_square_points(contour));
+}
+
+LengthMeasure bounding_box(const PlaneOutline& outline) {
+  if (outline.points.empty()) throw std::invalid_argument("bounding_box: the outline has no point");
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min, x_max = -x_min, y_max = -x_min;
+  for (const cv::Point2d& p : outline.points) {
+    x_min = std::min(x_min, p.x);
+    x_max = std::max(x_max, p.x);
+    y_min = std::min(y_min, p.y);
+    y_max = std::max(y_max, p.y);
+  }
+  // The cells' extents along the plane's axes (1 for pixel squares).
+  const double width = x_max - x_min + outline.cell_extent_along(cv::Point2d(1, 0));
+  const double height = y_max - y_min + outline.cell_extent_along(cv::Point2d(0, 1));
+  const cv::Point2d centre(0.5 * (x_min + x_max), 0.5 * (y_min + y_max));
   LengthMeasure m;
-  if (box.width >= box.height) {
-    m.length = box.width;
-    m.end0 = centre - cv::Point2d(0.5 * box.width, 0.0);
-    m.end1 = centre + cv::Point2d(0.5 * box.width, 0.0);
+  if (width >= height) {
+    m.length = width;
+    m.end0 = centre - cv::Point2d(0.5 * width, 0.0);
+    m.end1 = centre + cv::Point2d(0.5 * width, 0.0);
   } else {
-    m.length = box.height;
-    m.end0 = centre - cv::Point2d(0.0, 0.5 * box.height);
-    m.end1 = centre + cv::Point2d(0.0, 0.5 * box.height);
+    m.length = height;
+    m.end0 = centre - cv::Point2d(0.0, 0.5 * height);
+    m.end1 = centre + cv::Point2d(0.0, 0.5 * height);
   }
   return m;
 }
 
 LengthMeasure minimum_bounding_box(ContourView contour) {
-  const std::vector<cv::Point2d> hull = pixel_square_hull(contour);
-  const std::vector<cv::Point2f> points(hull.begin(), hull.end());
-  const cv::RotatedRect box = cv::minAreaRect(points);
-  const double angle = box.angle * CV_PI / 180.0;
-  // RotatedRect: size.width runs along (cos angle, sin angle).
-  cv::Point2d along(std::cos(angle), std::sin(angle));
-  double length = box.size.width;
-  if (box.size.height > box.size.width) {
-    along = cv::Point2d(-along.y, along.x);
-    length = box.size.height;
-  }
+  if (contour.empty()) throw std::invalid_argument("minimum_bounding_box: contour is empty");
+  return minimum_bounding_box(pixel_square_points(contour));
+}
+
+LengthMeasure minimum_bounding_box(const PlaneOutline& outline) {
+  const std::vector<cv::Point2d> hull = cell_hull(outline);
+  // The minimum-area rectangle has a side on a hull edge (Freeman and
+  // Shapira 1975): try each edge's direction, in double precision.
+  double best_area = std::numeric_limits<double>::infinity();
   LengthMeasure m;
-  m.length = length;
-  const cv::Point2d centre(box.center.x, box.center.y);
-  m.end0 = centre - 0.5 * length * along;
-  m.end1 = centre + 0.5 * length * along;
+  m.end0 = m.end1 = hull[0];
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const cv::Point2d e = hull[(i + 1) % hull.size()] - hull[i];
+    const double norm = std::hypot(e.x, e.y);
+    if (norm == 0.0) continue;
+    const cv::Point2d u = e / norm, v(-u.y, u.x);
+    double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min, v_min = u_min, v_max = -u_min;
+    for (const cv::Point2d& p : hull) {
+      const cv::Point2d r = p - hull[0];
+      const double a = r.dot(u), b = r.dot(v);
+      u_min = std::min(u_min, a);
+      u_max = std::max(u_max, a);
+      v_min = std::min(v_min, b);
+      v_max = std::max(v_max, b);
+    }
+    const double area = (u_max - u_min) * (v_max - v_min);
+    if (area >= best_area) continue;
+    best_area = area;
+    const cv::Point2d centre = hull[0] + 0.5 * (u_min + u_max) * u + 0.5 * (v_min + v_max) * v;
+    const bool along_u = u_max - u_min >= v_max - v_min;
+    m.length = along_u ? u_max - u_min : v_max - v_min;
+    const cv::Point2d along = along_u ? u : v;
+    m.end0 = centre - 0.5 * m.length * along;
+    m.end1 = centre + 0.5 * m.length * along;
+  }
   return m;
 }
 

@@ -9,6 +9,7 @@
 
 #include "../core/object.h"
 #include "length_measure.h"
+#include "plane_outline.h"
 
 namespace rice {
 
@@ -28,8 +29,20 @@ LengthMeasure rotating_calipers(ContourView contour);
 LengthMeasure bounding_box(ContourView contour);
 
 // Longer side of the minimum-area rectangle around the pixel squares
-// (cv::minAreaRect, Toussaint's rotating rectangle). end0/end1 span the
-// rectangle's middle line along that side.
+// (Toussaint's rotating rectangle). end0/end1 span the
+// rectangle's middle line along that side. The rectangle is found in double
+// precision over the hull's edge directions (Freeman and Shapira 1975: one
+// side lies on a hull edge), which is what cv::minAreaRect does in float.
 LengthMeasure minimum_bounding_box(ContourView contour);
+
+// The same on an outline in any measuring plane (plane_outline.h), in its
+// units: the cells are the parallelograms outline.cell spans (pixel squares in
+// image pixels, their images through the Jacobian in millimetres, nothing on a
+// sub-pixel boundary). cell_hull is their convex hull; the bounding box is
+// aligned with the plane's axes.
+std::vector<cv::Point2d> cell_hull(const PlaneOutline& outline);
+LengthMeasure rotating_calipers(const PlaneOutline& outline);
+LengthMeasure bounding_box(const PlaneOutline& outline);
+LengthMeasure minimum_bounding_box(const PlaneOutline& outline);
 
 }  // namespace rice

@@ -9,25 +9,84 @@
 
 namespace rice {
 
+namespace {
+
+// Eq. 4.13: area_px pixels of calibrated area d_g d_h each. The mean pixel
+// area over the region is taken at the sigma points centroid +- sqrt(2
+// lambda_i) v_i of the region's pixel covariance (exact for a quadratic
+// pixel area, whose mean over the region is a(c) + tr(H S) / 2).
+double calibrated_area_mm2(double area_px, const PlaneOutline& outline_px, const Calibration& calibration) {
+  const cv::Matx22d& s = outline_px.covariance;
+  const double half_sum = 0.5 * (s(0, 0) + s(1, 1));
+  const double root = std::hypot(0.5 * (s(0, 0) - s(1, 1)), s(0, 1));
+  const double lambda[2] = {half_sum + root, std::max(0.0, half_sum - root)};
+  const double angle = 0.5 * std::atan2(2.0 * s(0, 1), s(0, 0) - s(1, 1));
+  const cv::Point2d v[2] = {{std::cos(angle), std::sin(angle)}, {-std::sin(angle), std::cos(angle)}};
+  double sum = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const cv::Point2d offset = std::sqrt(2.0 * lambda[i]) * v[i];
+    sum += calibration.pixel_area_mm2(outline_px.centroid_px + offset) +
+           calibration.pixel_area_mm2(outline_px.centroid_px - offset);
+  }
+  return area_px * 0.25 * sum;
+}
+
+KernelMeasure measure_outline(const PlaneOutline& outline_mm, const KernelMeasureParams& params) {
+  const AxisMeasure axis = parallel_principal_axis(outline_mm);
+  KernelMeasure m;
+  LengthMeasure length;
+  if (params.definition == LengthDefinition::parallel_principal_axis) {
+    length.length = axis.length;
+    length.end0 = axis.length_end0;
+    length.end1 = axis.length_end1;
+  } else {
+    length = measure_length(outline_mm, params.definition);
+  }
+  m.length_mm = length.length;
+  m.length_end0 = outline_mm.to_image_px(length.end0);
+  m.length_end1 = outline_mm.to_image_px(length.end1);
+  m.width_mm = axis.width;
+  return m;
+}
+
+}  // namespace
+
 KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params) {
   if (!(params.pixels_per_mm > 0.0) || !std::isfinite(params.pixels_per_mm))
     throw std::invalid_argument("pixels_per_mm must be a finite number > 0");
+  return measure_kernel(contour, area_px, params, Calibration::uniform(params.pixels_per_mm));
+}
+
+KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params,
+                             const Calibration& calibration) {
   if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");
-  const AxisMeasure axis = parallel_principal_axis(contour);
-  KernelMeasure m;
-  if (params.definition == LengthDefinition::parallel_principal_axis) {
-    m.length_mm = axis.length / params.pixels_per_mm;
-    m.length_end0 = axis.length_end0;
-    m.length_end1 = axis.length_end1;
-  } else {
-    const LengthMeasure length = measure_length(contour, params.definition);
-    m.length_mm = length.length / params.pixels_per_mm;
-    m.length_end0 = length.end0;
-    m.length_end1 = length.end1;
+  const PlaneOutline outline_px = pixel_square_outline(contour);
+  const PlaneOutline outline_mm = to_millimetres(outline_px, calibration);
+  KernelMeasure m = measure_outline(outline_mm, params);
+  m.area_mm2 = calibrated_area_mm2(area_px, outline_px, calibration);
+  m.perimeter_mm = perimeter(contour, outline_mm.cell);
+  return m;
+}
+
+KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double area_px,
+                             const KernelMeasureParams& params, const Calibration& calibration) {
+  if (params.boundary == BoundaryModel::pixel_squares) return measure_kernel(contour, area_px, params, calibration);
+  if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");
+  const std::vector<cv::Point2d> edge_px = refine_boundary_to_edge(gray, contour, params.edge);
+  PlaneOutline outline_mm;
+  try {
+    outline_mm = edge_outline(edge_px, calibration);
+  } catch (const std::invalid_argument&) {
+    // Fewer than 3 points or no area (a one- or two-pixel-thin object): its
+    // pixel squares are all there is to measure.
+    return measure_kernel(contour, area_px, params, calibration);
   }
-  m.width_mm = axis.width / params.pixels_per_mm;
-  m.area_mm2 = area_px / (params.pixels_per_mm * params.pixels_per_mm);
-  m.perimeter_mm = perimeter_px(contour) / params.pixels_per_mm;
+  KernelMeasure m = measure_outline(outline_mm, params);
+  // A uniform scale needs no region for eq. 4.13 (every pixel has the same area).
+  m.area_mm2 = calibration.method() == CalibrationMethod::uniform
+                   ? area_px * calibration.pixel_area_mm2(outline_mm.centroid_px)
+                   : calibrated_area_mm2(area_px, pixel_square_outline(contour), calibration);
+  m.perimeter_mm = polygon_perimeter(outline_mm.points);
   return m;
 }
 

@@ -1,29 +1,68 @@
 // The millimetre measures of one single kernel, as ricelength reports them.
+//
+// §3.0.1: the chain calibrates the contour, not the image. The kernel's
+// boundary points are mapped to millimetres through a Calibration (a uniform
+// scale when none is fitted) and every measure is taken there.
 #pragma once
 
 #include <opencv2/core.hpp>
 
+#include "../calib/calibration.h"
 #include "../core/object.h"
 #include "length_definition.h"
+#include "plane_outline.h"
+#include "subpixel_edge.h"
 
 namespace rice {
 
 struct KernelMeasureParams {
-  double pixels_per_mm = 12.0;  // uncalibrated scale (§4.2: 99 px for 8.2 mm); replaced by calibration later
+  double pixels_per_mm = 12.0;  // uncalibrated scale (§4.2: 99 px for 8.2 mm), for the overloads without a Calibration
   // §3.4 recommends PARALLELPRINCIPALAXIS (Exp. 3.8/3.9, Table 3.10-3.12); docs/length.md has ours.
   LengthDefinition definition = LengthDefinition::parallel_principal_axis;
+  // What the boundary is, for the overload that has the grey frame: the
+  // sub-pixel edge is the default because with it the simulated kernels meet
+  // the length acceptance of issue #6 (docs/length.md: the pixel-square model
+  // reads head kernels +0.06..0.07 mm long). The overloads without a frame
+  // can only measure pixel squares.
+  BoundaryModel boundary = BoundaryModel::subpixel;
+  SubpixelEdgeParams edge;  // the sub-pixel edge search (subpixel_edge.h)
 };
 
 struct KernelMeasure {
   double length_mm = not_measured();     // by params.definition (§2.4)
   double width_mm = not_measured();      // extent along the minor axis of the ellipse of inertia
-  double area_mm2 = not_measured();      // pixel area over the square of the scale
+  double area_mm2 = not_measured();      // eq. 4.13: the sum of the object's calibrated pixel areas
   double perimeter_mm = not_measured();  // outline length (perimeter.h)
-  cv::Point2d length_end0;               // the length line, image pixels
+  cv::Point2d length_end0;               // the length line, image pixels (mapped back from mm, plane_outline.h)
   cv::Point2d length_end1;
 };
 
+// Pixel squares at the uniform scale params.pixels_per_mm: the same as the
+// overload below with Calibration::uniform(params.pixels_per_mm).
+// params.boundary is not used (there is no frame to find the edge in).
 // Throws std::invalid_argument for a non-positive scale or an empty contour.
 KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params);
+
+// Pixel squares through a calibration: the boundary pixel centres mapped to
+// mm by calibration.to_mm, each pixel square to the parallelogram spanned by
+// J e_x, J e_y (J = calibration.jacobian at the kernel's centroid), whose
+// extent along a unit direction d, |d.J e_x| + |d.J e_y|, takes the place of
+// |cos| + |sin| (plane_outline.h). params.pixels_per_mm and params.boundary
+// are not used. area_mm2 = eq. 4.13 over area_px pixels: area_px times the
+// mean pixel area over the region (calibration.pixel_area_mm2 at the four
+// points centroid +- sqrt(2 lambda_i) v_i of the region's principal axes,
+// exact for a pixel area varying quadratically over the kernel; for lens
+// distortion within 1e-6 of the sum over every pixel, tests/lib/test_kernel_measure.cpp).
+KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params,
+                             const Calibration& calibration);
+
+// With the grey frame (CV_8UC1 or CV_16UC1, the frame the contour was
+// segmented from, in the same image coordinates) and params.boundary:
+// subpixel refines the boundary to the edge (subpixel_edge.h), maps the
+// refined points to mm and measures them with no cell extent (the polygon's
+// moments give the axes; the perimeter is the polygon's length);
+// pixel_squares is the overload above. area_mm2 is eq. 4.13 in both.
+KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double area_px,
+                             const KernelMeasureParams& params, const Calibration& calibration);
 
 }  // namespace rice

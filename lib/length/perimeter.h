@@ -1,6 +1,10 @@
 // Perimeter of an object from its 8-connected boundary trace.
 #pragma once
 
+#include <vector>
+
+#include <opencv2/core.hpp>
+
 #include "../core/object.h"
 
 namespace rice {
@@ -16,5 +20,17 @@ namespace rice {
 // vertices) is measured as the polygon plus pi. Throws std::invalid_argument
 // for an empty contour.
 double perimeter_px(ContourView contour);
+
+// The same estimate in a measuring plane where one pixel's x and y edges are
+// the columns of cell (the Jacobian J of a calibration at the kernel): each
+// chain step s counts its weight times |J s| / |s|, the corner and half-pixel
+// terms times sqrt|det J|. perimeter(contour, identity) = perimeter_px; a
+// uniform scale of 1/k mm per px gives perimeter_px / k.
+double perimeter(ContourView contour, const cv::Matx22d& cell);
+
+// Length of the closed polygon through the points (a sub-pixel boundary,
+// which lies on the outline: nothing added). Throws std::invalid_argument
+// for an empty polygon.
+double polygon_perimeter(const std::vector<cv::Point2d>& polygon);
 
 }  // namespace rice

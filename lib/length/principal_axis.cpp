@@ -9,6 +9,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "plane_outline.h"
+
 namespace rice {
 
 namespace {
@@ -16,62 +18,6 @@ namespace {
 cv::Mat contour_as_mat(ContourView contour) {
   // drawContours only reads the points.
   return cv::Mat(static_cast<int>(contour.size), 1, CV_32SC2, const_cast<cv::Point*>(contour.points));
-}
-
-// Pixel count and second central moments of the non-zero pixels of a mask,
-// in the mask's coordinates. Integer sums per row (exact) then double;
-// several times faster than cv::moments on kernel-sized masks.
-struct PixelMoments {
-  double count = 0.0;
-  double mean_x = 0.0;
-  double mean_y = 0.0;
-  double mu20 = 0.0;
-  double mu11 = 0.0;
-  double mu02 = 0.0;
-};
-
-PixelMoments pixel_moments(const cv::Mat& mask) {
-  int64_t n = 0, sum_x = 0, sum_y = 0, sum_xx = 0, sum_xy = 0, sum_yy = 0;
-  const int width = mask.cols;
-  for (int y = 0; y < mask.rows; ++y) {
-    const uint8_t* row = mask.ptr<uint8_t>(y);
-    int64_t row_n = 0, row_x = 0, row_xx = 0;
-    if (width <= 1024) {
-      // 32-bit sums vectorise; x^2 summed over a row stays below 1024^3 / 3 < 2^31.
-      int32_t n32 = 0, x32 = 0, xx32 = 0;
-      for (int x = 0; x < width; ++x) {
-        const bool inside = row[x] != 0;
-        n32 += inside ? 1 : 0;
-        x32 += inside ? x : 0;
-        xx32 += inside ? x * x : 0;
-      }
-      row_n = n32;
-      row_x = x32;
-      row_xx = xx32;
-    } else {
-      for (int x = 0; x < width; ++x) {
-        if (row[x] == 0) continue;
-        ++row_n;
-        row_x += x;
-        row_xx += static_cast<int64_t>(x) * x;
-      }
-    }
-    n += row_n;
-    sum_x += row_x;
-    sum_xx += row_xx;
-    sum_y += row_n * y;
-    sum_xy += row_x * y;
-    sum_yy += row_n * y * y;
-  }
-  PixelMoments m;
-  if (n == 0) return m;
-  m.count = static_cast<double>(n);
-  m.mean_x = sum_x / m.count;
-  m.mean_y = sum_y / m.count;
-  m.mu20 = sum_xx - m.mean_x * sum_x;
-  m.mu11 = sum_xy - m.mean_x * sum_y;
-  m.mu02 = sum_yy - m.mean_y * sum_y;
-  return m;
 }
 
 }  // namespace
@@ -152,32 +98,26 @@ cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin)
 
 AxisMeasure parallel_principal_axis(ContourView contour) {
   if (contour.empty()) throw std::invalid_argument("parallel_principal_axis: contour is empty");
-  cv::Point origin;
-  const cv::Mat mask = fill_contour_region(contour, 0, &origin);
-  return parallel_principal_axis(contour, mask, origin);
+  return parallel_principal_axis(pixel_square_outline(contour));
 }
 
-AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_mask,
-                                    cv::Point region_origin) {
+AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_mask, cv::Point region_origin) {
   if (contour.empty()) throw std::invalid_argument("parallel_principal_axis: contour is empty");
-  if (region_mask.empty() || region_mask.type() != CV_8UC1) {
-    throw std::invalid_argument("parallel_principal_axis: region_mask must be a non-empty CV_8UC1 mask");
-  }
-  const PixelMoments moments = pixel_moments(region_mask);
-  if (moments.count <= 0.0) {
-    throw std::invalid_argument("parallel_principal_axis: region_mask holds no pixel of the object");
-  }
+  return parallel_principal_axis(pixel_square_outline(contour, region_mask, region_origin));
+}
 
+AxisMeasure parallel_principal_axis(const PlaneOutline& outline) {
+  if (outline.points.empty()) throw std::invalid_argument("parallel_principal_axis: the outline has no point");
+  const cv::Matx22d& c = outline.covariance;
   AxisMeasure measure;
-  measure.centroid = cv::Point2d(region_origin.x + moments.mean_x, region_origin.y + moments.mean_y);
+  measure.centroid = outline.centroid;
   // Ellipse of inertia (§2.4): the major axis is the eigenvector of the
   // covariance with the larger eigenvalue.
-  measure.angle_rad = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
-  const double half_sum = 0.5 * (moments.mu20 + moments.mu02);
-  const double half_difference = 0.5 * (moments.mu20 - moments.mu02);
-  const double lambda_max = half_sum + std::hypot(half_difference, moments.mu11);
-  constexpr double kUnitSquareVariance = 1.0 / 12.0;
-  measure.inertia_length = 4.0 * std::sqrt(lambda_max / moments.count + kUnitSquareVariance);
+  measure.angle_rad = 0.5 * std::atan2(2.0 * c(0, 1), c(0, 0) - c(1, 1));
+  const double half_sum = 0.5 * (c(0, 0) + c(1, 1));
+  const double half_difference = 0.5 * (c(0, 0) - c(1, 1));
+  const double lambda_max = half_sum + std::hypot(half_difference, c(0, 1));
+  measure.inertia_length = 4.0 * std::sqrt(std::max(0.0, lambda_max));
   const double cos_phi = std::cos(measure.angle_rad);
   const double sin_phi = std::sin(measure.angle_rad);
 
@@ -186,7 +126,7 @@ AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_m
   double along_max = -along_min;
   double across_min = along_min;
   double across_max = -along_min;
-  for (const cv::Point& point : contour) {
+  for (const cv::Point2d& point : outline.points) {
     const double dx = point.x - measure.centroid.x;
     const double dy = point.y - measure.centroid.y;
     const double along = dx * cos_phi + dy * sin_phi;
@@ -196,14 +136,15 @@ AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_m
     across_min = std::min(across_min, across);
     across_max = std::max(across_max, across);
   }
-  // Eq. 2.22 plus one pixel square's extent along the axis (the same for the minor axis).
-  const double pixel_extent = std::abs(cos_phi) + std::abs(sin_phi);
-  measure.length = along_max - along_min + pixel_extent;
-  measure.width = across_max - across_min + pixel_extent;
-
+  // Eq. 2.22 plus one cell's extent along the axis (the same for the minor
+  // axis): |cos phi| + |sin phi| for a pixel square, 0 on a sub-pixel boundary.
   const cv::Point2d axis(cos_phi, sin_phi);
-  measure.length_end0 = measure.centroid + (along_min - 0.5 * pixel_extent) * axis;
-  measure.length_end1 = measure.centroid + (along_max + 0.5 * pixel_extent) * axis;
+  const double along_extent = outline.cell_extent_along(axis);
+  const double across_extent = outline.cell_extent_along(cv::Point2d(-sin_phi, cos_phi));
+  measure.length = along_max - along_min + along_extent;
+  measure.width = across_max - across_min + across_extent;
+  measure.length_end0 = measure.centroid + (along_min - 0.5 * along_extent) * axis;
+  measure.length_end1 = measure.centroid + (along_max + 0.5 * along_extent) * axis;
   return measure;
 }
 

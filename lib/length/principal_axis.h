@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "../core/object.h"
+#include "plane_outline.h"
 
 namespace rice {
 
@@ -46,6 +47,13 @@ AxisMeasure parallel_principal_axis(ContourView contour);
 // (0, 0) at image position region_origin.
 AxisMeasure parallel_principal_axis(ContourView contour, const cv::Mat& region_mask,
                                     cv::Point region_origin);
+
+// The same on an outline in any measuring plane (plane_outline.h): the axis
+// from outline.covariance, the length and width the boundary points' extent
+// plus one cell's extent along each axis (none on a sub-pixel boundary),
+// everything in the plane's units (mm after to_millimetres). inertia_length
+// is 4 sqrt(lambda_max) of outline.covariance.
+AxisMeasure parallel_principal_axis(const PlaneOutline& outline);
 
 // Rasterises the region bounded by the contour (boundary included, holes
 // filled: exactly the 8-connected object whose outer boundary findContours

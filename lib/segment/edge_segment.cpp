@@ -10,8 +10,9 @@ namespace rice {
 
 namespace {
 
-void validate_frame(const cv::Mat& gray, const char* function) {
+void validate_frame(const cv::Mat& gray, const char* function, bool real_levels_too = false) {
   if (gray.empty()) throw std::invalid_argument(std::string(function) + ": gray is empty");
+  if (real_levels_too && gray.type() == CV_32FC1) return;
   if (gray.type() != CV_8UC1) {
     throw std::invalid_argument(std::string(function) + ": gray must be CV_8UC1 (8-bit, one channel)");
   }
@@ -56,11 +57,11 @@ void fill_enclosed_background(cv::Mat& binary) {
 }
 
 void segment_log(const cv::Mat& gray, const EdgeParams& params, cv::Mat& binary) {
-  validate_frame(gray, "segment_log");
+  validate_frame(gray, "segment_log", true);
   validate(params);
   // Smoothed in floats: 8 bits would quantise L to whole grey levels.
-  cv::Mat gray_float;
-  gray.convertTo(gray_float, CV_32F);
+  cv::Mat gray_float = gray;
+  if (gray.depth() != CV_32F) gray.convertTo(gray_float, CV_32F);
   cv::Mat smoothed;
   cv::GaussianBlur(gray_float, smoothed, gaussian_size(params.log_sigma), params.log_sigma, params.log_sigma,
                    cv::BORDER_REPLICATE);

@@ -34,14 +34,16 @@ void fill_enclosed_background(cv::Mat& binary);
 // about 0. Foreground is L < -log_threshold, i.e. the band inside each edge,
 // then filled by fill_enclosed_background. The band's outer boundary lies
 // within log_threshold / (slope of L at the crossing) of the zero crossing:
-// 0.03 px for a 170 grey-level step at sigma 2.
+// 0.03 px for a 170 grey-level step at sigma 2. gray is CV_8UC1, or CV_32FC1
+// for real grey levels (a 16-bit frame in bin units, grey_binning.h).
 void segment_log(const cv::Mat& gray, const EdgeParams& params, cv::Mat& binary);
 
 // EDGECANNY: cv::Canny (L2 gradient, 3x3 Sobel) on the frame smoothed by a
 // Gaussian of canny_sigma; the edge map is closed by a 3x3 morphological
 // closing (bridges one-pixel gaps) and filled by fill_enclosed_background.
 // An edge with a wider gap encloses nothing and stays a thin line (an object
-// of a few hundred pixels at most, or dust).
+// of a few hundred pixels at most, or dust). 8-bit only (cv::Canny); the
+// segmenter gives it a 16-bit frame's bins (grey_binning.h).
 void segment_canny(const cv::Mat& gray, const EdgeParams& params, cv::Mat& binary);
 
 }  // namespace rice

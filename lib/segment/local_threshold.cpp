@@ -14,8 +14,38 @@ namespace {
 
 void validate_frame(const cv::Mat& gray, const char* function) {
   if (gray.empty()) throw std::invalid_argument(std::string(function) + ": gray is empty");
-  if (gray.type() != CV_8UC1) {
-    throw std::invalid_argument(std::string(function) + ": gray must be CV_8UC1 (8-bit, one channel)");
+  if (gray.type() != CV_8UC1 && gray.type() != CV_32FC1) {
+    throw std::invalid_argument(std::string(function) +
+                                ": gray must be one channel of 8-bit (CV_8UC1) or real (CV_32FC1) grey levels");
+  }
+}
+
+// Niblack's rule row by row, for 8-bit or real grey levels.
+template <typename Pixel>
+void niblack_rows(const cv::Mat& gray, const cv::Mat& mean, const cv::Mat& deviation, float k, cv::Mat& binary) {
+  for (int y = 0; y < gray.rows; ++y) {
+    const Pixel* g = gray.ptr<Pixel>(y);
+    const float* m = mean.ptr<float>(y);
+    const float* d = deviation.ptr<float>(y);
+    uint8_t* out = binary.ptr<uint8_t>(y);
+    // eq. 2.17 on the negative: 255 - g < (255 - mu) + k sigma  <=>  g > mu - k sigma.
+    for (int x = 0; x < gray.cols; ++x) out[x] = static_cast<float>(g[x]) > m[x] - k * d[x] ? 255 : 0;
+  }
+}
+
+// Sauvola's rule row by row, for 8-bit or real grey levels.
+template <typename Pixel>
+void sauvola_rows(const cv::Mat& gray, const cv::Mat& mean, const cv::Mat& deviation, float k, float inv_range,
+                  cv::Mat& binary) {
+  for (int y = 0; y < gray.rows; ++y) {
+    const Pixel* g = gray.ptr<Pixel>(y);
+    const float* m = mean.ptr<float>(y);
+    const float* d = deviation.ptr<float>(y);
+    uint8_t* out = binary.ptr<uint8_t>(y);
+    for (int x = 0; x < gray.cols; ++x) {
+      const float negative_threshold = (255.0f - m[x]) * (1.0f + k * (d[x] * inv_range - 1.0f));
+      out[x] = 255.0f - static_cast<float>(g[x]) < negative_threshold ? 255 : 0;
+    }
   }
 }
 
@@ -91,13 +121,10 @@ void segment_niblack(const cv::Mat& gray, const LocalThresholdParams& params, cv
   local_mean_and_deviation(gray, params.window_px, mean, deviation);
   binary.create(gray.size(), CV_8UC1);
   const float k = static_cast<float>(params.niblack_k);
-  for (int y = 0; y < gray.rows; ++y) {
-    const uint8_t* g = gray.ptr<uint8_t>(y);
-    const float* m = mean.ptr<float>(y);
-    const float* d = deviation.ptr<float>(y);
-    uint8_t* out = binary.ptr<uint8_t>(y);
-    // eq. 2.17 on the negative: 255 - g < (255 - mu) + k sigma  <=>  g > mu - k sigma.
-    for (int x = 0; x < gray.cols; ++x) out[x] = static_cast<float>(g[x]) > m[x] - k * d[x] ? 255 : 0;
+  if (gray.depth() == CV_8U) {
+    niblack_rows<uint8_t>(gray, mean, deviation, k, binary);
+  } else {
+    niblack_rows<float>(gray, mean, deviation, k, binary);
   }
 }
 
@@ -109,15 +136,10 @@ void segment_sauvola(const cv::Mat& gray, const LocalThresholdParams& params, cv
   binary.create(gray.size(), CV_8UC1);
   const float k = static_cast<float>(params.sauvola_k);
   const float inv_range = static_cast<float>(1.0 / params.sauvola_range);
-  for (int y = 0; y < gray.rows; ++y) {
-    const uint8_t* g = gray.ptr<uint8_t>(y);
-    const float* m = mean.ptr<float>(y);
-    const float* d = deviation.ptr<float>(y);
-    uint8_t* out = binary.ptr<uint8_t>(y);
-    for (int x = 0; x < gray.cols; ++x) {
-      const float negative_threshold = (255.0f - m[x]) * (1.0f + k * (d[x] * inv_range - 1.0f));
-      out[x] = 255.0f - static_cast<float>(g[x]) < negative_threshold ? 255 : 0;
-    }
+  if (gray.depth() == CV_8U) {
+    sauvola_rows<uint8_t>(gray, mean, deviation, k, inv_range, binary);
+  } else {
+    sauvola_rows<float>(gray, mean, deviation, k, inv_range, binary);
   }
 }
 

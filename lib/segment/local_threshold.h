@@ -34,8 +34,10 @@ struct LocalThresholdParams {
 void validate(const LocalThresholdParams& params);
 
 // The window mean and standard deviation of every pixel (CV_32F, gray's
-// size), the window clipped at the frame border. Throws std::invalid_argument
-// for an empty or non-CV_8UC1 gray or an invalid window.
+// size), the window clipped at the frame border. gray is CV_8UC1, or CV_32FC1
+// for real grey levels (a 16-bit frame in bin units, grey_binning.h: the same
+// parameters then mean the same on the frame's occupied range). Throws
+// std::invalid_argument for an empty gray of another type or an invalid window.
 void local_mean_and_deviation(const cv::Mat& gray, int window_px, cv::Mat& mean, cv::Mat& deviation);
 
 // LOCALVAR: binary (255 / 0, CV_8UC1, gray's size) by Niblack's rule above.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "global_threshold.h"
+#include "grey_binning.h"
 #include "histogram.h"
 #include "hybrid_hist.h"
 #include "tile_histograms.h"
@@ -38,8 +39,9 @@ const MethodName& name_of(SegmentMethod method) {
 
 void validate_frame(const cv::Mat& gray) {
   if (gray.empty()) throw std::invalid_argument("segment_frame: gray is empty");
-  if (gray.type() != CV_8UC1) {
-    throw std::invalid_argument("segment_frame: gray must be CV_8UC1 (8-bit, one channel)");
+  if (gray.type() != CV_8UC1 && gray.type() != CV_16UC1) {
+    throw std::invalid_argument(
+        "segment_frame: gray must be one channel of 8-bit (CV_8UC1) or 16-bit (CV_16UC1) grey levels");
   }
 }
 
@@ -84,53 +86,82 @@ void validate(const SegmentParams& params) {
   validate(params.edge);
 }
 
-void segment_frame(const cv::Mat& gray, const SegmentParams& params, cv::Mat& binary) {
-  validate_frame(gray);
-  validate(params);
+namespace {
+
+// The 8-bit path, and for 16-bit frames the methods on the binned frame
+// (grey_binning.h): gray8 is the frame or its bins, levels (CV_32FC1, may be
+// empty for an 8-bit frame) the 16-bit frame in bin units for the methods
+// that need no histogram.
+void segment_levels(const cv::Mat& gray8, const cv::Mat& levels, const SegmentParams& params, cv::Mat& binary) {
   switch (params.method) {
     case SegmentMethod::smoothhybridhist:
-      segment_smooth_hybrid_hist(gray, params.tiles, binary);
+      segment_smooth_hybrid_hist(gray8, params.tiles, binary);
       return;
     case SegmentMethod::hybridhist:
-      segment_hybrid_hist(gray, params.tiles, binary);
+      segment_hybrid_hist(gray8, params.tiles, binary);
       return;
     default:
       break;
   }
 
   // Every other method: the frame-level empty-image test first.
-  const std::vector<Histogram256> histograms = compute_tile_histograms(gray, tile_grid_size(gray.size(), params.tiles));
+  const std::vector<Histogram256> histograms =
+      compute_tile_histograms(gray8, tile_grid_size(gray8.size(), params.tiles));
   if (!any_tile_has_two_peaks(histograms, params.tiles.peak_eta)) {
-    binary.create(gray.size(), CV_8UC1);
+    binary.create(gray8.size(), CV_8UC1);
     binary.setTo(0);
     return;
   }
+  // The local thresholds on the unrounded levels when there are any.
+  const cv::Mat& fine = levels.empty() ? gray8 : levels;
   switch (params.method) {
     case SegmentMethod::naive:
-      apply_global_threshold(gray, intermeans_threshold(sum_histograms(histograms)), binary);
+      apply_global_threshold(gray8, intermeans_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::globalhist:
-      apply_global_threshold(gray, otsu_threshold(sum_histograms(histograms)), binary);
+      apply_global_threshold(gray8, otsu_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::minerror:
-      apply_global_threshold(gray, minimum_error_threshold(sum_histograms(histograms)), binary);
+      apply_global_threshold(gray8, minimum_error_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::localvar:
-      segment_niblack(gray, params.local, binary);
+      segment_niblack(fine, params.local, binary);
       return;
     case SegmentMethod::localvarratio:
-      segment_sauvola(gray, params.local, binary);
+      segment_sauvola(fine, params.local, binary);
       return;
     case SegmentMethod::log:
-      segment_log(gray, params.edge, binary);
+      segment_log(gray8, params.edge, binary);  // on the bins, as canny (see segmenter.h)
       return;
     case SegmentMethod::canny:
-      segment_canny(gray, params.edge, binary);
+      segment_canny(gray8, params.edge, binary);  // cv::Canny takes 8-bit images only
       return;
     case SegmentMethod::hybridhist:
     case SegmentMethod::smoothhybridhist:
       break;  // handled above
   }
+}
+
+}  // namespace
+
+void segment_frame(const cv::Mat& gray, const SegmentParams& params, cv::Mat& binary) {
+  validate_frame(gray);
+  validate(params);
+  if (gray.type() == CV_8UC1) {
+    segment_levels(gray, cv::Mat(), params, binary);
+    return;
+  }
+  // 16-bit: binned over the frame's occupied range (grey_binning.h); the
+  // histogram methods' compare on the bins is their compare on the 16-bit
+  // pixels at grey16_threshold.
+  const GreyBinning binning = occupied_range_binning(gray);
+  cv::Mat binned;
+  bin_grey16(gray, binning, binned);
+  cv::Mat levels;
+  if (params.method == SegmentMethod::localvar || params.method == SegmentMethod::localvarratio) {
+    grey16_in_bin_units(gray, binning, levels);
+  }
+  segment_levels(binned, levels, params, binary);
 }
 
 }  // namespace rice

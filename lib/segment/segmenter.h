@@ -66,9 +66,24 @@ struct SegmentParams {
 void validate(const SegmentParams& params);
 
 // Writes the binary (255 foreground, 0 background; CV_8UC1 of gray's size,
-// reallocated if needed) of an 8-bit frame (any row stride) by params.method.
-// Throws std::invalid_argument for an empty or non-CV_8UC1 gray or invalid
-// parameters.
+// reallocated if needed) of a frame (any row stride) by params.method.
+// gray is CV_8UC1, or CV_16UC1 for Mono10/12/16 cameras (GRAY16_LE): a 16-bit
+// frame is binned over its occupied range into 256 bins of 2^shift counts
+// (grey_binning.h, docs/segmentation.md "16-bit frames"), and
+//   naive, globalhist, minerror,   histograms and thresholds on the bins; the
+//   hybridhist, smoothhybridhist   compare on the bins is exactly the compare of
+//                                  the 16-bit pixels at grey16_threshold(t)
+//   localvar, localvarratio        on the 16-bit levels in bin units, unrounded
+//                                  ((p - offset) / 2^shift, exact in float)
+//   log, canny                     on the bins (cv::Canny is 8-bit only; the LoG
+//                                  as canny: edge detectors make specks of
+//                                  sub-bin rounding noise, measured in
+//                                  docs/segmentation.md)
+// so every parameter in grey levels (sauvola_range, log_threshold, canny_low,
+// canny_high) is in bins, i.e. relative to the frame's occupied range as for an
+// 8-bit frame spanning it, and the empty-frame test is made on the bins' tile
+// histograms. Throws std::invalid_argument for an empty gray of another type or
+// invalid parameters.
 void segment_frame(const cv::Mat& gray, const SegmentParams& params, cv::Mat& binary);
 
 }  // namespace rice

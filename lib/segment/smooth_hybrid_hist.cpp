@@ -242,14 +242,21 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
       const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
       // Bounds in locals: the byte stores below may alias any memory, which
       // would otherwise force re-reading them and stop vectorisation. The value
-      // is first + k * step rather than a running sum: inside the piece it stays
-      // within the grid's [0, 255] range, whereas one more step after the last
-      // pixel may exceed 2^31 (steep pieces of tiny tiles; found by the fuzz test).
+      // is first + k * step, kept as a running sum in uint32: SSE2 has no 32-bit
+      // multiply, and the sum vectorises as an induction variable (1.5x faster
+      // apply, docs/performance.md). Inside the piece the sum equals
+      // first + k * step exactly (within the grid's [0, 255] range); the step
+      // after the last pixel may pass 2^31 (steep pieces of tiny tiles; found
+      // by the fuzz test), which unsigned arithmetic wraps without harm as that
+      // value is never used.
       const int begin = piece.begin;
       const int end = piece.end;
+      uint32_t running = static_cast<uint32_t>(first);
+      const uint32_t running_step = static_cast<uint32_t>(step);
       for (int x = begin; x < end; ++x) {
-        const int32_t value = first + (x - begin) * step;
+        const int32_t value = static_cast<int32_t>(running);
         threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
+        running += running_step;
       }
     }
     const uint8_t* in = gray.ptr<uint8_t>(y);

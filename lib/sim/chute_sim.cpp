@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "kernel_outline.h"
+#include "raster.h"
 
 namespace rice::sim {
 
@@ -95,109 +96,6 @@ uint64_t poisson(std::mt19937_64& rng, double mean) {
     }
   }
   return count;
-}
-
-// Sets to 1 the pixels of mask whose centres lie inside polygon (even-odd
-// rule); vertices in pixel units, pixel (u, v) covering [u, u+1) x [v, v+1).
-// Unlike cv::fillPoly, which also paints the pixels the edges cross (about half
-// a pixel outwards all round: +1.5 % area on a kernel at 4x supersampling),
-// this is unbiased: the filled area converges to the polygon's as the pixels
-// shrink.
-void fill_polygon(cv::Mat& mask, const std::vector<cv::Point2d>& polygon) {
-  std::vector<std::pair<int, double>> crossings;  // (row, x of the edge at the row centre)
-  const size_t n = polygon.size();
-  crossings.reserve(2 * static_cast<size_t>(mask.rows) + 16);
-  for (size_t i = 0; i < n; ++i) {
-    const cv::Point2d& a = polygon[i];
-    const cv::Point2d& b = polygon[(i + 1) % n];
-    if (a.y == b.y) continue;
-    const double y_lo = std::min(a.y, b.y);
-    const double y_hi = std::max(a.y, b.y);
-    // Rows whose centre r + 0.5 lies in [y_lo, y_hi): half open, so a vertex
-    // shared by two edges is counted once.
-    const int r_begin = std::max(0, static_cast<int>(std::ceil(y_lo - 0.5)));
-    const int r_end = std::min(mask.rows, static_cast<int>(std::ceil(y_hi - 0.5)));
-    const double slope = (b.x - a.x) / (b.y - a.y);
-    for (int r = r_begin; r < r_end; ++r) {
-      crossings.emplace_back(r, a.x + (r + 0.5 - a.y) * slope);
-    }
-  }
-  std::sort(crossings.begin(), crossings.end());
-  size_t i = 0;
-  while (i + 1 < crossings.size()) {
-    const int row = crossings[i].first;
-    if (crossings[i + 1].first != row) {  // an unpaired crossing: not for a closed polygon
-      ++i;
-      continue;
-    }
-    const int c_begin = std::max(0, static_cast<int>(std::ceil(crossings[i].second - 0.5)));
-    const int c_end =
-        std::min(mask.cols, static_cast<int>(std::ceil(crossings[i + 1].second - 0.5)));
-    if (c_end > c_begin) {
-      std::fill(mask.ptr<uint8_t>(row) + c_begin, mask.ptr<uint8_t>(row) + c_end, uint8_t{1});
-    }
-    i += 2;
-  }
-}
-
-// Pixel bounds of a polygon in image pixels, with a margin of empty pixels.
-cv::Rect pixel_bounds(const std::vector<cv::Point2d>& polygon, int margin) {
-  double x_min = std::numeric_limits<double>::max();
-  double y_min = x_min;
-  double x_max = -x_min;
-  double y_max = -x_min;
-  for (const auto& p : polygon) {
-    x_min = std::min(x_min, p.x);
-    x_max = std::max(x_max, p.x);
-    y_min = std::min(y_min, p.y);
-    y_max = std::max(y_max, p.y);
-  }
-  const int x0 = static_cast<int>(std::floor(x_min)) - margin;
-  const int y0 = static_cast<int>(std::floor(y_min)) - margin;
-  const int x1 = static_cast<int>(std::ceil(x_max)) + margin;
-  const int y1 = static_cast<int>(std::ceil(y_max)) + margin;
-  return {x0, y0, x1 - x0, y1 - y0};
-}
-
-// Share of each pixel of roi (CV_32F) inside the polygon (in image pixels):
-// the polygon is rasterised at supersample x resolution into scratch and
-// area-averaged down, so that edges quantise as on a real sensor. The average
-// is the box sum cv::resize(INTER_AREA) makes at an integer factor, done here
-// on the 0/1 bytes directly rather than on a float copy of the fine mask.
-cv::Mat coverage_map(const std::vector<cv::Point2d>& polygon_px, const cv::Rect& roi,
-                     int supersample, cv::Mat& scratch) {
-  const int s = supersample;
-  const int fine_rows = roi.height * s;
-  const int fine_cols = roi.width * s;
-  if (scratch.rows < fine_rows || scratch.cols < fine_cols) {
-    scratch.create(std::max(scratch.rows, fine_rows), std::max(scratch.cols, fine_cols), CV_8UC1);
-  }
-  cv::Mat fine = scratch(cv::Rect(0, 0, fine_cols, fine_rows));
-  fine.setTo(0);
-  std::vector<cv::Point2d> scaled;
-  scaled.reserve(polygon_px.size());
-  for (const auto& p : polygon_px) {
-    scaled.emplace_back((p.x - roi.x) * s, (p.y - roi.y) * s);
-  }
-  fill_polygon(fine, scaled);
-
-  cv::Mat coverage(roi.size(), CV_32F);
-  std::vector<int> counts(static_cast<size_t>(roi.width));
-  const float per_fine_pixel = 1.0f / static_cast<float>(s * s);
-  for (int r = 0; r < roi.height; ++r) {
-    std::fill(counts.begin(), counts.end(), 0);
-    for (int k = 0; k < s; ++k) {
-      const uint8_t* row = fine.ptr<uint8_t>(r * s + k);
-      for (int c = 0; c < roi.width; ++c) {
-        int sum = 0;
-        for (int j = 0; j < s; ++j) sum += row[c * s + j];
-        counts[static_cast<size_t>(c)] += sum;
-      }
-    }
-    float* out = coverage.ptr<float>(r);
-    for (int c = 0; c < roi.width; ++c) out[c] = counts[static_cast<size_t>(c)] * per_fine_pixel;
-  }
-  return coverage;
 }
 
 // Inverse of the standard normal CDF, by bisection (table building only).
@@ -364,6 +262,13 @@ void validate(const SimParams& p) {
           "SimParams.kernel_level must be > background_level and <= 255");
   require(p.rim_level >= 0 && p.rim_level <= 255, "SimParams.rim_level must be in [0, 255]");
   require(p.supersample >= 1 && p.supersample <= 16, "SimParams.supersample must be in [1, 16]");
+  try {
+    LensParams lens = p.lens;
+    lens.pixels_per_mm = p.pixels_per_mm;
+    LensModel(lens, cv::Size(std::max(1, p.width), std::max(1, p.height)));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("SimParams.lens: ") + e.what());
+  }
   require(finite_in(p.tumbling_fraction, 0.0, 1.0), "SimParams.tumbling_fraction must be in [0, 1]");
   require(finite_in(p.max_tilt_deg, 0.0, 90.0), "SimParams.max_tilt_deg must be in [0, 90] degrees");
 }
@@ -390,6 +295,26 @@ ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
           params_.background_level *
           (1.0 - kBackgroundFalloffShare * params_.illumination_gradient * r_sq));
     }
+  }
+
+  if (params_.lens.focal_px > 0.0) {
+    LensParams lens = params_.lens;
+    lens.pixels_per_mm = params_.pixels_per_mm;
+    lens_ = std::make_shared<LensModel>(lens, cv::Size(w, h));
+    // The plane seen by the frame (its border mapped back), grown by the longest kernel's half length.
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    for (int i = 0; i <= 64; ++i) {
+      const double t = i / 64.0;
+      for (const cv::Point2d& b : {cv::Point2d(t * (w - 1), 0), cv::Point2d(t * (w - 1), h - 1),
+                                   cv::Point2d(0, t * (h - 1)), cv::Point2d(w - 1, t * (h - 1))}) {
+        const cv::Point2d m = lens_->to_mm(b);
+        x_lo = std::min(x_lo, m.x), x_hi = std::max(x_hi, m.x), y_lo = std::min(y_lo, m.y), y_hi = std::max(y_hi, m.y);
+      }
+    }
+    const double margin_mm =
+        0.5 * (params_.head_length_mm + 6.0 * params_.head_length_sd_mm) + 2.0 / params_.pixels_per_mm;
+    placement_mm_ = cv::Rect2d(x_lo - margin_mm, y_lo - margin_mm, x_hi - x_lo + 2 * margin_mm,
+                               y_hi - y_lo + 2 * margin_mm);
   }
 
   // Allocated now, so that the first frame is not the slow one.
@@ -451,13 +376,18 @@ SimFrame ChuteSimulator::next_frame() {
   const double margin_px = 0.5 * (p.head_length_mm + 6.0 * p.head_length_sd_mm) * ppm + 2.0;
   const double place_w = w + 2.0 * margin_px;
   const double place_h = h + 2.0 * margin_px;
-  const uint64_t candidates = poisson(rng_, kernel_density_px_ * place_w * place_h);
+  const double place_area_px =
+      lens_ ? placement_mm_.area() * ppm * ppm : place_w * place_h;
+  const uint64_t candidates = poisson(rng_, kernel_density_px_ * place_area_px);
 
   std::vector<RenderedKernel> rendered;
   std::vector<KernelTruth> truths;
   for (uint64_t k = 0; k < candidates; ++k) {
-    const double cx = uniform(rng_, -margin_px, w + margin_px);
-    const double cy = uniform(rng_, -margin_px, h + margin_px);
+    // With a lens, (cx, cy) is the centre on the plane in mm (the same draws, other bounds).
+    const double cx = lens_ ? uniform(rng_, placement_mm_.x, placement_mm_.x + placement_mm_.width)
+                            : uniform(rng_, -margin_px, w + margin_px);
+    const double cy = lens_ ? uniform(rng_, placement_mm_.y, placement_mm_.y + placement_mm_.height)
+                            : uniform(rng_, -margin_px, h + margin_px);
     const double angle = uniform(rng_, 0.0, kPi);
     // Random mirror images: either end may lead and either side face up,
     // although the angle covers only half a turn.
@@ -509,12 +439,25 @@ SimFrame ChuteSimulator::next_frame() {
     flat_polygon_px.reserve(outline.size());
     const double ca = std::cos(angle);
     const double sa = std::sin(angle);
-    for (const auto& v : outline) {
-      const double x = (mirror_x ? -v.x : v.x) * ppm;
-      const double y = (mirror_y ? -v.y : v.y) * ppm;
-      flat_polygon_px.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
-      const double seen_x = x * foreshortening;
-      kernel.polygon_px.emplace_back(cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y);
+    std::vector<cv::Point2d> flat_polygon_mm;  // with a lens: the truth's measures on the plane
+    if (!lens_) {
+      for (const auto& v : outline) {
+        const double x = (mirror_x ? -v.x : v.x) * ppm;
+        const double y = (mirror_y ? -v.y : v.y) * ppm;
+        flat_polygon_px.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
+        const double seen_x = x * foreshortening;
+        kernel.polygon_px.emplace_back(cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y);
+      }
+    } else {
+      // Plane mm through the lens; +0.5: the lens has pixel centres at integers, the rasteriser at +0.5.
+      for (const auto& v : outline) {
+        const double x = mirror_x ? -v.x : v.x;
+        const double y = mirror_y ? -v.y : v.y;
+        flat_polygon_mm.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
+        const double seen_x = x * foreshortening;
+        kernel.polygon_px.push_back(lens_->to_px({cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y}) +
+                                    cv::Point2d(0.5, 0.5));
+      }
     }
     kernel.roi = pixel_bounds(kernel.polygon_px, 1);
     kernel.in_frame = kernel.roi & frame;
@@ -531,9 +474,9 @@ SimFrame ChuteSimulator::next_frame() {
     truth.id = next_kernel_id_++;
     // Measured on the placed polygon, so that length and angle come from the
     // same caliper; a rotation and a scale change them by rounding only.
-    const FeretMeasure feret_px = feret_measure(flat_polygon_px);
-    truth.length_mm = feret_px.length / ppm;
-    truth.width_mm = feret_px.width / ppm;
+    const FeretMeasure feret_px = lens_ ? feret_measure(flat_polygon_mm) : feret_measure(flat_polygon_px);
+    truth.length_mm = lens_ ? feret_px.length : feret_px.length / ppm;
+    truth.width_mm = lens_ ? feret_px.width : feret_px.width / ppm;
     truth.area_mm2 = polygon_area(outline);
     truth.broken = broken;
     truth.centroid_px = polygon_centroid(kernel.polygon_px);

@@ -3,10 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include <opencv2/core.hpp>
+
+#include "lens_model.h"
 
 namespace rice::sim {
 
@@ -36,6 +39,12 @@ struct SimParams {
   // lies flat (and the random sequence is that of a simulator without tumbling).
   double tumbling_fraction = 0.0;
   double max_tilt_deg = 90.0;
+  // Optional camera model (lens_model.h). Without one (focal_px = 0, the default) the frames are exactly
+  // those of a simulator without lens support, seed for seed. With one, kernels are placed in mm on the
+  // chute plane and their outlines mapped through the lens (distortion, tilt) before rasterising; the
+  // truth's length, width and area stay those on the plane, centroid_px is the distorted image position.
+  // lens.pixels_per_mm is ignored: pixels_per_mm above is the scale at the principal point.
+  LensParams lens;
 };
 
 enum class TruthStatus { single, touching, edge };
@@ -74,6 +83,8 @@ class ChuteSimulator {
  private:
   SimParams params_;
   std::mt19937_64 rng_;
+  std::shared_ptr<const LensModel> lens_;  // null: no lens
+  cv::Rect2d placement_mm_;                // with a lens: where kernel centres are placed on the plane
   uint64_t frame_index_ = 0;
   int next_kernel_id_ = 0;
   cv::Mat kernel_illumination_;  // CV_32F: light fall-off on the kernels

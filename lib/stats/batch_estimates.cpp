@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace rice {
 
 namespace {
 
 template <typename YX>
-RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weighted, YX yx) {
+RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weighted, const VisibilityModel* model,
+                             YX yx) {
   RatioEstimate r;
   double swy = 0, swx = 0, sw = 0, sww = 0;
   size_t n = 0;
@@ -29,16 +31,32 @@ RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weight
   r.effective_n = sww > 0 ? sw * sw / sww : 0.0;
   if (n < 2) return r;
   double sz2 = 0;
+  const bool with_model = weighted && model != nullptr;
+  std::vector<double> gradient(with_model ? model->parameter_count() : 0, 0.0);  // of R, times sum w x
+  std::vector<std::pair<size_t, double>> dp;
   for (const GrainSample& g : grains) {
     if (g.grain_class == GrainClass::unknown) continue;
     const double w = weighted ? g.weight : 1.0;
     const auto [y, x] = yx(g);
     const double z = w * (y - ratio * x);
     sz2 += z * z;
+    if (with_model) {
+      // w = 1 / p: dw/dtheta = -w^2 dp/dtheta.
+      dp.clear();
+      model->p_visible_gradient(g.length_mm, dp);
+      for (const auto& [k, d] : dp) gradient[k] -= w * w * d * (y - ratio * x);
+    }
   }
   const double nd = static_cast<double>(n);
   const double variance = nd / (nd - 1.0) * sz2 / (swx * swx);
-  r.half_width = 100.0 * 2.0 * std::sqrt(variance);
+  double model_variance = 0.0;
+  if (with_model) {
+    for (double& v : gradient) v /= swx;
+    model_variance = model->parameter_variance(gradient);
+  }
+  r.sampling_half_width = 100.0 * 2.0 * std::sqrt(variance);
+  r.model_half_width = 100.0 * 2.0 * std::sqrt(model_variance);
+  r.half_width = 100.0 * 2.0 * std::sqrt(variance + model_variance);
   return r;
 }
 
@@ -46,13 +64,15 @@ bool is_broken(const GrainSample& g) { return g.grain_class == GrainClass::broke
 
 }  // namespace
 
-RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted) {
-  return ratio_estimate(grains, weighted,
+RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted,
+                                    const VisibilityModel* model) {
+  return ratio_estimate(grains, weighted, model,
                         [](const GrainSample& g) { return std::pair<double, double>(is_broken(g) ? 1.0 : 0.0, 1.0); });
 }
 
-RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted) {
-  return ratio_estimate(grains, weighted, [](const GrainSample& g) {
+RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted,
+                                   const VisibilityModel* model) {
+  return ratio_estimate(grains, weighted, model, [](const GrainSample& g) {
     return std::pair<double, double>(is_broken(g) ? g.mass_mg : 0.0, g.mass_mg);
   });
 }

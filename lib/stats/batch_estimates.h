@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../core/object.h"
+#include "visibility_model.h"
 
 namespace rice {
 
@@ -26,16 +27,28 @@ struct GrainSample {
 // two standard errors (as the thesis's §4.1 formula) from the linearised
 // variance of a ratio estimator, n/(n-1) sum(w_i (y_i - R x_i))^2 / (sum w x)^2.
 // For unit weights and x = 1 it is the §4.1 binomial half-width up to n/(n-1).
+//
+// With the weights w = 1 / p(v|l) of a fitted visibility model, the estimate
+// also moves with the fit's errors: the model term, by the delta method,
+// Var_model = g' Cov(theta) g with g_k = dR/dtheta_k
+//           = -sum w_i^2 (dp(l_i)/dtheta_k) (y_i - R x_i) / sum w x
+// (theta: the model's line and bin shares, VisibilityModel::parameter_variance).
+// half_width is then 2 sqrt(Var_sampling + Var_model) (docs/statistics.md).
 struct RatioEstimate {
   double pct = not_measured();
-  double half_width = not_measured();
-  double effective_n = 0.0;  // Kish's (sum w)^2 / sum w^2
+  double half_width = not_measured();           // 2 sqrt(sampling + model variance)
+  double sampling_half_width = not_measured();  // 2 sqrt(sampling variance): the batch's own kernels
+  double model_half_width = 0.0;                // 2 sqrt(model variance): 0 without a model
+  double effective_n = 0.0;                     // Kish's (sum w)^2 / sum w^2
 };
 
-// Broken share by count: y = broken, x = 1, weighted.
-RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted);
+// Broken share by count: y = broken, x = 1, weighted. With model (the p(v|l)
+// the weights came from), the interval carries the model term.
+RatioEstimate broken_share_by_count(const std::vector<GrainSample>& grains, bool weighted,
+                                    const VisibilityModel* model = nullptr);
 // Broken share by mass: y = mass if broken, x = mass, weighted.
-RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted);
+RatioEstimate broken_share_by_mass(const std::vector<GrainSample>& grains, bool weighted,
+                                   const VisibilityModel* model = nullptr);
 
 // Shares (percent, unweighted) of kernels, by count and by mass, in the
 // bands [0, e1), [e1, e2), ..., [ek, inf) of length / whole_length_mm.

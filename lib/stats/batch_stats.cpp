@@ -172,8 +172,11 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
     r.warning = "no kernel measured in this batch";
   }
   r.by_mass = broken_share_by_mass(grains_, false);
-  r.by_count_corrected = broken_share_by_count(grains_, true);
-  r.by_mass_corrected = broken_share_by_mass(grains_, true);
+  // The model term of the interval: Bayes weights come from a fitted p(v|l).
+  const VisibilityModel* model =
+      params_.bias_correction == BiasCorrection::bayes ? &params_.visibility : nullptr;
+  r.by_count_corrected = broken_share_by_count(grains_, true, model);
+  r.by_mass_corrected = broken_share_by_mass(grains_, true, model);
   r.bands = band_shares(grains_, params_.band_edges, params_.head_length_mm);
   r.length_histogram = length_histogram(grains_, params_.histogram_bin_mm, params_.histogram_max_mm);
 

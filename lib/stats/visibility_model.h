@@ -5,7 +5,10 @@
 // by it and renormalises.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rice {
@@ -31,21 +34,52 @@ struct VisibilityModel {
   double first_bin_centre_mm = 0.0;
   std::vector<double> bin_shares;   // NaN for a bin with too few kernels (the line is used there)
 
+  // The fit's own uncertainty, for the model term of the corrected interval
+  // (docs/statistics.md): the labelled kernels behind each bin share (its
+  // binomial variance is s (1 - s) / n) and the covariance of the line's
+  // intercept and slope. All 0 in model files written before they were kept:
+  // the model term is then 0.
+  std::vector<double> bin_kernels;  // parallel to bin_shares; 0 where the share is NaN
+  // Covariance of the bin shares (bins x bins, row-major), clustered by the
+  // samples' groups (frames); empty: binomial, independent bins.
+  std::vector<double> bin_share_covariance;
+  double var_intercept = 0.0, cov_intercept_slope = 0.0, var_slope = 0.0;
+
   double p_visible(double length_mm) const;
+
+  // The parameters theta are [intercept, slope, bin_shares...]. The partial
+  // derivatives of p_visible(length_mm) with respect to them, as (index,
+  // derivative) pairs appended to gradient; none where p is clamped.
+  size_t parameter_count() const { return 2 + bin_shares.size(); }
+  void p_visible_gradient(double length_mm, std::vector<std::pair<size_t, double>>& gradient) const;
+  // g' Cov(theta) g for a dense gradient g over theta (parameter_count()
+  // values): the line is a linear map of the bin shares it was fitted to, so
+  // its part of g is carried onto them and the bin shares' covariance (or
+  // their binomial variances) does the rest; a line-only model uses its
+  // stored covariance.
+  double parameter_variance(const std::vector<double>& gradient) const;
 };
 
 enum class VisibilityShape { linear, binned };
 
-// One labelled kernel: its length and whether it was visible (single and complete).
+// One labelled kernel: its length and whether it was visible (single and
+// complete), and the group (frame, thumbnail) it came from: kernels of one
+// frame are not independent (a touching pair hides two), and the fit's
+// covariance treats each group as one draw. -1: a group of its own.
 struct VisibilitySample {
+  VisibilitySample(double length, bool is_visible, int64_t from_group = -1)
+      : length_mm(length), visible(is_visible), group(from_group) {}
   double length_mm;
   bool visible;
+  int64_t group;
 };
 
 // Bins the samples by length (bin_mm wide), takes the visible share per bin
 // (the estimate of p(v|l) = p(l|v) p(v) / p(l), eq. 4.11) and fits a line to
 // the bin shares by least squares weighted by the bin counts. Bins with
-// fewer than min_bin_count kernels are left out. Throws std::invalid_argument
+// fewer than min_bin_count kernels are left out. Keeps the kernels per bin,
+// the shares' covariance clustered by the samples' groups, and the line's
+// covariance from it. Throws std::invalid_argument
 // if fewer than two bins remain or bin_mm <= 0.
 VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& samples, double bin_mm = 0.25,
                                      size_t min_bin_count = 20, VisibilityShape shape = VisibilityShape::linear);

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "segment/grey_binning.h"
 #include "segment/segmenter.h"
+#include "segment/smooth_hybrid_hist.h"
 #include "sim/chute_sim.h"
 
 namespace {
@@ -20,6 +22,21 @@ const std::vector<cv::Mat>& frames() {
     rice::sim::ChuteSimulator sim(p, 2024);
     std::vector<cv::Mat> out;
     for (int i = 0; i < 8; ++i) out.push_back(sim.next_frame().image);
+    return out;
+  }();
+  return f;
+}
+
+// The same frames from a Mono12 camera (0..4095 in 16 bits), as
+// rice-fake-camera --pixel-format mono16 --significant-bits 12 serves them.
+const std::vector<cv::Mat>& frames_mono12() {
+  static const std::vector<cv::Mat> f = [] {
+    std::vector<cv::Mat> out;
+    for (const cv::Mat& g : frames()) {
+      cv::Mat m;
+      g.convertTo(m, CV_16U, 4095.0 / 255.0);
+      out.push_back(m);
+    }
     return out;
   }();
   return f;
@@ -46,8 +63,63 @@ void BM_Segment(benchmark::State& state) {
   }
 }
 
+// The default's two steps apart: tile thresholds (histograms, Otsu, the
+// Gaussian) and their per-pixel interpolation and compare.
+void BM_ComputeTileThresholds(benchmark::State& state) {
+  size_t i = 0;
+  for (auto _ : state) {
+    const rice::TileThresholds t =
+        rice::compute_tile_thresholds(frames()[i++ % frames().size()], rice::SmoothHybridHistParams{});
+    benchmark::DoNotOptimize(t.smoothed.data);
+  }
+}
+
+void BM_ApplyTileThresholds(benchmark::State& state) {
+  std::vector<rice::TileThresholds> thresholds;
+  for (const cv::Mat& f : frames()) thresholds.push_back(rice::compute_tile_thresholds(f, rice::SmoothHybridHistParams{}));
+  cv::Mat binary;
+  size_t i = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % frames().size();
+    rice::apply_tile_thresholds(frames()[k], thresholds[k], binary);
+    benchmark::DoNotOptimize(binary.data);
+  }
+}
+
+// 16-bit frames (grey_binning.h): the binning's share, then the whole method.
+void BM_Grey16Binning(benchmark::State& state) {
+  cv::Mat binned;
+  size_t i = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = frames_mono12()[i++ % frames_mono12().size()];
+    rice::bin_grey16(f, rice::occupied_range_binning(f), binned);
+    benchmark::DoNotOptimize(binned.data);
+  }
+}
+
+void BM_Segment16(benchmark::State& state) {
+  rice::SegmentParams params;
+  params.method = static_cast<rice::SegmentMethod>(state.range(0));
+  state.SetLabel(std::string(rice::thesis_name(params.method)) + " Mono12");
+  cv::Mat binary;
+  size_t i = 0;
+  for (auto _ : state) {
+    rice::segment_frame(frames_mono12()[i++ % frames_mono12().size()], params, binary);
+    benchmark::DoNotOptimize(binary.data);
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_ComputeTileThresholds)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ApplyTileThresholds)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Grey16Binning)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Segment16)
+    ->Arg(static_cast<int>(rice::SegmentMethod::smoothhybridhist))
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_Floor_OpenCvOtsu)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Segment)
     ->DenseRange(0, 8)

@@ -234,33 +234,36 @@ std::string camera_source(const std::string& format = "GRAY8") {
 
 const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify";
 
-}  // namespace
-
-// The integration test: 300 live frames from the camera through the
-// whole chain; the batch against the truth of the frames served.
-TEST(Camera, BatchReportFromTheCameraMatchesTheSimulatorTruth) {
-  CameraProcess camera({"--frames", "100", "--coverage", "0.03", "--seed", "11"});
+// Runs `frames` live frames (a whole number of the camera's 100-frame cycles,
+// so that each frame is served equally often whichever frame the stream starts
+// on) from a camera started with camera_args, read as caps_format, through the
+// whole chain; checks the batch against the truth of the frames served.
+void check_batch_against_truth(const std::vector<std::string>& camera_args, const std::string& caps_format,
+                               unsigned frames, double min_truth_singles) {
+  std::vector<std::string> args = {"--frames", "100", "--coverage", "0.03", "--seed", "11"};
+  args.insert(args.end(), camera_args.begin(), camera_args.end());
+  CameraProcess camera(args);
   ASSERT_TRUE(camera.ready()) << "rice-fake-camera did not start";
   const Truth cycle = cycle_truth(camera.truth_file());
   ASSERT_EQ(cycle.frames, 100u);
+  ASSERT_EQ(frames % 100, 0u);
+  const double cycles = frames / 100.0;
   const std::string report = temp_dir() + "/batches.jsonl";
-  // 300 consecutive frames of a 100-frame cycle hold each frame exactly 3 times,
-  // whichever frame the stream starts on.
-  const LiveRun r =
-      run_live(std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
-               " num-buffers=300 ! video/x-raw,format=GRAY8,width=1360,height=1024,framerate=20/1 ! " + kChain +
-               " ! ricebatch batch-grains=0 report-location=" + report + " ! fakesink name=sink sync=true");
+  const LiveRun r = run_live(std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
+                             " num-buffers=" + std::to_string(frames) + " ! video/x-raw,format=" + caps_format +
+                             ",width=1360,height=1024,framerate=20/1 ! " + kChain +
+                             " ! ricebatch batch-grains=0 report-location=" + report + " ! fakesink name=sink sync=true");
   ASSERT_EQ(r.error, "");
-  ASSERT_EQ(r.sink_pts.size(), 300u);
+  ASSERT_EQ(r.sink_pts.size(), frames);
   // No frame lost between camera and aravissrc: the camera's timestamps span
-  // 299 frame periods of 50 ms; each frame lost would add one. (Single gaps
+  // frames - 1 periods of 50 ms; each frame lost would add one. (Single gaps
   // jitter with the machine's load: the fake device catches up on a late
   // frame with an early one.)
-  ASSERT_EQ(r.source_pts.size(), 300u);
+  ASSERT_EQ(r.source_pts.size(), frames);
   const double span_ms = (double)(r.source_pts.back() - r.source_pts.front()) / GST_MSECOND;
   // A late first or last frame shortens the span by its delay; a lost one lengthens it by 50 ms.
-  EXPECT_LT(span_ms, 299 * 50.0 + 25.0) << "frames were dropped";
-  EXPECT_GT(span_ms, 299 * 50.0 - 50.0);
+  EXPECT_LT(span_ms, (frames - 1) * 50.0 + 25.0) << "frames were dropped";
+  EXPECT_GT(span_ms, (frames - 1) * 50.0 - 50.0);
   // Timestamps pass through the chain unchanged.
   EXPECT_EQ(r.sink_pts, r.source_pts);
   // The elements answer the latency query of a live pipeline.
@@ -268,24 +271,39 @@ TEST(Camera, BatchReportFromTheCameraMatchesTheSimulatorTruth) {
   EXPECT_TRUE(r.live);
 
   ASSERT_EQ(r.batches.size(), 1u);
-  guint64 singles = 0, broken = 0, frames = 0;
+  guint64 singles = 0, broken = 0, batch_frames = 0;
   double pct = NAN;
   gst_structure_get_uint64(r.batches[0], "singles", &singles);
   gst_structure_get_uint64(r.batches[0], "broken_count", &broken);
-  gst_structure_get_uint64(r.batches[0], "frames", &frames);
+  gst_structure_get_uint64(r.batches[0], "frames", &batch_frames);
   gst_structure_get_double(r.batches[0], "broken_pct_count", &pct);
-  EXPECT_EQ(frames, 300u);
-  const double truth_singles = 3.0 * cycle.singles;
+  EXPECT_EQ(batch_frames, frames);
+  const double truth_singles = cycles * cycle.singles;
   const double truth_pct = 100.0 * cycle.broken / cycle.singles;
-  ASSERT_GT(truth_singles, 2000.0);
+  ASSERT_GT(truth_singles, min_truth_singles);
   // The foundation's acceptance: within 0.5 points of the truth, about as many singles.
-  EXPECT_NEAR(pct, truth_pct, 0.5) << "measured " << broken << "/" << singles << ", truth " << 3 * cycle.broken << "/"
-                                   << truth_singles;
+  EXPECT_NEAR(pct, truth_pct, 0.5) << "measured " << broken << "/" << singles << ", truth " << cycles * cycle.broken
+                                   << "/" << truth_singles;
   EXPECT_NEAR((double)singles, truth_singles, 0.03 * truth_singles);
   // And the report file holds the same batch.
   const auto lines = read_lines(report);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(json_int(lines[0], "singles"), (long long)singles);
+}
+
+}  // namespace
+
+// The integration test: 300 live frames from the camera through the
+// whole chain; the batch against the truth of the frames served.
+TEST(Camera, BatchReportFromTheCameraMatchesTheSimulatorTruth) {
+  check_batch_against_truth({}, "GRAY8", 300, 2000.0);
+}
+
+// A Mono12 camera: Mono16 pixels holding 12 significant bits (0..4095), read
+// as GRAY16_LE; the chain bins them over their occupied range
+// (lib/segment/grey_binning.h). Shorter: 200 frames.
+TEST(Camera, Mono12InSixteenBitsMatchesTheSimulatorTruthAsMono8Does) {
+  check_batch_against_truth({"--pixel-format", "mono16", "--significant-bits", "12"}, "GRAY16_LE", 200, 1300.0);
 }
 
 // Unplugging the camera mid-run: an error that names the camera, and every

@@ -29,12 +29,17 @@ grep -q "bad.csv:2: expected area_mm2" "$tmp/err" || fail "bad CSV message: $(ca
 
 "$tools/rice-visibility" --frames 40 --coverage 0.10 --quiet --output "$tmp/visibility.yaml" > "$tmp/vis.txt"
 grep -q "p(v|l) = " "$tmp/vis.txt" || fail "rice-visibility output: $(cat "$tmp/vis.txt")"
+grep -q "chain labels" "$tmp/vis.txt" || fail "rice-visibility does not fit on the chain's singles by default"
+grep -q "bin_share_covariance" "$tmp/visibility.yaml" || fail "model file lacks the fit's uncertainty"
 
 gst-launch-1.0 -q ricesimsrc num-buffers=30 seed=4 coverage=0.10 ! ricesegment ! ricesingles ! ricelength \
   ! riceclassify ! ricebatch batch-grains=400 bias-correction=bayes visibility-model-file="$tmp/visibility.yaml" \
     mass-model-file="$tmp/mass.yaml" report-location="$tmp/report.jsonl" ! fakesink
 grep -q '"bias_correction":"bayes"' "$tmp/report.jsonl" || fail "bayes not in the report"
 grep -q '"mass_model":"by-class"' "$tmp/report.jsonl" || fail "mass model file not used"
+# The corrected interval carries the model's uncertainty (a 40-frame fit: far from 0).
+grep -Eq '"broken_pct_count_corrected_ci95_model":[0-9.]*[1-9]' "$tmp/report.jsonl" ||
+  fail "no model term in the corrected interval"
 
 "$tools/rice-plot" --batches "$tmp/b.png" --histogram "$tmp/h.png" "$tmp/report.jsonl" > /dev/null
 [ -s "$tmp/b.png" ] && [ -s "$tmp/h.png" ] || fail "plots not written"

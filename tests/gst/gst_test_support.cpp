@@ -90,7 +90,9 @@ RunResult run_pipeline(const std::string& description, const char* message_name,
 
 GstBuffer* run_chain(const std::string& description, const cv::Mat& frame) {
   GstHarness* h = gst_harness_new_parse(description.c_str());
-  gst_harness_set_src_caps_str(h, gray8_caps(frame.cols, frame.rows).c_str());
+  gst_harness_set_src_caps_str(h, (frame.type() == CV_16UC1 ? gray16_caps(frame.cols, frame.rows)
+                                                              : gray8_caps(frame.cols, frame.rows))
+                                      .c_str());
   EXPECT_EQ(gst_harness_push(h, buffer_from_mat(frame)), GST_FLOW_OK);
   GstBuffer* out = gst_harness_pull(h);
   gst_harness_teardown(h);

@@ -1,4 +1,4 @@
-// Helpers for the element tests: GRAY8 buffers drawn with OpenCV, and the
+// Helpers for the element tests: GRAY8 and GRAY16_LE buffers drawn with OpenCV, and the
 // isolated plugin registry check.
 #pragma once
 
@@ -21,19 +21,26 @@ inline std::string gray8_caps(int width, int height, int fps = 20) {
          ",framerate=" + std::to_string(fps) + "/1";
 }
 
-// A GRAY8 buffer with GStreamer's default stride (rows padded to 4 bytes),
-// filled from a cv::Mat of the same size.
+inline std::string gray16_caps(int width, int height, int fps = 20) {
+  return "video/x-raw,format=GRAY16_LE,width=" + std::to_string(width) + ",height=" + std::to_string(height) +
+         ",framerate=" + std::to_string(fps) + "/1";
+}
+
+// A GRAY8 (CV_8UC1) or GRAY16_LE (CV_16UC1) buffer with GStreamer's default
+// stride (rows padded to 4 bytes), filled from a cv::Mat of the same size.
 inline GstBuffer* buffer_from_mat(const cv::Mat& gray, GstClockTime pts = 0) {
   GstVideoInfo info;
-  gst_video_info_set_format(&info, GST_VIDEO_FORMAT_GRAY8, gray.cols, gray.rows);
+  gst_video_info_set_format(&info, gray.type() == CV_16UC1 ? GST_VIDEO_FORMAT_GRAY16_LE : GST_VIDEO_FORMAT_GRAY8,
+                            gray.cols, gray.rows);
   GstBuffer* buf = gst_buffer_new_allocate(nullptr, GST_VIDEO_INFO_SIZE(&info), nullptr);
   GstVideoFrame frame;
   gst_video_frame_map(&frame, &info, buf, GST_MAP_WRITE);
   auto* dst = static_cast<guint8*>(GST_VIDEO_FRAME_PLANE_DATA(&frame, 0));
   const int stride = GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0);
   for (int y = 0; y < gray.rows; ++y) {
-    std::memcpy(dst + static_cast<size_t>(y) * stride, gray.ptr(y), gray.cols);
-    std::memset(dst + static_cast<size_t>(y) * stride + gray.cols, 0xA5, stride - gray.cols);  // poison padding
+    const size_t row_bytes = gray.cols * gray.elemSize();
+    std::memcpy(dst + static_cast<size_t>(y) * stride, gray.ptr(y), row_bytes);
+    std::memset(dst + static_cast<size_t>(y) * stride + row_bytes, 0xA5, stride - row_bytes);  // poison padding
   }
   gst_video_frame_unmap(&frame);
   GST_BUFFER_PTS(buf) = pts;

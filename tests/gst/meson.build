@@ -33,3 +33,13 @@ foreach t : gst_tests
   env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
   test(t, exe, env : env, suite : 'gst', timeout : 300, depends : gstrice)
 endforeach
+
+# Element tests that also need the library (calibration files, rendered targets).
+foreach t : ['test_ricecalib']
+  exe = executable(t, t + '.cpp',
+    include_directories : rice_gst_inc,
+    link_with : gst_test_support,
+    dependencies : [rice_dep, gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+  env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
+  test(t, exe, env : env, suite : 'gst', timeout : 300, depends : gstrice)
+endforeach

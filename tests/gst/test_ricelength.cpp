@@ -107,15 +107,28 @@ TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToParallelPrincipa
 TEST(RiceLength, DefinitionChoosesTheLength) {
   // The union of the pixel squares is a 72 x 24 rectangle: 6 mm along its
   // axis and its box, sqrt(72^2 + 24^2) / 12 mm across the Feret diagonal.
-  EXPECT_NEAR(measured_length(""), 6.0, 1e-9);
-  EXPECT_NEAR(measured_length("definition=bounding-box"), 6.0, 1e-9);
-  EXPECT_NEAR(measured_length("definition=rotating-calipers"), std::hypot(72.0, 24.0) / 12.0, 1e-5);
-  EXPECT_NEAR(measured_length("definition=principal-axis"), 2.0 * 6.0 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(measured_length("boundary=pixel-squares"), 6.0, 1e-9);
+  EXPECT_NEAR(measured_length("boundary=pixel-squares definition=bounding-box"), 6.0, 1e-9);
+  EXPECT_NEAR(measured_length("boundary=pixel-squares definition=rotating-calipers"), std::hypot(72.0, 24.0) / 12.0,
+              1e-5);
+  EXPECT_NEAR(measured_length("boundary=pixel-squares definition=principal-axis"), 2.0 * 6.0 / std::sqrt(3.0), 1e-9);
+}
+
+TEST(RiceLength, SubpixelBoundaryIsTheDefaultAndFindsAStepEdgeAtThePixelBorder) {
+  // A step from 15 to 200 crosses half contrast exactly between the last
+  // bright and the first dark pixel: the edge is the rectangle's outline, 6 x 2 mm.
+  EXPECT_NEAR(measured_length(""), 6.0, 0.01);
+  EXPECT_NEAR(measured_length("definition=bounding-box"), 6.0, 0.01);
+  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", rectangle_frame());
+  EXPECT_NEAR(frame_of(out)->objects[0].width_mm, 2.0, 0.01);
+  EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, 16.0, 0.1);
+  EXPECT_EQ(frame_of(out)->calibration_method, (guint32)RICE_CALIBRATION_UNIFORM);
+  gst_buffer_unref(out);
 }
 
 TEST(RiceLength, PerimeterOfSinglesNaNForOthers) {
   // 2 (71 + 23) axial steps, 4 turns, plus pi (lib/length/perimeter.h), over 12 px/mm.
-  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", rectangle_frame());
+  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength boundary=pixel-squares", rectangle_frame());
   EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, (0.980 * 188 - 0.091 * 4 + M_PI) / 12.0, 1e-9);
   gst_buffer_unref(out);
   out = run_chain("ricesegment ! ricesingles max-width-mm=1 ! ricelength", rectangle_frame());

@@ -16,7 +16,9 @@ const char* kMeasure = "ricesegment ! ricesingles ! ricelength pixels-per-mm=12 
 GstBuffer* run_overlay(const std::string& description, const cv::Mat& frame, const std::string& out_caps,
                        GstVideoInfo* out_info) {
   GstHarness* h = gst_harness_new_parse(description.c_str());
-  gst_harness_set_src_caps_str(h, gray8_caps(frame.cols, frame.rows).c_str());
+  gst_harness_set_src_caps_str(h, (frame.type() == CV_16UC1 ? gray16_caps(frame.cols, frame.rows)
+                                                              : gray8_caps(frame.cols, frame.rows))
+                                      .c_str());
   gst_harness_set_sink_caps_str(h, out_caps.c_str());
   EXPECT_EQ(gst_harness_push(h, buffer_from_mat(frame)), GST_FLOW_OK);
   GstBuffer* out = gst_harness_pull(h);
@@ -58,6 +60,23 @@ TEST(RiceOverlay, DrawsAHeadKernelWithItsLengthLineInRgbx) {
   EXPECT_EQ(pixel(out, &info, 10, 10), cv::Vec4b(15, 15, 15, 255));
   // The record stays on the picture for whoever reads it downstream.
   EXPECT_NE(frame_of(out), nullptr);
+  gst_buffer_unref(out);
+}
+
+// GRAY16_LE from a Mono12 camera: measured as the GRAY8 frame is, and shown
+// with gray16-significant-bits=12 mapping 0..4095 onto 0..255 (15 * 4095 / 255
+// = 240.9 counts: stored 241, shown round(241 * 255 / 4095) = 15).
+TEST(RiceOverlay, DrawsGray16FramesWithTheirSignificantBits) {
+  const cv::Mat img8 = draw_ellipses(400, 300, {{{200, 150}, {80, 24}, 0}}, 15, 200);
+  cv::Mat img16;
+  img8.convertTo(img16, CV_16U, 4095.0 / 255.0);
+  GstVideoInfo info;
+  GstBuffer* out = run_overlay(std::string(kMeasure) + " ! riceoverlay legend=false gray16-significant-bits=12", img16,
+                               "video/x-raw,format=RGBx", &info);
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(pixel(out, &info, 200, 156), cv::Vec4b(31, 173, 31, 255));  // a head, as from GRAY8
+  EXPECT_EQ(pixel(out, &info, 200, 150), cv::Vec4b(255, 255, 0, 255));  // its length line
+  EXPECT_EQ(pixel(out, &info, 10, 10), cv::Vec4b(15, 15, 15, 255));
   gst_buffer_unref(out);
 }
 

@@ -127,6 +127,52 @@ TEST(RiceSegment, DustIsFlagged) {
   gst_buffer_unref(out);
 }
 
+// GRAY16_LE (Mono12 in a 16-bit container, and low contrast high in the
+// Mono16 range): the same kernels as in GRAY8, odd width for the stride.
+TEST(RiceSegment, FindsEachKernelInGray16Frames) {
+  const cv::Mat gray8 = draw_ellipses(641, 480, kFiveKernels);
+  cv::Mat mono12, mono16_low_contrast;
+  gray8.convertTo(mono12, CV_16U, 4095.0 / 255.0);
+  gray8.convertTo(mono16_low_contrast, CV_16U, 100.0 / 185.0, 40000.0);  // levels 100 counts apart
+  for (const cv::Mat* frame : {&mono12, &mono16_low_contrast}) {
+    GstHarness* h = gst_harness_new_parse("ricesegment");
+    gst_harness_set_src_caps_str(h, gray16_caps(641, 480).c_str());
+    ASSERT_EQ(gst_harness_push(h, buffer_from_mat(*frame)), GST_FLOW_OK);
+    GstBuffer* out = gst_harness_pull(h);
+    const RiceFrame* f = frame_of(out);
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->width, 641);
+    ASSERT_EQ(f->n_objects, kFiveKernels.size());
+    for (const Ellipse& e : kFiveKernels) {
+      bool found = false;
+      for (guint i = 0; i < f->n_objects; ++i) {
+        const RiceObject& o = f->objects[i];
+        if (std::hypot(o.centroid_x - e.centre.x, o.centroid_y - e.centre.y) < 1.0) {
+          found = true;
+          const double analytic = M_PI / 4 * e.axes.width * e.axes.height;
+          EXPECT_NEAR(o.area_px, analytic, 0.05 * analytic);
+        }
+      }
+      EXPECT_TRUE(found) << "no object at " << e.centre;
+    }
+    gst_buffer_unref(out);
+    gst_harness_teardown(h);
+  }
+}
+
+TEST(RiceSegment, EmptyGray16FrameYieldsNoObject) {
+  cv::Mat noise(480, 640, CV_16UC1);
+  cv::randn(noise, 224, 32);  // Mono12 sensor noise
+  GstHarness* h = gst_harness_new_parse("ricesegment");
+  gst_harness_set_src_caps_str(h, gray16_caps(640, 480).c_str());
+  ASSERT_EQ(gst_harness_push(h, buffer_from_mat(noise)), GST_FLOW_OK);
+  GstBuffer* out = gst_harness_pull(h);
+  ASSERT_NE(frame_of(out), nullptr);
+  EXPECT_EQ(frame_of(out)->n_objects, 0u);
+  gst_buffer_unref(out);
+  gst_harness_teardown(h);
+}
+
 TEST(RiceSegment, RefusesColourAtNegotiationWithAMessageNamingGray8) {
   // Caps that arrive at run time (as from a camera or decoder): the element
   // stops the stream with an error that names the format it accepts.
@@ -145,6 +191,7 @@ TEST(RiceSegment, RefusesColourAtNegotiationWithAMessageNamingGray8) {
   GError* err = nullptr;
   gst_message_parse_error(msg, &err, nullptr);
   EXPECT_NE(std::string(err->message).find("format=GRAY8"), std::string::npos) << err->message;
+  EXPECT_NE(std::string(err->message).find("format=GRAY16_LE"), std::string::npos) << err->message;
   EXPECT_NE(std::string(err->message).find("RGB"), std::string::npos) << err->message;
   g_error_free(err);
   gst_message_unref(msg);
@@ -154,10 +201,35 @@ TEST(RiceSegment, RefusesColourAtNegotiationWithAMessageNamingGray8) {
   gst_object_unref(pipeline);
 }
 
-TEST(RiceSegment, RefusesColourAtLinkTime) {
-  // Fixed colour caps in a launch line fail when linking, in GStreamer itself.
-  RunResult r = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! ricesegment ! fakesink");
-  EXPECT_NE(r.error.find("can't handle caps"), std::string::npos) << r.error;
+TEST(RiceSegment, RefusesColourCapsInALaunchLineWithTheMessageNamingBothFormats) {
+  // Fixed colour caps in a launch line link (rice_element_extend_unfiltered_caps_answer)
+  // and are refused by the caps event with our message, not GStreamer's
+  // "can't handle caps"; also further down a longer chain.
+  for (const char* line :
+       {"videotestsrc num-buffers=1 ! video/x-raw,format=RGB,width=64,height=48 ! ricesegment ! fakesink",
+        "videotestsrc num-buffers=1 ! video/x-raw,format=I420,width=64,height=48 ! ricesegment ! ricesingles ! "
+        "ricelength ! riceclassify ! ricebatch ! fakesink"}) {
+    RunResult r = run_pipeline(line);
+    EXPECT_NE(r.error.find("format=GRAY8"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("format=GRAY16_LE"), std::string::npos) << r.error;
+    EXPECT_EQ(r.error.find("can't handle caps"), std::string::npos) << r.error;
+  }
+}
+
+TEST(RiceSegment, NegotiatesGrayThroughConvertersOnEitherSide) {
+  // The broadened answer to unfiltered caps queries must not make converters
+  // pass colour through: videoconvert before the chain converts to GRAY8, and
+  // after it converts from the grey the chain passes on.
+  for (const char* line :
+       {"videotestsrc num-buffers=2 ! video/x-raw,format=RGB,width=64,height=48 ! videoconvert ! ricesegment ! "
+        "ricesingles ! fakesink",
+        "videotestsrc num-buffers=2 ! video/x-raw,width=64,height=48 ! ricesegment ! videoconvert ! "
+        "video/x-raw,format=I420 ! fakesink",
+        "videotestsrc num-buffers=2 ! video/x-raw,format=GRAY16_LE,width=64,height=48 ! ricesegment ! ricesingles ! "
+        "ricelength ! riceclassify ! ricebatch ! riceoverlay ! videoconvert ! fakesink"}) {
+    RunResult r = run_pipeline(line);
+    EXPECT_EQ(r.error, "") << line;
+  }
 }
 
 TEST(RiceSegment, ConvertsThroughVideoconvert) {

@@ -1,6 +1,8 @@
 // ricesingles: LWC statuses on drawn kernels, and the upstream requirement.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -104,6 +106,47 @@ TEST(RiceSinglesThumbnails, OnePngPerObjectInItsStatusFolder) {
   EXPECT_TRUE(fs::is_directory(fs::path(dir.path) / "touching"));
   EXPECT_TRUE(fs::is_directory(fs::path(dir.path) / "edge"));
   gst_buffer_unref(out);
+}
+
+// GRAY16_LE frames (a Mono12 camera): the same statuses and the same
+// thumbnails as from the GRAY8 frame. A thumbnail is the object's binary mask
+// (from its contour, not its pixels), so it is an 8-bit PNG whatever the depth.
+TEST(RiceSinglesThumbnails, Gray16FramesGiveTheSameStatusesAndThumbnails) {
+  ThumbDir dir8, dir16;
+  const cv::Mat img8 = draw_ellipses(401, 300,
+                                     {{{100, 100}, {79, 24}, 20},
+                                      {{250, 200}, {79, 24}, 0}, {{250, 222}, {79, 24}, 0},
+                                      {{10, 150}, {79, 24}, 0}});
+  cv::Mat img16;
+  img8.convertTo(img16, CV_16U, 4095.0 / 255.0);
+  GstBuffer* out8 = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir8.path, img8);
+  GstBuffer* out16 = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir16.path, img16);
+  const RiceFrame* f8 = frame_of(out8);
+  const RiceFrame* f16 = frame_of(out16);
+  ASSERT_NE(f16, nullptr);
+  ASSERT_EQ(f16->n_objects, 3u);
+  ASSERT_EQ(f8->n_objects, f16->n_objects);
+  EXPECT_EQ(count_status(f16, RICE_OBJECT_STATUS_SINGLE), 1u);
+  EXPECT_EQ(count_status(f16, RICE_OBJECT_STATUS_TOUCHING), 1u);
+  EXPECT_EQ(count_status(f16, RICE_OBJECT_STATUS_EDGE), 1u);
+  namespace fs = std::filesystem;
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir8.path)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path twin = fs::path(dir16.path) / fs::relative(entry.path(), dir8.path);
+    ASSERT_TRUE(fs::exists(twin)) << twin;
+    gchar *a = nullptr, *b = nullptr;
+    gsize na = 0, nb = 0;
+    ASSERT_TRUE(g_file_get_contents(entry.path().c_str(), &a, &na, nullptr));
+    ASSERT_TRUE(g_file_get_contents(twin.c_str(), &b, &nb, nullptr));
+    EXPECT_TRUE(na == nb && std::memcmp(a, b, na) == 0) << twin;
+    g_free(a);
+    g_free(b);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3);
+  gst_buffer_unref(out8);
+  gst_buffer_unref(out16);
 }
 
 TEST(RiceSinglesThumbnails, UnwritableFolderIsAnErrorAtStartNamingThePath) {

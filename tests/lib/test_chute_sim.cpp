@@ -487,3 +487,66 @@ TEST(ChuteSimulatorTumbling, InvalidTumblingParamsNameTheField) {
   p.max_tilt_deg = 100.0;
   EXPECT_NE(message_of(p).find("max_tilt_deg"), std::string::npos);
 }
+
+namespace {
+
+TEST(ChuteSimulatorLens, NoLensByDefaultAndTheSameFramesAsBefore) {
+  EXPECT_EQ(SimParams{}.lens.focal_px, 0.0);
+  SimParams none;
+  none.lens = rice::sim::lens_preset("none");
+  ChuteSimulator a(SimParams{}, 9), b(none, 9);
+  for (int f = 0; f < 2; ++f) {
+    const SimFrame fa = a.next_frame(), fb = b.next_frame();
+    EXPECT_EQ(cv::countNonZero(fa.image != fb.image), 0);
+    ASSERT_EQ(fa.kernels.size(), fb.kernels.size());
+  }
+}
+
+TEST(ChuteSimulatorLens, KernelsAreSeenThroughTheLensWithTheirTrueSizeInTruth) {
+  SimParams p;
+  p.noise = 0.0;
+  p.dust = 0.0;
+  p.illumination_gradient = 0.0;
+  p.coverage = 0.03;
+  p.lens = rice::sim::lens_preset("8mm");
+  ChuteSimulator sim(p, 31);
+  const rice::sim::LensModel lens(rice::sim::lens_preset("8mm", p.pixels_per_mm), cv::Size(p.width, p.height));
+  const double threshold = 0.5 * (p.background_level + p.kernel_level);
+  int measured = 0;
+  double min_uniform_ratio = 1e9, max_uniform_ratio = 0;
+  for (int f = 0; f < 3; ++f) {
+    const SimFrame frame = sim.next_frame();
+    cv::Mat binary;
+    cv::threshold(frame.image, binary, threshold, 255, cv::THRESH_BINARY);
+    const Components components(binary);
+    for (const auto& k : frame.kernels) {
+      if (k.status != TruthStatus::single) continue;
+      EXPECT_GT(k.length_mm, 0.2 * p.head_length_mm);
+      EXPECT_LT(k.length_mm, 1.3 * p.head_length_mm);
+      // The lens's local area scale at the kernel: |det| of the Jacobian of to_px, by differences.
+      const cv::Point2d mm = lens.to_mm(k.centroid_px - cv::Point2d(0.5, 0.5));
+      const double h = 0.05;
+      const cv::Point2d dx = (lens.to_px(mm + cv::Point2d(h, 0)) - lens.to_px(mm - cv::Point2d(h, 0))) / (2 * h);
+      const cv::Point2d dy = (lens.to_px(mm + cv::Point2d(0, h)) - lens.to_px(mm - cv::Point2d(0, h))) / (2 * h);
+      const double px_per_mm2 = std::abs(dx.x * dy.y - dx.y * dy.x);
+      const double area_px = components.area(components.at(k.centroid_px));
+      EXPECT_NEAR(area_px / (k.area_mm2 * px_per_mm2), 1.0, 0.05) << "kernel " << k.id;
+      const double uniform_ratio = area_px / (k.area_mm2 * p.pixels_per_mm * p.pixels_per_mm);
+      min_uniform_ratio = std::min(min_uniform_ratio, uniform_ratio);
+      max_uniform_ratio = std::max(max_uniform_ratio, uniform_ratio);
+      ++measured;
+    }
+  }
+  ASSERT_GT(measured, 30);
+  // The barrel distortion shrinks the kernels towards the corners: a uniform scale is wrong by > 12 %.
+  EXPECT_LT(min_uniform_ratio, 0.88);
+  EXPECT_GT(max_uniform_ratio, 0.95);
+}
+
+TEST(ChuteSimulatorLens, InvalidLensNamesTheField) {
+  SimParams p;
+  p.lens.k1 = -0.1;  // no focal length
+  EXPECT_NE(message_of(p).find("SimParams.lens"), std::string::npos) << message_of(p);
+}
+
+}  // namespace

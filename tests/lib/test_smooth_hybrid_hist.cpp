@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "segment/smooth_hybrid_hist.h"
+#include "sim/chute_sim.h"
 
 namespace {
 
@@ -337,6 +338,73 @@ TEST(SmoothHybridHist, PerPixelThresholdIsBilinearBetweenTileCentresAndClampedOu
     }
   }
   EXPECT_GT(checked, 41 * 20 * 40);
+}
+
+// A straightforward reference of the per-pixel rule (smooth_hybrid_hist.h):
+// in doubles, every pixel's bilinear threshold between tile centres, clamped
+// outside them, and foreground where the grey level is above it. The fast
+// path (fixed point, per-piece running sums) must agree at every pixel except
+// where the threshold is within 1e-3 of the pixel's own whole grey level (there
+// float rounding could go either way).
+TEST(SmoothHybridHist, ApplyMatchesAStraightforwardReferenceOnSimulatorFrames) {
+  struct Case {
+    int width, height, tiles_x, tiles_y;
+  };
+  for (const Case c : {Case{1360, 1024, 8, 8}, Case{1361, 1023, 8, 8}, Case{333, 277, 13, 5}}) {
+    rice::sim::SimParams sp;
+    sp.width = c.width;
+    sp.height = c.height;
+    sp.illumination_gradient = 0.6;  // thresholds that vary across the frame
+    rice::sim::ChuteSimulator sim(sp, 5);
+    rice::SmoothHybridHistParams params;
+    params.tiles_x = c.tiles_x;
+    params.tiles_y = c.tiles_y;
+    const cv::Mat gray = sim.next_frame().image;
+    const TileThresholds t = rice::compute_tile_thresholds(gray, params);
+    ASSERT_TRUE(t.any_foreground);
+    cv::Mat binary;
+    apply_tile_thresholds(gray, t, binary);
+    const cv::Mat& grid = t.smoothed;
+    const auto centres = [](int length, int tiles) {
+      std::vector<double> centre(tiles);
+      for (int i = 0; i < tiles; ++i)
+        centre[i] = 0.5 * (rice::tile_edge(length, tiles, i) + rice::tile_edge(length, tiles, i + 1) - 1);
+      return centre;
+    };
+    const std::vector<double> cx = centres(gray.cols, grid.cols), cy = centres(gray.rows, grid.rows);
+    // Lower centre index and weight along one axis, clamped outside the centres.
+    const auto locate = [](const std::vector<double>& centre, double p, int& lower, double& weight) {
+      lower = 0;
+      while (lower + 1 < static_cast<int>(centre.size()) && p >= centre[lower + 1]) ++lower;
+      weight = lower + 1 < static_cast<int>(centre.size()) && p > centre[lower]
+                   ? (p - centre[lower]) / (centre[lower + 1] - centre[lower])
+                   : 0.0;
+    };
+    long long compared = 0, skipped = 0;
+    for (int y = 0; y < gray.rows; ++y) {
+      int r = 0;
+      double wy = 0.0;
+      locate(cy, y, r, wy);
+      const int r1 = std::min(r + 1, grid.rows - 1);
+      for (int x = 0; x < gray.cols; ++x) {
+        int col = 0;
+        double wx = 0.0;
+        locate(cx, x, col, wx);
+        const int c1 = std::min(col + 1, grid.cols - 1);
+        const double top = (1 - wx) * grid.at<float>(r, col) + wx * grid.at<float>(r, c1);
+        const double bottom = (1 - wx) * grid.at<float>(r1, col) + wx * grid.at<float>(r1, c1);
+        const double threshold = (1 - wy) * top + wy * bottom;
+        if (std::abs(threshold - std::round(threshold)) < 1e-3 && gray.at<uint8_t>(y, x) == std::round(threshold)) {
+          ++skipped;
+          continue;
+        }
+        ASSERT_EQ(binary.at<uint8_t>(y, x), gray.at<uint8_t>(y, x) > threshold ? 255 : 0)
+            << c.width << "x" << c.height << " at x " << x << " y " << y << " threshold " << threshold;
+        ++compared;
+      }
+    }
+    EXPECT_LT(skipped, compared / 100) << "too few pixels compared";
+  }
 }
 
 // ---- illumination gradient: the reason for tiles ----

@@ -42,6 +42,8 @@ struct Summary {
   double mass_err_population = 0;                               // bayes-corrected by-mass vs population by-mass
   int covers_uncorrected = 0, covers_bayes = 0, covers_ml = 0;  // interval covers the flow's share
   double singles = 0, half_width = 0;
+  double bayes_half_width = 0, bayes_model_half_width = 0, bayes_sampling_half_width = 0;
+  int covers_bayes_sampling = 0;  // the corrected figure's sampling-only interval covers the flow
 };
 
 void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bayes, const rice::BatchReport& ml,
@@ -65,14 +67,112 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
   s.covers_uncorrected += std::abs(none.broken_pct_count - flow_pct) <= none.interval.half_width;
   s.covers_bayes += std::abs(bayes.by_count_corrected.pct - flow_pct) <= bayes.by_count_corrected.half_width;
   s.covers_ml += std::abs(ml.by_count_corrected.pct - flow_pct) <= ml.by_count_corrected.half_width;
+  s.covers_bayes_sampling +=
+      std::abs(bayes.by_count_corrected.pct - flow_pct) <= bayes.by_count_corrected.sampling_half_width;
+  s.bayes_half_width += bayes.by_count_corrected.half_width;
+  s.bayes_model_half_width += bayes.by_count_corrected.model_half_width;
+  s.bayes_sampling_half_width += bayes.by_count_corrected.sampling_half_width;
   s.singles += static_cast<double>(none.measured);
   s.half_width += none.interval.half_width;
+}
+
+// Pooled estimates of the by-count broken share of one long run, every
+// estimator on the same kernels, so that their differences are free of
+// sampling noise: where the Bayes correction's residual bias comes from.
+struct NamedModel {
+  std::string name;
+  rice::VisibilityModel model;
+};
+
+double bayes_pct(const std::vector<std::pair<double, bool>>& grains, const rice::VisibilityModel& m) {
+  double sw = 0, swb = 0;
+  for (const auto& [length, broken] : grains) {
+    const double w = 1.0 / m.p_visible(length);
+    sw += w;
+    swb += broken ? w : 0.0;
+  }
+  return sw > 0 ? 100.0 * swb / sw : NAN;
+}
+
+void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, std::vector<NamedModel> models,
+              rice::VisibilityShape shape) {
+  rice::sim::ChuteSimulator sim(p, seed);
+  cv::Mat binary;
+  std::vector<std::pair<double, bool>> chain, chain_true, sim_singles;  // (length, broken)
+  std::vector<rice::VisibilitySample> in_truth, in_chain;
+  uint64_t population = 0, population_broken = 0, matched_single = 0, matched_touching = 0, matched_edge = 0,
+           unmatched = 0, broken_as_head = 0, head_as_broken = 0;
+  double length_err = 0, length_err2 = 0;
+  for (long long f = 0; f < frames; ++f) {
+    const rice::sim::SimFrame frame = sim.next_frame();
+    for (const auto& k : frame.kernels) {
+      if (rice_cli::centroid_in_frame(k, p)) population++, population_broken += k.broken;
+      if (k.status == rice::sim::TruthStatus::single) sim_singles.emplace_back(k.length_mm, k.broken);
+    }
+    const std::vector<rice_cli::ChainSingle> singles = rice_cli::measure_chain_singles(frame.image, binary);
+    const std::vector<int> match = rice_cli::match_to_truth(singles, frame.kernels);
+    for (size_t i = 0; i < singles.size(); ++i) {
+      const bool broken = singles[i].grain_class == rice::GrainClass::broken;
+      chain.emplace_back(singles[i].length_mm, broken);
+      if (match[i] < 0) {
+        unmatched++;
+        chain_true.emplace_back(singles[i].length_mm, broken);
+        continue;
+      }
+      const rice::sim::KernelTruth& k = frame.kernels[static_cast<size_t>(match[i])];
+      chain_true.emplace_back(k.length_mm, k.broken);
+      matched_single += k.status == rice::sim::TruthStatus::single;
+      matched_touching += k.status == rice::sim::TruthStatus::touching;
+      matched_edge += k.status == rice::sim::TruthStatus::edge;
+      broken_as_head += k.broken && !broken;
+      head_as_broken += !k.broken && broken;
+      const double e = singles[i].length_mm - k.length_mm;
+      length_err += e, length_err2 += e * e;
+    }
+    for (const auto& k : frame.kernels)
+      if (rice_cli::centroid_in_frame(k, p))
+        in_truth.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
+    rice_cli::append_chain_visibility_samples(frame, p, singles, match, in_chain);
+  }
+  models.push_back({"in-sample, truth labels", rice::fit_visibility_model(in_truth, 0.25, 20, shape)});
+  models.push_back({"in-sample, chain labels", rice::fit_visibility_model(in_chain, 0.25, 20, shape)});
+  const double truth = 100.0 * static_cast<double>(population_broken) / static_cast<double>(population);
+  const auto share = [](const std::vector<std::pair<double, bool>>& v) {
+    double b = 0;
+    for (const auto& g : v) b += g.second;
+    return 100.0 * b / static_cast<double>(v.size());
+  };
+  const double nm = static_cast<double>(chain.size() - unmatched);
+  std::printf("\ndiagnosis: seed %llu, %lld frames, flow %llu kernels, %.3f %% broken (asked %.1f %%)\n",
+              static_cast<unsigned long long>(seed), frames, static_cast<unsigned long long>(population), truth,
+              100 * p.broken_fraction);
+  std::printf("  chain singles %zu: matched to a simulator single %llu, touching %llu, edge %llu, unmatched %llu;\n"
+              "  broken measured as head %llu, head as broken %llu; measured - true length: mean %+.4f, sd %.4f mm\n",
+              chain.size(), static_cast<unsigned long long>(matched_single),
+              static_cast<unsigned long long>(matched_touching), static_cast<unsigned long long>(matched_edge),
+              static_cast<unsigned long long>(unmatched), static_cast<unsigned long long>(broken_as_head),
+              static_cast<unsigned long long>(head_as_broken), length_err / nm,
+              std::sqrt(std::max(0.0, length_err2 / nm - (length_err / nm) * (length_err / nm))));
+  std::printf("  %-52s %10s %10s\n", "estimate (pooled)", "%", "- flow");
+  std::printf("  %-52s %10.3f %+10.3f\n", "uncorrected, simulator singles", share(sim_singles),
+              share(sim_singles) - truth);
+  std::printf("  %-52s %10.3f %+10.3f\n", "uncorrected, chain singles", share(chain), share(chain) - truth);
+  for (const NamedModel& m : models) {
+    const double a = bayes_pct(chain, m.model), b = bayes_pct(chain_true, m.model), c = bayes_pct(sim_singles, m.model);
+    std::printf("  %-52s %10.3f %+10.3f\n", ("bayes " + m.name + ": chain").c_str(), a, a - truth);
+    std::printf("  %-52s %10.3f %+10.3f\n", ("bayes " + m.name + ": chain, true l").c_str(), b, b - truth);
+    std::printf("  %-52s %10.3f %+10.3f\n", ("bayes " + m.name + ": sim singles").c_str(), c, c - truth);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int run_batches(int argc, char** argv) {
   std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class", shape = "binned";
+  std::string train_labels = "chain";
+  long long diagnose_frames = 0;
+  bool train_per_seed = false;
   double coverage = 0.10, train_seed = 1000, mass_scatter = 0.08;
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
@@ -80,8 +180,9 @@ int run_batches(int argc, char** argv) {
                         "LWC, PARALLELPRINCIPALAXIS, length rule), and compares each batch with the simulator's\n"
                         "truth: the flow (kernels whose centroid is in the frame) by count, and by mass with\n"
                         "true masses drawn about Table 4.10's class lines. p(v|l) for the Bayes correction is\n"
-                        "fitted first on a separate training run at the same coverage (rice-visibility does the\n"
-                        "same). Prints one table per broken share.");
+                        "fitted first on a separate training run at the same coverage, by default on the chain's\n"
+                        "own singles at their measured lengths (rice-visibility does the same). The corrected\n"
+                        "interval carries the fit's uncertainty. Prints one table per broken share.");
   cli.real("coverage", "V", &coverage, "share of the frame covered by kernels (thesis: 0.042, 0.10)")
       .text("broken", "LIST", &broken_list, "broken shares by count, comma-separated")
       .text("seeds", "LIST", &seed_list, "simulator seeds, comma-separated")
@@ -90,6 +191,12 @@ int run_batches(int argc, char** argv) {
       .integer("train-frames", "N", &train_frames, "frames of the p(v|l) training run")
       .real("train-seed", "S", &train_seed, "seed of the training run")
       .real("mass-scatter", "V", &mass_scatter, "relative scatter of true masses about the mass lines")
+      .text("train-labels", "truth|chain", &train_labels,
+            "visible in the training run: drawn single by the simulator, or measured single by the chain")
+      .flag("train-per-seed", &train_per_seed,
+            "a training run per simulator seed (seeds train-seed, train-seed + 1, ...), not one for all")
+      .integer("diagnose", "FRAMES", &diagnose_frames,
+               "instead of batches, pool FRAMES frames of the first seed and compare p(v|l) fits on them")
       .text("visibility-shape", "linear|binned", &shape, "shape of the fitted p(v|l) (see rice-visibility --shape)")
       .text("mass-model", "both|by-class", &mass_model,
             "lines the measurement uses (true masses follow the by-class lines of Table 4.10)");
@@ -106,18 +213,41 @@ int run_batches(int argc, char** argv) {
 
   try {
     std::printf("rice-eval batches: coverage %.3f, %lld kernels per batch, %lld batches per seed, seeds %s, "
-                "mass model %s, p(v|l) %s\n",
-                coverage, batch_grains, batches, seed_list.c_str(), mass_model.c_str(), shape.c_str());
+                "mass model %s, p(v|l) %s, trained on %lld frames of seed %.0f%s, %s labels\n",
+                coverage, batch_grains, batches, seed_list.c_str(), mass_model.c_str(), shape.c_str(), train_frames,
+                train_seed, train_per_seed ? " (+1 per simulator seed)" : "", train_labels.c_str());
     for (double share : shares) {
       rice::sim::SimParams p;
       p.coverage = coverage;
       p.broken_fraction = share;
       rice::sim::validate(p);
       // p(v|l) from a training run's truth.
-      const std::vector<rice::VisibilitySample> training =
-          rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(train_seed), train_frames);
-      const rice::VisibilityModel visibility = rice::fit_visibility_model(
-          training, 0.25, 20, shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear);
+      const rice::VisibilityShape vshape =
+          shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear;
+      const rice_cli::VisibilityLabels labels = rice_cli::parse_visibility_labels(train_labels);
+      if (diagnose_frames > 0) {
+        std::vector<NamedModel> models;
+        for (const auto lab : {rice_cli::VisibilityLabels::truth, rice_cli::VisibilityLabels::chain}) {
+          const std::string ln = lab == rice_cli::VisibilityLabels::truth ? "truth" : "chain";
+          for (const auto& [ts, tf] : std::vector<std::pair<double, long long>>{
+                   {train_seed, train_frames}, {train_seed + 1, train_frames}, {train_seed + 2, train_frames},
+                   {train_seed + 3, 4 * train_frames}}) {
+            char name[120];
+            std::snprintf(name, sizeof name, "%s labels, seed %.0f, %lld frames", ln.c_str(), ts, tf);
+            models.push_back({name, rice::fit_visibility_model(rice_cli::visibility_samples_from_simulator(
+                                                                   p, static_cast<uint64_t>(ts), tf, lab),
+                                                               0.25, 20, vshape)});
+          }
+        }
+        diagnose(p, static_cast<uint64_t>(seeds.at(0)), diagnose_frames, models, vshape);
+        continue;
+      }
+      const auto train = [&](double s) {
+        return rice::fit_visibility_model(
+            rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(s), train_frames, labels), 0.25, 20,
+            vshape);
+      };
+      rice::VisibilityModel visibility = train(train_seed);
 
       rice::BatchParams bp;
       bp.batch_grains = static_cast<uint64_t>(batch_grains);
@@ -129,9 +259,12 @@ int run_batches(int argc, char** argv) {
       ml_p.bias_correction = rice::BiasCorrection::miles_lantuejoul;
       rice::MassModel truth_mass;
       truth_mass.kind = rice::MassModelKind::by_class;
-      const rice::LengthRuleParams rule;
       Summary summary;
-      for (double seed : seeds) {
+      for (size_t si = 0; si < seeds.size(); ++si) {
+        const double seed = seeds[si];
+        // Each seed's batches get their own training run: the model's error is
+        // then drawn afresh per seed, as it is per mill, and coverage counts it.
+        if (train_per_seed && si > 0) bayes_p.visibility = visibility = train(train_seed + static_cast<double>(si));
         rice::sim::ChuteSimulator sim(p, static_cast<uint64_t>(seed));
         std::mt19937_64 mass_rng(static_cast<uint64_t>(seed) ^ 0x6d617373ULL);
         rice::BatchAccumulator none(bp), bayes(bayes_p), ml(ml_p);
@@ -158,16 +291,13 @@ int run_batches(int argc, char** argv) {
             acc->begin_frame(-1, p.width, p.height);
             acc->add_truth(truth);
           }
-          rice::segment_smooth_hybrid_hist(frame.image, rice::SmoothHybridHistParams{}, binary);
-          for (const auto& o : rice::extract_objects(binary, rice::PostFilterParams{})) {
-            if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}).single) continue;
-            const rice::KernelMeasure m = rice::measure_kernel(o.contour, o.area_px, rice::KernelMeasureParams{});
+          for (const rice_cli::ChainSingle& c : rice_cli::measure_chain_singles(frame.image, binary)) {
             rice::GrainSample g;
-            g.length_mm = m.length_mm;
-            g.area_mm2 = m.area_mm2;
-            g.grain_class = rice::classify_by_length(m.length_mm, rule);
-            g.bbox_width_px = o.bbox.width;
-            g.bbox_height_px = o.bbox.height;
+            g.length_mm = c.length_mm;
+            g.area_mm2 = c.area_mm2;
+            g.grain_class = c.grain_class;
+            g.bbox_width_px = c.bbox_width_px;
+            g.bbox_height_px = c.bbox_height_px;
             for (rice::BatchAccumulator* acc : {&none, &bayes, &ml}) acc->add_grain(g);
           }
           if (none.full()) {
@@ -190,11 +320,16 @@ int run_batches(int argc, char** argv) {
                   summary.err_uncorrected / n, summary.abs_uncorrected / n, 100.0 * summary.covers_uncorrected / n);
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "bayes (eq. 4.6-4.10)", summary.bayes / n,
                   summary.err_bayes / n, summary.abs_bayes / n, 100.0 * summary.covers_bayes / n);
+      std::printf("  bayes 95 %% half-width: mean %.2f points = 2 sqrt(sampling + model), sampling %.2f, model %.2f;\n"
+                  "  the sampling part alone would cover the flow in %.0f %% of batches\n",
+                  summary.bayes_half_width / n, summary.bayes_sampling_half_width / n,
+                  summary.bayes_model_half_width / n, 100.0 * summary.covers_bayes_sampling / n);
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "miles-lantuejoul (eq. 2.23)", summary.ml / n,
                   summary.err_ml / n, summary.abs_ml / n, 100.0 * summary.covers_ml / n);
       std::printf("  by mass: measured - truth over the same singles: mean %+.2f, mean |err| %.2f points;\n"
                   "           bayes-corrected - flow by-mass truth: mean %+.2f points\n",
                   summary.mass_err_singles / n, summary.mass_abs_singles / n, summary.mass_err_population / n);
+      std::fflush(stdout);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rice-eval batches: %s\n", e.what());

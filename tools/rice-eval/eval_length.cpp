@@ -13,7 +13,9 @@
 
 #include "kernel_eval_common.h"
 #include "length/kernel_measure.h"
+#include "calib/calibration.h"
 #include "length/length_definition.h"
+#include "length/plane_outline.h"
 #include "length/principal_axis.h"
 #include "subcommands.h"
 
@@ -36,6 +38,8 @@ struct LengthSettings {
   double pixels_per_mm = 12.0;
   long seed = 1;
   long threads = 2;
+  std::string boundary = "both";  // subpixel, pixel-squares or both (Tables 3.10-3.12)
+  rice::SubpixelEdgeParams edge;  // the sub-pixel boundary's edge search
 };
 
 // ---------------------------------------------------------------- §3.2
@@ -179,11 +183,17 @@ void print_definitions(const LengthSettings& s) {
   params.broken_fraction = s.broken_fraction;
   params.render_truth_mask = true;  // for the diagnosis below
   rice::sim::ChuteSimulator simulator(params, static_cast<uint64_t>(s.seed));
+  const rice::Calibration calibration = rice::Calibration::uniform(s.pixels_per_mm);
   const auto& definitions = rice::all_length_definitions();
-  std::vector<DefinitionErrors> errors(definitions.size());
-  std::vector<double> width_error;
+  std::vector<rice::BoundaryModel> boundaries;
+  if (s.boundary != "pixel-squares") boundaries.push_back(rice::BoundaryModel::subpixel);
+  if (s.boundary != "subpixel") boundaries.push_back(rice::BoundaryModel::pixel_squares);
+  // errors[b][d]: boundary model b, definition d.
+  std::vector<std::vector<DefinitionErrors>> errors(boundaries.size(),
+                                                    std::vector<DefinitionErrors>(definitions.size()));
+  std::vector<std::vector<double>> width_error(boundaries.size());
   std::vector<double> truth_mask_feret_error[2], mid_crack_feret_error[2];
-  size_t kernels = 0;
+  size_t kernels = 0, head = 0, broken = 0;
   for (long f = 0; f < s.frames; ++f) {
     const rice::sim::SimFrame frame = simulator.next_frame();
     const std::vector<rice::SegmentedObject> truth_objects =
@@ -192,6 +202,7 @@ void print_definitions(const LengthSettings& s) {
       if (m.object.flag != rice::SegmentFlag::kept || !m.truth_single(frame)) continue;
       const rice::sim::KernelTruth& truth = frame.kernels[static_cast<size_t>(m.truth[0])];
       ++kernels;
+      ++(truth.broken ? broken : head);
       mid_crack_feret_error[truth.broken].push_back(mid_crack_feret_px(m.object.contour) / s.pixels_per_mm -
                                                     truth.length_mm);
       for (const rice::SegmentedObject& t : truth_objects) {
@@ -203,28 +214,37 @@ void print_definitions(const LengthSettings& s) {
             rice::measure_kernel(t.contour, t.area_px, mp).length_mm - truth.length_mm);
         break;
       }
-      for (size_t d = 0; d < definitions.size(); ++d) {
-        rice::KernelMeasureParams mp;
-        mp.pixels_per_mm = s.pixels_per_mm;
-        mp.definition = definitions[d];
-        const auto start = std::chrono::steady_clock::now();
-        const rice::KernelMeasure km = rice::measure_kernel(m.object.contour, m.object.area_px, mp);
-        errors[d].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        ++errors[d].measured;
-        (truth.broken ? errors[d].broken_error : errors[d].head_error).push_back(km.length_mm - truth.length_mm);
-        (truth.broken ? errors[d].broken_length : errors[d].head_length).push_back(km.length_mm);
-        if (d == 1) width_error.push_back(km.width_mm - truth.width_mm);
+      for (size_t b = 0; b < boundaries.size(); ++b) {
+        for (size_t d = 0; d < definitions.size(); ++d) {
+          rice::KernelMeasureParams mp;
+          mp.definition = definitions[d];
+          mp.boundary = boundaries[b];
+          mp.edge = s.edge;
+          const auto start = std::chrono::steady_clock::now();
+          const rice::KernelMeasure km =
+              rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, mp, calibration);
+          DefinitionErrors& e = errors[b][d];
+          e.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          ++e.measured;
+          (truth.broken ? e.broken_error : e.head_error).push_back(km.length_mm - truth.length_mm);
+          (truth.broken ? e.broken_length : e.head_length).push_back(km.length_mm);
+          if (definitions[d] == rice::LengthDefinition::parallel_principal_axis)
+            width_error[b].push_back(km.width_mm - truth.width_mm);
+        }
       }
     }
   }
   std::printf("## Tables 3.10 / 3.11: length error per definition on simulated kernels (Exp. 3.8 / 3.9)\n\n");
   std::printf("%ld simulated frames (seed %ld, %.0f px/mm, coverage %.3f, broken fraction %.2f), default "
               "SMOOTHHYBRIDHIST segmentation and post filters; every object that is one truth-single kernel "
-              "(%zu kernels: %zu head, %zu broken). Error = measured - truth, where truth is the Feret (longest "
-              "caliper) length of the kernel's outline. Thesis figures: SMOOTHHYBRIDHIST rows, 8 mm lens, real "
-              "kernels against Vernier calipers, each the mean over 10 images of a grain.\n\n",
-              s.frames, s.seed, s.pixels_per_mm, s.coverage, s.broken_fraction, kernels,
-              errors[0].head_error.size(), errors[0].broken_error.size());
+              "(%zu kernels: %zu head, %zu broken), measured by measure_kernel(frame, contour, area, params, "
+              "Calibration::uniform(%.0f)) under each boundary model (sub-pixel: %s locator, corners %s). "
+              "Error = measured - truth, where truth is the "
+              "Feret (longest caliper) length of the kernel's outline. Thesis figures: SMOOTHHYBRIDHIST rows, 8 mm "
+              "lens, real kernels against Vernier calipers, each the mean over 10 images of a grain.\n\n",
+              s.frames, s.seed, s.pixels_per_mm, s.coverage, s.broken_fraction, kernels, head, broken,
+              s.pixels_per_mm, s.edge.locator == rice::EdgeLocator::area ? "area" : "half-contrast",
+              s.edge.restore_corners ? "restored" : "not restored");
   const double t310_len[] = {6.567, 6.774, 6.774, 6.499, 6.774, 6.285, 6.378};
   const double t310_sd[] = {0.095, 0.046, 0.046, 0.090, 0.046, 0.568, 0.476};
   const double t310_mu[] = {-0.245, -0.038, -0.037, -0.312, -0.037, -0.526, -0.434};
@@ -232,46 +252,58 @@ void print_definitions(const LengthSettings& s) {
   const double t311_sd[] = {0.117, 0.067, 0.055, 0.075, 0.056, 0.189, 0.150};
   const double t311_mu[] = {-0.122, 0.163, 0.183, -0.135, 0.183, 0.059, 0.019};
   const double t312_us[] = {329, 27, 73, 78, 101, 23, 25};
-  for (int broken = 0; broken < 2; ++broken) {
-    std::printf("### %s kernels (Table %s)\n\n| definition | mean length (mm) | eps_sigma (mm) | eps_mu (mm) | "
-                "thesis mean length | thesis eps_sigma | thesis eps_mu |\n|---|---|---|---|---|---|---|\n",
-                broken ? "Broken" : "Head", broken ? "3.11" : "3.10");
-    for (size_t d = 0; d < definitions.size(); ++d) {
-      const SampleMoments len = sample_moments(broken ? errors[d].broken_length : errors[d].head_length);
-      const SampleMoments err = sample_moments(broken ? errors[d].broken_error : errors[d].head_error);
-      std::printf("| %s | %.3f | %.3f | %+.3f | %.3f | %.3f | %+.3f |\n", rice::thesis_name(definitions[d]), len.mean,
-                  err.sd, err.mean, broken ? t311_len[d] : t310_len[d], broken ? t311_sd[d] : t310_sd[d],
-                  broken ? t311_mu[d] : t310_mu[d]);
+  for (size_t b = 0; b < boundaries.size(); ++b) {
+    for (int is_broken = 0; is_broken < 2; ++is_broken) {
+      std::printf("### %s kernels, %s boundary (Table %s)\n\n| definition | mean length (mm) | eps_sigma (mm) | "
+                  "eps_mu (mm) | thesis mean length | thesis eps_sigma | thesis eps_mu |\n"
+                  "|---|---|---|---|---|---|---|\n",
+                  is_broken ? "Broken" : "Head", rice::to_string(boundaries[b]), is_broken ? "3.11" : "3.10");
+      for (size_t d = 0; d < definitions.size(); ++d) {
+        const DefinitionErrors& e = errors[b][d];
+        const SampleMoments len = sample_moments(is_broken ? e.broken_length : e.head_length);
+        const SampleMoments err = sample_moments(is_broken ? e.broken_error : e.head_error);
+        std::printf("| %s | %.3f | %.3f | %+.3f | %.3f | %.3f | %+.3f |\n", rice::thesis_name(definitions[d]),
+                    len.mean, err.sd, err.mean, is_broken ? t311_len[d] : t310_len[d],
+                    is_broken ? t311_sd[d] : t310_sd[d], is_broken ? t311_mu[d] : t310_mu[d]);
+      }
+      std::printf("\n");
     }
-    std::printf("\n");
+    const SampleMoments w = sample_moments(width_error[b]);
+    std::printf("Width along the minor axis (%s boundary) against the truth caliper width: eps_mu %+.3f mm, "
+                "eps_sigma %.3f mm.\n\n",
+                rice::to_string(boundaries[b]), w.mean, w.sd);
   }
-  const SampleMoments w = sample_moments(width_error);
-  std::printf("Width along the minor axis against the truth caliper width: eps_mu %+.3f mm, eps_sigma %.3f mm.\n\n",
-              w.mean, w.sd);
 
-  std::printf("## Where the error comes from (ROTATINGCALIPERS)\n\n| kernels | segmented (above) | truth mask "
-              "(pixels >= half covered) | segmented, mid-crack points |\n|---|---|---|---|\n");
-  for (int broken = 0; broken < 2; ++broken) {
-    const SampleMoments seg = sample_moments(broken ? errors[4].broken_error : errors[4].head_error);
-    const SampleMoments mask = sample_moments(truth_mask_feret_error[broken]);
-    const SampleMoments mid = sample_moments(mid_crack_feret_error[broken]);
-    std::printf("| %s | %+.3f / %.3f | %+.3f / %.3f | %+.3f / %.3f |\n", broken ? "broken" : "head", seg.mean, seg.sd,
-                mask.mean, mask.sd, mid.mean, mid.sd);
+  std::printf("## Where the pixel-square error comes from (ROTATINGCALIPERS, pixel squares)\n\n| kernels | truth mask "
+              "(pixels >= half covered) | segmented, mid-crack points |\n|---|---|---|\n");
+  for (int is_broken = 0; is_broken < 2; ++is_broken) {
+    const SampleMoments mask = sample_moments(truth_mask_feret_error[is_broken]);
+    const SampleMoments mid = sample_moments(mid_crack_feret_error[is_broken]);
+    std::printf("| %s | %+.3f / %.3f | %+.3f / %.3f |\n", is_broken ? "broken" : "head", mask.mean, mask.sd, mid.mean,
+                mid.sd);
   }
   std::printf("\n(eps_mu / eps_sigma, mm.)\n\n");
 
-  std::printf("## Table 3.12: mean time per kernel (measure_kernel: length, width, area, perimeter)\n\n"
-              "| definition | this machine (us) | thesis (us, Matlab) |\n|---|---|---|\n");
+  std::printf("## Table 3.12: mean time per kernel (measure_kernel: boundary, length, width, area, perimeter)\n\n"
+              "| definition |");
+  for (const rice::BoundaryModel b : boundaries) std::printf(" %s (us) |", rice::to_string(b));
+  std::printf(" thesis (us, Matlab) |\n|---|");
+  for (size_t b = 0; b < boundaries.size(); ++b) std::printf("---|");
+  std::printf("---|\n");
   for (size_t d = 0; d < definitions.size(); ++d) {
-    std::printf("| %s | %.1f | %.0f |\n", rice::thesis_name(definitions[d]),
-                1e6 * errors[d].seconds / std::max<size_t>(1, errors[d].measured), t312_us[d]);
+    std::printf("| %s |", rice::thesis_name(definitions[d]));
+    for (size_t b = 0; b < boundaries.size(); ++b)
+      std::printf(" %.1f |", 1e6 * errors[b][d].seconds / std::max<size_t>(1, errors[b][d].measured));
+    std::printf(" %.0f |\n", t312_us[d]);
   }
   std::printf("\n## Acceptance: |eps_mu| <= 0.03 mm and eps_sigma <= 0.06 mm, head and broken\n\n");
-  for (size_t d = 0; d < definitions.size(); ++d) {
-    const SampleMoments h = sample_moments(errors[d].head_error), b = sample_moments(errors[d].broken_error);
-    const bool pass = std::abs(h.mean) <= 0.03 && h.sd <= 0.06 && std::abs(b.mean) <= 0.03 && b.sd <= 0.06;
-    std::printf("- %s: head %+.3f / %.3f, broken %+.3f / %.3f: %s\n", rice::thesis_name(definitions[d]), h.mean, h.sd,
-                b.mean, b.sd, pass ? "PASS" : "fail");
+  for (size_t b = 0; b < boundaries.size(); ++b) {
+    for (size_t d = 0; d < definitions.size(); ++d) {
+      const SampleMoments h = sample_moments(errors[b][d].head_error), k = sample_moments(errors[b][d].broken_error);
+      const bool pass = std::abs(h.mean) <= 0.03 && h.sd <= 0.06 && std::abs(k.mean) <= 0.03 && k.sd <= 0.06;
+      std::printf("- %s, %s: head %+.4f / %.4f, broken %+.4f / %.4f: %s\n", rice::to_string(boundaries[b]),
+                  rice::thesis_name(definitions[d]), h.mean, h.sd, k.mean, k.sd, pass ? "PASS" : "fail");
+    }
   }
   std::printf("\n");
 }
@@ -304,6 +336,22 @@ int run_length(int argc, char** argv) {
       {"pixels-per-mm", "V", "simulated scale for Tables 3.10-3.12 [12]",
        [&](const std::string& v) { s.pixels_per_mm = parse_number("pixels-per-mm", v, 4, 100); }},
       {"seed", "S", "random seed [1]", [&](const std::string& v) { s.seed = parse_count("seed", v, 0, 1L << 40); }},
+      {"boundary", "MODEL", "boundary model for Tables 3.10-3.12: subpixel, pixel-squares or both [both]",
+       [&](const std::string& v) {
+         if (v != "both") rice::parse_boundary_model(v);  // throws naming the accepted values
+         s.boundary = v;
+       }},
+      {"edge-locator", "NAME", "sub-pixel edge locator: area or half-contrast [area]",
+       [&](const std::string& v) {
+         if (v != "area" && v != "half-contrast")
+           throw std::invalid_argument("--edge-locator: '" + v + "' is not area or half-contrast");
+         s.edge.locator = v == "area" ? rice::EdgeLocator::area : rice::EdgeLocator::half_contrast;
+       }},
+      {"restore-corners", "yes|no", "sub-pixel boundary: restore convex corners [yes]",
+       [&](const std::string& v) {
+         if (v != "yes" && v != "no") throw std::invalid_argument("--restore-corners: '" + v + "' is not yes or no");
+         s.edge.restore_corners = v == "yes";
+       }},
       {"threads", "N", "threads for Exp. 3.5 [2]",
        [&](const std::string& v) { s.threads = parse_count("threads", v, 1, 64); }},
   };
@@ -315,7 +363,8 @@ int run_length(int argc, char** argv) {
         "Prints, as Markdown, the quantisation experiments of thesis §3.2 (Table 3.5 from\n"
         "rasterised ellipses; Tables 3.3 and 3.4 from sigma = 1/sqrt(6) px) and the length\n"
         "definitions of §3.4 on simulated head and broken kernels against the simulator's\n"
-        "truth (Tables 3.10, 3.11 and the per-kernel time of Table 3.12).\n");
+        "truth (Tables 3.10, 3.11 and the per-kernel time of Table 3.12), under the sub-pixel\n"
+        "boundary and the pixel-square boundary (KernelMeasureParams::boundary).\n");
     print_eval_options(options);
     return 0;
   }

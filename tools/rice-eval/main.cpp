@@ -17,6 +17,8 @@ const rice_eval::Subcommand kSubcommands[] = {
     {"knn", "K-NN posterior estimators, ten-fold cross-validation (Tables 5.1, 5.2)", rice_eval::run_knn},
     {"cascade", "length rule vs length-then-shape cascade on simulated flows (chapter 5, Fig. 5.1)",
      rice_eval::run_cascade},
+    {"calibration", "kernel lengths across a distorted field, per calibration method (§3.1, issue #4)",
+     rice_eval::run_calibration},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 
@@ -26,7 +28,7 @@ void print_help() {
       "Runs an evaluation experiment of the thesis on this project's code and prints\n"
       "its table. `rice-eval SUBCOMMAND --help` documents a subcommand.\n\nSubcommands:\n");
   for (const auto& s : kSubcommands)
-    if (s.name) std::printf("  %-10s %s\n", s.name, s.summary);
+    if (s.name) std::printf("  %-12s %s\n", s.name, s.summary);
 }
 
 }  // namespace

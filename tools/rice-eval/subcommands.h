@@ -19,4 +19,5 @@ int run_segment(int argc, char** argv);  // eval_segment.cpp: thesis §3.3.3
 int run_batches(int argc, char** argv);  // eval_batches.cpp: thesis §4.1, §4.4, §4.5
 int run_knn(int argc, char** argv);  // eval_knn.cpp: thesis §5.1 (Tables 5.1, 5.2)
 int run_cascade(int argc, char** argv);  // eval_cascade.cpp: thesis chapter 5 cascade (Fig. 5.1)
+int run_calibration(int argc, char** argv);  // eval_calibration.cpp: thesis §3.1, lengths across a distorted field
 }  // namespace rice_eval

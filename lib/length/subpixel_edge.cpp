@@ -1,0 +1,190 @@
+#include "subpixel_edge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace rice {
+
+namespace {
+
+// Bilinear sample of a single-channel frame at (x, y), clamped to the frame.
+template <typename T>
+double sample(const cv::Mat& gray, double x, double y) {
+  x = std::clamp(x, 0.0, static_cast<double>(gray.cols - 1));
+  y = std::clamp(y, 0.0, static_cast<double>(gray.rows - 1));
+  const int x0 = std::min(static_cast<int>(x), std::max(gray.cols - 2, 0));
+  const int y0 = std::min(static_cast<int>(y), std::max(gray.rows - 2, 0));
+  const int x1 = std::min(x0 + 1, gray.cols - 1), y1 = std::min(y0 + 1, gray.rows - 1);
+  const double fx = x - x0, fy = y - y0;
+  const T* r0 = gray.ptr<T>(y0);
+  const T* r1 = gray.ptr<T>(y1);
+  const double top = r0[x0] + fx * (static_cast<double>(r0[x1]) - r0[x0]);
+  const double bottom = r1[x0] + fx * (static_cast<double>(r1[x1]) - r1[x0]);
+  return top + fy * (bottom - top);
+}
+
+template <typename T>
+std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
+  const size_t n = contour.size;
+  std::vector<cv::Point2d> refined(contour.begin(), contour.end());
+  if (n < 3) return refined;
+  // Orientation: with a positive shoelace sum the interior lies to the left
+  // of the direction of travel, (-t.y, t.x); the outward normal is the other side.
+  int64_t twice_area = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point& p = contour[i];
+    const cv::Point& q = contour[(i + 1) % n];
+    twice_area += static_cast<int64_t>(p.x) * q.y - static_cast<int64_t>(q.x) * p.y;
+  }
+  const double side = twice_area >= 0 ? 1.0 : -1.0;
+  const size_t k = std::min(static_cast<size_t>(params.tangent_half_window), (n - 1) / 2);
+  const int samples = static_cast<int>(std::floor((params.inside_px + params.outside_px) / params.sample_step_px)) + 1;
+  std::vector<double> profile(static_cast<size_t>(samples));
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point2d tangent = cv::Point2d(contour[(i + k) % n]) - cv::Point2d(contour[(i + n - k) % n]);
+    const double norm = std::hypot(tangent.x, tangent.y);
+    if (norm == 0.0) continue;
+    const cv::Point2d normal = side * cv::Point2d(tangent.y, -tangent.x) / norm;
+    const cv::Point2d p = contour[i];
+    int inner = 0;  // index of the profile's maximum up to the pixel centre (+ one step)
+    for (int j = 0; j < samples; ++j) {
+      const double t = -params.inside_px + j * params.sample_step_px;
+      profile[static_cast<size_t>(j)] = sample<T>(gray, p.x + t * normal.x, p.y + t * normal.y);
+      if (t <= params.sample_step_px + 1e-9 && profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)])
+        inner = j;
+    }
+    const double inner_level = profile[static_cast<size_t>(inner)];
+    const double background =
+        0.5 * (profile[static_cast<size_t>(samples - 1)] + profile[static_cast<size_t>(samples - 2)]);
+    if (!(inner_level - background >= params.min_relative_contrast * inner_level) || inner_level <= 0.0) continue;
+    const double t_inner = -params.inside_px + inner * params.sample_step_px;
+    if (params.locator == EdgeLocator::area) {
+      // The edge lies as far beyond the inner level's position as the profile,
+      // scaled to 1 inside and 0 outside, holds area (trapezoid rule).
+      double area = 0.0;
+      double previous = 1.0;
+      for (int j = inner + 1; j < samples; ++j) {
+        const double g =
+            std::clamp((profile[static_cast<size_t>(j)] - background) / (inner_level - background), 0.0, 1.0);
+        area += 0.5 * (previous + g) * params.sample_step_px;
+        previous = g;
+      }
+      refined[i] = p + (t_inner + area) * normal;
+      continue;
+    }
+    const double half = 0.5 * (inner_level + background);
+    for (int j = inner + 1; j < samples; ++j) {
+      const double g1 = profile[static_cast<size_t>(j)];
+      if (g1 >= half) continue;
+      const double g0 = profile[static_cast<size_t>(j - 1)];
+      const double t0 = -params.inside_px + (j - 1) * params.sample_step_px;
+      const double t = t0 + params.sample_step_px * (g0 - half) / (g0 - g1);
+      refined[i] = p + t * normal;
+      break;
+    }
+  }
+  return refined;
+}
+
+// Direction (unit) of the total-least-squares line through pts[first .. first + count - 1] (cyclic).
+struct FittedLine {
+  cv::Point2d point;      // the points' mean
+  cv::Point2d direction;  // unit, from the first point towards the last
+};
+
+FittedLine fit_line(const std::vector<cv::Point2d>& pts, size_t first, size_t count) {
+  const size_t n = pts.size();
+  cv::Point2d mean(0, 0);
+  for (size_t j = 0; j < count; ++j) mean += pts[(first + j) % n];
+  mean *= 1.0 / static_cast<double>(count);
+  double sxx = 0, sxy = 0, syy = 0;
+  for (size_t j = 0; j < count; ++j) {
+    const cv::Point2d d = pts[(first + j) % n] - mean;
+    sxx += d.x * d.x;
+    sxy += d.x * d.y;
+    syy += d.y * d.y;
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  cv::Point2d direction(std::cos(angle), std::sin(angle));
+  if (direction.dot(pts[(first + count - 1) % n] - pts[first % n]) < 0) direction = -direction;
+  return {mean, direction};
+}
+
+double angle_between(cv::Point2d u, cv::Point2d v) {
+  return std::atan2(std::abs(u.x * v.y - u.y * v.x), u.x * v.x + u.y * v.y);
+}
+
+}  // namespace
+
+void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& params) {
+  const size_t n = edge.size();
+  const size_t gap = static_cast<size_t>(params.corner_gap_points);
+  const size_t side = static_cast<size_t>(params.corner_side_points);
+  const size_t half = side / 2;
+  if (half < 2 || n < 2 * (gap + side) + 1) return;
+  const double min_turn = params.corner_min_turn_deg * CV_PI / 180.0;
+  const std::vector<cv::Point2d> points = edge;
+  // Turn between the two side lines at each point, and the corner they meet in.
+  std::vector<double> turn(n, 0.0);
+  std::vector<cv::Point2d> corner(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t back_first = (i + n - gap - side + 1) % n;  // back side: i - gap - side + 1 .. i - gap
+    const size_t front_first = (i + gap) % n;                // front side: i + gap .. i + gap + side - 1
+    const FittedLine back = fit_line(points, back_first, side), front = fit_line(points, front_first, side);
+    const double between = angle_between(back.direction, front.direction);
+    if (between < min_turn) continue;
+    // Each side must be straight: its near and far halves turn much less than the corner does
+    // (on a round tip of any radius they turn about a third as much).
+    const double back_turn = angle_between(fit_line(points, back_first, half).direction,
+                                           fit_line(points, back_first + side - half, half).direction);
+    const double front_turn = angle_between(fit_line(points, front_first, half).direction,
+                                            fit_line(points, front_first + side - half, half).direction);
+    const double side_limit = params.corner_max_side_turn_share * between;
+    if (back_turn > side_limit || front_turn > side_limit) continue;
+    // Intersection of the two lines.
+    const cv::Point2d r = front.point - back.point;
+    const double denominator = back.direction.x * front.direction.y - back.direction.y * front.direction.x;
+    if (std::abs(denominator) < 1e-9) continue;
+    const double s = (r.x * front.direction.y - r.y * front.direction.x) / denominator;
+    const cv::Point2d x = back.point + s * back.direction;
+    // Only a corner that sticks out (the iso-contour cuts convex corners) and lies near the point.
+    const cv::Point2d chord = points[(i + gap) % n] - points[(i + n - gap) % n];
+    const cv::Point2d from_chord = x - points[(i + n - gap) % n];
+    const cv::Point2d to_point = points[i] - points[(i + n - gap) % n];
+    const double x_side = chord.x * from_chord.y - chord.y * from_chord.x;
+    const double p_side = chord.x * to_point.y - chord.y * to_point.x;
+    if (x_side * p_side <= 0.0 || std::abs(x_side) < std::abs(p_side)) continue;
+    if (cv::norm(x - points[i]) > params.corner_max_shift_px) continue;
+    turn[i] = between;
+    corner[i] = x;
+  }
+  // One corner per run of candidates: the point where the turn is largest.
+  for (size_t i = 0; i < n; ++i) {
+    if (turn[i] == 0.0) continue;
+    if (turn[(i + n - 1) % n] > turn[i] || turn[(i + 1) % n] >= turn[i]) continue;
+    edge[i] = corner[i];
+  }
+}
+
+std::vector<cv::Point2d> refine_boundary_to_edge(const cv::Mat& gray, ContourView contour,
+                                                 const SubpixelEdgeParams& params) {
+  if (contour.empty()) throw std::invalid_argument("refine_boundary_to_edge: contour is empty");
+  if (gray.empty() || (gray.type() != CV_8UC1 && gray.type() != CV_16UC1))
+    throw std::invalid_argument("refine_boundary_to_edge: the frame must be a non-empty CV_8UC1 or CV_16UC1 image");
+  if (!(params.inside_px > 0.0) || !(params.outside_px > 0.0) || !(params.sample_step_px > 0.0) ||
+      params.tangent_half_window < 1 || params.sample_step_px > params.inside_px + params.outside_px ||
+      !(params.min_relative_contrast >= 0.0 && params.min_relative_contrast < 1.0) || params.corner_gap_points < 1 ||
+      params.corner_side_points < 4)
+    throw std::invalid_argument(
+        "refine_boundary_to_edge: inside_px, outside_px and sample_step_px must be > 0 (the step no longer than the "
+        "profile), tangent_half_window >= 1, min_relative_contrast in [0, 1), corner_gap_points >= 1 and "
+        "corner_side_points >= 4");
+  std::vector<cv::Point2d> edge =
+      gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
+  if (params.restore_corners) restore_corners(edge, params);
+  return edge;
+}
+
+}  // namespace rice

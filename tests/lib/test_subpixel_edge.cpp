@@ -1,0 +1,170 @@
+#include "length/subpixel_edge.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+using namespace rice;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Whether point q lies inside the closed polygon (crossing rule).
+bool inside(const std::vector<cv::Point2d>& polygon, cv::Point2d q) {
+  bool in = false;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const cv::Point2d a = polygon[i], b = polygon[j];
+    if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+  }
+  return in;
+}
+
+// A frame showing a polygon (image pixels; pixel (x, y) covers [x - 1/2, x +
+// 1/2] x [y - 1/2, y + 1/2]) as an area-sampled sensor does: each pixel is
+// background + coverage x (foreground - background), the coverage counted on
+// a 16 x 16 grid of sub-samples.
+cv::Mat render_polygon(cv::Size size, const std::vector<cv::Point2d>& polygon, double background, double foreground) {
+  constexpr int kSub = 16;
+  cv::Rect2d box = cv::boundingRect(std::vector<cv::Point2f>(polygon.begin(), polygon.end()));
+  cv::Mat frame(size, CV_32F, cv::Scalar(background));
+  const int y0 = std::max(0, static_cast<int>(box.y) - 2), y1 = std::min(size.height, static_cast<int>(box.br().y) + 3);
+  const int x0 = std::max(0, static_cast<int>(box.x) - 2), x1 = std::min(size.width, static_cast<int>(box.br().x) + 3);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      int count = 0;
+      for (int j = 0; j < kSub; ++j)
+        for (int i = 0; i < kSub; ++i)
+          count += inside(polygon, cv::Point2d(x - 0.5 + (i + 0.5) / kSub, y - 0.5 + (j + 0.5) / kSub)) ? 1 : 0;
+      frame.at<float>(y, x) = static_cast<float>(background + (foreground - background) * count / (kSub * kSub));
+    }
+  }
+  return frame;
+}
+
+cv::Mat to_8bit(const cv::Mat& frame) {
+  cv::Mat out;
+  frame.convertTo(out, CV_8UC1);
+  return out;
+}
+
+Contour segmented_contour(const cv::Mat& frame8, int threshold) {
+  cv::Mat binary = frame8 > threshold;
+  std::vector<Contour> contours;
+  cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  size_t best = 0;
+  for (size_t i = 1; i < contours.size(); ++i)
+    if (contours[i].size() > contours[best].size()) best = i;
+  return contours.at(best);
+}
+
+std::vector<cv::Point2d> circle_polygon(cv::Point2d c, double r, int n = 180) {
+  std::vector<cv::Point2d> p;
+  for (int i = 0; i < n; ++i) p.emplace_back(c.x + r * std::cos(2 * kPi * i / n), c.y + r * std::sin(2 * kPi * i / n));
+  return p;
+}
+
+std::vector<cv::Point2d> rectangle_polygon(cv::Point2d c, double length, double width, double angle) {
+  const cv::Point2d u(std::cos(angle), std::sin(angle)), v(-std::sin(angle), std::cos(angle));
+  return {c - 0.5 * length * u - 0.5 * width * v, c + 0.5 * length * u - 0.5 * width * v,
+          c + 0.5 * length * u + 0.5 * width * v, c - 0.5 * length * u + 0.5 * width * v};
+}
+
+double feret(const std::vector<cv::Point2d>& pts) {
+  double best = 0;
+  for (size_t i = 0; i < pts.size(); ++i)
+    for (size_t j = i + 1; j < pts.size(); ++j) best = std::max(best, cv::norm(pts[i] - pts[j]));
+  return best;
+}
+
+}  // namespace
+
+TEST(SubpixelEdge, PointsOfADiscLieOnItsCircle) {
+  // Both locators put the points of an area-sampled disc on its circle: the
+  // half-contrast crossing within 0.12 px (linear interpolation between pixel
+  // samples errs by up to e / (e + 1/2) - e < 0.09 px for an edge e px from a
+  // pixel centre, plus the circle's curvature across a pixel), the area
+  // locator within 0.1 px (0.02 px rms on straight edges).
+  const cv::Point2d centre(40.3, 37.8);
+  const double radius = 20.4;
+  const cv::Mat frame = to_8bit(render_polygon(cv::Size(80, 80), circle_polygon(centre, radius), 20, 220));
+  // Segmented off half contrast: the edge found does not depend on the threshold.
+  const Contour contour = segmented_contour(frame, 60);
+  for (const EdgeLocator locator : {EdgeLocator::half_contrast, EdgeLocator::area}) {
+    SubpixelEdgeParams params;
+    params.locator = locator;
+    params.restore_corners = false;
+    const std::vector<cv::Point2d> edge = refine_boundary_to_edge(frame, contour, params);
+    ASSERT_EQ(edge.size(), contour.size());
+    double sum = 0, worst = 0;
+    for (const cv::Point2d& p : edge) {
+      const double e = cv::norm(p - centre) - radius;
+      sum += e;
+      worst = std::max(worst, std::abs(e));
+    }
+    EXPECT_LT(worst, locator == EdgeLocator::area ? 0.1 : 0.12);
+    EXPECT_NEAR(sum / edge.size(), 0.0, 0.03);
+  }
+}
+
+TEST(SubpixelEdge, SixteenBitFrameGivesTheSamePoints) {
+  const std::vector<cv::Point2d> disc = circle_polygon(cv::Point2d(30.6, 31.2), 15.0);
+  const cv::Mat frame8 = to_8bit(render_polygon(cv::Size(64, 64), disc, 20, 220));
+  cv::Mat frame16;
+  frame8.convertTo(frame16, CV_16UC1, 257.0);
+  const Contour contour = segmented_contour(frame8, 120);
+  const std::vector<cv::Point2d> a = refine_boundary_to_edge(frame8, contour);
+  const std::vector<cv::Point2d> b = refine_boundary_to_edge(frame16, contour);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(cv::norm(a[i] - b[i]), 0.0, 1e-9);
+}
+
+TEST(SubpixelEdge, CornersOfARotatedRectangleAreRestored) {
+  // 60 x 24 px at 17 degrees: the Feret diameter is the diagonal. The
+  // half-contrast contour cuts each corner by about 0.29 px on its bisector;
+  // the restored corners give the diagonal back.
+  const double length = 60.0, width = 24.0;
+  const std::vector<cv::Point2d> rectangle = rectangle_polygon(cv::Point2d(50.2, 40.7), length, width, 17 * kPi / 180);
+  const cv::Mat frame = to_8bit(render_polygon(cv::Size(100, 80), rectangle, 20, 220));
+  const Contour contour = segmented_contour(frame, 120);
+  SubpixelEdgeParams plain;
+  plain.restore_corners = false;
+  const double diagonal = std::hypot(length, width);
+  SubpixelEdgeParams corners;
+  corners.restore_corners = true;
+  const double cut = feret(refine_boundary_to_edge(frame, contour, plain)) - diagonal;
+  const double restored = feret(refine_boundary_to_edge(frame, contour, corners)) - diagonal;
+  EXPECT_LT(cut, -0.2);  // two cut corners
+  // Each restored corner carries the side lines' error: the area locator's
+  // mean offset (0.015 px) over sin 45 deg and the lines' slope error
+  // extrapolated over the gap (about 0.03 px): 0.15 px for both ends.
+  EXPECT_NEAR(restored, 0.0, 0.15);
+}
+
+TEST(SubpixelEdge, RoundEndsAreNotSharpened) {
+  // A disc has no corner: restoring corners must not move any point outwards.
+  const cv::Point2d centre(30.5, 30.5);
+  for (const double radius : {4.0, 6.0, 10.0, 20.0}) {
+    const cv::Mat frame = to_8bit(render_polygon(cv::Size(64, 64), circle_polygon(centre, radius), 20, 220));
+    const Contour contour = segmented_contour(frame, 120);
+    SubpixelEdgeParams plain, corners;
+    plain.restore_corners = false;
+    corners.restore_corners = true;
+    const std::vector<cv::Point2d> a = refine_boundary_to_edge(frame, contour, plain);
+    const std::vector<cv::Point2d> b = refine_boundary_to_edge(frame, contour, corners);
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(cv::norm(a[i] - b[i]), 0.0, 1e-12) << "radius " << radius;
+  }
+}
+
+TEST(SubpixelEdge, RejectsBadInput) {
+  const cv::Mat frame = cv::Mat::zeros(10, 10, CV_8UC1);
+  const Contour c{{2, 2}, {3, 2}, {3, 3}};
+  EXPECT_THROW(refine_boundary_to_edge(frame, Contour{}), std::invalid_argument);
+  EXPECT_THROW(refine_boundary_to_edge(cv::Mat::zeros(10, 10, CV_32FC1), c), std::invalid_argument);
+  SubpixelEdgeParams p;
+  p.sample_step_px = 0.0;
+  EXPECT_THROW(refine_boundary_to_edge(frame, c, p), std::invalid_argument);
+}
