@@ -12,6 +12,12 @@
  * ricebatch attaches (RICE_BATCH_FIGURES_META_NAME); the metas stay on the
  * output buffers. Output is BGRx or RGBx, as downstream prefers.
  *
+ * Input is GRAY8 or GRAY16_LE. A 16-bit frame is shown by mapping
+ * 0..2^gray16-significant-bits - 1 linearly onto 0..255 (12 for a Mono12
+ * camera, whose data occupies 0..4095; default 16), for display only: the
+ * measurement upstream bins the 16-bit levels its own way
+ * (docs/segmentation.md, "16-bit frames").
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=200 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch

@@ -5,10 +5,19 @@ _rice_build="${RICE_BUILD:-$_rice_root/build}"
 if [ -f "$_rice_build/gst/libgstrice.so" ]; then
   export GST_PLUGIN_PATH_1_0="$_rice_build/gst${GST_PLUGIN_PATH_1_0:+:$GST_PLUGIN_PATH_1_0}"
 fi
+# Checked here, not in rice_chain: that runs in a command substitution.
+if [ -n "${CALIBRATION_FILE:-}" ] && [ ! -f "$CALIBRATION_FILE" ]; then
+  echo "$0: CALIBRATION_FILE: no such file: $CALIBRATION_FILE (write one with pipelines/calibrate.sh)" >&2
+  exit 1
+fi
 # The measuring chain after the source; REPORT and GRAINS name the outputs.
+# With CALIBRATION_FILE set (written by calibrate.sh), ricecalib applies it
+# and lengths are calibrated millimetres; PIXELS_PER_MM is then not used.
 rice_chain() {
   local report="$1" grains="$2" batch="$3"
-  local chain="ricesegment ! ricesingles ! ricelength pixels-per-mm=${PIXELS_PER_MM:-12} ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
+  local calib=""
+  [ -n "${CALIBRATION_FILE:-}" ] && calib="ricecalib calibration-file=$CALIBRATION_FILE ! "
+  local chain="${calib}ricesegment ! ricesingles ! ricelength pixels-per-mm=${PIXELS_PER_MM:-12} ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
   [ -n "$grains" ] && chain="$chain grains-location=$grains"
   echo "$chain"
 }

@@ -57,8 +57,9 @@ rm -f "$output"
 # shellcheck disable=SC2086
 log=$(gst-launch-1.0 -m $source_desc \
   ! ricecalib mode=calibrate method=$method pitch-mm=$pitch dot-diameter-mm=$dot calibration-file="$output" \
-  ! fakesink 2>&1) || { echo "$log" | grep -E "ERROR|error" >&2 || echo "$log" >&2; exit 1; }
+  ! fakesink 2>&1) || { echo "$log" | grep -o "ERROR: from element .*" | head -1 | sed 's/^ERROR: from element [^ ]*: /error: /' >&2 \
+    || echo "$log" >&2; exit 1; }
 [ -f "$output" ] || { echo "$0: no calibration written" >&2; echo "$log" | grep -iE "error|warn" >&2; exit 1; }
 echo "$log" | grep -o 'rice-calibration, .*' | tr ',' '\n' | sed -n 's/^ *\(method\|dots\|columns\|rows\|eps-[a-z-]*\)=.*)\(.*\)/\1 \2/p' \
-  | awk '{printf "  %-36s %s\n", $1, $2}'
+  | sed 's/;$//' | awk '{printf "  %-36s %s\n", $1, $2}'
 echo "calibration written to $output"

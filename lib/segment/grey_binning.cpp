@@ -19,7 +19,8 @@ void validate_frame(const cv::Mat& gray16, const char* function) {
 
 void validate(const GreyBinning& binning, const char* function) {
   if (binning.shift < 0 || binning.shift > 8 || binning.offset < 0 || binning.offset > 65535) {
-    throw std::invalid_argument(std::string(function) + ": GreyBinning needs shift in 0..8 and offset in 0..65535, got " +
+    throw std::invalid_argument(std::string(function) +
+                                ": GreyBinning needs shift in 0..8 and offset in 0..65535, got " +
                                 std::to_string(binning.shift) + " and " + std::to_string(binning.offset));
   }
 }

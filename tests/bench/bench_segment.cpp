@@ -2,7 +2,8 @@
 // frames, against the OpenCV floor of one global Otsu threshold, measured in
 // the same run. Medians over repetitions; the target for the default
 // (SMOOTHHYBRIDHIST) is under 2 ms per frame on one core (`make bench` pins
-// one core).
+// one core). Also the default's two steps apart, and 16-bit (Mono12) frames:
+// the binning of grey_binning.h and the default on them.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgproc.hpp>
@@ -76,7 +77,8 @@ void BM_ComputeTileThresholds(benchmark::State& state) {
 
 void BM_ApplyTileThresholds(benchmark::State& state) {
   std::vector<rice::TileThresholds> thresholds;
-  for (const cv::Mat& f : frames()) thresholds.push_back(rice::compute_tile_thresholds(f, rice::SmoothHybridHistParams{}));
+  for (const cv::Mat& f : frames())
+    thresholds.push_back(rice::compute_tile_thresholds(f, rice::SmoothHybridHistParams{}));
   cv::Mat binary;
   size_t i = 0;
   for (auto _ : state) {

@@ -252,7 +252,8 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
   const LiveRun r = run_live(std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
                              " num-buffers=" + std::to_string(frames) + " ! video/x-raw,format=" + caps_format +
                              ",width=1360,height=1024,framerate=20/1 ! " + kChain +
-                             " ! ricebatch batch-grains=0 report-location=" + report + " ! fakesink name=sink sync=true");
+                             " ! ricebatch batch-grains=0 report-location=" + report +
+                             " ! fakesink name=sink sync=true");
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.sink_pts.size(), frames);
   // No frame lost between camera and aravissrc: the camera's timestamps span

@@ -32,4 +32,24 @@ mv "$tmp/raw/frames.gray8" "$tmp/frames.gray8"
 check_report "$tmp/raw.jsonl" 1
 if "$root/pipelines/measure-raw.sh" "$tmp/frames.gray8" 1000 700 2> "$tmp/err"; then fail "wrong size accepted"; fi
 grep -q "not a whole number" "$tmp/err" || fail "wrong size message: $(cat "$tmp/err")"
+# Calibrate from a target image seen through the 8 mm lens preset, then
+# measure rice seen through the same lens with the calibration.
+"$root/pipelines/calibrate.sh" -h | grep -q usage || fail "calibrate.sh -h"
+"$rice_sim" --target --lens 8mm --seed 7 --rotation-deg 5 --output "$tmp/target" > /dev/null
+"$root/pipelines/calibrate.sh" -o "$tmp/chute.yaml" -i "$tmp/target/target.png" > "$tmp/calib.txt"
+[ -f "$tmp/chute.yaml" ] || fail "calibrate.sh wrote no file: $(cat "$tmp/calib.txt")"
+grep -q "eps-sigma-um-after " "$tmp/calib.txt" || fail "calibrate.sh printed no figures: $(cat "$tmp/calib.txt")"
+"$rice_sim" --seed 8 --frames 10 --lens 8mm --output "$tmp/lens-png" > /dev/null
+CALIBRATION_FILE="$tmp/chute.yaml" "$root/pipelines/measure-png.sh" -g 200 -o "$tmp/calibrated.jsonl" "$tmp/lens-png"
+check_report "$tmp/calibrated.jsonl" 1
+# A rice frame is not a target: an error saying what was found, and no file.
+if "$root/pipelines/calibrate.sh" -o "$tmp/bad.yaml" -i "$tmp/png/frame_00000.png" 2> "$tmp/err"; then
+  fail "a rice frame was taken for a target"
+fi
+grep -q "No usable calibration target" "$tmp/err" || fail "calibrate.sh message: $(cat "$tmp/err")"
+[ ! -e "$tmp/bad.yaml" ] || fail "calibrate.sh wrote a file from a rice frame"
+if CALIBRATION_FILE="$tmp/none.yaml" "$root/pipelines/measure-png.sh" "$tmp/png" 2> "$tmp/err"; then
+  fail "missing calibration file accepted"
+fi
+grep -q "CALIBRATION_FILE" "$tmp/err" || fail "missing calibration message: $(cat "$tmp/err")"
 echo "pipelines OK"
