@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Measure a lossless recording of raw Mono8 frames (Matroska, as written by
+# Measure a lossless recording of raw Mono8 (GRAY8) or Mono10-16 (GRAY16_LE) frames (Matroska, as written by
 # measure-camera.sh -r or record-annotated.sh -r) with its own timestamps:
 # the same frames give the same batches as the live run.
 usage() {
@@ -26,5 +26,5 @@ file=$1
 [ -f "$file" ] || { echo "$0: no such file: $file" >&2; exit 1; }
 . "$(dirname "$0")/_common.sh"
 # shellcheck disable=SC2046
-exec gst-launch-1.0 -q filesrc location="$file" ! matroskademux ! video/x-raw,format=GRAY8 \
+exec gst-launch-1.0 -q filesrc location="$file" ! matroskademux ! video/x-raw \
   ! $(rice_chain "$report" "$grains" "$batch") ! fakesink

@@ -18,6 +18,17 @@ std::vector<std::string> read_lines(const std::string& path) {
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   return lines;
 }
+// ricebatch writes on its own thread (the streaming thread never waits for
+// the disk): a line written "at once" reaches the file within moments.
+std::vector<std::string> read_lines_when_written(const std::string& path, size_t lines_expected) {
+  std::vector<std::string> lines;
+  for (int attempt = 0; attempt < 500; ++attempt) {  // up to 5 s
+    lines = read_lines(path);
+    if (lines.size() >= lines_expected) break;
+    g_usleep(10000);
+  }
+  return lines;
+}
 bool has(const std::string& line, const std::string& s) { return line.find(s) != std::string::npos; }
 
 struct TempDir {
@@ -50,8 +61,8 @@ TEST(RiceBatch, ClosesBatchesByCountAndReportsThePartialBatchAtEos) {
   const cv::Mat f1 = draw_ellipses(400, 200, {{{100, 100}, {79, 24}, 45}});
   ASSERT_EQ(gst_harness_push(h, buffer_from_mat(f0, 0)), GST_FLOW_OK);
   ASSERT_EQ(gst_harness_push(h, buffer_from_mat(f1, GST_SECOND / 20)), GST_FLOW_OK);
-  // The first batch closed after frame 0 (2 kernels) and is on disk already.
-  std::vector<std::string> lines = read_lines(report);
+  // The first batch closed after frame 0 (2 kernels) and is on disk without waiting for the end of stream.
+  std::vector<std::string> lines = read_lines_when_written(report, 1);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(has(lines[0], "\"batch\":0"));
   EXPECT_TRUE(has(lines[0], "\"partial\":false"));
@@ -64,7 +75,7 @@ TEST(RiceBatch, ClosesBatchesByCountAndReportsThePartialBatchAtEos) {
   EXPECT_TRUE(has(lines[0], "\"threshold_mm\":4.95"));
   EXPECT_TRUE(has(lines[0], "\"first_pts_ns\":0"));
   ASSERT_TRUE(gst_harness_push_event(h, gst_event_new_eos()));
-  lines = read_lines(report);
+  lines = read_lines_when_written(report, 2);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_TRUE(has(lines[1], "\"batch\":1"));
   EXPECT_TRUE(has(lines[1], "\"partial\":true"));
