@@ -11,9 +11,15 @@
  * a list of "rice-sim-kernel" structures), which ricebatch reports beside its
  * measurements.
  *
+ * lens= sees the chute through a camera model with Brown distortion and a
+ * tilted plane (presets none, 8mm, 16mm; lens-overrides for any value), and
+ * scene=target shows the dot-grid calibration target instead of rice, so that
+ * ricecalib can be tested against a known lens (docs/calibration.md).
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=200 broken-fraction=0.25 seed=7 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc scene=target lens=8mm num-buffers=1 ! ricecalib mode=calibrate calibration-file=chute.yaml ! fakesink
  * ]|
  */
 #include "gstricesimsrc.h"

@@ -85,3 +85,40 @@ TEST(RiceSimSrc, OutOfRangePropertyIsRefused) {
   EXPECT_EQ(cov, before);
   gst_object_unref(e);
 }
+
+TEST(RiceSimSrc, LensChangesTheFramesAndTheDefaultIsNoLens) {
+  const auto flat = pull_frames("ricesimsrc seed=11 width=640 height=480 num-buffers=2", 2);
+  const auto none = pull_frames("ricesimsrc seed=11 width=640 height=480 num-buffers=2 lens=none", 2);
+  const auto barrel = pull_frames("ricesimsrc seed=11 width=640 height=480 num-buffers=2 lens=8mm", 2);
+  const auto tilted = pull_frames(
+      "ricesimsrc seed=11 width=640 height=480 num-buffers=2 lens=8mm lens-overrides=\"lens, tilt-x-deg=(double)5.0\"",
+      2);
+  ASSERT_EQ(flat.size(), 2u);
+  EXPECT_EQ(flat, none);
+  EXPECT_NE(flat, barrel);
+  EXPECT_NE(barrel, tilted);
+}
+
+TEST(RiceSimSrc, TargetSceneIsTheDotGridWithoutTruth) {
+  GstHarness* h = gst_harness_new_parse("ricesimsrc scene=target width=400 height=300 num-buffers=2");
+  gst_harness_play(h);
+  GstBuffer* b = gst_harness_pull(h);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(gst_buffer_get_custom_meta(b, "RiceSimTruthMeta"), nullptr);
+  // White Mylar with dark dots: 1 mm dots at 2 mm pitch cover pi/16 of the view (about 20 %).
+  GstMapInfo map;
+  gst_buffer_map(b, &map, GST_MAP_READ);
+  size_t dark = 0;
+  for (gsize i = 0; i < map.size; ++i) dark += map.data[i] < 120;
+  gst_buffer_unmap(b, &map);
+  EXPECT_NEAR(static_cast<double>(dark) / map.size, 3.14159 / 16, 0.05);
+  gst_buffer_unref(b);
+  gst_harness_teardown(h);
+}
+
+TEST(RiceSimSrc, UnknownLensOrOverrideIsAnErrorNamingIt) {
+  RunResult preset = run_pipeline("ricesimsrc num-buffers=1 lens=fisheye ! fakesink");
+  EXPECT_NE(preset.error.find("fisheye"), std::string::npos) << preset.error;
+  RunResult field = run_pipeline("ricesimsrc num-buffers=1 lens=8mm lens-overrides=\"lens, k9=(double)1\" ! fakesink");
+  EXPECT_NE(field.error.find("k9"), std::string::npos) << field.error;
+}
