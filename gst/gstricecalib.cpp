@@ -98,7 +98,6 @@ struct CalibSettings {
 struct CalibState {
   CalibSettings settings;                       // copied at start
   std::optional<rice::Calibration> calibration; // apply: loaded; calibrate: fitted
-  bool size_checked = false;
   guint64 frames_tried = 0;
   std::string last_failure;  // why the latest frame gave no calibration
 };
@@ -264,27 +263,31 @@ static GstFlowReturn gst_rice_calib_process(GstRiceStage* stage, GstBuffer* buff
   if (st.settings.mode == RICE_CALIB_MODE_CALIBRATE) return calibrate_from(self, buffer);
 
   if (!st.calibration) return GST_FLOW_ERROR;  // start() refused already
-  const GstVideoInfo* info = &GST_VIDEO_FILTER(self)->in_info;
-  const cv::Size fitted = st.calibration->image_size();
-  if (!st.size_checked) {
-    if (!fitted.empty() && (fitted.width != GST_VIDEO_INFO_WIDTH(info) || fitted.height != GST_VIDEO_INFO_HEIGHT(info))) {
-      GST_ELEMENT_ERROR(self, STREAM, FORMAT,
-                        ("calibration-file \"%s\" was fitted for %dx%d frames; these are %dx%d. Calibrate this "
-                         "camera set-up again (ricecalib mode=calibrate)",
-                         st.settings.calibration_file.c_str(), fitted.width, fitted.height,
-                         GST_VIDEO_INFO_WIDTH(info), GST_VIDEO_INFO_HEIGHT(info)),
-                        (nullptr));
-      return GST_FLOW_ERROR;
-    }
-    st.size_checked = true;
-  }
   rice_buffer_set_calibration(buffer, *st.calibration);
   return GST_FLOW_OK;
 }
 
+// mode=apply: frames of another size than the calibration's are refused when
+// the caps are set, before the first frame.
+static gboolean gst_rice_calib_set_info(GstVideoFilter* filter, GstCaps*, GstVideoInfo* in_info, GstCaps*,
+                                        GstVideoInfo*) {
+  GstRiceCalib* self = GST_RICE_CALIB(filter);
+  const CalibState& st = self->state;
+  if (st.settings.mode != RICE_CALIB_MODE_APPLY || !st.calibration) return TRUE;
+  const cv::Size fitted = st.calibration->image_size();
+  if (fitted.empty() || (fitted.width == GST_VIDEO_INFO_WIDTH(in_info) && fitted.height == GST_VIDEO_INFO_HEIGHT(in_info)))
+    return TRUE;
+  GST_ELEMENT_ERROR(self, STREAM, FORMAT,
+                    ("calibration-file \"%s\" was fitted for %dx%d frames; these are %dx%d. Calibrate this camera "
+                     "set-up again (ricecalib mode=calibrate)",
+                     st.settings.calibration_file.c_str(), fitted.width, fitted.height, GST_VIDEO_INFO_WIDTH(in_info),
+                     GST_VIDEO_INFO_HEIGHT(in_info)),
+                    (nullptr));
+  return FALSE;
+}
+
 static gboolean gst_rice_calib_sink_event(GstBaseTransform* trans, GstEvent* event) {
   GstRiceCalib* self = GST_RICE_CALIB(trans);
-  if (GST_EVENT_TYPE(event) == GST_EVENT_CAPS) self->state.size_checked = false;
   if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state.settings.mode == RICE_CALIB_MODE_CALIBRATE &&
       !self->state.calibration) {
     if (self->state.frames_tried == 0)
@@ -355,6 +358,7 @@ static void gst_rice_calib_class_init(GstRiceCalibClass* klass) {
   trans_class->start = gst_rice_calib_start;
   trans_class->stop = gst_rice_calib_stop;
   trans_class->sink_event = gst_rice_calib_sink_event;
+  GST_VIDEO_FILTER_CLASS(klass)->set_info = gst_rice_calib_set_info;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_calib_process;
   GST_DEBUG_CATEGORY_INIT(rice_calib_debug, "ricecalib", 0, "rice camera calibration");
 }

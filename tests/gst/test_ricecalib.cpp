@@ -162,7 +162,7 @@ TEST(RiceCalib, RefusesFramesOfAnotherSize) {
   ASSERT_TRUE(file_exists(file));
   HarnessRun run;
   run_calib("calibration-file=" + file, {cv::Mat(480, 640, CV_8UC1, cv::Scalar(20))}, run);
-  EXPECT_EQ(run.flow, GST_FLOW_ERROR);
+  EXPECT_NE(run.flow, GST_FLOW_OK);  // refused at the caps, before the first frame
   EXPECT_NE(run.error.find("1360x1024"), std::string::npos) << run.error;
   EXPECT_NE(run.error.find("640x480"), std::string::npos) << run.error;
   g_remove(file.c_str());
