@@ -44,6 +44,7 @@
 #include <opencv2/core.hpp>
 
 #include "calib/calibration_file.h"
+#include "common/rice-frame-view.h"
 #include "calib/calibration_fit.h"
 #include "calib/calibration_target.h"
 #include "meta/rice-calibration-meta.h"
@@ -182,13 +183,6 @@ static gboolean gst_rice_calib_stop(GstBaseTransform* trans) {
   return TRUE;
 }
 
-// The frame's plane as a cv::Mat view (no copy), CV_8UC1 or CV_16UC1.
-static cv::Mat frame_view(GstVideoFrame* frame) {
-  const int type = GST_VIDEO_FRAME_FORMAT(frame) == GST_VIDEO_FORMAT_GRAY16_LE ? CV_16UC1 : CV_8UC1;
-  return cv::Mat(GST_VIDEO_FRAME_HEIGHT(frame), GST_VIDEO_FRAME_WIDTH(frame), type,
-                 GST_VIDEO_FRAME_PLANE_DATA(frame, 0), (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0));
-}
-
 static void set_figures(GstStructure* s, const char* suffix, const rice::DirectionMerit& before,
                         const rice::DirectionMerit& after) {
   const std::string sb = std::string("eps-sigma-um-before") + suffix, mb = std::string("eps-mu-um-before") + suffix;
@@ -231,7 +225,7 @@ static GstFlowReturn calibrate_from(GstRiceCalib* self, GstBuffer* buffer) {
   fit_params.method = st.settings.method;
   std::optional<rice::CalibrationFit> fit;
   try {
-    fit = rice::fit_calibration(frame_view(&frame), st.settings.target, fit_params);
+    fit = rice::fit_calibration(rice_frame_grey_view(&frame), st.settings.target, fit_params);
   } catch (const rice::TargetNotFound& e) {
     st.last_failure = e.what();
     GST_INFO_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %s", st.frames_tried, e.what());

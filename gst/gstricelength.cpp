@@ -24,6 +24,7 @@
  * ]|
  */
 #include "gstricelength.h"
+#include "common/rice-frame-view.h"
 
 #include <limits>
 
@@ -141,9 +142,7 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
     GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Could not map the frame for reading"), (nullptr));
     return GST_FLOW_ERROR;
   }
-  const int cv_type = GST_VIDEO_FRAME_FORMAT(&video) == GST_VIDEO_FORMAT_GRAY16_LE ? CV_16UC1 : CV_8UC1;
-  const cv::Mat gray(GST_VIDEO_FRAME_HEIGHT(&video), GST_VIDEO_FRAME_WIDTH(&video), cv_type,
-                     GST_VIDEO_FRAME_PLANE_DATA(&video, 0), (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(&video, 0));
+  const cv::Mat gray = rice_frame_grey_view(&video);
   bool ok = true;
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {

@@ -25,6 +25,7 @@
  * ]|
  */
 #include "gstriceoverlay.h"
+#include "common/rice-frame-view.h"
 
 #include <stdexcept>
 #include <vector>
@@ -241,10 +242,7 @@ static GstFlowReturn gst_rice_overlay_transform_frame(GstVideoFilter* filter, Gs
     gst_structure_get_double(f, "broken-pct-ci95", &legend.ci95_half_width);
   }
 
-  const GstVideoFormat in_format = GST_VIDEO_FRAME_FORMAT(in);
-  const cv::Mat grey(GST_VIDEO_FRAME_HEIGHT(in), GST_VIDEO_FRAME_WIDTH(in),
-                     in_format == GST_VIDEO_FORMAT_GRAY16_LE ? CV_16UC1 : CV_8UC1, GST_VIDEO_FRAME_PLANE_DATA(in, 0),
-                     GST_VIDEO_FRAME_PLANE_STRIDE(in, 0));
+  const cv::Mat grey = rice_frame_grey_view(in);
   cv::Mat picture(GST_VIDEO_FRAME_HEIGHT(out), GST_VIDEO_FRAME_WIDTH(out), CV_8UC4, GST_VIDEO_FRAME_PLANE_DATA(out, 0),
                   GST_VIDEO_FRAME_PLANE_STRIDE(out, 0));
   const rice::OverlayChannelOrder order = GST_VIDEO_FRAME_FORMAT(out) == GST_VIDEO_FORMAT_RGBx

@@ -28,6 +28,7 @@
  * ]|
  */
 #include "gstricesegment.h"
+#include "common/rice-frame-view.h"
 
 #include <opencv2/core.hpp>
 
@@ -189,11 +190,8 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
     return GST_FLOW_ERROR;
   }
   const int width = GST_VIDEO_FRAME_WIDTH(&frame), height = GST_VIDEO_FRAME_HEIGHT(&frame);
-  // A view of the plane with its own stride: no copy. GRAY16_LE is host order
-  // on the little-endian machines we build for (GStreamer's GRAY16_LE).
-  const bool sixteen_bit = GST_VIDEO_FRAME_FORMAT(&frame) == GST_VIDEO_FORMAT_GRAY16_LE;
-  const cv::Mat gray(height, width, sixteen_bit ? CV_16UC1 : CV_8UC1, GST_VIDEO_FRAME_PLANE_DATA(&frame, 0),
-                     (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(&frame, 0));
+  const cv::Mat gray = rice_frame_grey_view(&frame);
+  const bool sixteen_bit = gray.depth() == CV_16U;
   if (sixteen_bit && gst_debug_category_get_threshold(GST_CAT_DEFAULT) >= GST_LEVEL_LOG) {
     const rice::GreyBinning binning = rice::occupied_range_binning(gray);
     GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": 16-bit levels from %d in bins of %d counts", self->frame_index,
