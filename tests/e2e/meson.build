@@ -32,6 +32,10 @@ test('test_stats_tools', find_program('test_stats_tools.sh'),
   env : stats_env, suite : 'e2e', timeout : 600,
   depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe])
 
+test('test_calib_tool', find_program('test_calib_tool.sh'),
+  args : [meson.project_build_root()], suite : 'e2e', timeout : 300,
+  depends : [rice_sim_exe, rice_calib_exe])
+
 # From a GigE Vision camera: rice-fake-camera on 127.0.0.1 read by aravissrc
 # (the system's plugin). Not parallel: one camera listens on 127.0.0.1:3956.
 camera_env = environment(gst_isolated_env + {
