@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
       for (const rice::SegmentedObject& o : rice::extract_objects(binary, filters)) {
         if (o.flag != rice::SegmentFlag::kept) continue;
         if (!rice::detect_single(o.contour, singles).single) continue;
-        const rice::KernelMeasure m = rice::measure_kernel(o.contour, o.area_px, measure);
+        const rice::KernelMeasure m = rice::measure_kernel(grey, o.contour, o.area_px, measure);
         batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
       }
       for (const auto& k : f.kernels) {

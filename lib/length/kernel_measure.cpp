@@ -57,6 +57,13 @@ KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMe
   return measure_kernel(contour, area_px, params, Calibration::uniform(params.pixels_per_mm));
 }
 
+KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double area_px,
+                             const KernelMeasureParams& params) {
+  if (!(params.pixels_per_mm > 0.0) || !std::isfinite(params.pixels_per_mm))
+    throw std::invalid_argument("pixels_per_mm must be a finite number > 0");
+  return measure_kernel(gray, contour, area_px, params, Calibration::uniform(params.pixels_per_mm));
+}
+
 KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params,
                              const Calibration& calibration) {
   if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");

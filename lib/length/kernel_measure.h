@@ -17,8 +17,13 @@ namespace rice {
 
 struct KernelMeasureParams {
   double pixels_per_mm = 12.0;  // uncalibrated scale (§4.2: 99 px for 8.2 mm), for the overloads without a Calibration
-  // §3.4 recommends PARALLELPRINCIPALAXIS (Exp. 3.8/3.9, Table 3.10-3.12); docs/length.md has ours.
-  LengthDefinition definition = LengthDefinition::parallel_principal_axis;
+  // ROTATINGCALIPERS (the Feret length, what a caliper measures): with the
+  // sub-pixel boundary the only definition within issue #6's 0.03 mm on head
+  // AND broken simulated kernels (docs/length.md, `rice-eval length`).
+  // §3.4 recommends PARALLELPRINCIPALAXIS (Tables 3.10-3.12); on our kernels it
+  // is as good on heads (+0.009 mm) but reads fragments with slanted breaks
+  // 0.11 mm short, its axis not being their Feret direction.
+  LengthDefinition definition = LengthDefinition::rotating_calipers;
   // What the boundary is, for the overload that has the grey frame: the
   // sub-pixel edge is the default because with it the simulated kernels meet
   // the length acceptance of issue #6 (docs/length.md: the pixel-square model
@@ -64,5 +69,10 @@ KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMe
 // pixel_squares is the overload above. area_mm2 is eq. 4.13 in both.
 KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double area_px,
                              const KernelMeasureParams& params, const Calibration& calibration);
+
+// The same at the uniform scale params.pixels_per_mm: what ricelength measures
+// without ricecalib upstream. Throws std::invalid_argument for a non-positive scale.
+KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double area_px,
+                             const KernelMeasureParams& params);
 
 }  // namespace rice

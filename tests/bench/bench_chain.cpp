@@ -94,9 +94,11 @@ void BM_Stage_Length(benchmark::State& state) {
   size_t i = 0;
   double sum = 0;
   for (auto _ : state) {
-    for (const auto& o : segmented()[i++ % segmented().size()].objects)
+    const size_t k = i++ % segmented().size();
+    for (const auto& o : segmented()[k].objects)
       if (o.flag == rice::SegmentFlag::kept)
-        sum += rice::measure_kernel(o.contour, o.area_px, rice::KernelMeasureParams{}).length_mm;
+        sum += rice::measure_kernel(frames()[k % frames().size()], o.contour, o.area_px, rice::KernelMeasureParams{})
+                   .length_mm;
   }
   benchmark::DoNotOptimize(sum);
 }
@@ -114,7 +116,7 @@ void BM_Chain(benchmark::State& state) {
     batch.begin_frame(0);
     for (const auto& o : objects) {
       if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}).single) continue;
-      const auto m = rice::measure_kernel(o.contour, o.area_px, rice::KernelMeasureParams{});
+      const auto m = rice::measure_kernel(f, o.contour, o.area_px, rice::KernelMeasureParams{});  // as ricelength
       batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
     }
     if (batch.full()) batch.close_batch(false);

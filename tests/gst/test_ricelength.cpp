@@ -25,7 +25,8 @@ TEST(RiceLength, MeasuresAnEllipseKernelInMillimetres) {
   EXPECT_NEAR(o.width_mm, 2.0, 0.1);
   EXPECT_NEAR(o.area_mm2, M_PI / 4 * 6.6 * 2.0, 0.05 * M_PI / 4 * 6.6 * 2.0);
   // The length line runs at the kernel's angle.
-  EXPECT_NEAR(std::atan2(o.length_y1 - o.length_y0, o.length_x1 - o.length_x0) * 180 / M_PI, 30.0, 3.0);
+  const double angle_deg = std::atan2(o.length_y1 - o.length_y0, o.length_x1 - o.length_x0) * 180 / M_PI;
+  EXPECT_NEAR(std::fmod(angle_deg + 360.0, 180.0), 30.0, 3.0);  // either way along the line
   EXPECT_DOUBLE_EQ(f->pixels_per_mm, 12.0);
   EXPECT_TRUE(f->stages & RICE_STAGE_LENGTH);
 
@@ -87,7 +88,7 @@ double measured_length(const std::string& length_properties) {
 }
 }  // namespace
 
-TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToParallelPrincipalAxis) {
+TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToRotatingCalipers) {
   GstElement* e = gst_element_factory_make("ricelength", nullptr);
   ASSERT_NE(e, nullptr);
   GParamSpec* spec = g_object_class_find_property(G_OBJECT_GET_CLASS(e), "definition");
@@ -97,8 +98,8 @@ TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToParallelPrincipa
   EXPECT_EQ(enum_class->n_values, 7u);
   const GEnumValue* def = g_enum_get_value(enum_class, G_PARAM_SPEC_ENUM(spec)->default_value);
   ASSERT_NE(def, nullptr);
-  EXPECT_STREQ(def->value_nick, "parallel-principal-axis");
-  for (const char* nick : {"principal-axis", "longest-chord", "longest-centroid-chord", "rotating-calipers",
+  EXPECT_STREQ(def->value_nick, "rotating-calipers");  // docs/length.md: why not the thesis's PPA
+  for (const char* nick : {"principal-axis", "longest-chord", "longest-centroid-chord", "parallel-principal-axis",
                            "bounding-box", "minimum-bounding-box"})
     EXPECT_NE(g_enum_get_value_by_nick(enum_class, nick), nullptr) << nick;
   gst_object_unref(e);
@@ -107,7 +108,7 @@ TEST(RiceLength, DefinitionPropertyIsARegisteredEnumDefaultingToParallelPrincipa
 TEST(RiceLength, DefinitionChoosesTheLength) {
   // The union of the pixel squares is a 72 x 24 rectangle: 6 mm along its
   // axis and its box, sqrt(72^2 + 24^2) / 12 mm across the Feret diagonal.
-  EXPECT_NEAR(measured_length("boundary=pixel-squares"), 6.0, 1e-9);
+  EXPECT_NEAR(measured_length("boundary=pixel-squares definition=parallel-principal-axis"), 6.0, 1e-9);
   EXPECT_NEAR(measured_length("boundary=pixel-squares definition=bounding-box"), 6.0, 1e-9);
   EXPECT_NEAR(measured_length("boundary=pixel-squares definition=rotating-calipers"), std::hypot(72.0, 24.0) / 12.0,
               1e-5);
@@ -117,8 +118,11 @@ TEST(RiceLength, DefinitionChoosesTheLength) {
 TEST(RiceLength, SubpixelBoundaryIsTheDefaultAndFindsAStepEdgeAtThePixelBorder) {
   // A step from 15 to 200 crosses half contrast exactly between the last
   // bright and the first dark pixel: the edge is the rectangle's outline, 6 x 2 mm.
-  EXPECT_NEAR(measured_length(""), 6.0, 0.01);
+  EXPECT_NEAR(measured_length("definition=parallel-principal-axis"), 6.0, 0.01);
   EXPECT_NEAR(measured_length("definition=bounding-box"), 6.0, 0.01);
+  // The default Feret length runs corner to corner: the diagonal, less the
+  // grey-level edge's cut of the two right-angle corners (a few hundredths of a mm).
+  EXPECT_NEAR(measured_length(""), std::hypot(6.0, 2.0) - 0.02, 0.02);
   GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", rectangle_frame());
   EXPECT_NEAR(frame_of(out)->objects[0].width_mm, 2.0, 0.01);
   EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, 16.0, 0.1);

@@ -69,6 +69,7 @@ TEST(KernelMeasure, RectangleInMillimetres) {
   const Contour c = rectangle_boundary(10, 20, 72, 24);
   KernelMeasureParams p;
   p.pixels_per_mm = 12.0;
+  p.definition = LengthDefinition::parallel_principal_axis;
   const KernelMeasure m = measure_kernel(c, 72.0 * 24.0, p);
   EXPECT_NEAR(m.length_mm, 6.0, 1e-9);
   EXPECT_NEAR(m.width_mm, 2.0, 1e-9);
@@ -78,8 +79,10 @@ TEST(KernelMeasure, RectangleInMillimetres) {
   EXPECT_NEAR(m.length_end0.y, 20 + 11.5, 1e-6);
 }
 
-TEST(KernelMeasure, DefaultDefinitionIsParallelPrincipalAxis) {
-  EXPECT_EQ(KernelMeasureParams{}.definition, LengthDefinition::parallel_principal_axis);
+TEST(KernelMeasure, DefaultIsTheFeretLengthOfTheSubpixelBoundary) {
+  // docs/length.md: the one combination within 0.03 mm on head and broken simulated kernels.
+  EXPECT_EQ(KernelMeasureParams{}.definition, LengthDefinition::rotating_calipers);
+  EXPECT_EQ(KernelMeasureParams{}.boundary, BoundaryModel::subpixel);
 }
 
 TEST(KernelMeasure, DefinitionChoosesTheLength) {
@@ -146,6 +149,7 @@ TEST(KernelMeasure, RectangleUnderARotatedAnisotropicScale) {
   const Contour c = rectangle_boundary(10, 20, w, h);
   const Calibration calibration = rotated_anisotropic(25 * CV_PI / 180, sx, sy);
   KernelMeasureParams p;
+  p.definition = LengthDefinition::parallel_principal_axis;
   const double long_side = w * sx, short_side = h * sy;
   const KernelMeasure ppa = measure_kernel(c, w * h, p, calibration);
   EXPECT_NEAR(ppa.length_mm, long_side, 1e-9);
@@ -178,7 +182,9 @@ TEST(KernelMeasure, AnisotropyCanTurnTheLongAxis) {
   // 40 x 30 pixels at 0.05 x 0.1 mm/px is 2 mm along x and 3 mm along y:
   // the length runs along image y.
   const Contour c = rectangle_boundary(5, 5, 40, 30);
-  const KernelMeasure m = measure_kernel(c, 40 * 30, KernelMeasureParams{}, rotated_anisotropic(0.0, 0.05, 0.1));
+  KernelMeasureParams p;
+  p.definition = LengthDefinition::parallel_principal_axis;
+  const KernelMeasure m = measure_kernel(c, 40 * 30, p, rotated_anisotropic(0.0, 0.05, 0.1));
   EXPECT_NEAR(m.length_mm, 3.0, 1e-9);
   EXPECT_NEAR(m.width_mm, 2.0, 1e-9);
   EXPECT_NEAR(std::abs(m.length_end1.y - m.length_end0.y), 30.0, 1e-9);

@@ -92,7 +92,7 @@ std::vector<MeasuredSingle> collect_singles(const rice::sim::SimParams& p, uint6
       }
       if (!match || match->status != rice::sim::TruthStatus::single) continue;
       MeasuredSingle s;
-      s.length_mm = rice::measure_kernel(o.contour, o.area_px, measure).length_mm;
+      s.length_mm = rice::measure_kernel(frame.image, o.contour, o.area_px, measure).length_mm;
       s.contour_mm = rice::contour_in_mm(o.contour, p.pixels_per_mm);
       s.truth_broken = match->broken;
       out.push_back(std::move(s));

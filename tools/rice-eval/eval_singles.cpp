@@ -92,7 +92,7 @@ void run_coverage(const SinglesSettings& s, double coverage) {
       rec.length_px = r.length_px;
       rec.width_px = r.width_px;
       rec.max_corner_coverage = r.max_corner_coverage;
-      rec.length_mm = rice::measure_kernel(m.object.contour, m.object.area_px, measure).length_mm;
+      rec.length_mm = rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, measure).length_mm;
       rec.truth_single = m.truth_single(frame);
       rec.no_kernel = m.truth.empty();
       rec.truth_broken = rec.truth_single && frame.kernels[static_cast<size_t>(m.truth[0])].broken;

@@ -194,7 +194,7 @@ int run_tumbling(int argc, char** argv) {
         for (const MatchedObject& m : segment_and_match(frame)) {
           if (m.object.flag != rice::SegmentFlag::kept || m.truth.size() != 1) continue;
           if (!rice::detect_single(m.object.contour, lwc).single) continue;
-          const double length = rice::measure_kernel(m.object.contour, m.object.area_px, measure).length_mm;
+          const double length = rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, measure).length_mm;
           errors.push_back(length - frame.kernels[static_cast<size_t>(m.truth[0])].length_mm);
           broken += length < 0.75 * params.head_length_mm;
         }
