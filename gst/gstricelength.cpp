@@ -4,7 +4,8 @@
  *
  * Measures each single kernel in millimetres: its length under one of the
  * seven definitions of thesis §2.4 / §3.4 (property definition, default the
- * PARALLELPRINCIPALAXIS length of eq. 2.21-2.22 that §3.4 recommends), the
+ * Feret length, ROTATINGCALIPERS; thesis §3.4 recommends PARALLELPRINCIPALAXIS,
+ * eq. 2.21-2.22, and docs/length.md says why ours differs), the
  * width along the minor axis, the area (eq. 4.13) and the perimeter.
  * Objects that are not single are left unmeasured (NaN).
  *
@@ -195,7 +196,9 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
       gobject_class, PROP_DEFINITION,
       g_param_spec_enum("definition", "Length definition",
                         "Which of the seven length definitions of thesis §2.4 gives length-mm (pixels turned into "
-                        "mm); default PARALLELPRINCIPALAXIS, which thesis §3.4 recommends (Tables 3.10-3.12); "
+                        "mm); default ROTATINGCALIPERS (the Feret length: within 0.03 mm on simulated head and broken "
+                        "kernels on the sub-pixel boundary); thesis §3.4 recommends PARALLELPRINCIPALAXIS (Tables "
+                        "3.10-3.12), which reads fragments with slanted breaks 0.1 mm short; "
                         "docs/length.md compares them on simulated kernels",
                         GST_TYPE_RICE_LENGTH_DEFINITION, (gint)d.definition,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
