@@ -6,30 +6,31 @@
 # element's rice-calibration message.
 usage() {
   cat <<USAGE
-usage: $0 -o CALIBRATION.yaml [-m METHOD] [-p PITCH_MM] [-d DOT_MM] SOURCE
+usage: $0 -o CALIBRATION.yaml [-m METHOD] [-P PITCH_MM] [-D DOT_MM] SOURCE
 SOURCE is one of:
   -c ADDRESS      a GigE Vision camera by IPv4 address (aravissrc; never a name)
-  -f RAW.mkv      a lossless recording of raw Mono8 frames (measure-camera.sh -r)
+  -r RAW.mkv      a lossless recording of raw frames (measure-camera.sh -r)
   -i TARGET.png   one image of the target (8 or 16-bit grey PNG)
 Options:
   -o FILE         the calibration file to write (required)
   -m METHOD       prm (default, the thesis's recommendation), slse, lse or bdm
-  -p PITCH_MM     dot pitch of the target (default 2)
-  -d DOT_MM       dot diameter of the target (default 1)
-  -e EXPOSURE_US  camera exposure (camera only; default: the camera's)
-  -a GAIN         camera gain (camera only)
-  -s PACKET_SIZE  GigE packet size in bytes (camera only; keep it below the path MTU)
-  -F FORMAT       GRAY8 (default) or GRAY16_LE (Mono12/Mono16 cameras)
+  -P PITCH_MM     dot pitch of the target (default 2)
+  -D DOT_MM       dot diameter of the target (default 1)
+  -e EXPOSURE_US  camera exposure in microseconds (camera only; default: as the camera is set)
+  -G GAIN_DB      camera gain in dB (camera only)
+  -p PACKET_SIZE  GigE Vision packet size in bytes, at most the path MTU (camera only)
+  -F FORMAT       GRAY8 (default) or GRAY16_LE (Mono10/12/16 cameras)
+The camera options are those of measure-camera.sh.
 Environment: RICE_BUILD (./build).
 USAGE
 }
 set -euo pipefail
 output="" method=prm pitch=2 dot=1 camera="" recording="" image="" exposure="" gain="" packet="" format=GRAY8
-while getopts "o:m:p:d:c:f:i:e:a:s:F:h" opt; do
+while getopts "o:m:P:D:c:r:i:e:G:p:F:h" opt; do
   case $opt in
-    o) output=$OPTARG ;; m) method=$OPTARG ;; p) pitch=$OPTARG ;; d) dot=$OPTARG ;;
-    c) camera=$OPTARG ;; f) recording=$OPTARG ;; i) image=$OPTARG ;;
-    e) exposure=$OPTARG ;; a) gain=$OPTARG ;; s) packet=$OPTARG ;; F) format=$OPTARG ;;
+    o) output=$OPTARG ;; m) method=$OPTARG ;; P) pitch=$OPTARG ;; D) dot=$OPTARG ;;
+    c) camera=$OPTARG ;; r) recording=$OPTARG ;; i) image=$OPTARG ;;
+    e) exposure=$OPTARG ;; G) gain=$OPTARG ;; p) packet=$OPTARG ;; F) format=$OPTARG ;;
     h) usage; exit 0 ;; *) usage >&2; exit 2 ;;
   esac
 done
@@ -40,7 +41,7 @@ case $method in prm|slse|lse|bdm) ;; *) echo "$0: -m must be prm, slse, lse or b
 case $format in GRAY8|GRAY16_LE) ;; *) echo "$0: -F must be GRAY8 or GRAY16_LE (got '$format')" >&2; exit 2 ;; esac
 sources=0
 for s in "$camera" "$recording" "$image"; do [ -n "$s" ] && sources=$((sources + 1)); done
-[ $sources -eq 1 ] || { echo "$0: give exactly one source: -c ADDRESS, -f RAW.mkv or -i TARGET.png" >&2; exit 2; }
+[ $sources -eq 1 ] || { echo "$0: give exactly one source: -c ADDRESS, -r RAW.mkv or -i TARGET.png" >&2; exit 2; }
 . "$(dirname "$0")/_common.sh"
 
 if [ -n "$camera" ]; then

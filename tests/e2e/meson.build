@@ -41,6 +41,7 @@ test('test_calib_tool', find_program('test_calib_tool.sh'),
 camera_env = environment(gst_isolated_env + {
   'GST_REGISTRY_1_0' : meson.current_build_dir() / 'camera.registry',
   'RICE_FAKE_CAMERA' : rice_fake_camera_exe.full_path(),
+  'RICE_SIM' : rice_sim_exe.full_path(),
   'RICE_BUILD' : meson.project_build_root(),
   'RICE_SOURCE_ROOT' : meson.project_source_root(),
 })
@@ -49,7 +50,7 @@ test_camera_exe = executable('test_camera', 'test_camera.cpp',
   link_with : gst_test_support,
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_camera', test_camera_exe, env : camera_env, suite : 'e2e', timeout : 300, is_parallel : false,
-  depends : [gstrice, rice_fake_camera_exe])
+  depends : [gstrice, rice_fake_camera_exe, rice_sim_exe])
 
 # Recording: the pipeline scripts against this build, decoded back with uridecodebin.
 recording_env = environment(gst_isolated_env + {

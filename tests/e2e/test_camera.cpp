@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -65,10 +66,13 @@ class CameraProcess {
                                      kAddress,
                                      "--ready-file",
                                      ready,
-                                     "--truth",
-                                     truth_,
                                      "--timeout",
                                      "150"};
+    // The simulator's truth, unless the camera serves PNG files (which have none).
+    if (std::find(args.begin(), args.end(), "--png-folder") == args.end()) {
+      argv.push_back("--truth");
+      argv.push_back(truth_);
+    }
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<gchar*> c_argv;
     for (auto& a : argv) c_argv.push_back(const_cast<gchar*>(a.c_str()));
@@ -356,4 +360,33 @@ TEST(Camera, MeasureCameraScriptWritesTheReport) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(json_int(lines[0], "frames"), 60);
   EXPECT_GT(json_int(lines[0], "singles"), 500);
+}
+
+// pipelines/calibrate.sh from a camera: the fake camera serves a simulated
+// target seen through the 8 mm lens preset; the script fits and writes the file.
+TEST(Camera, CalibrateScriptFitsTheTargetTheCameraSees) {
+  const std::string folder = temp_dir() + "/target";
+  const std::string render = std::string(std::getenv("RICE_SIM")) + " --target --lens 8mm --seed 4 --target-name frame_00000.png --output " +
+                             folder + " > /dev/null";
+  ASSERT_EQ(std::system(render.c_str()), 0) << render;
+  CameraProcess camera({"--png-folder", folder});
+  ASSERT_TRUE(camera.ready());
+  const std::string calibration = temp_dir() + "/chute.yaml";
+  const std::string script = std::string(std::getenv("RICE_SOURCE_ROOT")) + "/pipelines/calibrate.sh";
+  gchar* argv[] = {const_cast<gchar*>(script.c_str()), const_cast<gchar*>("-o"),
+                   const_cast<gchar*>(calibration.c_str()), const_cast<gchar*>("-c"),
+                   const_cast<gchar*>(kAddress), nullptr};
+  gchar* out = nullptr;
+  gchar* err = nullptr;
+  gint status = -1;
+  ASSERT_TRUE(g_spawn_sync(nullptr, argv, nullptr, G_SPAWN_DEFAULT, nullptr, nullptr, &out, &err, &status, nullptr));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err;
+  EXPECT_NE(std::string(out ? out : "").find("eps-sigma-um-after "), std::string::npos) << out;
+  g_free(out);
+  g_free(err);
+  EXPECT_TRUE(g_file_test(calibration.c_str(), G_FILE_TEST_EXISTS));
+  g_remove(calibration.c_str());
+  g_remove((folder + "/frame_00000.png").c_str());
+  g_remove((folder + "/truth.jsonl").c_str());
+  g_rmdir(folder.c_str());
 }
