@@ -22,7 +22,7 @@ void print_help() {
       "thumbnails-location=DIR writes one per object in a folder per status; move files\n"
       "between folders, or into new ones such as broken/ or head/, to correct the labels;\n"
       "thesis Exp. 4.8, 5.4), and prints the labelled set as CSV: label, frame, id,\n"
-      "length_mm (PARALLELPRINCIPALAXIS), width_mm, area_mm2, perimeter_mm, path.\n"
+      "length_mm (ROTATINGCALIPERS on pixel squares: a thumbnail has no grey levels), width_mm, area_mm2, perimeter_mm, path.\n"
       "Files that do not follow the naming pattern are listed on stderr and skipped.\n\n"
       "Options:\n"
       "  --pixels-per-mm V   image scale of the thumbnails [12]\n"

@@ -43,7 +43,7 @@ struct ChainSingle {
 };
 
 // The library chain of rice-eval batches: SMOOTHHYBRIDHIST, post filters, LWC,
-// PARALLELPRINCIPALAXIS length, length rule at its default tau.
+// default length (ROTATINGCALIPERS, sub-pixel boundary, as ricelength), length rule at its default tau.
 inline std::vector<ChainSingle> measure_chain_singles(const cv::Mat& image, cv::Mat& binary) {
   std::vector<ChainSingle> out;
   const rice::LengthRuleParams rule;

@@ -177,7 +177,7 @@ int run_batches(int argc, char** argv) {
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
                         "Simulates flows, measures them with the library chain (SMOOTHHYBRIDHIST, post filters,\n"
-                        "LWC, PARALLELPRINCIPALAXIS, length rule), and compares each batch with the simulator's\n"
+                        "LWC, ricelength's default length, length rule), and compares each batch with the simulator's\n"
                         "truth: the flow (kernels whose centroid is in the frame) by count, and by mass with\n"
                         "true masses drawn about Table 4.10's class lines. p(v|l) for the Bayes correction is\n"
                         "fitted first on a separate training run at the same coverage, by default on the chain's\n"

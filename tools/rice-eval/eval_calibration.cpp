@@ -64,7 +64,7 @@ int run_calibration(int argc, char** argv) {
         "field (centre third, middle, outer third of the half-diagonal) when measured through\n"
         "each calibration method (PRM, SLSE, LSE, BDM; thesis §3.1) fitted on a simulated target\n"
         "seen through the same lens, and with the uniform scale (UNCALIBRATED). Default chain:\n"
-        "SMOOTHHYBRIDHIST, LWC, PARALLELPRINCIPALAXIS on the sub-pixel boundary; truth: the\n"
+        "SMOOTHHYBRIDHIST, LWC, ROTATINGCALIPERS on the sub-pixel boundary; truth: the\n"
         "simulator's Feret length of each kernel lying on the chute plane.\n");
     print_eval_options(options);
     return 0;

@@ -32,7 +32,7 @@ const char* kCascadeHelp =
     "(lib/sim cuts fragments with straight tilted lines). Each run simulates a training\n"
     "flow (its singles, labelled by the simulator's truth, train the shape model) and a\n"
     "test flow with other seeds; frames are segmented (SMOOTHHYBRIDHIST, post filters),\n"
-    "singles found by LWC, measured by PARALLELPRINCIPALAXIS and matched to truth kernels\n"
+    "singles found by LWC, measured as ricelength does (ROTATINGCALIPERS, sub-pixel boundary) and matched to truth kernels\n"
     "by centroid. Prints the by-count broken % of the matched singles by truth, by the\n"
     "length rule, by the cascade and by shape alone, and the errors.\n\n"
     "Flows (tau = 0.75 x 6.6 mm = 4.95 mm):\n"

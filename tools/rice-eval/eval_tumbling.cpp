@@ -172,7 +172,7 @@ int run_tumbling(int argc, char** argv) {
     // The same through the simulator and the chain (cf. Exp. 4.7: 100 % head rice).
     std::printf("\n## Tumbling through the simulator and the chain (100 %% head kernels, cf. Exp. 4.7)\n\n"
                 "%ld frames per rate, coverage 0.042, %.0f px/mm, tilts uniform in 0-90 deg; default "
-                "segmentation, LWC and PARALLELPRINCIPALAXIS; detected singles against the truth of the kernel "
+                "segmentation, LWC and ricelength's default length (ROTATINGCALIPERS, sub-pixel boundary); detected singles against the truth of the kernel "
                 "they hold (its length lying flat).\n\n| tumbling %% | detected singles | mean length error (mm) | "
                 "broken %% (tau 4.95 mm) |\n|---|---|---|---|\n",
                 s.frames, s.pixels_per_mm);
