@@ -32,23 +32,8 @@ public:
   }
   // Nearest dot within radius of p, or -1.
   int nearest(cv::Point2d p, double radius) const {
-    const int x0 = cell_of(p.x - radius), x1 = cell_of(p.x + radius);
-    const int y0 = cell_of(p.y - radius), y1 = cell_of(p.y + radius);
-    int best = -1;
-    double best_d2 = radius * radius;
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx) {
-        const auto it = cells_.find(key(cx, cy));
-        if (it == cells_.end())
-          continue;
-        for (int k : it->second) {
-          const cv::Point2d d = dots_[static_cast<size_t>(k)].centre - p;
-          const double d2 = d.dot(d);
-          if (d2 <= best_d2)
-            best_d2 = d2, best = k;
-        }
-      }
-    return best;
+    const std::vector<int> one = nearest_n(p, radius, 1);
+    return one.empty() ? -1 : one[0];
   }
   // Up to n nearest dots within radius, nearest first.
   std::vector<int> nearest_n(cv::Point2d p, double radius, size_t n) const {
