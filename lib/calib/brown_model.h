@@ -25,41 +25,37 @@
 namespace rice {
 
 struct BrownFitParams {
-  double focal_px = 0.0; // fixed focal length; 0 = the larger image side
+  double focal_px = 0.0;  // fixed focal length; 0 = the larger image side
   bool fix_principal_point = false;
-  int inverse_iterations =
-      20; // eq. 2.10, 2.11 (the thesis: "four iterations are sufficient")
+  int inverse_iterations = 20;  // eq. 2.10, 2.11 (the thesis: "four iterations are sufficient")
 };
 
 class BrownModel final : public PlaneModel {
-public:
+ public:
   // camera: [fx 0 cx; 0 fy cy; 0 0 1]; distortion (k1, k2, p1, p2, k3),
   // OpenCV's order; plane_from_normalised: H^-1, undistorted normalised (x, y,
   // 1) to plane (X, Y, 1) up to scale. Throws std::invalid_argument on
   // non-finite values or fx, fy <= 0 or iterations < 1.
-  BrownModel(cv::Matx33d camera, std::array<double, 5> distortion,
-             cv::Matx33d plane_from_normalised, int inverse_iterations = 20);
+  BrownModel(cv::Matx33d camera, std::array<double, 5> distortion, cv::Matx33d plane_from_normalised,
+             int inverse_iterations = 20);
   // Throws std::invalid_argument with fewer than 20 control points or when
   // OpenCV fails.
-  static BrownModel fit(const TargetDetection &detection,
-                        const BrownFitParams &params = {},
-                        double *rms_reprojection_px = nullptr);
+  static BrownModel fit(const TargetDetection& detection, const BrownFitParams& params = {},
+                        double* rms_reprojection_px = nullptr);
 
   CalibrationMethod method() const override { return CalibrationMethod::bdm; }
   cv::Point2d to_mm(cv::Point2d px) const override;
 
-  const cv::Matx33d &camera() const { return camera_; }
-  const std::array<double, 5> &distortion() const { return distortion_; }
-  const cv::Matx33d &plane_from_normalised() const {
-    return plane_from_normalised_;
-  }
+  const cv::Matx33d& camera() const { return camera_; }
+  const std::array<double, 5>& distortion() const { return distortion_; }
+  const cv::Matx33d& plane_from_normalised() const { return plane_from_normalised_; }
   int inverse_iterations() const { return iterations_; }
 
-private:
+ private:
   cv::Matx33d camera_;
   std::array<double, 5> distortion_;
   cv::Matx33d plane_from_normalised_;
   int iterations_;
 };
 
-} // namespace rice
+}  // namespace rice

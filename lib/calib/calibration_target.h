@@ -12,22 +12,21 @@
 // World coordinates are the exact lattice: lattice * pitch_mm (§3.1.1).
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace rice {
 
 enum class DotPolarity { automatic, dark, bright };
 
 struct TargetParams {
-  double pitch_mm = 2.0;        // §3.1.1: 2 mm centre to centre (Edmund 58508)
-  double dot_diameter_mm = 1.0; // §3.1.1: 1 mm circles
-  int dust_area_px = 65;        // §3.1.1: objects below 65 px are dust
-  DotPolarity polarity = DotPolarity::automatic; // automatic: the background is
-                                                 // the majority of pixels
+  double pitch_mm = 2.0;                          // §3.1.1: 2 mm centre to centre (Edmund 58508)
+  double dot_diameter_mm = 1.0;                   // §3.1.1: 1 mm circles
+  int dust_area_px = 65;                          // §3.1.1: objects below 65 px are dust
+  DotPolarity polarity = DotPolarity::automatic;  // automatic: the background is
+                                                  // the majority of pixels
   // The measured dot diameter / pitch must be within this factor of
   // dot_diameter_mm / pitch_mm (otherwise: a target of another pitch). Not in
   // the thesis.
@@ -55,11 +54,11 @@ struct TargetParams {
 };
 
 struct ControlPoint {
-  cv::Point2d image_px; // centre of mass of the dot's pixels (pixel centres at
-                        // integers)
-  cv::Point2i lattice; // (column, row) on the target, the dot nearest the image
-                       // centre is (0, 0)
-  cv::Point2d world_mm; // lattice * pitch_mm: the exact lattice (§3.1.1)
+  cv::Point2d image_px;  // centre of mass of the dot's pixels (pixel centres at
+                         // integers)
+  cv::Point2i lattice;   // (column, row) on the target, the dot nearest the image
+                         // centre is (0, 0)
+  cv::Point2d world_mm;  // lattice * pitch_mm: the exact lattice (§3.1.1)
   double area_px = 0.0;
 };
 
@@ -67,38 +66,35 @@ struct TargetDetection {
   std::vector<ControlPoint> points;
   cv::Size image_size;
   double pitch_mm = 2.0;
-  bool dark_dots = true; // the polarity found (or configured)
-  int blobs = 0;         // connected components of the dot polarity
-  int dots_found =
-      0; // blobs kept as dots (after the dust, border and shape filters)
-  int dots_dropped_dust = 0;   // below dust_area_px
-  int dots_dropped_border = 0; // touching the image border
-  int dots_dropped_shape = 0;  // not round, far from the median dot size, or
-                               // unlike its lattice neighbours
-  int dots_off_lattice = 0;    // round dots the lattice did not reach
-  int columns = 0;             // extent of the lattice indices
+  bool dark_dots = true;        // the polarity found (or configured)
+  int blobs = 0;                // connected components of the dot polarity
+  int dots_found = 0;           // blobs kept as dots (after the dust, border and shape filters)
+  int dots_dropped_dust = 0;    // below dust_area_px
+  int dots_dropped_border = 0;  // touching the image border
+  int dots_dropped_shape = 0;   // not round, far from the median dot size, or
+                                // unlike its lattice neighbours
+  int dots_off_lattice = 0;     // round dots the lattice did not reach
+  int columns = 0;              // extent of the lattice indices
   int rows = 0;
-  double pitch_px_estimate = 0.0; // median neighbour distance
-  double dot_diameter_px_estimate =
-      0.0;                     // median equivalent diameter of the dots
-  double field_share = 0.0;    // convex hull of the control points / image area
-  std::string summary() const; // one line: what was found
+  double pitch_px_estimate = 0.0;         // median neighbour distance
+  double dot_diameter_px_estimate = 0.0;  // median equivalent diameter of the dots
+  double field_share = 0.0;               // convex hull of the control points / image area
+  std::string summary() const;            // one line: what was found
 };
 
 // The target was not found; what() says what was found instead (dots, lattice).
 class TargetNotFound : public std::runtime_error {
-public:
-  TargetNotFound(const std::string &what, TargetDetection partial)
+ public:
+  TargetNotFound(const std::string& what, TargetDetection partial)
       : std::runtime_error(what), partial_(std::move(partial)) {}
-  const TargetDetection &partial() const { return partial_; }
+  const TargetDetection& partial() const { return partial_; }
 
-private:
+ private:
   TargetDetection partial_;
 };
 
 // gray: CV_8UC1 or CV_16UC1. Throws std::invalid_argument on another type or
 // on invalid params, TargetNotFound when no complete target is in view.
-TargetDetection detect_target(const cv::Mat &gray,
-                              const TargetParams &params = {});
+TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params = {});
 
-} // namespace rice
+}  // namespace rice

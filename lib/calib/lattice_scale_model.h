@@ -37,46 +37,44 @@ namespace rice {
 
 struct LatticeNode {
   cv::Point2i lattice;
-  cv::Point2d image_px;    // u_c: the control point
-  cv::Point2d world_mm;    // W_c
-  cv::Point2d col_step_px; // image vector to the next column (+1, 0) (smoothed
-                           // for SLSE)
-  cv::Point2d row_step_px; // image vector to the next row (0, +1)
+  cv::Point2d image_px;     // u_c: the control point
+  cv::Point2d world_mm;     // W_c
+  cv::Point2d col_step_px;  // image vector to the next column (+1, 0) (smoothed
+                            // for SLSE)
+  cv::Point2d row_step_px;  // image vector to the next row (0, +1)
 };
 
 struct LatticeScaleParams {
-  bool smoothed = false;   // false: LSE (§3.1.2), true: SLSE (§3.1.3)
-  int kernel_size = 7;     // §3.1.3: "such as 7-by-7" (Figure 3.8 uses 5 x 5)
-  double sigma = 2.0;      // §3.1.3 / Figure 3.8: strength 2
-  bool interpolate = true; // blend the four cell corners (false: the nearest
-                           // control point only)
+  bool smoothed = false;    // false: LSE (§3.1.2), true: SLSE (§3.1.3)
+  int kernel_size = 7;      // §3.1.3: "such as 7-by-7" (Figure 3.8 uses 5 x 5)
+  double sigma = 2.0;       // §3.1.3 / Figure 3.8: strength 2
+  bool interpolate = true;  // blend the four cell corners (false: the nearest
+                            // control point only)
 };
 
 class LatticeScaleModel final : public PlaneModel {
-public:
+ public:
   // From the nodes (a calibration file): their steps are used as given (already
   // smoothed for SLSE). Throws std::invalid_argument on fewer than 4 nodes,
   // duplicate lattice indices, a non-positive pitch or a degenerate step.
-  LatticeScaleModel(std::vector<LatticeNode> nodes, double pitch_mm,
-                    const LatticeScaleParams &params);
+  LatticeScaleModel(std::vector<LatticeNode> nodes, double pitch_mm, const LatticeScaleParams& params);
   // Throws std::invalid_argument with fewer than 4 control points, an even or <
   // 3 kernel size or sigma <= 0.
-  static LatticeScaleModel fit(const TargetDetection &detection,
-                               const LatticeScaleParams &params);
+  static LatticeScaleModel fit(const TargetDetection& detection, const LatticeScaleParams& params);
 
   CalibrationMethod method() const override {
     return params_.smoothed ? CalibrationMethod::slse : CalibrationMethod::lse;
   }
   cv::Point2d to_mm(cv::Point2d px) const override;
 
-  const std::vector<LatticeNode> &nodes() const { return nodes_; }
+  const std::vector<LatticeNode>& nodes() const { return nodes_; }
   double pitch_mm() const { return pitch_mm_; }
-  const LatticeScaleParams &params() const { return params_; }
+  const LatticeScaleParams& params() const { return params_; }
 
-private:
-  cv::Point2d predict(size_t node, cv::Point2d px) const; // W_c + A_c (p - u_c)
+ private:
+  cv::Point2d predict(size_t node, cv::Point2d px) const;  // W_c + A_c (p - u_c)
   cv::Point2d lattice_offset(size_t node,
-                             cv::Point2d px) const; // A_c (p - u_c) / pitch
+                             cv::Point2d px) const;  // A_c (p - u_c) / pitch
   size_t nearest(cv::Point2d px) const;
 
   std::vector<LatticeNode> nodes_;
@@ -89,4 +87,4 @@ private:
   std::unordered_map<long long, std::vector<size_t>> cells_;
 };
 
-} // namespace rice
+}  // namespace rice

@@ -15,25 +15,23 @@
 //      (c_u, c_v) = image centre + principal_point_offset_px.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace rice::sim {
 
 // Flat so that an element can map it to properties one to one.
 struct LensParams {
-  std::string preset =
-      "none"; // the preset these values came from (informational)
-  double pixels_per_mm = 12.0; // scale at the principal point (§4.2: 12 px/mm)
-  double focal_px = 0.0;       // focal length in pixels; 0 = no perspective, no
-                               // distortion (identity lens)
-  cv::Point2d principal_point_offset_px{0.0, 0.0}; // from the image centre
-  double k1 = 0.0, k2 = 0.0, k3 = 0.0; // radial (eq. 2.8, 2.9: theta_1..3)
-  double p1 = 0.0, p2 = 0.0;           // tangential (phi_1, phi_2)
-  double tilt_x_deg = 0.0; // rotation of the chute plane about the image x axis
-  double tilt_y_deg = 0.0; // ... and about the y axis
+  std::string preset = "none";                      // the preset these values came from (informational)
+  double pixels_per_mm = 12.0;                      // scale at the principal point (§4.2: 12 px/mm)
+  double focal_px = 0.0;                            // focal length in pixels; 0 = no perspective, no
+                                                    // distortion (identity lens)
+  cv::Point2d principal_point_offset_px{0.0, 0.0};  // from the image centre
+  double k1 = 0.0, k2 = 0.0, k3 = 0.0;              // radial (eq. 2.8, 2.9: theta_1..3)
+  double p1 = 0.0, p2 = 0.0;                        // tangential (phi_1, phi_2)
+  double tilt_x_deg = 0.0;                          // rotation of the chute plane about the image x axis
+  double tilt_y_deg = 0.0;                          // ... and about the y axis
 };
 
 // "none", "8mm", "16mm" (the lenses of Table 3.2, at pixels_per_mm):
@@ -47,16 +45,16 @@ struct LensParams {
 //  units),
 //    0.2 deg tilt; about 80 um uncalibrated (Table 3.2: 80.8 um).
 // Throws std::invalid_argument listing the names.
-LensParams lens_preset(const std::string &name, double pixels_per_mm = 12.0);
+LensParams lens_preset(const std::string& name, double pixels_per_mm = 12.0);
 std::vector<std::string> lens_preset_names();
 
 class LensModel {
-public:
+ public:
   // Throws std::invalid_argument unless the parameters are finite,
   // pixels_per_mm > 0, focal_px >= 0, |tilt| < 30 deg and the image size is
   // positive.
-  LensModel(const LensParams &params, cv::Size image_size);
-  const LensParams &params() const { return params_; }
+  LensModel(const LensParams& params, cv::Size image_size);
+  const LensParams& params() const { return params_; }
   cv::Size image_size() const { return image_size_; }
   // No perspective and no distortion: to_px is the uniform scale about the
   // centre.
@@ -71,14 +69,14 @@ public:
   // Local scale at a plane point: px per mm along the direction (cos a, sin a).
   double pixels_per_mm_at(cv::Point2d plane_mm, double angle_rad) const;
 
-private:
+ private:
   cv::Point2d distort(cv::Point2d normalised) const;
   LensParams params_;
   cv::Size image_size_;
   bool identity_ = true;
   cv::Point2d principal_point_;
   double distance_mm_ = 0.0;
-  cv::Matx33d rotation_; // plane frame to camera frame
+  cv::Matx33d rotation_;  // plane frame to camera frame
 };
 
-} // namespace rice::sim
+}  // namespace rice::sim

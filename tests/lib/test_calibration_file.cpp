@@ -1,47 +1,40 @@
-#include "calib/calibration_file.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "calib/calibration_file.h"
 #include "calib/calibration_fit.h"
 #include "calib_test_targets.h"
 
 namespace {
 
-std::string temp_path(const std::string &name) {
-  return (std::filesystem::temp_directory_path() /
-          ("rice_test_calibration_file_" + name))
-      .string();
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("rice_test_calibration_file_" + name)).string();
 }
 
-std::string error_of(const std::string &path) {
+std::string error_of(const std::string& path) {
   try {
     rice::read_calibration_file(path);
-  } catch (const rice::CalibrationFileError &e) {
+  } catch (const rice::CalibrationFileError& e) {
     return e.what();
   }
   return "(no error)";
 }
 
-void write_text(const std::string &path, const std::string &text) {
-  std::ofstream(path) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 class RoundTrip : public ::testing::TestWithParam<rice::CalibrationMethod> {};
 
 TEST_P(RoundTrip, ReadBackMapsEveryPointIdentically) {
-  const auto t =
-      calib_test::render(480, 360, calib_test::lens_8mm_for(480), 12.0);
+  const auto t = calib_test::render(480, 360, calib_test::lens_8mm_for(480), 12.0);
   const rice::TargetDetection d = rice::detect_target(t.image, {});
   rice::CalibrationFitParams p;
   p.method = GetParam();
   const rice::Calibration written = rice::fit_calibration(d, t.image.size(), p);
   const rice::FiguresOfMerit f = rice::evaluate_calibration(d, written);
-  const std::string path =
-      temp_path(std::string(rice::to_string(GetParam())) + ".yaml");
+  const std::string path = temp_path(std::string(rice::to_string(GetParam())) + ".yaml");
   rice::write_calibration_file(path, written, &f);
   const rice::Calibration read = rice::read_calibration_file(path);
   EXPECT_EQ(read.method(), GetParam());
@@ -60,10 +53,8 @@ TEST_P(RoundTrip, ReadBackMapsEveryPointIdentically) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, RoundTrip,
-                         ::testing::Values(rice::CalibrationMethod::uniform,
-                                           rice::CalibrationMethod::prm,
-                                           rice::CalibrationMethod::lse,
-                                           rice::CalibrationMethod::slse,
+                         ::testing::Values(rice::CalibrationMethod::uniform, rice::CalibrationMethod::prm,
+                                           rice::CalibrationMethod::lse, rice::CalibrationMethod::slse,
                                            rice::CalibrationMethod::bdm));
 
 TEST(CalibrationFile, MissingFileIsNamed) {
@@ -84,31 +75,28 @@ TEST(CalibrationFile, CorruptFileIsRefused) {
 
 TEST(CalibrationFile, OtherVersionAndOtherFormatAreRefused) {
   const std::string path = temp_path("version.yaml");
-  write_text(path, "%YAML:1.0\n---\nformat: rice-calibration\nversion: "
-                   "2\nmethod: uniform\n");
-  EXPECT_NE(error_of(path).find("version 2"), std::string::npos)
-      << error_of(path);
+  write_text(path,
+             "%YAML:1.0\n---\nformat: rice-calibration\nversion: "
+             "2\nmethod: uniform\n");
+  EXPECT_NE(error_of(path).find("version 2"), std::string::npos) << error_of(path);
   write_text(path, "%YAML:1.0\n---\nformat: something-else\nversion: 1\n");
-  EXPECT_NE(error_of(path).find("not a calibration file"), std::string::npos)
-      << error_of(path);
-  write_text(path, "%YAML:1.0\n---\nformat: rice-calibration\nversion: "
-                   "1\nmethod: prm\nimage_width: 10\n"
-                   "image_height: 10\nprm: { degree: 3, centre_px: [ 0, 0 ], "
-                   "scale_px: 1, x: [ 1, 2 ], y: [ 1, 2 ] }\n");
-  EXPECT_NE(error_of(path).find("invalid prm model"), std::string::npos)
-      << error_of(path);
+  EXPECT_NE(error_of(path).find("not a calibration file"), std::string::npos) << error_of(path);
+  write_text(path,
+             "%YAML:1.0\n---\nformat: rice-calibration\nversion: "
+             "1\nmethod: prm\nimage_width: 10\n"
+             "image_height: 10\nprm: { degree: 3, centre_px: [ 0, 0 ], "
+             "scale_px: 1, x: [ 1, 2 ], y: [ 1, 2 ] }\n");
+  EXPECT_NE(error_of(path).find("invalid prm model"), std::string::npos) << error_of(path);
   std::remove(path.c_str());
 }
 
 TEST(CalibrationFile, UnwritablePathIsNamed) {
   try {
-    rice::write_calibration_file("/nonexistent-folder/x.yaml",
-                                 rice::Calibration::uniform(12));
+    rice::write_calibration_file("/nonexistent-folder/x.yaml", rice::Calibration::uniform(12));
     FAIL() << "no exception";
-  } catch (const rice::CalibrationFileError &e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/x.yaml"),
-              std::string::npos);
+  } catch (const rice::CalibrationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/x.yaml"), std::string::npos);
   }
 }
 
-} // namespace
+}  // namespace

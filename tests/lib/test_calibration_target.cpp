@@ -1,9 +1,8 @@
-#include "calib/calibration_target.h"
-
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "calib/calibration_target.h"
 #include "calib_test_targets.h"
 #include "sim/chute_sim.h"
 
@@ -12,19 +11,15 @@ namespace {
 // Each detected control point matched to the rendered dot nearest to it; checks
 // the centroid error and that the lattice indices are the truth's up to one
 // rotation / reflection and offset of the lattice.
-void expect_matches_truth(const rice::TargetDetection &d,
-                          const rice::sim::RenderedTarget &t,
-                          double max_error_px) {
+void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::RenderedTarget& t, double max_error_px) {
   ASSERT_GT(d.points.size(), 20u);
   std::vector<cv::Point2i> truth_lattice;
-  for (const auto &c : d.points) {
+  for (const auto& c : d.points) {
     double best = 1e9;
     cv::Point2i l;
-    for (const auto &dot : t.dots) {
-      const double e = std::hypot(dot.image_px.x - c.image_px.x,
-                                  dot.image_px.y - c.image_px.y);
-      if (e < best)
-        best = e, l = dot.lattice;
+    for (const auto& dot : t.dots) {
+      const double e = std::hypot(dot.image_px.x - c.image_px.x, dot.image_px.y - c.image_px.y);
+      if (e < best) best = e, l = dot.lattice;
     }
     EXPECT_LT(best, max_error_px) << "control point " << c.lattice;
     truth_lattice.push_back(l);
@@ -32,13 +27,12 @@ void expect_matches_truth(const rice::TargetDetection &d,
   // The map detected -> truth lattice is t = M l + o with M integer, |det M| =
   // 1: found from the points (0,0), (1,0), (0,1), then checked on all.
   std::map<std::pair<int, int>, cv::Point2i> by;
-  for (size_t k = 0; k < d.points.size(); ++k)
-    by[{d.points[k].lattice.x, d.points[k].lattice.y}] = truth_lattice[k];
+  for (size_t k = 0; k < d.points.size(); ++k) by[{d.points[k].lattice.x, d.points[k].lattice.y}] = truth_lattice[k];
   // A node with its right and lower neighbours (the dot (0, 0) itself may have
   // been dropped).
   cv::Point2i l0(0, 0);
   bool found = false;
-  for (const auto &c : d.points) {
+  for (const auto& c : d.points) {
     const cv::Point2i l = c.lattice;
     if (by.count({l.x + 1, l.y}) && by.count({l.x, l.y + 1})) {
       l0 = l;
@@ -47,13 +41,11 @@ void expect_matches_truth(const rice::TargetDetection &d,
     }
   }
   ASSERT_TRUE(found);
-  const cv::Point2i o = by[{l0.x, l0.y}], a = by[{l0.x + 1, l0.y}] - o,
-                    b = by[{l0.x, l0.y + 1}] - o;
+  const cv::Point2i o = by[{l0.x, l0.y}], a = by[{l0.x + 1, l0.y}] - o, b = by[{l0.x, l0.y + 1}] - o;
   EXPECT_EQ(std::abs(a.x * b.y - a.y * b.x), 1);
   for (size_t k = 0; k < d.points.size(); ++k) {
     const cv::Point2i l = d.points[k].lattice;
-    EXPECT_EQ(truth_lattice[k], o + a * (l.x - l0.x) + b * (l.y - l0.y))
-        << "lattice " << l;
+    EXPECT_EQ(truth_lattice[k], o + a * (l.x - l0.x) + b * (l.y - l0.y)) << "lattice " << l;
     EXPECT_DOUBLE_EQ(d.points[k].world_mm.x, 2.0 * l.x);
     EXPECT_DOUBLE_EQ(d.points[k].world_mm.y, 2.0 * l.y);
   }
@@ -63,12 +55,10 @@ TEST(CalibrationTarget, CentroidsAndLatticeWithoutDistortion) {
   const auto t = calib_test::render(400, 300, rice::sim::lens_preset("none"));
   const rice::TargetDetection d = rice::detect_target(t.image, {});
   EXPECT_TRUE(d.dark_dots);
-  expect_matches_truth(
-      d, t, 0.2); // binary centre of mass (§3.1.1): quantised by the threshold
+  expect_matches_truth(d, t, 0.2);  // binary centre of mass (§3.1.1): quantised by the threshold
   // Every complete dot in view is a control point.
   int complete = 0;
-  for (const auto &dot : t.dots)
-    complete += dot.complete;
+  for (const auto& dot : t.dots) complete += dot.complete;
   EXPECT_EQ(static_cast<int>(d.points.size()), complete);
   EXPECT_NEAR(d.pitch_px_estimate, 24.0, 0.1);
   EXPECT_NEAR(d.dot_diameter_px_estimate, 12.0, 0.3);
@@ -78,15 +68,13 @@ class RotatedUnderLens : public ::testing::TestWithParam<double> {};
 
 TEST_P(RotatedUnderLens, LatticeFollowsRotationAndEightMmDistortion) {
   const int w = 680, h = 512;
-  const auto t = calib_test::render(w, h, calib_test::lens_8mm_for(w),
-                                    GetParam(), {0.6, -0.9}, 3);
+  const auto t = calib_test::render(w, h, calib_test::lens_8mm_for(w), GetParam(), {0.6, -0.9}, 3);
   const rice::TargetDetection d = rice::detect_target(t.image, {});
   expect_matches_truth(d, t, 0.25);
   EXPECT_EQ(d.dots_off_lattice, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, RotatedUnderLens,
-                         ::testing::Values(0.0, 45.0, 90.0, 17.0, -30.0));
+INSTANTIATE_TEST_SUITE_P(Angles, RotatedUnderLens, ::testing::Values(0.0, 45.0, 90.0, 17.0, -30.0));
 
 TEST(CalibrationTarget, MissingDotsDustSixteenBitsAndBrightDots) {
   rice::sim::TargetRenderParams p;
@@ -103,7 +91,7 @@ TEST(CalibrationTarget, MissingDotsDustSixteenBitsAndBrightDots) {
   // the neighbours'), those with a speck too small to tell stay within 0.4 px.
   expect_matches_truth(d, t, 0.4);
   EXPECT_GT(d.dots_dropped_dust,
-            20); // 3 per 10,000 px: 52 specks, and dots cut small by the border
+            20);  // 3 per 10,000 px: 52 specks, and dots cut small by the border
   // Bright dots on a dark field: the same image inverted gives the same control
   // points.
   cv::Mat inverted = 65535 - t.image;
@@ -116,11 +104,10 @@ TEST(CalibrationTarget, MissingDotsDustSixteenBitsAndBrightDots) {
   }
 }
 
-std::string not_found_message(const cv::Mat &image,
-                              const rice::TargetParams &params = {}) {
+std::string not_found_message(const cv::Mat& image, const rice::TargetParams& params = {}) {
   try {
     rice::detect_target(image, params);
-  } catch (const rice::TargetNotFound &e) {
+  } catch (const rice::TargetNotFound& e) {
     return e.what();
   }
   return "(found a target)";
@@ -138,8 +125,8 @@ TEST(CalibrationTarget, HalfATarget) {
   p.width = 480;
   p.height = 360;
   p.offset_mm = {9.0, 0.0};
-  p.target_size_mm = {20.0, 100.0}; // 11 columns from x = -1 to 19 mm: the
-                                    // right half of the 40 mm view
+  p.target_size_mm = {20.0, 100.0};  // 11 columns from x = -1 to 19 mm: the
+                                     // right half of the 40 mm view
   const auto t = rice::sim::render_target(p, 1);
   const std::string m = not_found_message(t.image);
   EXPECT_NE(m.find("covers only"), std::string::npos) << m;
@@ -150,14 +137,14 @@ TEST(CalibrationTarget, TargetOfAnotherPitch) {
   rice::sim::TargetRenderParams p;
   p.width = 480;
   p.height = 360;
-  p.pitch_mm = 3.0; // 1 mm dots at 3 mm: ratio 1/3, not 1/2
+  p.pitch_mm = 3.0;  // 1 mm dots at 3 mm: ratio 1/3, not 1/2
   const auto t = rice::sim::render_target(p, 1);
   const std::string m = not_found_message(t.image);
   EXPECT_NE(m.find("another pitch"), std::string::npos) << m;
   try {
     rice::detect_target(t.image, {});
-  } catch (const rice::TargetNotFound &e) {
-    EXPECT_NEAR(e.partial().pitch_px_estimate, 36.0, 0.1); // 3 mm at 12 px/mm
+  } catch (const rice::TargetNotFound& e) {
+    EXPECT_NEAR(e.partial().pitch_px_estimate, 36.0, 0.1);  // 3 mm at 12 px/mm
   }
   rice::TargetParams right;
   right.pitch_mm = 3.0;
@@ -176,9 +163,8 @@ TEST(CalibrationTarget, PhotoOfRice) {
 }
 
 TEST(CalibrationTarget, RejectsOtherImageTypes) {
-  EXPECT_THROW(rice::detect_target(cv::Mat(10, 10, CV_32F, cv::Scalar(0)), {}),
-               std::invalid_argument);
+  EXPECT_THROW(rice::detect_target(cv::Mat(10, 10, CV_32F, cv::Scalar(0)), {}), std::invalid_argument);
   EXPECT_THROW(rice::detect_target(cv::Mat(), {}), std::invalid_argument);
 }
 
-} // namespace
+}  // namespace

@@ -1,21 +1,18 @@
-#include "calib/figures_of_merit.h"
-
 #include <gtest/gtest.h>
 
+#include "calib/figures_of_merit.h"
 #include "calib_test_targets.h"
 
 namespace {
 
 // A perfect 20 x 15 lattice at 10 px/mm.
 rice::TargetDetection perfect() {
-  return calib_test::synthetic_detection(
-      [](cv::Point2d w) { return w * 10.0 + cv::Point2d(300, 200); }, 20, 15,
-      2.0, cv::Size(640, 480));
+  return calib_test::synthetic_detection([](cv::Point2d w) { return w * 10.0 + cv::Point2d(300, 200); }, 20, 15, 2.0,
+                                         cv::Size(640, 480));
 }
 
 TEST(FiguresOfMerit, PerfectLatticeHasNoError) {
-  const rice::FiguresOfMerit f =
-      rice::evaluate_calibration(perfect(), rice::Calibration::uniform(10.0));
+  const rice::FiguresOfMerit f = rice::evaluate_calibration(perfect(), rice::Calibration::uniform(10.0));
   // 12 mm = 6 steps: (20 - 6) * 15 horizontal, 20 * (15 - 6) vertical, 2 (20 -
   // 6)(15 - 6) diagonal pairs.
   EXPECT_EQ(f.horizontal.pairs, 14 * 15);
@@ -26,15 +23,14 @@ TEST(FiguresOfMerit, PerfectLatticeHasNoError) {
   EXPECT_NEAR(f.orthogonal.mean_mm, 12.0, 1e-9);
   EXPECT_NEAR(f.diagonal.mean_mm, 12.0 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(f.diagonal.true_mm, 12.0 * std::sqrt(2.0), 1e-9);
-  EXPECT_EQ(f.all.true_mm, 0.0); // mixed distances
+  EXPECT_EQ(f.all.true_mm, 0.0);  // mixed distances
   EXPECT_NEAR(f.orthogonal.eps_sigma_um, 0.0, 1e-6);
   EXPECT_NEAR(f.all.eps_mu_um, 0.0, 1e-6);
 }
 
 TEST(FiguresOfMerit, WrongScaleGivesTheMeanErrorOnly) {
   // 12 px/mm on a 10 px/mm image: 12 mm reads 10 mm.
-  const rice::FiguresOfMerit f =
-      rice::evaluate_calibration(perfect(), rice::Calibration::uniform(12.0));
+  const rice::FiguresOfMerit f = rice::evaluate_calibration(perfect(), rice::Calibration::uniform(12.0));
   EXPECT_NEAR(f.orthogonal.mean_mm, 10.0, 1e-9);
   EXPECT_NEAR(f.orthogonal.eps_mu_um, 2000.0, 1e-6);
   EXPECT_NEAR(f.orthogonal.eps_sigma_um, 0.0, 1e-6);
@@ -46,20 +42,16 @@ TEST(FiguresOfMerit, SpreadIsTheStandardDeviationOfTheDistances) {
   // to 13.2 mm depending on where they straddle 0; the figures are the sample
   // mean and standard deviation of measured - 12.
   rice::TargetDetection d = perfect();
-  for (auto &c : d.points)
-    c.image_px.x = 300 + (c.world_mm.x < 0 ? 10.0 : 11.0) * c.world_mm.x;
-  const std::vector<rice::PairMeasure> pairs =
-      rice::measure_pairs(d, rice::Calibration::uniform(10.0));
+  for (auto& c : d.points) c.image_px.x = 300 + (c.world_mm.x < 0 ? 10.0 : 11.0) * c.world_mm.x;
+  const std::vector<rice::PairMeasure> pairs = rice::measure_pairs(d, rice::Calibration::uniform(10.0));
   double sum = 0, sum2 = 0;
   int n = 0;
-  for (const auto &p : pairs)
+  for (const auto& p : pairs)
     if (p.direction == rice::PairDirection::horizontal)
-      sum += p.measured_mm - 12,
-          sum2 += (p.measured_mm - 12) * (p.measured_mm - 12), ++n;
+      sum += p.measured_mm - 12, sum2 += (p.measured_mm - 12) * (p.measured_mm - 12), ++n;
   const double mean = sum / n;
   const double sd = std::sqrt((sum2 - n * mean * mean) / (n - 1));
-  const rice::FiguresOfMerit f =
-      rice::evaluate_calibration(d, rice::Calibration::uniform(10.0));
+  const rice::FiguresOfMerit f = rice::evaluate_calibration(d, rice::Calibration::uniform(10.0));
   EXPECT_NEAR(f.horizontal.eps_sigma_um, 1000 * sd, 1e-6);
   EXPECT_NEAR(f.horizontal.eps_mu_um, 1000 * std::abs(mean), 1e-6);
   EXPECT_GT(f.horizontal.eps_sigma_um, 100.0);
@@ -67,13 +59,8 @@ TEST(FiguresOfMerit, SpreadIsTheStandardDeviationOfTheDistances) {
 }
 
 TEST(FiguresOfMerit, PairDistanceMustBeAMultipleOfThePitch) {
-  EXPECT_THROW(rice::evaluate_calibration(
-                   perfect(), rice::Calibration::uniform(10.0), 5.0),
-               std::invalid_argument);
-  EXPECT_EQ(rice::evaluate_calibration(perfect(),
-                                       rice::Calibration::uniform(10.0), 2.0)
-                .horizontal.pairs,
-            19 * 15);
+  EXPECT_THROW(rice::evaluate_calibration(perfect(), rice::Calibration::uniform(10.0), 5.0), std::invalid_argument);
+  EXPECT_EQ(rice::evaluate_calibration(perfect(), rice::Calibration::uniform(10.0), 2.0).horizontal.pairs, 19 * 15);
 }
 
-} // namespace
+}  // namespace
