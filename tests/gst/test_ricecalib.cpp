@@ -225,3 +225,25 @@ TEST(RiceCalib, RicelengthMeasuresTheContourThroughTheCalibration) {
   gst_buffer_unref(b);
   g_remove(file.c_str());
 }
+
+TEST(RiceCalib, AVideoscaleAfterRicecalibKeepsTheLengthsInCalibratedMillimetres) {
+  // The anisotropic calibration above, and the frame halved by videoscale
+  // before measuring: the bar is 36 x 12 pixels now, still 6 mm long.
+  const std::string file = temp_path("scaled.yaml");
+  auto model = std::make_shared<rice::PrmModel>(1, cv::Point2d(0, 0), 1.0, std::vector<double>{0, 1.0 / 12, 0},
+                                                std::vector<double>{0, 0, 1.0 / 6});
+  rice::write_calibration_file(file, rice::Calibration(model, cv::Size(300, 300)));
+  cv::Mat lying(300, 300, CV_8UC1, cv::Scalar(15));
+  cv::rectangle(lying, cv::Rect(100, 140, 72, 24), cv::Scalar(200), cv::FILLED);
+  GstBuffer* out = run_chain("ricecalib calibration-file=" + file +
+                                 " ! videoscale ! video/x-raw,width=150,height=150 ! ricesegment ! ricesingles "
+                                 "max-length-mm=20 max-width-mm=10 ! ricelength boundary=pixel-squares "
+                                 "definition=bounding-box",
+                             lying);
+  ASSERT_EQ(frame_of(out)->n_objects, 1u);
+  EXPECT_EQ(frame_of(out)->calibration_method, (guint32)RICE_CALIBRATION_PRM);
+  // Resampling blurs the ends by up to a pixel of the new frame (1/6 mm along x).
+  EXPECT_NEAR(frame_of(out)->objects[0].length_mm, 6.0, 0.17);
+  gst_buffer_unref(out);
+  g_remove(file.c_str());
+}

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 namespace {
@@ -89,3 +90,24 @@ TEST(Calibration, MethodNamesParseBothWays) {
 }
 
 } // namespace
+
+TEST(Calibration, ScaledSeesTheSameViewInAResampledFrame) {
+  // A frame downscaled by (0.5, 0.25): its pixel (x, y) is the calibrated
+  // frame's (2x, 4y), so it maps to the same mm, and a pixel covers 8 of the old.
+  const rice::Calibration c(std::make_shared<AffineModel>(), cv::Size(400, 200));
+  const rice::Calibration half = c.scaled(0.5, 0.25);
+  EXPECT_EQ(half.image_size(), cv::Size(200, 50));
+  EXPECT_EQ(half.method(), rice::CalibrationMethod::prm);
+  for (const cv::Point2d p : {cv::Point2d(0, 0), cv::Point2d(10, 7), cv::Point2d(199, 49)}) {
+    const cv::Point2d a = half.to_mm(p), b = c.to_mm(cv::Point2d(2 * p.x, 4 * p.y));
+    EXPECT_NEAR(a.x, b.x, 1e-12);
+    EXPECT_NEAR(a.y, b.y, 1e-12);
+  }
+  EXPECT_NEAR(half.pixel_area_mm2({20, 10}), 8 * c.pixel_area_mm2({40, 40}), 1e-12);
+  // Scale 1 is the calibration itself; a uniform calibration stays size-free.
+  EXPECT_EQ(c.scaled(1.0, 1.0).image_size(), c.image_size());
+  EXPECT_TRUE(rice::Calibration::uniform(12.0).scaled(2.0, 2.0).image_size().empty());
+  EXPECT_NEAR(rice::Calibration::uniform(12.0).scaled(2.0, 2.0).pixels_per_mm_at({5, 5}), 24.0, 1e-9);
+  EXPECT_THROW(c.scaled(0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(c.scaled(1.0, std::nan("")), std::invalid_argument);
+}
