@@ -25,6 +25,19 @@ double sample(const cv::Mat& gray, double x, double y) {
   return top + fy * (bottom - top);
 }
 
+// The same sample where (x, y) is known to lie in [0, cols - 1) x [0, rows - 1):
+// the clamps above change nothing there, so the value is identical.
+template <typename T>
+double sample_inside(const cv::Mat& gray, double x, double y) {
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const double fx = x - x0, fy = y - y0;
+  const T* r0 = gray.ptr<T>(y0);
+  const T* r1 = gray.ptr<T>(y0 + 1);
+  const double top = r0[x0] + fx * (static_cast<double>(r0[x0 + 1]) - r0[x0]);
+  const double bottom = r1[x0] + fx * (static_cast<double>(r1[x0 + 1]) - r1[x0]);
+  return top + fy * (bottom - top);
+}
+
 template <typename T>
 std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
   const size_t n = contour.size;
@@ -49,9 +62,17 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
     const cv::Point2d normal = side * cv::Point2d(tangent.y, -tangent.x) / norm;
     const cv::Point2d p = contour[i];
     int inner = 0;  // index of the profile's maximum up to the pixel centre (+ one step)
+    // Both ends of the profile strictly inside the frame: so is every sample (a segment).
+    const double t_first = -params.inside_px, t_last = -params.inside_px + (samples - 1) * params.sample_step_px;
+    const auto inside = [&](double t) {
+      const double x = p.x + t * normal.x, y = p.y + t * normal.y;
+      return x >= 0.0 && y >= 0.0 && x < gray.cols - 1 && y < gray.rows - 1;
+    };
+    const bool all_inside = inside(t_first) && inside(t_last);
     for (int j = 0; j < samples; ++j) {
       const double t = -params.inside_px + j * params.sample_step_px;
-      profile[static_cast<size_t>(j)] = sample<T>(gray, p.x + t * normal.x, p.y + t * normal.y);
+      const double x = p.x + t * normal.x, y = p.y + t * normal.y;
+      profile[static_cast<size_t>(j)] = all_inside ? sample_inside<T>(gray, x, y) : sample<T>(gray, x, y);
       if (t <= params.sample_step_px + 1e-9 && profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)])
         inner = j;
     }
