@@ -4,8 +4,9 @@
  * The measuring chain takes GRAY8 (Mono8 cameras) and GRAY16_LE (Mono10/12/16
  * cameras: aravissrc maps all three to GRAY16_LE, Mono12 data occupying
  * 0..4095). ricesegment bins a 16-bit frame over its occupied range
- * (lib/segment/grey_binning.h); the stages after it read contours from the
- * meta, not pixels, so the format changes nothing for them. */
+ * (lib/segment/grey_binning.h); ricecalib (target dots) and ricelength (the
+ * sub-pixel edge) read either depth as it is; the other stages read only the
+ * meta. */
 #pragma once
 
 #include <gst/gst.h>

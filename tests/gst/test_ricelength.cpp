@@ -147,3 +147,19 @@ TEST(RiceLength, UnknownDefinitionIsRefused) {
       "ricelength definition=feret ! fakesink");
   EXPECT_NE(r.error, "");
 }
+
+TEST(RiceLength, SixteenBitFramesMeasureAsTheirEightBitOriginals) {
+  // The same kernel as GRAY16_LE (each level times 257, the full 16-bit range):
+  // the sub-pixel edge is found in the 16-bit levels, at the same place.
+  const cv::Mat img8 = draw_ellipses(400, 300, {{{200, 150}, {6.6 * 12, 2.0 * 12}, 30}});
+  cv::Mat img16;
+  img8.convertTo(img16, CV_16U, 257.0);
+  GstBuffer* a = run_chain("ricesegment ! ricesingles ! ricelength", img8);
+  GstBuffer* b = run_chain("ricesegment ! ricesingles ! ricelength", img16);
+  ASSERT_EQ(frame_of(a)->n_objects, 1u);
+  ASSERT_EQ(frame_of(b)->n_objects, 1u);
+  EXPECT_NEAR(frame_of(b)->objects[0].length_mm, frame_of(a)->objects[0].length_mm, 1e-6);
+  EXPECT_NEAR(frame_of(b)->objects[0].width_mm, frame_of(a)->objects[0].width_mm, 1e-6);
+  gst_buffer_unref(a);
+  gst_buffer_unref(b);
+}
