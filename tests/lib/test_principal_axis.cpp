@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "analytic_shapes.h"
 #include "length/principal_axis.h"
 
 namespace {
@@ -17,32 +18,13 @@ using rice::parallel_principal_axis;
 constexpr double kPi = 3.14159265358979323846;
 const double kSqrt2 = std::sqrt(2.0);
 
+using rice_test_shapes::ellipse_mask;
+
 // The outer contour of the largest object of a binary image.
 Contour outer_contour(const cv::Mat& binary) {
-  std::vector<Contour> contours;
-  cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  EXPECT_FALSE(contours.empty());
-  size_t best = 0;
-  for (size_t i = 1; i < contours.size(); ++i) {
-    if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
-  }
-  return contours.empty() ? Contour{} : contours[best];
-}
-
-// Pixels whose centres lie inside the ellipse of semi-axes a, b centred at
-// (cx, cy), its a axis at angle_deg from +x towards +y.
-cv::Mat ellipse_mask(cv::Size size, double cx, double cy, double a, double b, double angle_deg) {
-  cv::Mat mask = cv::Mat::zeros(size, CV_8UC1);
-  const double c = std::cos(angle_deg * kPi / 180.0);
-  const double s = std::sin(angle_deg * kPi / 180.0);
-  for (int y = 0; y < size.height; ++y) {
-    for (int x = 0; x < size.width; ++x) {
-      const double u = ((x - cx) * c + (y - cy) * s) / a;
-      const double v = (-(x - cx) * s + (y - cy) * c) / b;
-      if (u * u + v * v <= 1.0) mask.at<uint8_t>(y, x) = 255;
-    }
-  }
-  return mask;
+  const Contour c = rice_test_shapes::outer_contour(binary);
+  EXPECT_FALSE(c.empty());
+  return c;
 }
 
 // Difference of two axis angles, modulo pi, in [0, pi/2].
