@@ -44,6 +44,7 @@ struct Summary {
   double singles = 0, half_width = 0;
   double bayes_half_width = 0, bayes_model_half_width = 0, bayes_sampling_half_width = 0;
   int covers_bayes_sampling = 0;  // the corrected figure's sampling-only interval covers the flow
+  double bayes_sum2 = 0, bayes_var_stated = 0;  // spread of the corrected figure against its stated variance
 };
 
 void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bayes, const rice::BatchReport& ml,
@@ -70,6 +71,8 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
   s.covers_bayes_sampling +=
       std::abs(bayes.by_count_corrected.pct - flow_pct) <= bayes.by_count_corrected.sampling_half_width;
   s.bayes_half_width += bayes.by_count_corrected.half_width;
+  s.bayes_sum2 += bayes.by_count_corrected.pct * bayes.by_count_corrected.pct;
+  s.bayes_var_stated += std::pow(bayes.by_count_corrected.half_width / 2, 2);
   s.bayes_model_half_width += bayes.by_count_corrected.model_half_width;
   s.bayes_sampling_half_width += bayes.by_count_corrected.sampling_half_width;
   s.singles += static_cast<double>(none.measured);
@@ -166,13 +169,64 @@ void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, st
   std::fflush(stdout);
 }
 
+// How far apart p(v|l) fits from independent training runs put the corrected
+// figure of the same kernels, against the model half-width each fit reports:
+// whether the interval's model term is the fit's real error. One pooled test
+// run (its sampling error is common to every fit), n_fits training runs.
+void model_spread(const rice::sim::SimParams& p, uint64_t seed, long long frames, uint64_t train_seed,
+                  long long train_frames, int n_fits, rice_cli::VisibilityLabels labels, rice::VisibilityShape shape) {
+  rice::sim::ChuteSimulator sim(p, seed);
+  cv::Mat binary;
+  std::vector<rice::GrainSample> grains;
+  uint64_t population = 0, population_broken = 0;
+  for (long long f = 0; f < frames; ++f) {
+    const rice::sim::SimFrame frame = sim.next_frame();
+    for (const auto& k : frame.kernels)
+      if (rice_cli::centroid_in_frame(k, p)) population++, population_broken += k.broken;
+    for (const rice_cli::ChainSingle& c : rice_cli::measure_chain_singles(frame.image, binary)) {
+      rice::GrainSample g;
+      g.length_mm = c.length_mm;
+      g.grain_class = c.grain_class;
+      grains.push_back(g);
+    }
+  }
+  const double truth = 100.0 * static_cast<double>(population_broken) / static_cast<double>(population);
+  std::printf("\nmodel spread: test seed %llu, %lld frames, %zu chain singles, flow %llu kernels %.3f %% broken "
+              "(asked %.1f %%); %d fits of %lld frames from seed %llu\n",
+              static_cast<unsigned long long>(seed), frames, grains.size(), static_cast<unsigned long long>(population),
+              truth, 100 * p.broken_fraction, n_fits, train_frames, static_cast<unsigned long long>(train_seed));
+  std::printf("  %6s %10s %10s %14s %14s\n", "fit", "bayes %", "- flow", "model 2 se", "sampling 2 se");
+  double sum = 0, sum2 = 0, sum_model_var = 0, sampling_hw = 0;
+  for (int i = 0; i < n_fits; ++i) {
+    const uint64_t ts = train_seed + static_cast<uint64_t>(i);
+    const rice::VisibilityModel m = rice::fit_visibility_model(
+        rice_cli::visibility_samples_from_simulator(p, ts, train_frames, labels), 0.25, 20, shape);
+    for (rice::GrainSample& g : grains) g.weight = 1.0 / m.p_visible(g.length_mm);
+    const rice::RatioEstimate r = rice::broken_share_by_count(grains, true, &m);
+    std::printf("  %6llu %10.3f %+10.3f %14.3f %14.3f\n", static_cast<unsigned long long>(ts), r.pct, r.pct - truth,
+                r.model_half_width, r.sampling_half_width);
+    std::fflush(stdout);
+    sum += r.pct, sum2 += r.pct * r.pct;
+    sum_model_var += (r.model_half_width / 2) * (r.model_half_width / 2);
+    sampling_hw += r.sampling_half_width;
+  }
+  const double n = n_fits;
+  const double mean = sum / n;
+  const double sd = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : NAN;
+  const double stated = std::sqrt(sum_model_var / n);
+  std::printf("  mean over fits %.3f (%+.3f vs the flow; the test run's own sampling 2 se %.3f)\n"
+              "  sd over fits %.3f points; stated model se (rms) %.3f; ratio observed / stated %.2f\n",
+              mean, mean - truth, sampling_hw / n, sd, stated, sd / stated);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int run_batches(int argc, char** argv) {
   std::string broken_list = "0.10,0.20", seed_list = "1,2", mass_model = "by-class", shape = "binned";
   std::string train_labels = "chain";
-  long long diagnose_frames = 0;
-  bool train_per_seed = false;
+  long long diagnose_frames = 0, spread_fits = 0;
+  bool train_per_seed = false, per_batch = false;
   double coverage = 0.10, train_seed = 1000, mass_scatter = 0.08;
   long long batch_grains = 25000, batches = 2, train_frames = 600;
   rice_cli::Options cli("rice-eval batches [OPTION...]",
@@ -195,8 +249,12 @@ int run_batches(int argc, char** argv) {
             "visible in the training run: drawn single by the simulator, or measured single by the chain")
       .flag("train-per-seed", &train_per_seed,
             "a training run per simulator seed (seeds train-seed, train-seed + 1, ...), not one for all")
+      .flag("per-batch", &per_batch, "also print each batch: truth, corrected figure and its half-widths")
       .integer("diagnose", "FRAMES", &diagnose_frames,
                "instead of batches, pool FRAMES frames of the first seed and compare p(v|l) fits on them")
+      .integer("model-spread", "FITS", &spread_fits,
+               "instead of batches, fit p(v|l) FITS times (seeds train-seed, +1, ...), apply each to one "
+               "pooled run of --diagnose FRAMES (1500) frames: spread against stated model half-width")
       .text("visibility-shape", "linear|binned", &shape, "shape of the fitted p(v|l) (see rice-visibility --shape)")
       .text("mass-model", "both|by-class", &mass_model,
             "lines the measurement uses (true masses follow the by-class lines of Table 4.10)");
@@ -225,6 +283,11 @@ int run_batches(int argc, char** argv) {
       const rice::VisibilityShape vshape =
           shape == "binned" ? rice::VisibilityShape::binned : rice::VisibilityShape::linear;
       const rice_cli::VisibilityLabels labels = rice_cli::parse_visibility_labels(train_labels);
+      if (spread_fits > 0) {
+        model_spread(p, static_cast<uint64_t>(seeds.at(0)), diagnose_frames > 0 ? diagnose_frames : 1500,
+                     static_cast<uint64_t>(train_seed), train_frames, static_cast<int>(spread_fits), labels, vshape);
+        continue;
+      }
       if (diagnose_frames > 0) {
         std::vector<NamedModel> models;
         for (const auto lab : {rice_cli::VisibilityLabels::truth, rice_cli::VisibilityLabels::chain}) {
@@ -301,7 +364,15 @@ int run_batches(int argc, char** argv) {
             for (rice::BatchAccumulator* acc : {&none, &bayes, &ml}) acc->add_grain(g);
           }
           if (none.full()) {
-            add(summary, none.close_batch(false), bayes.close_batch(false), ml.close_batch(false), 100.0 * share);
+            const rice::BatchReport rn = none.close_batch(false), rb = bayes.close_batch(false),
+                                    rm = ml.close_batch(false);
+            add(summary, rn, rb, rm, 100.0 * share);
+            if (per_batch)
+              std::printf("  batch seed %.0f #%lld: flow %.3f uncorrected %.3f bayes %.3f (half-width %.3f: "
+                          "sampling %.3f, model %.3f)\n",
+                          seed, done, rn.truth_population_broken_pct_count, rn.broken_pct_count,
+                          rb.by_count_corrected.pct, rb.by_count_corrected.half_width,
+                          rb.by_count_corrected.sampling_half_width, rb.by_count_corrected.model_half_width);
             ++done;
           }
         }
@@ -321,9 +392,13 @@ int run_batches(int argc, char** argv) {
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "bayes (eq. 4.6-4.10)", summary.bayes / n,
                   summary.err_bayes / n, summary.abs_bayes / n, 100.0 * summary.covers_bayes / n);
       std::printf("  bayes 95 %% half-width: mean %.2f points = 2 sqrt(sampling + model), sampling %.2f, model %.2f;\n"
-                  "  the sampling part alone would cover the flow in %.0f %% of batches\n",
+                  "  the sampling part alone would cover the flow in %.0f %% of batches;\n"
+                  "  sd of the corrected figure over the batches %.3f points, stated se (rms) %.3f\n",
                   summary.bayes_half_width / n, summary.bayes_sampling_half_width / n,
-                  summary.bayes_model_half_width / n, 100.0 * summary.covers_bayes_sampling / n);
+                  summary.bayes_model_half_width / n, 100.0 * summary.covers_bayes_sampling / n,
+                  n > 1 ? std::sqrt(std::max(0.0, (summary.bayes_sum2 - summary.bayes * summary.bayes / n) / (n - 1)))
+                        : NAN,
+                  std::sqrt(summary.bayes_var_stated / n));
       std::printf("  %-32s %10.2f %+10.2f %10.2f %13.0f%%\n", "miles-lantuejoul (eq. 2.23)", summary.ml / n,
                   summary.err_ml / n, summary.abs_ml / n, 100.0 * summary.covers_ml / n);
       std::printf("  by mass: measured - truth over the same singles: mean %+.2f, mean |err| %.2f points;\n"

@@ -34,6 +34,7 @@ struct SegmentEvalSettings {
   long images_per_background = 20;  // Exp. 3.6: 20 images of each grain
   long images_per_position = 2;     // Exp. 3.7: 10 positions (thesis: 10 images of each grain)
   double falloff = 0.5;             // illumination fall-off to the corners, both experiments
+  double rim_level = 235.0;         // Exp. 3.7: the kernels' rim at full light (185, the body: no rim)
   long timing_frames = 10;
   bool sweep = true;  // Exp. 3.7 at several fall-offs
   long seed = 1;
@@ -312,6 +313,8 @@ void print_help() {
       "  --images-per-background N  Exp. 3.6 images of the formation per background [20]\n"
       "  --images-per-position N    Exp. 3.7 images per position (10 positions) [2]\n"
       "  --falloff F                light fall-off to the corners, 0..1 [0.5]\n"
+      "  --rim-level L              Exp. 3.7: grey level of the kernels' rim at full light; the\n"
+      "                             body is 185, so 185 draws kernels without a rim [235]\n"
       "  --timing-frames N          frames timed per method [10]\n"
       "  --no-sweep                 skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)\n"
       "  --seed S                   kernels, dust and noise [1]\n"
@@ -370,6 +373,8 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
         s.images_per_position = parse_long(name, value, 1, 10000);
       } else if (name == "falloff") {
         s.falloff = parse_double(name, value, 0.0, 1.0);
+      } else if (name == "rim-level") {
+        s.rim_level = parse_double(name, value, 0.0, 255.0);
       } else if (name == "timing-frames") {
         s.timing_frames = parse_long(name, value, 1, 10000);
       } else if (name == "seed") {
@@ -456,14 +461,16 @@ int run_segment(int argc, char** argv) {
   std::vector<MethodScores> exp37(methods.size());
   const auto pos = positions();
   std::printf("## Experiment 3.7: position across the view\n\n");
-  std::printf("Clean plate (grey level 14), kernels 185 with a 235 rim at full light (the simulator's\n");
-  std::printf("levels); light on the kernels falls off as 1 - %.2f r^2 (r = 1 at the corners), on the\n", s.falloff);
+  std::printf("Clean plate (grey level 14), kernels 185 with a %.0f rim at full light (the simulator's\n",
+              s.rim_level);
+  std::printf("levels: 235); light on the kernels falls off as 1 - %.2f r^2 (r = 1 at the corners), on the\n", s.falloff);
   std::printf("background by half of that. %zu positions x %ld images.\n\n", pos.size(), s.images_per_position);
   for (size_t p = 0; p < pos.size(); ++p) {
     for (long i = 0; i < s.images_per_position; ++i) {
       rice::EvalSceneSpec spec;
       spec.illumination_falloff = s.falloff;
       spec.formation_centre = pos[p].second;
+      spec.rim_level = s.rim_level;
       spec.jitter_px = cv::Point2d(unit(jitter_rng), unit(jitter_rng));
       spec.noise_seed = static_cast<uint64_t>(s.seed) * 2000003ULL + p * 10007 + static_cast<uint64_t>(i);
       rice::EvalScene scene = rice::render_eval_scene(kernels, spec);
@@ -554,6 +561,7 @@ int run_segment(int argc, char** argv) {
         rice::EvalSceneSpec spec;
         spec.illumination_falloff = f;
         spec.formation_centre = pos[p].second;
+        spec.rim_level = s.rim_level;
         spec.jitter_px = cv::Point2d(unit(jitter_rng), unit(jitter_rng));
         spec.noise_seed = static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100);
         score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), scores);
