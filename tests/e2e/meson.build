@@ -30,7 +30,7 @@ stats_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_b
 test('test_stats_tools', find_program('test_stats_tools.sh'),
   args : [meson.project_build_root()],
   env : stats_env, suite : 'e2e', timeout : 600,
-  depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe])
+  depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe, rice_eval_exe])
 
 test('test_calib_tool', find_program('test_calib_tool.sh'),
   args : [meson.project_build_root()], suite : 'e2e', timeout : 300,

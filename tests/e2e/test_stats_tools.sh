@@ -9,7 +9,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-for t in rice-mass-fit rice-visibility rice-plot; do
+for t in rice-mass-fit rice-visibility rice-plot rice-eval; do
   "$tools/$t" --help | grep -q "Usage" || fail "$t --help"
 done
 
@@ -44,4 +44,17 @@ grep -Eq '"broken_pct_count_corrected_ci95_model":[0-9.]*[1-9]' "$tmp/report.jso
 "$tools/rice-plot" --batches "$tmp/b.png" --histogram "$tmp/h.png" "$tmp/report.jsonl" > /dev/null
 [ -s "$tmp/b.png" ] && [ -s "$tmp/h.png" ] || fail "plots not written"
 if "$tools/rice-plot" "$tmp/weighed.csv" 2> "$tmp/err"; then fail "rice-plot took a CSV"; fi
+# rice-eval batches, the evaluation behind docs/statistics.md, on a tiny flow:
+# each batch printed, the spread of the corrected figure against its stated
+# error, and the model-spread check of the model term.
+"$tools/rice-eval" batches --coverage 0.05 --broken 0.2 --seeds 3 --batch-grains 300 --batches 2 \
+  --train-frames 20 --per-batch > "$tmp/batches.txt"
+[ "$(grep -c '^  batch seed 3 #' "$tmp/batches.txt")" = 2 ] || fail "per-batch lines: $(cat "$tmp/batches.txt")"
+grep -q "sd of the corrected figure over the batches" "$tmp/batches.txt" || fail "no spread line"
+"$tools/rice-eval" batches --coverage 0.05 --broken 0.2 --seeds 3 --model-spread 2 --diagnose 10 \
+  --train-frames 20 > "$tmp/spread.txt"
+[ "$(grep -Ec '^ +100[01] +[0-9.]+ +[-+][0-9.]+ +[0-9.]+ +[0-9.]+$' "$tmp/spread.txt")" = 2 ] ||
+  fail "model-spread rows: $(cat "$tmp/spread.txt")"
+grep -Eq "ratio observed / stated [0-9.]+" "$tmp/spread.txt" || fail "model-spread summary: $(cat "$tmp/spread.txt")"
+if "$tools/rice-eval" batches --seeds x 2> "$tmp/err"; then fail "rice-eval took --seeds x"; fi
 echo "stats tools OK"
