@@ -94,9 +94,11 @@ inline VisibilityLabels parse_visibility_labels(const std::string& name) {
 // chain single that matches no kernel of the flow (e.g. two touching kernels
 // taken for one) is a visible sample of its own: the batch weights it like any
 // other.
+// (keep_unmatched = false leaves those out: rice-eval batches --diagnose uses
+// it to measure what they do to the correction.)
 inline void append_chain_visibility_samples(const rice::sim::SimFrame& frame, const rice::sim::SimParams& p,
                                             const std::vector<ChainSingle>& singles, const std::vector<int>& match,
-                                            std::vector<rice::VisibilitySample>& samples) {
+                                            std::vector<rice::VisibilitySample>& samples, bool keep_unmatched = true) {
   const auto group = static_cast<int64_t>(frame.index);  // a frame's kernels are one draw (VisibilitySample)
   std::vector<int> measured_as(frame.kernels.size(), -1);
   for (size_t i = 0; i < singles.size(); ++i) {
@@ -104,7 +106,7 @@ inline void append_chain_visibility_samples(const rice::sim::SimFrame& frame, co
     const bool in_flow = k >= 0 && centroid_in_frame(frame.kernels[static_cast<size_t>(k)], p);
     if (in_flow && measured_as[static_cast<size_t>(k)] < 0)
       measured_as[static_cast<size_t>(k)] = static_cast<int>(i);
-    else
+    else if (keep_unmatched)
       samples.push_back({singles[i].length_mm, true, group});
   }
   for (size_t k = 0; k < frame.kernels.size(); ++k) {

@@ -101,8 +101,8 @@ void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, st
               rice::VisibilityShape shape) {
   rice::sim::ChuteSimulator sim(p, seed);
   cv::Mat binary;
-  std::vector<std::pair<double, bool>> chain, chain_true, sim_singles;  // (length, broken)
-  std::vector<rice::VisibilitySample> in_truth, in_chain;
+  std::vector<std::pair<double, bool>> chain, chain_true, sim_singles, chain_matched;  // (length, broken)
+  std::vector<rice::VisibilitySample> in_truth, in_chain, in_chain_matched;
   uint64_t population = 0, population_broken = 0, matched_single = 0, matched_touching = 0, matched_edge = 0,
            unmatched = 0, broken_as_head = 0, head_as_broken = 0;
   double length_err = 0, length_err2 = 0;
@@ -124,6 +124,7 @@ void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, st
       }
       const rice::sim::KernelTruth& k = frame.kernels[static_cast<size_t>(match[i])];
       chain_true.emplace_back(k.length_mm, k.broken);
+      if (rice_cli::centroid_in_frame(k, p)) chain_matched.emplace_back(singles[i].length_mm, broken);
       matched_single += k.status == rice::sim::TruthStatus::single;
       matched_touching += k.status == rice::sim::TruthStatus::touching;
       matched_edge += k.status == rice::sim::TruthStatus::edge;
@@ -136,6 +137,7 @@ void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, st
       if (rice_cli::centroid_in_frame(k, p))
         in_truth.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single});
     rice_cli::append_chain_visibility_samples(frame, p, singles, match, in_chain);
+    rice_cli::append_chain_visibility_samples(frame, p, singles, match, in_chain_matched, false);
   }
   models.push_back({"in-sample, truth labels", rice::fit_visibility_model(in_truth, 0.25, 20, shape)});
   models.push_back({"in-sample, chain labels", rice::fit_visibility_model(in_chain, 0.25, 20, shape)});
@@ -160,6 +162,13 @@ void diagnose(const rice::sim::SimParams& p, uint64_t seed, long long frames, st
   std::printf("  %-52s %10.3f %+10.3f\n", "uncorrected, simulator singles", share(sim_singles),
               share(sim_singles) - truth);
   std::printf("  %-52s %10.3f %+10.3f\n", "uncorrected, chain singles", share(chain), share(chain) - truth);
+  {
+    // Without the chain singles that are no kernel of the flow (two touching
+    // kernels measured as one, mostly): their share of the correction's bias.
+    const rice::VisibilityModel m = rice::fit_visibility_model(in_chain_matched, 0.25, 20, shape);
+    const double a = bayes_pct(chain_matched, m);
+    std::printf("  %-52s %10.3f %+10.3f\n", "bayes in-sample, chain labels, matched singles only", a, a - truth);
+  }
   for (const NamedModel& m : models) {
     const double a = bayes_pct(chain, m.model), b = bayes_pct(chain_true, m.model), c = bayes_pct(sim_singles, m.model);
     std::printf("  %-52s %10.3f %+10.3f\n", ("bayes " + m.name + ": chain").c_str(), a, a - truth);
