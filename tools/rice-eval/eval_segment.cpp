@@ -461,9 +461,9 @@ int run_segment(int argc, char** argv) {
   std::vector<MethodScores> exp37(methods.size());
   const auto pos = positions();
   std::printf("## Experiment 3.7: position across the view\n\n");
-  std::printf("Clean plate (grey level 14), kernels 185 with a %.0f rim at full light (the simulator's\n",
-              s.rim_level);
-  std::printf("levels: 235); light on the kernels falls off as 1 - %.2f r^2 (r = 1 at the corners), on the\n", s.falloff);
+  std::printf("Clean plate (grey level 14), kernels 185 with a %.0f rim at full light (%s\n", s.rim_level,
+              s.rim_level == 235.0 ? "the simulator's" : "not the simulator's 235:");
+  std::printf("levels); light on the kernels falls off as 1 - %.2f r^2 (r = 1 at the corners), on the\n", s.falloff);
   std::printf("background by half of that. %zu positions x %ld images.\n\n", pos.size(), s.images_per_position);
   for (size_t p = 0; p < pos.size(); ++p) {
     for (long i = 0; i < s.images_per_position; ++i) {
