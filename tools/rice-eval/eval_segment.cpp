@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "length/subpixel_edge.h"
 #include "segment/eval_scenes.h"
 #include "segment/post_filters.h"
 #include "segment/segmentation_metrics.h"
@@ -37,6 +38,7 @@ struct SegmentEvalSettings {
   double rim_level = 235.0;         // Exp. 3.7: the kernels' rim at full light (185, the body: no rim)
   long timing_frames = 10;
   bool sweep = true;  // Exp. 3.7 at several fall-offs
+  bool length_contour = false;  // also score the sub-pixel contour ricelength measures
   long seed = 1;
   std::string strip_path;  // empty: no strip
 };
@@ -106,16 +108,58 @@ cv::Mat filtered_binary(const cv::Mat& image, SegmentMethod method, std::vector<
   return filtered;
 }
 
+// The contour ricelength measures by default: each object's boundary moved to
+// the grey-level edge (refine_boundary_to_edge, default parameters), drawn as
+// a mask of the pixels whose centre lies inside it, so that the metrics score
+// it like a binary.
+cv::Mat length_contour_binary(const cv::Mat& image, SegmentMethod method) {
+  std::vector<rice::SegmentedObject> objects;
+  filtered_binary(image, method, &objects);
+  cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
+  std::vector<std::vector<double>> crossings(static_cast<size_t>(image.rows));  // per row, where edges cross it
+  for (const rice::SegmentedObject& o : objects) {
+    if (o.contour.size() < 3) continue;
+    const std::vector<cv::Point2d> edge = rice::refine_boundary_to_edge(image, o.contour);
+    // Scanlines through the pixel centres: each polygon edge crosses rows
+    // min(y) <= r < max(y) (half-open, so a vertex on a row counts once).
+    int first_row = image.rows, last_row = -1;
+    for (size_t i = 0; i < edge.size(); ++i) {
+      const cv::Point2d a = edge[i], b = edge[(i + 1) % edge.size()];
+      if (a.y == b.y) continue;
+      const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+      const int r0 = std::max(0, static_cast<int>(std::ceil(lo))), r1 = std::min(image.rows - 1, static_cast<int>(std::ceil(hi)) - 1);
+      for (int r = r0; r <= r1; ++r) {
+        crossings[static_cast<size_t>(r)].push_back(a.x + (r - a.y) * (b.x - a.x) / (b.y - a.y));
+        first_row = std::min(first_row, r), last_row = std::max(last_row, r);
+      }
+    }
+    for (int r = first_row; r <= last_row; ++r) {
+      std::vector<double>& xs = crossings[static_cast<size_t>(r)];
+      std::sort(xs.begin(), xs.end());
+      uint8_t* row = mask.ptr<uint8_t>(r);
+      for (size_t k = 0; k + 1 < xs.size(); k += 2) {  // even-odd: inside between pairs of crossings
+        const int c0 = std::max(0, static_cast<int>(std::ceil(xs[k])));
+        const int c1 = std::min(image.cols, static_cast<int>(std::ceil(xs[k + 1])));
+        for (int c = c0; c < c1; ++c) row[c] = 255;
+      }
+      xs.clear();
+    }
+  }
+  return mask;
+}
+
 // Scores of every grain observation of one experiment, per method.
 struct MethodScores {
   std::vector<double> me, seme, mhd_px;
   std::vector<int> condition;  // index of the background or position of each observation
 };
 
-void score_scene(const rice::EvalScene& scene, int condition, std::vector<MethodScores>& scores) {
+void score_scene(const rice::EvalScene& scene, int condition, std::vector<MethodScores>& scores,
+                 bool length_contour = false) {
   const auto& methods = rice::all_segment_methods();
   for (size_t m = 0; m < methods.size(); ++m) {
-    const cv::Mat filtered = filtered_binary(scene.image, methods[m], nullptr);
+    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, methods[m])
+                                            : filtered_binary(scene.image, methods[m], nullptr);
     for (const cv::Rect& roi : scene.kernel_rois) {
       const rice::SegmentationScores s = rice::score_segmentation(filtered, scene.truth_mask, roi);
       scores[m].me.push_back(s.misclassification);
@@ -317,6 +361,8 @@ void print_help() {
       "                             body is 185, so 185 draws kernels without a rim [235]\n"
       "  --timing-frames N          frames timed per method [10]\n"
       "  --no-sweep                 skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)\n"
+      "  --length-contour           also score the sweep's images on the contour ricelength measures\n"
+      "                             (each boundary moved to the grey-level edge, sub-pixel)\n"
       "  --seed S                   kernels, dust and noise [1]\n"
       "  --strip PATH               also write a PNG of one kernel's contour per method\n"
       "  --help                     this text\n");
@@ -355,6 +401,10 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
       if (arg.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + arg + "'");
       if (arg == "--no-sweep") {
         s.sweep = false;
+        continue;
+      }
+      if (arg == "--length-contour") {
+        s.length_contour = true;
         continue;
       }
       std::string name = arg.substr(2);
@@ -547,10 +597,19 @@ int run_segment(int argc, char** argv) {
   }
   std::printf("\n");
 
-  if (s.sweep) {
+  // The fall-off sweep, on the methods' binaries or on the contour ricelength
+  // measures (the same images: each run starts from the same jitter state).
+  const auto run_sweep = [&](std::mt19937_64& rng, bool length_contour) {
     const double falloffs[] = {0.3, 0.5, 0.7, 0.9};
-    std::printf("## Exp. 3.7 against the fall-off\n\n");
-    std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
+    if (length_contour) {
+      std::printf("## Exp. 3.7 against the fall-off, on the contour the length is measured on\n\n");
+      std::printf("The images of the sweep above; each object's boundary moved to the grey-level edge as\n");
+      std::printf("ricelength does (boundary=subpixel), scored as the pixels whose centre it encloses.\n");
+      std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
+    } else {
+      std::printf("## Exp. 3.7 against the fall-off\n\n");
+      std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
+    }
     std::printf("| method |");
     for (double f : falloffs) std::printf(" F = %.1f |", f);
     std::printf("\n|---|---:|---:|---:|---:|\n");
@@ -562,9 +621,9 @@ int run_segment(int argc, char** argv) {
         spec.illumination_falloff = f;
         spec.formation_centre = pos[p].second;
         spec.rim_level = s.rim_level;
-        spec.jitter_px = cv::Point2d(unit(jitter_rng), unit(jitter_rng));
+        spec.jitter_px = cv::Point2d(unit(rng), unit(rng));
         spec.noise_seed = static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100);
-        score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), scores);
+        score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), scores, length_contour);
       }
       by_falloff.push_back(summarise(scores));
     }
@@ -585,6 +644,12 @@ int run_segment(int argc, char** argv) {
                   ok ? "is at most" : "is NOT at most");
     }
     std::printf("\n");
+  };
+  const std::mt19937_64 sweep_start = jitter_rng;
+  if (s.sweep) run_sweep(jitter_rng, false);
+  if (s.length_contour) {
+    std::mt19937_64 rng = sweep_start;
+    run_sweep(rng, true);
   }
 
   if (!s.strip_path.empty()) return write_strip(s.strip_path, kernels, s);
