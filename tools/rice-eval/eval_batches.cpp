@@ -376,12 +376,14 @@ int run_batches(int argc, char** argv) {
             const rice::BatchReport rn = none.close_batch(false), rb = bayes.close_batch(false),
                                     rm = ml.close_batch(false);
             add(summary, rn, rb, rm, 100.0 * share);
-            if (per_batch)
+            if (per_batch) {
               std::printf("  batch seed %.0f #%lld: flow %.3f uncorrected %.3f bayes %.3f (half-width %.3f: "
                           "sampling %.3f, model %.3f)\n",
                           seed, done, rn.truth_population_broken_pct_count, rn.broken_pct_count,
                           rb.by_count_corrected.pct, rb.by_count_corrected.half_width,
                           rb.by_count_corrected.sampling_half_width, rb.by_count_corrected.model_half_width);
+              std::fflush(stdout);  // a batch takes seconds: show it when it closes, also in a file
+            }
             ++done;
           }
         }

@@ -127,7 +127,8 @@ cv::Mat length_contour_binary(const cv::Mat& image, SegmentMethod method) {
       const cv::Point2d a = edge[i], b = edge[(i + 1) % edge.size()];
       if (a.y == b.y) continue;
       const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-      const int r0 = std::max(0, static_cast<int>(std::ceil(lo))), r1 = std::min(image.rows - 1, static_cast<int>(std::ceil(hi)) - 1);
+      const int r0 = std::max(0, static_cast<int>(std::ceil(lo)));
+      const int r1 = std::min(image.rows - 1, static_cast<int>(std::ceil(hi)) - 1);
       for (int r = r0; r <= r1; ++r) {
         crossings[static_cast<size_t>(r)].push_back(a.x + (r - a.y) * (b.x - a.x) / (b.y - a.y));
         first_row = std::min(first_row, r), last_row = std::max(last_row, r);
@@ -603,7 +604,7 @@ int run_segment(int argc, char** argv) {
     const double falloffs[] = {0.3, 0.5, 0.7, 0.9};
     if (length_contour) {
       std::printf("## Exp. 3.7 against the fall-off, on the contour the length is measured on\n\n");
-      std::printf("The images of the sweep above; each object's boundary moved to the grey-level edge as\n");
+      std::printf("The images of the fall-off sweep; each object's boundary moved to the grey-level edge as\n");
       std::printf("ricelength does (boundary=subpixel), scored as the pixels whose centre it encloses.\n");
       std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
     } else {
