@@ -148,9 +148,12 @@ EvalScene render_eval_scene(const std::vector<std::vector<cv::Point2d>>& kernels
   const double rim_gain = spec.kernel_level > 0.0 ? (spec.rim_level - spec.kernel_level) / spec.kernel_level : 0.0;
   const double rim_depth_fine = kRimDepthMm * kPixelsPerMmForRim * kSupersample;
   std::vector<cv::Rect> boxes;
-  for (size_t i = 0; i < kernels_px.size(); ++i) {
+  const std::vector<cv::Point2d> formations =
+      spec.formation_centres.empty() ? std::vector<cv::Point2d>{spec.formation_centre} : spec.formation_centres;
+  for (size_t drawn = 0; drawn < formations.size() * kernels_px.size(); ++drawn) {
+    const size_t i = drawn % kernels_px.size();
     const cv::Point2d centre =
-        spec.formation_centre + spec.jitter_px +
+        formations[drawn / kernels_px.size()] + spec.jitter_px +
         cv::Point2d((static_cast<int>(i % 3) - 1) * spec.spacing_px, (static_cast<int>(i / 3) - 1) * spec.spacing_px);
     double x_min = 1e300, y_min = 1e300, x_max = -1e300, y_max = -1e300;
     for (const cv::Point2d& v : kernels_px[i]) {
@@ -164,7 +167,16 @@ EvalScene render_eval_scene(const std::vector<std::vector<cv::Point2d>>& kernels
                        static_cast<int>(std::ceil(y_max) - std::floor(y_min)) + 4);
     require((box & frame) == box && box.x >= kRoiMarginPx && box.y >= kRoiMarginPx &&
                 box.br().x + kRoiMarginPx <= frame.width && box.br().y + kRoiMarginPx <= frame.height,
-            "render_eval_scene: kernel " + std::to_string(i) + " of the formation is not inside the frame");
+            "render_eval_scene: kernel " + std::to_string(i) + " of formation " +
+                std::to_string(drawn / kernels_px.size()) + " is not inside the frame");
+    // No kernel in another's region of interest (its box grown by the margin), or the scores would mix them.
+    const cv::Rect roi(box.x - kRoiMarginPx, box.y - kRoiMarginPx, box.width + 2 * kRoiMarginPx,
+                       box.height + 2 * kRoiMarginPx);
+    for (const cv::Rect& other : boxes) {
+      require((roi & other).area() == 0, "render_eval_scene: kernel " + std::to_string(i) + " of formation " +
+                                             std::to_string(drawn / kernels_px.size()) +
+                                             " overlaps another kernel (spacing or formation centres too close)");
+    }
     // Fine mask at 4x: the fine pixels whose centres are inside the polygon.
     std::vector<cv::Point2d> fine_polygon;
     for (const cv::Point2d& v : kernels_px[i]) {

@@ -30,6 +30,10 @@ struct DustLayer {
 struct EvalSceneSpec {
   cv::Size frame{1360, 1024};              // §3.3.3 sensor
   cv::Point2d formation_centre{680, 512};  // px, centre of the 3x3 formation
+  // When not empty, the formation is drawn once about each of these centres
+  // instead (a field of kernels lit differently in one frame, as in a chute);
+  // formation_centre is then unused.
+  std::vector<cv::Point2d> formation_centres;
   double spacing_px = 120.0;               // between kernel centres in the formation
   cv::Point2d jitter_px{0, 0};             // sub-pixel shift of the whole formation
   // Light on the kernels falls off as 1 - falloff * r^2, r = 1 at the corners;
@@ -63,10 +67,12 @@ struct EvalScene {
 std::vector<std::vector<cv::Point2d>> make_eval_kernels(int count, double pixels_per_mm, uint64_t seed);
 
 // Renders up to nine kernels in a 3x3 formation (kernel i at row i / 3,
-// column i % 3, the middle one at formation_centre + jitter). Throws
-// std::invalid_argument for an invalid spec (frame at least 16x16, levels in
-// [0, 255], falloff in [0, 1], sd >= 0, 1 to 9 kernels) or a formation not
-// inside the frame.
+// column i % 3, the middle one at formation_centre + jitter), or that
+// formation about each of formation_centres; kernel_rois follow the drawing
+// order (formation by formation). Throws std::invalid_argument for an invalid
+// spec (frame at least 16x16, levels in [0, 255], falloff in [0, 1], sd >= 0,
+// 1 to 9 kernels), a kernel not inside the frame, or a kernel within
+// another's region of interest.
 EvalScene render_eval_scene(const std::vector<std::vector<cv::Point2d>>& kernels_px, const EvalSceneSpec& spec);
 
 }  // namespace rice

@@ -54,12 +54,23 @@ float normalised_gaussian(const cv::Mat& otsu, const cv::Mat& has_foreground, in
   const int row1 = half < 0 ? otsu.rows - 1 : std::min(otsu.rows - 1, row + half);
   const int col0 = half < 0 ? 0 : std::max(0, col - half);
   const int col1 = half < 0 ? otsu.cols - 1 : std::min(otsu.cols - 1, col + half);
+  // Weights relative to the nearest non-empty tile's (the same after
+  // normalisation), so that a small sigma cannot underflow them all to zero.
+  int nearest_d2 = -1;
+  for (int r = row0; r <= row1; ++r) {
+    for (int c = col0; c <= col1; ++c) {
+      if (!has_foreground.at<uint8_t>(r, c)) continue;
+      const int d2 = (r - row) * (r - row) + (c - col) * (c - col);
+      if (nearest_d2 < 0 || d2 < nearest_d2) nearest_d2 = d2;
+    }
+  }
+  if (nearest_d2 < 0) return std::numeric_limits<float>::quiet_NaN();
   double weighted_sum = 0.0;
   double weight_sum = 0.0;
   for (int r = row0; r <= row1; ++r) {
     for (int c = col0; c <= col1; ++c) {
       if (!has_foreground.at<uint8_t>(r, c)) continue;
-      const double d2 = static_cast<double>((r - row) * (r - row) + (c - col) * (c - col));
+      const double d2 = static_cast<double>((r - row) * (r - row) + (c - col) * (c - col) - nearest_d2);
       const double weight = std::exp(-d2 / (2.0 * sigma * sigma));
       weighted_sum += weight * otsu.at<float>(r, c);
       weight_sum += weight;

@@ -57,6 +57,42 @@ TEST(EvalScene, LevelsFollowTheSpec) {
   EXPECT_EQ(cv::countNonZero(again.image != dusty.image), 0);
 }
 
+TEST(EvalScene, DrawsTheFormationAboutEachCentre) {
+  const auto kernels = rice::make_eval_kernels(9, 12.0, 3);
+  rice::EvalSceneSpec spec;
+  spec.noise_sd = 0.0;
+  spec.spacing_px = 100.0;
+  spec.formation_centres = {{200, 200}, {1100, 200}, {680, 800}};
+  const rice::EvalScene scene = rice::render_eval_scene(kernels, spec);
+  ASSERT_EQ(scene.kernel_rois.size(), 27u);
+  double polygon_area = 0.0;
+  for (const auto& k : kernels) polygon_area += rice::sim::polygon_area(k);
+  EXPECT_NEAR(cv::countNonZero(scene.truth_mask), 3 * polygon_area, 0.01 * 3 * polygon_area);
+  int in_rois = 0;
+  for (const cv::Rect& roi : scene.kernel_rois) in_rois += cv::countNonZero(scene.truth_mask(roi));
+  EXPECT_EQ(in_rois, cv::countNonZero(scene.truth_mask));  // every truth pixel in exactly one ROI
+  // The ROIs come formation by formation: the first nine lie about the first centre.
+  for (size_t i = 0; i < 9; ++i) {
+    EXPECT_LT(scene.kernel_rois[i].x, 400) << i;
+    EXPECT_LT(scene.kernel_rois[i].y, 400) << i;
+  }
+  // The corner formation (r near 1) is lit less than the centre one under fall-off.
+  spec.illumination_falloff = 0.5;
+  const rice::EvalScene lit = rice::render_eval_scene(kernels, spec);
+  EXPECT_LT(cv::mean(lit.image(scene.kernel_rois[4]), lit.truth_mask(scene.kernel_rois[4]))[0],
+            0.85 * cv::mean(lit.image(scene.kernel_rois[22]), lit.truth_mask(scene.kernel_rois[22]))[0]);
+}
+
+TEST(EvalScene, RefusesKernelsThatOverlap) {
+  const auto kernels = rice::make_eval_kernels(9, 12.0, 3);
+  rice::EvalSceneSpec spec;
+  spec.formation_centres = {{500, 512}, {560, 512}};
+  EXPECT_THROW(rice::render_eval_scene(kernels, spec), std::invalid_argument);
+  spec.formation_centres.clear();
+  spec.spacing_px = 20.0;
+  EXPECT_THROW(rice::render_eval_scene(kernels, spec), std::invalid_argument);
+}
+
 TEST(EvalScene, RefusesAFormationOutsideTheFrame) {
   const auto kernels = rice::make_eval_kernels(9, 12.0, 3);
   rice::EvalSceneSpec spec;

@@ -253,6 +253,7 @@ TEST(SmoothHybridHist, EmptyTileTakesTheGaussianMeanOfItsNonEmptyNeighbours) {
   SmoothHybridHistParams params;
   params.tiles_x = 3;
   params.tiles_y = 1;
+  params.smooth_sigma = 2.0;
   const TileThresholds t = compute_tile_thresholds(gray, params);
   ASSERT_TRUE(t.any_foreground);
   EXPECT_EQ(t.has_foreground.at<uint8_t>(0, 0), 1);
@@ -285,6 +286,27 @@ TEST(SmoothHybridHist, EmptyTileBeyondTheKernelUsesTheWholeGridGaussian) {
   EXPECT_FLOAT_EQ(t.smoothed.at<float>(0, 0), 104.0f);
   EXPECT_FLOAT_EQ(t.smoothed.at<float>(0, 2), 54.0f);
   EXPECT_NEAR(t.smoothed.at<float>(0, 1), 79.0, 1e-4);
+}
+
+TEST(SmoothHybridHist, TinySigmaGivesTheNearestNonEmptyTilesThresholdNotNan) {
+  // One non-empty tile in the corner of a 16 x 16 grid: at sigma = 0.05 every
+  // weight exp(-d^2 / (2 sigma^2)) of the far tiles underflows to zero unless
+  // the weights are taken relative to the nearest tile's.
+  cv::Mat gray(320, 320, CV_8UC1);
+  for (int r = 0; r < 16; ++r) {
+    for (int c = 0; c < 16; ++c) fill_tile(gray(cv::Rect(20 * c, 20 * r, 20, 20)), r == 0 && c == 0 ? 200 : -1);
+  }
+  SmoothHybridHistParams params;
+  params.tiles_x = 16;
+  params.tiles_y = 16;
+  params.smooth_sigma = 0.05;
+  const TileThresholds t = compute_tile_thresholds(gray, params);
+  ASSERT_TRUE(t.any_foreground);
+  const float own = t.otsu.at<float>(0, 0);
+  ASSERT_FALSE(std::isnan(own));
+  for (int r = 0; r < 16; ++r) {
+    for (int c = 0; c < 16; ++c) EXPECT_FLOAT_EQ(t.smoothed.at<float>(r, c), own) << r << "," << c;
+  }
 }
 
 TEST(SmoothHybridHist, EqualTileThresholdsStayEqualAfterSmoothing) {
