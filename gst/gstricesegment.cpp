@@ -255,7 +255,9 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_SMOOTH_SIGMA,
       g_param_spec_double("smooth-sigma", "Smoothing sigma (tiles)",
-                          "Standard deviation of the Gaussian over the tile thresholds, in tiles (thesis §3.3.3: 2)",
+                          "Standard deviation of the Gaussian over the tile thresholds, in tiles. The thesis's "
+                          "sigma = 2 (§3.3.3) over the grid spreads a few tiles' thresholds across half the frame; "
+                          "0.5 keeps each tile's own with a little of its neighbours' (docs/segmentation.md)",
                           0.01, 1000.0, t.smooth_sigma, flags));
   g_object_class_install_property(
       gobject_class, PROP_DUST_AREA,

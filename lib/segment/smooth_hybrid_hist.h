@@ -34,8 +34,15 @@ struct SmoothHybridHistParams {
   int tiles_x = 8;              // §3.3.3: 8x8 tiles on 1360x1024
   int tiles_y = 8;
   double peak_eta = 0.002;      // §3.3.1: eta = 0.2 % of a tile's pixels
-  int smooth_kernel = 7;        // §3.3.3: 7x7 Gaussian over the tile grid
-  double smooth_sigma = 2.0;    // §3.3.3: sigma = 2
+  int smooth_kernel = 7;        // §3.3.3: 7x7 Gaussian, here over the tile grid
+  // sigma of the Gaussian over the tile grid, in tiles. The thesis's "7 x 7,
+  // sigma = 2" (§3.3.3) does not say whether it runs over the grid of tile
+  // thresholds or over the per-pixel threshold image; over the grid, sigma = 2
+  // spreads the thresholds of a few tiles across half of an 8 x 8 grid and a
+  // corner kernel gets the centre's threshold. 0.5 keeps each tile's own
+  // threshold with a little of its neighbours' (measured: docs/segmentation.md,
+  // "How far to smooth").
+  double smooth_sigma = 0.5;
 };
 
 // The threshold of every tile, before and after smoothing. The grid is

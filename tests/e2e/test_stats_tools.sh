@@ -57,4 +57,11 @@ grep -q "sd of the corrected figure over the batches" "$tmp/batches.txt" || fail
   fail "model-spread rows: $(cat "$tmp/spread.txt")"
 grep -Eq "ratio observed / stated [0-9.]+" "$tmp/spread.txt" || fail "model-spread summary: $(cat "$tmp/spread.txt")"
 if "$tools/rice-eval" batches --seeds x 2> "$tmp/err"; then fail "rice-eval took --seeds x"; fi
+# rice-eval segment (behind docs/segmentation.md; a run takes minutes): its
+# options, and bad values refused with the option named.
+"$tools/rice-eval" segment --help | grep -q -- "--sigma-sweep" || fail "segment --help lacks --sigma-sweep"
+"$tools/rice-eval" segment --help | grep -q -- "--field-images" || fail "segment --help lacks --field-images"
+if "$tools/rice-eval" segment --smooth-sigma 0 2> "$tmp/err"; then fail "rice-eval segment took --smooth-sigma 0"; fi
+grep -q -- "--smooth-sigma" "$tmp/err" || fail "the error does not name --smooth-sigma: $(cat "$tmp/err")"
+if "$tools/rice-eval" segment --field-images -1 2> "$tmp/err"; then fail "rice-eval segment took --field-images -1"; fi
 echo "stats tools OK"

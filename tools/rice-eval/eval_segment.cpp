@@ -39,6 +39,9 @@ struct SegmentEvalSettings {
   long timing_frames = 10;
   bool sweep = true;  // Exp. 3.7 at several fall-offs
   bool length_contour = false;  // also score the sub-pixel contour ricelength measures
+  long field_images = 2;        // Exp. 3.7 on a full field: images per fall-off (0: skip)
+  double smooth_sigma = rice::SmoothHybridHistParams{}.smooth_sigma;  // SMOOTHHYBRIDHIST, in tiles
+  bool sigma_sweep = false;     // SMOOTHHYBRIDHIST at several sigmas against GLOBALHIST
   long seed = 1;
   std::string strip_path;  // empty: no strip
 };
@@ -91,9 +94,8 @@ const ThesisRow kThesis[] = {
 // One frame through a method and the post filters of §3.3.2: holes filled,
 // 8-connected objects, dust removed; what is left, drawn filled, is what the
 // later stages see. Also returns the objects (for the strip).
-cv::Mat filtered_binary(const cv::Mat& image, SegmentMethod method, std::vector<rice::SegmentedObject>* kept) {
-  rice::SegmentParams params;
-  params.method = method;
+cv::Mat filtered_binary(const cv::Mat& image, const rice::SegmentParams& params,
+                        std::vector<rice::SegmentedObject>* kept) {
   cv::Mat binary;
   rice::segment_frame(image, params, binary);
   std::vector<rice::SegmentedObject> objects = rice::extract_objects(binary, rice::PostFilterParams{});
@@ -112,9 +114,9 @@ cv::Mat filtered_binary(const cv::Mat& image, SegmentMethod method, std::vector<
 // the grey-level edge (refine_boundary_to_edge, default parameters), drawn as
 // a mask of the pixels whose centre lies inside it, so that the metrics score
 // it like a binary.
-cv::Mat length_contour_binary(const cv::Mat& image, SegmentMethod method) {
+cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params) {
   std::vector<rice::SegmentedObject> objects;
-  filtered_binary(image, method, &objects);
+  filtered_binary(image, params, &objects);
   cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
   std::vector<std::vector<double>> crossings(static_cast<size_t>(image.rows));  // per row, where edges cross it
   for (const rice::SegmentedObject& o : objects) {
@@ -155,12 +157,26 @@ struct MethodScores {
   std::vector<int> condition;  // index of the background or position of each observation
 };
 
-void score_scene(const rice::EvalScene& scene, int condition, std::vector<MethodScores>& scores,
-                 bool length_contour = false) {
-  const auto& methods = rice::all_segment_methods();
-  for (size_t m = 0; m < methods.size(); ++m) {
-    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, methods[m])
-                                            : filtered_binary(scene.image, methods[m], nullptr);
+// One configuration per table row: ricesegment's defaults with the method
+// set, and SMOOTHHYBRIDHIST's sigma over the tile grid as given.
+rice::SegmentParams method_params(SegmentMethod method, double smooth_sigma) {
+  rice::SegmentParams params;
+  params.method = method;
+  params.tiles.smooth_sigma = smooth_sigma;
+  return params;
+}
+
+std::vector<rice::SegmentParams> all_method_params(double smooth_sigma) {
+  std::vector<rice::SegmentParams> configs;
+  for (SegmentMethod m : rice::all_segment_methods()) configs.push_back(method_params(m, smooth_sigma));
+  return configs;
+}
+
+void score_scene(const rice::EvalScene& scene, int condition, const std::vector<rice::SegmentParams>& configs,
+                 std::vector<MethodScores>& scores, bool length_contour = false) {
+  for (size_t m = 0; m < configs.size(); ++m) {
+    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, configs[m])
+                                            : filtered_binary(scene.image, configs[m], nullptr);
     for (const cv::Rect& roi : scene.kernel_rois) {
       const rice::SegmentationScores s = rice::score_segmentation(filtered, scene.truth_mask, roi);
       scores[m].me.push_back(s.misclassification);
@@ -252,9 +268,9 @@ void print_me_by_condition(const char* title, const std::vector<MethodScores>& s
 
 // Crop of one kernel with the contour of the object covering its centre
 // drawn in green, scaled up 3x, for the strip.
-cv::Mat contour_thumbnail(const rice::EvalScene& scene, size_t kernel, SegmentMethod method) {
+cv::Mat contour_thumbnail(const rice::EvalScene& scene, size_t kernel, const rice::SegmentParams& params) {
   std::vector<rice::SegmentedObject> objects;
-  filtered_binary(scene.image, method, &objects);
+  filtered_binary(scene.image, params, &objects);
   const cv::Rect roi = scene.kernel_rois[kernel];
   cv::Mat colour;
   cv::cvtColor(scene.image(roi), colour, cv::COLOR_GRAY2BGR);
@@ -310,7 +326,7 @@ int write_strip(const std::string& path, const std::vector<std::vector<cv::Point
   for (SegmentMethod m : rice::all_segment_methods()) {
     std::vector<cv::Mat> row;
     for (auto& column : columns) {
-      row.push_back(contour_thumbnail(column.second, kernel, m));
+      row.push_back(contour_thumbnail(column.second, kernel, method_params(m, s.smooth_sigma)));
       thumb.width = std::max(thumb.width, row.back().cols);
       thumb.height = std::max(thumb.height, row.back().rows);
     }
@@ -343,6 +359,162 @@ int write_strip(const std::string& path, const std::vector<std::vector<cv::Point
   return 0;
 }
 
+// An Exp. 3.7 scene: the clean plate, the settings' rim, the given fall-off,
+// the formation about centre (or about each of centres when not empty).
+rice::EvalSceneSpec position_spec(const SegmentEvalSettings& s, double falloff, cv::Point2d centre,
+                                  cv::Point2d jitter, uint64_t noise_seed,
+                                  const std::vector<cv::Point2d>& centres = {}, double spacing_px = 120.0) {
+  rice::EvalSceneSpec spec;
+  spec.illumination_falloff = falloff;
+  spec.formation_centre = centre;
+  spec.formation_centres = centres;
+  spec.spacing_px = spacing_px;
+  spec.rim_level = s.rim_level;
+  spec.jitter_px = jitter;
+  spec.noise_seed = noise_seed;
+  return spec;
+}
+
+// The ME / SEME / MHD (px) table of every method at each fall-off, then
+// whether the default is at most GLOBALHIST at each (MHD in px at the table's
+// two decimals; no normalisation across fall-offs).
+void print_by_falloff(const std::vector<double>& falloffs, const std::vector<std::vector<TableRow>>& by_falloff) {
+  const auto& methods = rice::all_segment_methods();
+  std::printf("| method |");
+  for (double f : falloffs) std::printf(" F = %.1f |", f);
+  std::printf("\n|---|");
+  for (size_t f = 0; f < falloffs.size(); ++f) std::printf("---:|");
+  std::printf("\n");
+  for (size_t m = 0; m < methods.size(); ++m) {
+    std::printf("| %s |", rice::thesis_name(methods[m]));
+    for (const auto& rows : by_falloff) std::printf(" %.3f / %.3f / %.2f |", rows[m].me, rows[m].seme, rows[m].mhd_px);
+    std::printf("\n");
+  }
+  std::printf("\n");
+  const SegmentMethod default_method = rice::SegmentParams{}.method;
+  const size_t d = static_cast<size_t>(std::find(methods.begin(), methods.end(), default_method) - methods.begin());
+  const size_t g = 1;  // GLOBALHIST
+  for (size_t f = 0; f < by_falloff.size(); ++f) {
+    const TableRow& a = by_falloff[f][d];
+    const TableRow& b = by_falloff[f][g];
+    const bool ok = shown(a.me) <= shown(b.me) && shown(a.seme) <= shown(b.seme) &&
+                    std::round(a.mhd_px * 100) <= std::round(b.mhd_px * 100);
+    std::printf("F = %.1f: %s %s GLOBALHIST on ME, SEME and MHD.\n", falloffs[f], rice::thesis_name(default_method),
+                ok ? "is at most" : "is NOT at most");
+  }
+  std::printf("\n");
+}
+
+// Formation centres of the full field: a 4 x 3 grid over the 1360 x 1024
+// frame, the formation's kernels 110 px apart, so that one frame holds
+// kernels from the centre to the corners as a chute frame does.
+std::vector<cv::Point2d> field_centres() {
+  std::vector<cv::Point2d> centres;
+  for (double y : {166.0, 512.0, 858.0}) {
+    for (double x : {166.0, 509.0, 851.0, 1194.0}) centres.emplace_back(x, y);
+  }
+  return centres;
+}
+constexpr double kFieldSpacingPx = 110.0;
+
+// Exp. 3.7 on a full field: every frame holds the formation at the twelve
+// places of field_centres(), so a global threshold must serve kernels lit
+// from full light to 1 - F at once (in Table 3.8 each frame holds one
+// formation, and a global threshold sees only its light). Its own random
+// streams: the other tables do not change with it.
+void run_field(const std::vector<std::vector<cv::Point2d>>& kernels, const SegmentEvalSettings& s,
+               bool length_contour) {
+  const auto& methods = rice::all_segment_methods();
+  const double falloffs[] = {0.0, 0.3, 0.5, 0.7, 0.9};
+  const std::vector<cv::Point2d> centres = field_centres();
+  std::printf("## Exp. 3.7 on a full field%s\n\n", length_contour ? ", on the contour the length is measured on" : "");
+  if (!length_contour) {
+    std::printf("One frame holds the formation at %zu places (a 4 x 3 grid, kernels %.0f px apart), so every\n",
+                centres.size(), kFieldSpacingPx);
+    std::printf("frame has kernels from the centre to the corners, as a chute frame does; a global threshold\n");
+    std::printf("must serve all of them at once. Rim %.0f at full light; light 1 - F r^2 on the kernels,\n",
+                s.rim_level);
+    std::printf("half of that on the plate (grey level 14).\n");
+  } else {
+    std::printf("The same frames; each object's boundary moved to the grey-level edge as ricelength does.\n");
+  }
+  std::printf("ME / SEME / MHD (px) per method, %ld images x %zu kernels at each fall-off.\n\n", s.field_images,
+              centres.size() * kernels.size());
+  std::mt19937_64 rng(static_cast<uint64_t>(s.seed) * 77 + 13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<TableRow>> by_falloff;
+  for (double f : falloffs) {
+    std::vector<MethodScores> scores(methods.size());
+    for (long i = 0; i < s.field_images; ++i) {
+      const cv::Point2d jitter(unit(rng), unit(rng));
+      const rice::EvalSceneSpec spec =
+          position_spec(s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 4000037ULL + i * 10007 +
+                                             static_cast<uint64_t>(f * 100), centres, kFieldSpacingPx);
+      score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), all_method_params(s.smooth_sigma), scores,
+                  length_contour);
+    }
+    by_falloff.push_back(summarise(scores));
+  }
+  print_by_falloff(std::vector<double>(std::begin(falloffs), std::end(falloffs)), by_falloff);
+}
+
+// SMOOTHHYBRIDHIST's Gaussian over the tile grid at several widths, against
+// GLOBALHIST: the Table 3.8 case (one formation per frame, ten positions, at
+// --falloff) and the full field at each fall-off. Own random streams.
+void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const SegmentEvalSettings& s) {
+  const double sigmas[] = {0.25, 0.5, 0.75, 1.0, 2.0};
+  const double falloffs[] = {0.3, 0.5, 0.7, 0.9};
+  std::vector<rice::SegmentParams> configs = {method_params(SegmentMethod::globalhist, s.smooth_sigma)};
+  for (double sigma : sigmas) configs.push_back(method_params(SegmentMethod::smoothhybridhist, sigma));
+  const auto pos = positions();
+  std::printf("## SMOOTHHYBRIDHIST: the Gaussian over the tile grid\n\n");
+  std::printf("sigma in tiles (7 x 7 window). One formation per frame: the %zu positions of Table 3.8 at\n",
+              pos.size());
+  std::printf("fall-off %.2f, %ld image(s) each. Full field: %ld image(s) x %zu kernels per fall-off.\n",
+              s.falloff, s.images_per_position, std::max(1L, s.field_images), field_centres().size() * kernels.size());
+  std::printf("ME / SEME / MHD (px).\n\n");
+  std::mt19937_64 rng(static_cast<uint64_t>(s.seed) * 91 + 29);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<TableRow>> columns;
+  {
+    std::vector<MethodScores> scores(configs.size());
+    for (size_t p = 0; p < pos.size(); ++p) {
+      for (long i = 0; i < s.images_per_position; ++i) {
+        const cv::Point2d jitter(unit(rng), unit(rng));
+        const rice::EvalSceneSpec spec = position_spec(
+            s, s.falloff, pos[p].second, jitter, static_cast<uint64_t>(s.seed) * 5000011ULL + p * 10007 + i);
+        score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), configs, scores);
+      }
+    }
+    columns.push_back(summarise(scores));
+  }
+  for (double f : falloffs) {
+    std::vector<MethodScores> scores(configs.size());
+    for (long i = 0; i < std::max(1L, s.field_images); ++i) {
+      const cv::Point2d jitter(unit(rng), unit(rng));
+      const rice::EvalSceneSpec spec =
+          position_spec(s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 6000013ULL + i * 10007 +
+                                             static_cast<uint64_t>(f * 100), field_centres(), kFieldSpacingPx);
+      score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), configs, scores);
+    }
+    columns.push_back(summarise(scores));
+  }
+  std::printf("| method | Table 3.8 case |");
+  for (double f : falloffs) std::printf(" full field, F = %.1f |", f);
+  std::printf("\n|---|---:|---:|---:|---:|---:|\n");
+  for (size_t c = 0; c < configs.size(); ++c) {
+    if (c == 0) {
+      std::printf("| GLOBALHIST |");
+    } else {
+      std::printf("| SMOOTHHYBRIDHIST, sigma %.2f%s |", sigmas[c - 1],
+                  sigmas[c - 1] == rice::SmoothHybridHistParams{}.smooth_sigma ? " (default)" : "");
+    }
+    for (const auto& rows : columns) std::printf(" %.3f / %.3f / %.2f |", rows[c].me, rows[c].seme, rows[c].mhd_px);
+    std::printf("\n");
+  }
+  std::printf("\n");
+}
+
 void print_help() {
   std::printf(
       "Usage: rice-eval segment [OPTION...]\n"
@@ -362,11 +534,18 @@ void print_help() {
       "                             body is 185, so 185 draws kernels without a rim [235]\n"
       "  --timing-frames N          frames timed per method [10]\n"
       "  --no-sweep                 skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)\n"
-      "  --length-contour           also score the sweep's images on the contour ricelength measures\n"
-      "                             (each boundary moved to the grey-level edge, sub-pixel)\n"
+      "  --length-contour           also score the sweep's and the full field's images on the contour\n"
+      "                             ricelength measures (each boundary moved to the grey-level edge)\n"
+      "  --field-images N           Exp. 3.7 on a full field (the formation at 12 places in one\n"
+      "                             frame): images per fall-off, 0 to skip [2]\n"
+      "  --smooth-sigma S           SMOOTHHYBRIDHIST's Gaussian over the tile grid, in tiles, for\n"
+      "                             every table (ricesegment smooth-sigma) [%g]\n"
+      "  --sigma-sweep              also SMOOTHHYBRIDHIST at sigma 0.25 to 2 against GLOBALHIST, on\n"
+      "                             the Table 3.8 case and the full field\n"
       "  --seed S                   kernels, dust and noise [1]\n"
       "  --strip PATH               also write a PNG of one kernel's contour per method\n"
-      "  --help                     this text\n");
+      "  --help                     this text\n",
+      rice::SmoothHybridHistParams{}.smooth_sigma);
 }
 
 long parse_long(const std::string& name, const std::string& text, long lo, long hi) {
@@ -408,6 +587,10 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
         s.length_contour = true;
         continue;
       }
+      if (arg == "--sigma-sweep") {
+        s.sigma_sweep = true;
+        continue;
+      }
       std::string name = arg.substr(2);
       std::string value;
       const size_t eq = name.find('=');
@@ -422,6 +605,10 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
         s.images_per_background = parse_long(name, value, 1, 10000);
       } else if (name == "images-per-position") {
         s.images_per_position = parse_long(name, value, 1, 10000);
+      } else if (name == "smooth-sigma") {
+        s.smooth_sigma = parse_double(name, value, 0.01, 1000.0);
+      } else if (name == "field-images") {
+        s.field_images = parse_long(name, value, 0, 10000);
       } else if (name == "falloff") {
         s.falloff = parse_double(name, value, 0.0, 1.0);
       } else if (name == "rim-level") {
@@ -487,7 +674,7 @@ int run_segment(int argc, char** argv) {
       const rice::EvalScene scene = rice::render_eval_scene(kernels, spec);
       fg_sum += scene.foreground_mean;
       bg_sum += scene.background_mean;
-      score_scene(scene, static_cast<int>(b), exp36);
+      score_scene(scene, static_cast<int>(b), all_method_params(s.smooth_sigma), exp36);
     }
     const double fg = fg_sum / s.images_per_background, bg = bg_sum / s.images_per_background;
     std::string layers;
@@ -518,14 +705,11 @@ int run_segment(int argc, char** argv) {
   std::printf("background by half of that. %zu positions x %ld images.\n\n", pos.size(), s.images_per_position);
   for (size_t p = 0; p < pos.size(); ++p) {
     for (long i = 0; i < s.images_per_position; ++i) {
-      rice::EvalSceneSpec spec;
-      spec.illumination_falloff = s.falloff;
-      spec.formation_centre = pos[p].second;
-      spec.rim_level = s.rim_level;
-      spec.jitter_px = cv::Point2d(unit(jitter_rng), unit(jitter_rng));
-      spec.noise_seed = static_cast<uint64_t>(s.seed) * 2000003ULL + p * 10007 + static_cast<uint64_t>(i);
-      rice::EvalScene scene = rice::render_eval_scene(kernels, spec);
-      score_scene(scene, static_cast<int>(p), exp37);
+      const cv::Point2d jitter(unit(jitter_rng), unit(jitter_rng));
+      rice::EvalScene scene = rice::render_eval_scene(
+          kernels, position_spec(s, s.falloff, pos[p].second, jitter,
+                                 static_cast<uint64_t>(s.seed) * 2000003ULL + p * 10007 + static_cast<uint64_t>(i)));
+      score_scene(scene, static_cast<int>(p), all_method_params(s.smooth_sigma), exp37);
       if (static_cast<long>(timing_scenes.size()) < s.timing_frames) timing_scenes.push_back(std::move(scene));
     }
   }
@@ -543,8 +727,7 @@ int run_segment(int argc, char** argv) {
   std::printf("(1360x1024), one thread, this machine; the benchmark is build/tests/bench/bench_segment.\n\n");
   std::printf("| method | mean (ms) | median (ms) | thesis (ms) |\n|---|---:|---:|---:|\n");
   for (size_t m = 0; m < methods.size(); ++m) {
-    rice::SegmentParams params;
-    params.method = methods[m];
+    const rice::SegmentParams params = method_params(methods[m], s.smooth_sigma);
     std::vector<double> times;
     cv::Mat binary;
     for (const rice::EvalScene& scene : timing_scenes) {
@@ -611,46 +794,31 @@ int run_segment(int argc, char** argv) {
       std::printf("## Exp. 3.7 against the fall-off\n\n");
       std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
     }
-    std::printf("| method |");
-    for (double f : falloffs) std::printf(" F = %.1f |", f);
-    std::printf("\n|---|---:|---:|---:|---:|\n");
     std::vector<std::vector<TableRow>> by_falloff;
     for (double f : falloffs) {
       std::vector<MethodScores> scores(methods.size());
       for (size_t p = 0; p < pos.size(); ++p) {
-        rice::EvalSceneSpec spec;
-        spec.illumination_falloff = f;
-        spec.formation_centre = pos[p].second;
-        spec.rim_level = s.rim_level;
-        spec.jitter_px = cv::Point2d(unit(rng), unit(rng));
-        spec.noise_seed = static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100);
-        score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), scores, length_contour);
+        const cv::Point2d jitter(unit(rng), unit(rng));
+        const rice::EvalSceneSpec spec = position_spec(
+            s, f, pos[p].second, jitter, static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100));
+        score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), all_method_params(s.smooth_sigma),
+                    scores, length_contour);
       }
       by_falloff.push_back(summarise(scores));
     }
-    for (size_t m = 0; m < methods.size(); ++m) {
-      std::printf("| %s |", rice::thesis_name(methods[m]));
-      for (const auto& rows : by_falloff)
-        std::printf(" %.3f / %.3f / %.2f |", rows[m].me, rows[m].seme, rows[m].mhd_px);
-      std::printf("\n");
-    }
-    std::printf("\n");
-    for (size_t f = 0; f < by_falloff.size(); ++f) {
-      // MHD in px here (no normalisation across the sweep).
-      const TableRow& a = by_falloff[f][d];
-      const TableRow& b = by_falloff[f][g];
-      const bool ok = shown(a.me) <= shown(b.me) && shown(a.seme) <= shown(b.seme) &&
-                      std::round(a.mhd_px * 100) <= std::round(b.mhd_px * 100);
-      std::printf("F = %.1f: %s %s GLOBALHIST on ME, SEME and MHD.\n", falloffs[f], rice::thesis_name(default_method),
-                  ok ? "is at most" : "is NOT at most");
-    }
-    std::printf("\n");
+    print_by_falloff(std::vector<double>(std::begin(falloffs), std::end(falloffs)), by_falloff);
   };
   const std::mt19937_64 sweep_start = jitter_rng;
   if (s.sweep) run_sweep(jitter_rng, false);
   if (s.length_contour) {
     std::mt19937_64 rng = sweep_start;
     run_sweep(rng, true);
+  }
+
+  if (s.sigma_sweep) run_sigma_sweep(kernels, s);
+  if (s.field_images > 0) {
+    run_field(kernels, s, false);
+    if (s.length_contour) run_field(kernels, s, true);
   }
 
   if (!s.strip_path.empty()) return write_strip(s.strip_path, kernels, s);
