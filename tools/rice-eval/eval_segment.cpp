@@ -37,13 +37,14 @@ struct SegmentEvalSettings {
   double falloff = 0.5;             // illumination fall-off to the corners, both experiments
   double rim_level = 235.0;         // Exp. 3.7: the kernels' rim at full light (185, the body: no rim)
   long timing_frames = 10;
-  bool sweep = true;  // Exp. 3.7 at several fall-offs
+  bool sweep = true;            // Exp. 3.7 at several fall-offs
   bool length_contour = false;  // also score the sub-pixel contour ricelength measures
   long field_images = 2;        // Exp. 3.7 on a full field: images per fall-off (0: skip)
   double smooth_sigma = rice::SmoothHybridHistParams{}.smooth_sigma;  // SMOOTHHYBRIDHIST, in tiles
-  bool sigma_sweep = false;     // SMOOTHHYBRIDHIST at several sigmas against GLOBALHIST
+  bool sigma_sweep = false;  // SMOOTHHYBRIDHIST at several sigmas against GLOBALHIST
   long seed = 1;
-  std::string strip_path;  // empty: no strip
+  std::string strip_path;        // empty: no strip
+  std::string field_image_path;  // empty: no full-field image
 };
 
 // Table 3.6: the thesis's foreground and background means.
@@ -361,9 +362,9 @@ int write_strip(const std::string& path, const std::vector<std::vector<cv::Point
 
 // An Exp. 3.7 scene: the clean plate, the settings' rim, the given fall-off,
 // the formation about centre (or about each of centres when not empty).
-rice::EvalSceneSpec position_spec(const SegmentEvalSettings& s, double falloff, cv::Point2d centre,
-                                  cv::Point2d jitter, uint64_t noise_seed,
-                                  const std::vector<cv::Point2d>& centres = {}, double spacing_px = 120.0) {
+rice::EvalSceneSpec position_spec(const SegmentEvalSettings& s, double falloff, cv::Point2d centre, cv::Point2d jitter,
+                                  uint64_t noise_seed, const std::vector<cv::Point2d>& centres = {},
+                                  double spacing_px = 120.0) {
   rice::EvalSceneSpec spec;
   spec.illumination_falloff = falloff;
   spec.formation_centre = centre;
@@ -447,11 +448,11 @@ void run_field(const std::vector<std::vector<cv::Point2d>>& kernels, const Segme
     std::vector<MethodScores> scores(methods.size());
     for (long i = 0; i < s.field_images; ++i) {
       const cv::Point2d jitter(unit(rng), unit(rng));
-      const rice::EvalSceneSpec spec =
-          position_spec(s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 4000037ULL + i * 10007 +
-                                             static_cast<uint64_t>(f * 100), centres, kFieldSpacingPx);
-      score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), all_method_params(s.smooth_sigma), scores,
-                  length_contour);
+      const rice::EvalSceneSpec spec = position_spec(
+          s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 4000037ULL + i * 10007 + static_cast<uint64_t>(f * 100),
+          centres, kFieldSpacingPx);
+      score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), all_method_params(s.smooth_sigma),
+                  scores, length_contour);
     }
     by_falloff.push_back(summarise(scores));
   }
@@ -470,8 +471,8 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
   std::printf("## SMOOTHHYBRIDHIST: the Gaussian over the tile grid\n\n");
   std::printf("sigma in tiles (7 x 7 window). One formation per frame: the %zu positions of Table 3.8 at\n",
               pos.size());
-  std::printf("fall-off %.2f, %ld image(s) each. Full field: %ld image(s) x %zu kernels per fall-off.\n",
-              s.falloff, s.images_per_position, std::max(1L, s.field_images), field_centres().size() * kernels.size());
+  std::printf("fall-off %.2f, %ld image(s) each. Full field: %ld image(s) x %zu kernels per fall-off.\n", s.falloff,
+              s.images_per_position, std::max(1L, s.field_images), field_centres().size() * kernels.size());
   std::printf("ME / SEME / MHD (px).\n\n");
   std::mt19937_64 rng(static_cast<uint64_t>(s.seed) * 91 + 29);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -481,8 +482,8 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
     for (size_t p = 0; p < pos.size(); ++p) {
       for (long i = 0; i < s.images_per_position; ++i) {
         const cv::Point2d jitter(unit(rng), unit(rng));
-        const rice::EvalSceneSpec spec = position_spec(
-            s, s.falloff, pos[p].second, jitter, static_cast<uint64_t>(s.seed) * 5000011ULL + p * 10007 + i);
+        const rice::EvalSceneSpec spec = position_spec(s, s.falloff, pos[p].second, jitter,
+                                                       static_cast<uint64_t>(s.seed) * 5000011ULL + p * 10007 + i);
         score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), configs, scores);
       }
     }
@@ -492,9 +493,9 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
     std::vector<MethodScores> scores(configs.size());
     for (long i = 0; i < std::max(1L, s.field_images); ++i) {
       const cv::Point2d jitter(unit(rng), unit(rng));
-      const rice::EvalSceneSpec spec =
-          position_spec(s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 6000013ULL + i * 10007 +
-                                             static_cast<uint64_t>(f * 100), field_centres(), kFieldSpacingPx);
+      const rice::EvalSceneSpec spec = position_spec(
+          s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 6000013ULL + i * 10007 + static_cast<uint64_t>(f * 100),
+          field_centres(), kFieldSpacingPx);
       score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), configs, scores);
     }
     columns.push_back(summarise(scores));
@@ -513,6 +514,45 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
     std::printf("\n");
   }
   std::printf("\n");
+}
+
+// The full field at fall-off 0.9 under GLOBALHIST and SMOOTHHYBRIDHIST, side
+// by side at half size: each method's objects (after the post filters)
+// outlined in green on the frame, shown with a square-root display curve so
+// that the dim corners can be seen (the methods see the frame as rendered).
+int write_field_image(const std::string& path, const std::vector<std::vector<cv::Point2d>>& kernels,
+                      const SegmentEvalSettings& s) {
+  constexpr double kFalloff = 0.9;
+  const rice::EvalScene scene = rice::render_eval_scene(
+      kernels, position_spec(s, kFalloff, {}, {0.0, 0.0}, static_cast<uint64_t>(s.seed) * 100 + 9, field_centres(),
+                             kFieldSpacingPx));
+  cv::Mat lut(1, 256, CV_8UC1);
+  for (int v = 0; v < 256; ++v) lut.at<uint8_t>(v) = cv::saturate_cast<uint8_t>(255.0 * std::sqrt(v / 255.0));
+  cv::Mat shown;
+  cv::LUT(scene.image, lut, shown);
+  std::vector<cv::Mat> panels;
+  for (SegmentMethod m : {SegmentMethod::globalhist, SegmentMethod::smoothhybridhist}) {
+    std::vector<rice::SegmentedObject> objects;
+    filtered_binary(scene.image, method_params(m, s.smooth_sigma), &objects);
+    cv::Mat colour;
+    cv::cvtColor(shown, colour, cv::COLOR_GRAY2BGR);
+    std::vector<std::vector<cv::Point>> contours;
+    for (const rice::SegmentedObject& o : objects) contours.emplace_back(o.contour.begin(), o.contour.end());
+    cv::drawContours(colour, contours, -1, cv::Scalar(0, 255, 0), 2, cv::LINE_8);
+    cv::resize(colour, colour, colour.size() / 2, 0, 0, cv::INTER_AREA);
+    char title[96];
+    std::snprintf(title, sizeof title, "%s: %zu objects (%zu kernels drawn), fall-off %.1f", rice::thesis_name(m),
+                  objects.size(), scene.kernel_rois.size(), kFalloff);
+    panels.push_back(labelled(colour, title, cv::Size(colour.cols + 8, colour.rows + 24)));
+  }
+  cv::Mat image;
+  cv::hconcat(panels, image);
+  if (!cv::imwrite(path, image)) {
+    std::fprintf(stderr, "rice-eval segment: could not write the field image to '%s'\n", path.c_str());
+    return 1;
+  }
+  std::printf("Wrote the full-field image (%dx%d) to %s\n\n", image.cols, image.rows, path.c_str());
+  return 0;
 }
 
 void print_help() {
@@ -544,6 +584,8 @@ void print_help() {
       "                             the Table 3.8 case and the full field\n"
       "  --seed S                   kernels, dust and noise [1]\n"
       "  --strip PATH               also write a PNG of one kernel's contour per method\n"
+      "  --field-image PATH         also write a PNG of the full field at fall-off 0.9 under\n"
+      "                             GLOBALHIST and SMOOTHHYBRIDHIST\n"
       "  --help                     this text\n",
       rice::SmoothHybridHistParams{}.smooth_sigma);
 }
@@ -620,6 +662,9 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
       } else if (name == "strip") {
         if (value.empty()) throw std::invalid_argument("--strip needs a file name");
         s.strip_path = value;
+      } else if (name == "field-image") {
+        if (value.empty()) throw std::invalid_argument("--field-image needs a file name");
+        s.field_image_path = value;
       } else {
         throw std::invalid_argument("unknown option '--" + name + "' (see rice-eval segment --help)");
       }
@@ -799,8 +844,9 @@ int run_segment(int argc, char** argv) {
       std::vector<MethodScores> scores(methods.size());
       for (size_t p = 0; p < pos.size(); ++p) {
         const cv::Point2d jitter(unit(rng), unit(rng));
-        const rice::EvalSceneSpec spec = position_spec(
-            s, f, pos[p].second, jitter, static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100));
+        const rice::EvalSceneSpec spec =
+            position_spec(s, f, pos[p].second, jitter,
+                          static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100));
         score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), all_method_params(s.smooth_sigma),
                     scores, length_contour);
       }
@@ -821,6 +867,7 @@ int run_segment(int argc, char** argv) {
     if (s.length_contour) run_field(kernels, s, true);
   }
 
+  if (!s.field_image_path.empty() && write_field_image(s.field_image_path, kernels, s) != 0) return 1;
   if (!s.strip_path.empty()) return write_strip(s.strip_path, kernels, s);
   return 0;
 }
