@@ -1,27 +1,26 @@
 // rice-eval segment: the contour-extraction experiments of thesis §3.3.3.
 // Experiment 3.6 (background quality, Tables 3.6 and 3.7), Experiment 3.7
-// (position in a field with illumination fall-off, Table 3.8) and the time
-// per frame of each method (Table 3.9), on scenes rendered with ground truth
-// by lib/segment/eval_scenes.h; optionally an image strip of one kernel's
-// contour under every method (Appendix B).
+// (position in a field with illumination fall-off, Table 3.8), its fall-off
+// sweep and full field, SMOOTHHYBRIDHIST's sigma, and the time per frame of
+// each method (Table 3.9), on scenes rendered with ground truth by
+// lib/segment/eval_scenes.h (eval_segment_scenes.h), scored as in
+// eval_segment_scoring.h; optionally the images of eval_segment_images.h.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "length/subpixel_edge.h"
+#include "eval_segment_images.h"
+#include "eval_segment_scenes.h"
+#include "eval_segment_scoring.h"
+#include "eval_segment_settings.h"
 #include "segment/eval_scenes.h"
-#include "segment/post_filters.h"
-#include "segment/segmentation_metrics.h"
 #include "segment/segmenter.h"
 #include "subcommands.h"
 
@@ -29,50 +28,8 @@ namespace rice_eval {
 
 namespace {
 
+using namespace segment_eval;
 using rice::SegmentMethod;
-
-struct SegmentEvalSettings {
-  long images_per_background = 20;  // Exp. 3.6: 20 images of each grain
-  long images_per_position = 2;     // Exp. 3.7: 10 positions (thesis: 10 images of each grain)
-  double falloff = 0.5;             // illumination fall-off to the corners, both experiments
-  double rim_level = 235.0;         // Exp. 3.7: the kernels' rim at full light (185, the body: no rim)
-  long timing_frames = 10;
-  bool sweep = true;            // Exp. 3.7 at several fall-offs
-  bool length_contour = false;  // also score the sub-pixel contour ricelength measures
-  long field_images = 2;        // Exp. 3.7 on a full field: images per fall-off (0: skip)
-  double smooth_sigma = rice::SmoothHybridHistParams{}.smooth_sigma;  // SMOOTHHYBRIDHIST, in tiles
-  bool sigma_sweep = false;  // SMOOTHHYBRIDHIST at several sigmas against GLOBALHIST
-  long seed = 1;
-  std::string strip_path;        // empty: no strip
-  std::string field_image_path;  // empty: no full-field image
-};
-
-// Table 3.6: the thesis's foreground and background means.
-struct Background {
-  const char* name;
-  double thesis_foreground;
-  double thesis_background;
-  double thesis_ratio;
-  std::vector<rice::DustLayer> dust;
-};
-
-// Dust layers: the means make the background means of Table 3.6 (3, 17, 24
-// grey levels); the thesis gives no spread, ours is about 40 % of the mean,
-// correlated over 2 px (eval_scenes.h).
-std::vector<Background> backgrounds() {
-  return {{"Teflon flat", 112, 3, 33.7, {}},
-          {"Teflon 1x dust", 117, 17, 6.9, {{14.0, 6.0}}},
-          {"Teflon 2x dust", 119, 24, 4.9, {{14.0, 6.0}, {7.0, 3.0}}}};
-}
-
-// Formation centres of Exp. 3.7: the 3x3 formation (240 px across plus a
-// kernel) moved over the field, from the centre to the far right and the corners.
-std::vector<std::pair<const char*, cv::Point2d>> positions() {
-  return {{"centre", {680, 512}},        {"centre right", {920, 512}}, {"far right", {1170, 512}},
-          {"centre left", {440, 512}},   {"far left", {190, 512}},     {"top centre", {680, 190}},
-          {"bottom centre", {680, 834}}, {"top right", {1170, 190}},   {"bottom left", {190, 834}},
-          {"bottom right", {1170, 834}}};
-}
 
 // Thesis Tables 3.7, 3.8 (ME, SEME, MHD) and 3.9 (ms), in all_segment_methods() order.
 struct ThesisRow {
@@ -91,148 +48,6 @@ const ThesisRow kThesis[] = {
     {{0.013, 0.132, 0.059}, {0.015, 0.132, 0.033}, 676},   // EDGELOG
     {{0.027, 0.300, 0.127}, {0.034, 0.334, 0.181}, 1122},  // EDGECANNY
 };
-
-// One frame through a method and the post filters of §3.3.2: holes filled,
-// 8-connected objects, dust removed; what is left, drawn filled, is what the
-// later stages see. Also returns the objects (for the strip).
-cv::Mat filtered_binary(const cv::Mat& image, const rice::SegmentParams& params,
-                        std::vector<rice::SegmentedObject>* kept) {
-  cv::Mat binary;
-  rice::segment_frame(image, params, binary);
-  std::vector<rice::SegmentedObject> objects = rice::extract_objects(binary, rice::PostFilterParams{});
-  cv::Mat filtered = cv::Mat::zeros(image.size(), CV_8UC1);
-  std::vector<rice::Contour> contours;
-  for (rice::SegmentedObject& o : objects) {
-    if (o.flag == rice::SegmentFlag::dust) continue;
-    contours.push_back(o.contour);
-    if (kept) kept->push_back(std::move(o));
-  }
-  cv::drawContours(filtered, contours, -1, cv::Scalar(255), cv::FILLED, cv::LINE_8);
-  return filtered;
-}
-
-// The contour ricelength measures by default: each object's boundary moved to
-// the grey-level edge (refine_boundary_to_edge, default parameters), drawn as
-// a mask of the pixels whose centre lies inside it, so that the metrics score
-// it like a binary.
-cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params) {
-  std::vector<rice::SegmentedObject> objects;
-  filtered_binary(image, params, &objects);
-  cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
-  std::vector<std::vector<double>> crossings(static_cast<size_t>(image.rows));  // per row, where edges cross it
-  for (const rice::SegmentedObject& o : objects) {
-    if (o.contour.size() < 3) continue;
-    const std::vector<cv::Point2d> edge = rice::refine_boundary_to_edge(image, o.contour);
-    // Scanlines through the pixel centres: each polygon edge crosses rows
-    // min(y) <= r < max(y) (half-open, so a vertex on a row counts once).
-    int first_row = image.rows, last_row = -1;
-    for (size_t i = 0; i < edge.size(); ++i) {
-      const cv::Point2d a = edge[i], b = edge[(i + 1) % edge.size()];
-      if (a.y == b.y) continue;
-      const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-      const int r0 = std::max(0, static_cast<int>(std::ceil(lo)));
-      const int r1 = std::min(image.rows - 1, static_cast<int>(std::ceil(hi)) - 1);
-      for (int r = r0; r <= r1; ++r) {
-        crossings[static_cast<size_t>(r)].push_back(a.x + (r - a.y) * (b.x - a.x) / (b.y - a.y));
-        first_row = std::min(first_row, r), last_row = std::max(last_row, r);
-      }
-    }
-    for (int r = first_row; r <= last_row; ++r) {
-      std::vector<double>& xs = crossings[static_cast<size_t>(r)];
-      std::sort(xs.begin(), xs.end());
-      uint8_t* row = mask.ptr<uint8_t>(r);
-      for (size_t k = 0; k + 1 < xs.size(); k += 2) {  // even-odd: inside between pairs of crossings
-        const int c0 = std::max(0, static_cast<int>(std::ceil(xs[k])));
-        const int c1 = std::min(image.cols, static_cast<int>(std::ceil(xs[k + 1])));
-        for (int c = c0; c < c1; ++c) row[c] = 255;
-      }
-      xs.clear();
-    }
-  }
-  return mask;
-}
-
-// Scores of every grain observation of one experiment, per method.
-struct MethodScores {
-  std::vector<double> me, seme, mhd_px;
-  std::vector<int> condition;  // index of the background or position of each observation
-};
-
-// One configuration per table row: ricesegment's defaults with the method
-// set, and SMOOTHHYBRIDHIST's sigma over the tile grid as given.
-rice::SegmentParams method_params(SegmentMethod method, double smooth_sigma) {
-  rice::SegmentParams params;
-  params.method = method;
-  params.tiles.smooth_sigma = smooth_sigma;
-  return params;
-}
-
-std::vector<rice::SegmentParams> all_method_params(double smooth_sigma) {
-  std::vector<rice::SegmentParams> configs;
-  for (SegmentMethod m : rice::all_segment_methods()) configs.push_back(method_params(m, smooth_sigma));
-  return configs;
-}
-
-void score_scene(const rice::EvalScene& scene, int condition, const std::vector<rice::SegmentParams>& configs,
-                 std::vector<MethodScores>& scores, bool length_contour = false) {
-  for (size_t m = 0; m < configs.size(); ++m) {
-    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, configs[m])
-                                            : filtered_binary(scene.image, configs[m], nullptr);
-    for (const cv::Rect& roi : scene.kernel_rois) {
-      const rice::SegmentationScores s = rice::score_segmentation(filtered, scene.truth_mask, roi);
-      scores[m].me.push_back(s.misclassification);
-      scores[m].seme.push_back(s.edge_mismatch);
-      scores[m].mhd_px.push_back(s.hausdorff_px);
-      scores[m].condition.push_back(condition);
-    }
-  }
-}
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / v.size();
-}
-
-double mean_where(const std::vector<double>& v, const std::vector<int>& condition, int which) {
-  double sum = 0.0;
-  int n = 0;
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (condition[i] != which) continue;
-    sum += v[i];
-    ++n;
-  }
-  return n ? sum / n : 0.0;
-}
-
-struct TableRow {
-  double me, seme, mhd, mhd_px;
-};
-
-// Comparisons at the tables' precision (3 decimals): a difference the table
-// cannot show is not a win.
-double shown(double v) { return std::round(v * 1000.0) / 1000.0; }
-bool lower_on_all_three(const TableRow& a, const TableRow& b) {
-  return shown(a.me) < shown(b.me) && shown(a.seme) < shown(b.seme) && shown(a.mhd) < shown(b.mhd);
-}
-bool at_most_on_all_three(const TableRow& a, const TableRow& b) {
-  return shown(a.me) <= shown(b.me) && shown(a.seme) <= shown(b.seme) && shown(a.mhd) <= shown(b.mhd);
-}
-
-// Means per method; MHD normalised by the largest MHD of any grain
-// observation of any method in the experiment (§2.3).
-std::vector<TableRow> summarise(const std::vector<MethodScores>& scores) {
-  double max_mhd = 0.0;
-  for (const MethodScores& s : scores) {
-    for (double v : s.mhd_px) max_mhd = std::max(max_mhd, v);
-  }
-  std::vector<TableRow> rows;
-  for (const MethodScores& s : scores) {
-    rows.push_back(
-        {mean_of(s.me), mean_of(s.seme), max_mhd > 0 ? mean_of(s.mhd_px) / max_mhd : 0.0, mean_of(s.mhd_px)});
-  }
-  return rows;
-}
 
 void print_table(const char* title, const std::vector<TableRow>& rows, bool exp36, long observations) {
   const auto& methods = rice::all_segment_methods();
@@ -267,115 +82,6 @@ void print_me_by_condition(const char* title, const std::vector<MethodScores>& s
   std::printf("\n");
 }
 
-// Crop of one kernel with the contour of the object covering its centre
-// drawn in green, scaled up 3x, for the strip.
-cv::Mat contour_thumbnail(const rice::EvalScene& scene, size_t kernel, const rice::SegmentParams& params) {
-  std::vector<rice::SegmentedObject> objects;
-  filtered_binary(scene.image, params, &objects);
-  const cv::Rect roi = scene.kernel_rois[kernel];
-  cv::Mat colour;
-  cv::cvtColor(scene.image(roi), colour, cv::COLOR_GRAY2BGR);
-  constexpr int kScale = 3;
-  cv::resize(colour, colour, roi.size() * kScale, 0, 0, cv::INTER_NEAREST);
-  for (const rice::SegmentedObject& o : objects) {
-    if (!(o.bbox & roi).area()) continue;
-    std::vector<cv::Point> scaled;
-    for (const cv::Point& p : o.contour) {
-      const cv::Point q = p - roi.tl();
-      if (q.x < -1 || q.y < -1 || q.x > roi.width || q.y > roi.height) continue;
-      scaled.emplace_back(q.x * kScale + kScale / 2, q.y * kScale + kScale / 2);
-    }
-    for (const cv::Point& p : scaled) cv::circle(colour, p, 1, cv::Scalar(0, 255, 0), cv::FILLED);
-  }
-  return colour;
-}
-
-cv::Mat labelled(const cv::Mat& image, const std::string& text, cv::Size cell) {
-  cv::Mat out(cell, CV_8UC3, cv::Scalar(40, 40, 40));
-  const cv::Rect at((cell.width - image.cols) / 2, 18 + (cell.height - 18 - image.rows) / 2, image.cols, image.rows);
-  if (!image.empty()) image.copyTo(out(at & cv::Rect(0, 0, cell.width, cell.height)));
-  cv::putText(out, text, cv::Point(4, 13), cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
-  return out;
-}
-
-int write_strip(const std::string& path, const std::vector<std::vector<cv::Point2d>>& kernels,
-                const SegmentEvalSettings& s) {
-  // Columns: the three backgrounds of Exp. 3.6 and three positions of Exp. 3.7 (Tables B.1, B.2).
-  std::vector<std::pair<std::string, rice::EvalScene>> columns;
-  for (const Background& b : backgrounds()) {
-    rice::EvalSceneSpec spec;
-    spec.illumination_falloff = s.falloff;
-    spec.background_level = 3.0;
-    spec.dust_layers = b.dust;
-    spec.dust_seed = static_cast<uint64_t>(s.seed);
-    spec.foreground_mean = b.thesis_foreground;
-    spec.noise_seed = static_cast<uint64_t>(s.seed) * 100 + 7;
-    columns.emplace_back(b.name, rice::render_eval_scene(kernels, spec));
-  }
-  const auto pos = positions();
-  for (int p = 0; p < 3; ++p) {
-    rice::EvalSceneSpec spec;
-    spec.illumination_falloff = s.falloff;
-    spec.formation_centre = pos[p].second;
-    spec.noise_seed = static_cast<uint64_t>(s.seed) * 100 + 8;
-    columns.emplace_back(pos[p].first, rice::render_eval_scene(kernels, spec));
-  }
-  // The kernel in the formation's right column, middle row: the farthest right, where the light falls off.
-  const size_t kernel = 5;
-  std::vector<std::vector<cv::Mat>> cells;
-  cv::Size thumb(0, 0);
-  for (SegmentMethod m : rice::all_segment_methods()) {
-    std::vector<cv::Mat> row;
-    for (auto& column : columns) {
-      row.push_back(contour_thumbnail(column.second, kernel, method_params(m, s.smooth_sigma)));
-      thumb.width = std::max(thumb.width, row.back().cols);
-      thumb.height = std::max(thumb.height, row.back().rows);
-    }
-    cells.push_back(row);
-  }
-  const cv::Size cell(thumb.width + 8, thumb.height + 24);
-  std::vector<cv::Mat> rows;
-  {
-    std::vector<cv::Mat> header{labelled(cv::Mat(), "method", cv::Size(150, 24))};
-    for (auto& column : columns) header.push_back(labelled(cv::Mat(), column.first, cv::Size(cell.width, 24)));
-    cv::Mat h;
-    cv::hconcat(header, h);
-    rows.push_back(h);
-  }
-  const auto& methods = rice::all_segment_methods();
-  for (size_t m = 0; m < methods.size(); ++m) {
-    std::vector<cv::Mat> row{labelled(cv::Mat(), rice::thesis_name(methods[m]), cv::Size(150, cell.height))};
-    for (const cv::Mat& c : cells[m]) row.push_back(labelled(c, "", cell));
-    cv::Mat r;
-    cv::hconcat(row, r);
-    rows.push_back(r);
-  }
-  cv::Mat strip;
-  cv::vconcat(rows, strip);
-  if (!cv::imwrite(path, strip)) {
-    std::fprintf(stderr, "rice-eval segment: could not write the strip to '%s'\n", path.c_str());
-    return 1;
-  }
-  std::printf("Wrote the contour strip (%dx%d) to %s\n\n", strip.cols, strip.rows, path.c_str());
-  return 0;
-}
-
-// An Exp. 3.7 scene: the clean plate, the settings' rim, the given fall-off,
-// the formation about centre (or about each of centres when not empty).
-rice::EvalSceneSpec position_spec(const SegmentEvalSettings& s, double falloff, cv::Point2d centre, cv::Point2d jitter,
-                                  uint64_t noise_seed, const std::vector<cv::Point2d>& centres = {},
-                                  double spacing_px = 120.0) {
-  rice::EvalSceneSpec spec;
-  spec.illumination_falloff = falloff;
-  spec.formation_centre = centre;
-  spec.formation_centres = centres;
-  spec.spacing_px = spacing_px;
-  spec.rim_level = s.rim_level;
-  spec.jitter_px = jitter;
-  spec.noise_seed = noise_seed;
-  return spec;
-}
-
 // The ME / SEME / MHD (px) table of every method at each fall-off, then
 // whether the default is at most GLOBALHIST at each (MHD in px at the table's
 // two decimals; no normalisation across fall-offs).
@@ -405,18 +111,6 @@ void print_by_falloff(const std::vector<double>& falloffs, const std::vector<std
   }
   std::printf("\n");
 }
-
-// Formation centres of the full field: a 4 x 3 grid over the 1360 x 1024
-// frame, the formation's kernels 110 px apart, so that one frame holds
-// kernels from the centre to the corners as a chute frame does.
-std::vector<cv::Point2d> field_centres() {
-  std::vector<cv::Point2d> centres;
-  for (double y : {166.0, 512.0, 858.0}) {
-    for (double x : {166.0, 509.0, 851.0, 1194.0}) centres.emplace_back(x, y);
-  }
-  return centres;
-}
-constexpr double kFieldSpacingPx = 110.0;
 
 // Exp. 3.7 on a full field: every frame holds the formation at the twelve
 // places of field_centres(), so a global threshold must serve kernels lit
@@ -514,45 +208,6 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
     std::printf("\n");
   }
   std::printf("\n");
-}
-
-// The full field at fall-off 0.9 under GLOBALHIST and SMOOTHHYBRIDHIST, side
-// by side at half size: each method's objects (after the post filters)
-// outlined in green on the frame, shown with a square-root display curve so
-// that the dim corners can be seen (the methods see the frame as rendered).
-int write_field_image(const std::string& path, const std::vector<std::vector<cv::Point2d>>& kernels,
-                      const SegmentEvalSettings& s) {
-  constexpr double kFalloff = 0.9;
-  const rice::EvalScene scene = rice::render_eval_scene(
-      kernels, position_spec(s, kFalloff, {}, {0.0, 0.0}, static_cast<uint64_t>(s.seed) * 100 + 9, field_centres(),
-                             kFieldSpacingPx));
-  cv::Mat lut(1, 256, CV_8UC1);
-  for (int v = 0; v < 256; ++v) lut.at<uint8_t>(v) = cv::saturate_cast<uint8_t>(255.0 * std::sqrt(v / 255.0));
-  cv::Mat shown;
-  cv::LUT(scene.image, lut, shown);
-  std::vector<cv::Mat> panels;
-  for (SegmentMethod m : {SegmentMethod::globalhist, SegmentMethod::smoothhybridhist}) {
-    std::vector<rice::SegmentedObject> objects;
-    filtered_binary(scene.image, method_params(m, s.smooth_sigma), &objects);
-    cv::Mat colour;
-    cv::cvtColor(shown, colour, cv::COLOR_GRAY2BGR);
-    std::vector<std::vector<cv::Point>> contours;
-    for (const rice::SegmentedObject& o : objects) contours.emplace_back(o.contour.begin(), o.contour.end());
-    cv::drawContours(colour, contours, -1, cv::Scalar(0, 255, 0), 2, cv::LINE_8);
-    cv::resize(colour, colour, colour.size() / 2, 0, 0, cv::INTER_AREA);
-    char title[96];
-    std::snprintf(title, sizeof title, "%s: %zu objects (%zu kernels drawn), fall-off %.1f", rice::thesis_name(m),
-                  objects.size(), scene.kernel_rois.size(), kFalloff);
-    panels.push_back(labelled(colour, title, cv::Size(colour.cols + 8, colour.rows + 24)));
-  }
-  cv::Mat image;
-  cv::hconcat(panels, image);
-  if (!cv::imwrite(path, image)) {
-    std::fprintf(stderr, "rice-eval segment: could not write the field image to '%s'\n", path.c_str());
-    return 1;
-  }
-  std::printf("Wrote the full-field image (%dx%d) to %s\n\n", image.cols, image.rows, path.c_str());
-  return 0;
 }
 
 void print_help() {
