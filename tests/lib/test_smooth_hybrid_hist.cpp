@@ -7,6 +7,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "segment/eval_scenes.h"
+#include "segment/segmenter.h"
+#include "segment/segmentation_metrics.h"
 #include "segment/smooth_hybrid_hist.h"
 #include "sim/chute_sim.h"
 
@@ -633,6 +636,73 @@ TEST(SmoothHybridHist, RejectsEmptyOrNonGrayFrames) {
   EXPECT_THROW(segment_smooth_hybrid_hist(cv::Mat(10, 10, CV_16UC1, cv::Scalar(0)), SmoothHybridHistParams{},
                                           binary),
                std::invalid_argument);
+}
+
+// ---- the default sigma, on a field of kernels (docs/segmentation.md, "How far to smooth") ----
+
+// The formation of nine eval kernels at twelve places of one frame (a 4 x 3
+// grid, as rice-eval segment's full field), rim 235, fall-off F.
+rice::EvalScene full_field(double falloff) {
+  const auto kernels = rice::make_eval_kernels(9, 12.0, 1);
+  rice::EvalSceneSpec spec;
+  spec.illumination_falloff = falloff;
+  spec.spacing_px = 110.0;
+  for (double y : {166.0, 512.0, 858.0}) {
+    for (double x : {166.0, 509.0, 851.0, 1194.0}) spec.formation_centres.emplace_back(x, y);
+  }
+  spec.noise_seed = 11;
+  return rice::render_eval_scene(kernels, spec);
+}
+
+// Mean SEME over the scene's kernels of a binary (no post filters: the
+// kernels are apart and the plate is clean).
+double mean_edge_mismatch(const cv::Mat& binary, const rice::EvalScene& scene) {
+  double sum = 0.0;
+  for (const cv::Rect& roi : scene.kernel_rois)
+    sum += rice::score_segmentation(binary, scene.truth_mask, roi).edge_mismatch;
+  return sum / static_cast<double>(scene.kernel_rois.size());
+}
+
+// Kernels with at least 90 % of their truth pixels in the binary.
+int kernels_held(const cv::Mat& binary, const rice::EvalScene& scene) {
+  int held = 0;
+  for (const cv::Rect& roi : scene.kernel_rois) {
+    cv::Mat both;
+    cv::bitwise_and(binary(roi), scene.truth_mask(roi), both);
+    if (cv::countNonZero(both) >= 0.9 * cv::countNonZero(scene.truth_mask(roi))) ++held;
+  }
+  return held;
+}
+
+TEST(SmoothHybridHist, DefaultSigmaFollowsTheLightOfAFullFieldBetterThanSigmaTwoAndOneGlobalOtsu) {
+  // Measured with rice-eval segment --sigma-sweep: SEME 0.041 at the default
+  // sigma, 0.072 at sigma = 2 tiles (the thesis's figure read over the grid),
+  // 0.096 for one global Otsu threshold, at F = 0.7.
+  const rice::EvalScene scene = full_field(0.7);
+  cv::Mat by_default, by_sigma2, global;
+  segment_smooth_hybrid_hist(scene.image, SmoothHybridHistParams{}, by_default);
+  SmoothHybridHistParams sigma2;
+  sigma2.smooth_sigma = 2.0;
+  segment_smooth_hybrid_hist(scene.image, sigma2, by_sigma2);
+  rice::SegmentParams globalhist;
+  globalhist.method = rice::SegmentMethod::globalhist;
+  rice::segment_frame(scene.image, globalhist, global);
+  const double seme_default = mean_edge_mismatch(by_default, scene);
+  EXPECT_LT(seme_default, 0.8 * mean_edge_mismatch(by_sigma2, scene));
+  EXPECT_LT(seme_default, 0.6 * mean_edge_mismatch(global, scene));
+  EXPECT_LT(seme_default, 0.06);
+}
+
+TEST(SmoothHybridHist, DefaultKeepsEveryKernelOfAFullFieldWhereTheCornersGetATenthOfTheLight) {
+  // F = 0.9: the corner kernels are lit at a tenth of the centre's light.
+  const rice::EvalScene scene = full_field(0.9);
+  cv::Mat binary, global;
+  segment_smooth_hybrid_hist(scene.image, SmoothHybridHistParams{}, binary);
+  rice::SegmentParams globalhist;
+  globalhist.method = rice::SegmentMethod::globalhist;
+  rice::segment_frame(scene.image, globalhist, global);
+  EXPECT_EQ(kernels_held(binary, scene), static_cast<int>(scene.kernel_rois.size()));
+  EXPECT_LT(kernels_held(global, scene), static_cast<int>(scene.kernel_rois.size()));
 }
 
 }  // namespace
