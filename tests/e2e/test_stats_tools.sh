@@ -62,6 +62,7 @@ if "$tools/rice-eval" batches --seeds x 2> "$tmp/err"; then fail "rice-eval took
 "$tools/rice-eval" segment --help | grep -q -- "--sigma-sweep" || fail "segment --help lacks --sigma-sweep"
 "$tools/rice-eval" segment --help | grep -q -- "--field-images" || fail "segment --help lacks --field-images"
 "$tools/rice-eval" segment --help | grep -q -- "--field-image PATH" || fail "segment --help lacks --field-image"
+if "$tools/rice-eval" segment --edge-locator sharp 2> "$tmp/err"; then fail "rice-eval segment took --edge-locator sharp"; fi
 if "$tools/rice-eval" segment --smooth-sigma 0 2> "$tmp/err"; then fail "rice-eval segment took --smooth-sigma 0"; fi
 grep -q -- "--smooth-sigma" "$tmp/err" || fail "the error does not name --smooth-sigma: $(cat "$tmp/err")"
 if "$tools/rice-eval" segment --field-images -1 2> "$tmp/err"; then fail "rice-eval segment took --field-images -1"; fi

@@ -131,7 +131,8 @@ void run_field(const std::vector<std::vector<cv::Point2d>>& kernels, const Segme
                 s.rim_level);
     std::printf("half of that on the plate (grey level 14).\n");
   } else {
-    std::printf("The same frames; each object's boundary moved to the grey-level edge as ricelength does.\n");
+    std::printf("The same frames; each object's boundary moved to the grey-level edge as ricelength does%s.\n",
+                s.edge.locator == rice::EdgeLocator::area ? "" : " (but with the half-contrast locator)");
   }
   std::printf("ME / SEME / MHD (px) per method, %ld images x %zu kernels at each fall-off.\n\n", s.field_images,
               centres.size() * kernels.size());
@@ -146,7 +147,7 @@ void run_field(const std::vector<std::vector<cv::Point2d>>& kernels, const Segme
           s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 4000037ULL + i * 10007 + static_cast<uint64_t>(f * 100),
           centres, kFieldSpacingPx);
       score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(i), all_method_params(s.smooth_sigma),
-                  scores, length_contour);
+                  scores, length_contour, s.edge);
     }
     by_falloff.push_back(summarise(scores));
   }
@@ -231,6 +232,7 @@ void print_help() {
       "  --no-sweep                 skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)\n"
       "  --length-contour           also score the sweep's and the full field's images on the contour\n"
       "                             ricelength measures (each boundary moved to the grey-level edge)\n"
+      "  --edge-locator NAME        that edge: area (ricelength's default) or half-contrast [area]\n"
       "  --field-images N           Exp. 3.7 on a full field (the formation at 12 places in one\n"
       "                             frame): images per fall-off, 0 to skip [2]\n"
       "  --smooth-sigma S           SMOOTHHYBRIDHIST's Gaussian over the tile grid, in tiles, for\n"
@@ -302,6 +304,14 @@ bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
         s.images_per_background = parse_long(name, value, 1, 10000);
       } else if (name == "images-per-position") {
         s.images_per_position = parse_long(name, value, 1, 10000);
+      } else if (name == "edge-locator") {
+        if (value == "area") {
+          s.edge.locator = rice::EdgeLocator::area;
+        } else if (value == "half-contrast") {
+          s.edge.locator = rice::EdgeLocator::half_contrast;
+        } else {
+          throw std::invalid_argument("--edge-locator: '" + value + "' is not area or half-contrast");
+        }
       } else if (name == "smooth-sigma") {
         s.smooth_sigma = parse_double(name, value, 0.01, 1000.0);
       } else if (name == "field-images") {
@@ -488,7 +498,8 @@ int run_segment(int argc, char** argv) {
     if (length_contour) {
       std::printf("## Exp. 3.7 against the fall-off, on the contour the length is measured on\n\n");
       std::printf("The images of the fall-off sweep; each object's boundary moved to the grey-level edge as\n");
-      std::printf("ricelength does (boundary=subpixel), scored as the pixels whose centre it encloses.\n");
+      std::printf("ricelength does (boundary=subpixel%s), scored as the pixels whose centre it encloses.\n",
+                  s.edge.locator == rice::EdgeLocator::area ? "" : ", but with the half-contrast locator");
       std::printf("ME / SEME / MHD (px) per method, 10 positions x 1 image at each fall-off 1 - F r^2.\n\n");
     } else {
       std::printf("## Exp. 3.7 against the fall-off\n\n");
@@ -503,7 +514,7 @@ int run_segment(int argc, char** argv) {
             position_spec(s, f, pos[p].second, jitter,
                           static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100));
         score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), all_method_params(s.smooth_sigma),
-                    scores, length_contour);
+                    scores, length_contour, s.edge);
       }
       by_falloff.push_back(summarise(scores));
     }

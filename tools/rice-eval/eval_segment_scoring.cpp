@@ -29,18 +29,15 @@ cv::Mat filtered_binary(const cv::Mat& image, const rice::SegmentParams& params,
   return filtered;
 }
 
-// The contour ricelength measures by default: each object's boundary moved to
-// the grey-level edge (refine_boundary_to_edge, default parameters), drawn as
-// a mask of the pixels whose centre lies inside it, so that the metrics score
-// it like a binary.
-cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params) {
+cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params,
+                              const rice::SubpixelEdgeParams& edge_params) {
   std::vector<rice::SegmentedObject> objects;
   filtered_binary(image, params, &objects);
   cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
   std::vector<std::vector<double>> crossings(static_cast<size_t>(image.rows));  // per row, where edges cross it
   for (const rice::SegmentedObject& o : objects) {
     if (o.contour.size() < 3) continue;
-    const std::vector<cv::Point2d> edge = rice::refine_boundary_to_edge(image, o.contour);
+    const std::vector<cv::Point2d> edge = rice::refine_boundary_to_edge(image, o.contour, edge_params);
     // Scanlines through the pixel centres: each polygon edge crosses rows
     // min(y) <= r < max(y) (half-open, so a vertex on a row counts once).
     int first_row = image.rows, last_row = -1;
@@ -86,9 +83,9 @@ std::vector<rice::SegmentParams> all_method_params(double smooth_sigma) {
 }
 
 void score_scene(const rice::EvalScene& scene, int condition, const std::vector<rice::SegmentParams>& configs,
-                 std::vector<MethodScores>& scores, bool length_contour) {
+                 std::vector<MethodScores>& scores, bool length_contour, const rice::SubpixelEdgeParams& edge) {
   for (size_t m = 0; m < configs.size(); ++m) {
-    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, configs[m])
+    const cv::Mat filtered = length_contour ? length_contour_binary(scene.image, configs[m], edge)
                                             : filtered_binary(scene.image, configs[m], nullptr);
     for (const cv::Rect& roi : scene.kernel_rois) {
       const rice::SegmentationScores s = rice::score_segmentation(filtered, scene.truth_mask, roi);

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "length/subpixel_edge.h"
 #include "segment/eval_scenes.h"
 #include "segment/post_filters.h"
 #include "segment/segmenter.h"
@@ -18,10 +19,11 @@ namespace rice_eval::segment_eval {
 cv::Mat filtered_binary(const cv::Mat& image, const rice::SegmentParams& params,
                         std::vector<rice::SegmentedObject>* kept);
 
-// The contour ricelength measures by default: each object's boundary moved to
-// the grey-level edge (refine_boundary_to_edge, default parameters), drawn as
-// a mask of the pixels whose centre lies inside it.
-cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params);
+// The contour ricelength measures: each object's boundary moved to the
+// grey-level edge (refine_boundary_to_edge with edge, by default ricelength's
+// defaults), drawn as a mask of the pixels whose centre lies inside it.
+cv::Mat length_contour_binary(const cv::Mat& image, const rice::SegmentParams& params,
+                              const rice::SubpixelEdgeParams& edge = {});
 
 // Scores of every grain observation of one experiment, per method.
 struct MethodScores {
@@ -35,9 +37,11 @@ rice::SegmentParams method_params(rice::SegmentMethod method, double smooth_sigm
 std::vector<rice::SegmentParams> all_method_params(double smooth_sigma);  // all_segment_methods() order
 
 // Scores every kernel of the scene under each configuration (scores[m] for
-// configs[m]), on the binary or, with length_contour, on the length contour.
+// configs[m]), on the binary or, with length_contour, on the length contour
+// found with edge.
 void score_scene(const rice::EvalScene& scene, int condition, const std::vector<rice::SegmentParams>& configs,
-                 std::vector<MethodScores>& scores, bool length_contour = false);
+                 std::vector<MethodScores>& scores, bool length_contour = false,
+                 const rice::SubpixelEdgeParams& edge = {});
 
 double mean_of(const std::vector<double>& v);
 // Mean of v over the observations of one condition.
