@@ -49,6 +49,16 @@ cv::Mat labelled(const cv::Mat& image, const std::string& text, cv::Size cell) {
   return out;
 }
 
+// Writes image to path; says so (0) or why not (1).
+int write_png(const std::string& path, const cv::Mat& image, const char* what) {
+  if (!cv::imwrite(path, image)) {
+    std::fprintf(stderr, "rice-eval segment: could not write the %s to '%s'\n", what, path.c_str());
+    return 1;
+  }
+  std::printf("Wrote the %s (%dx%d) to %s\n\n", what, image.cols, image.rows, path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int write_strip(const std::string& path, const std::vector<std::vector<cv::Point2d>>& kernels,
@@ -103,12 +113,7 @@ int write_strip(const std::string& path, const std::vector<std::vector<cv::Point
   }
   cv::Mat strip;
   cv::vconcat(rows, strip);
-  if (!cv::imwrite(path, strip)) {
-    std::fprintf(stderr, "rice-eval segment: could not write the strip to '%s'\n", path.c_str());
-    return 1;
-  }
-  std::printf("Wrote the contour strip (%dx%d) to %s\n\n", strip.cols, strip.rows, path.c_str());
-  return 0;
+  return write_png(path, strip, "contour strip");
 }
 
 int write_field_image(const std::string& path, const std::vector<std::vector<cv::Point2d>>& kernels,
@@ -138,12 +143,7 @@ int write_field_image(const std::string& path, const std::vector<std::vector<cv:
   }
   cv::Mat image;
   cv::hconcat(panels, image);
-  if (!cv::imwrite(path, image)) {
-    std::fprintf(stderr, "rice-eval segment: could not write the field image to '%s'\n", path.c_str());
-    return 1;
-  }
-  std::printf("Wrote the full-field image (%dx%d) to %s\n\n", image.cols, image.rows, path.c_str());
-  return 0;
+  return write_png(path, image, "full-field image");
 }
 
 }  // namespace rice_eval::segment_eval
