@@ -28,6 +28,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/cli.h"
+#include "common/frame_hash.h"
 #include "sim/chute_sim.h"
 
 namespace {
@@ -130,6 +131,7 @@ std::vector<cv::Mat> simulated_frames(const Settings& s, bool mono16, FILE* trut
   std::vector<cv::Mat> frames;
   for (long long i = 0; i < s.frames; ++i) {
     rice::sim::SimFrame f = sim.next_frame();
+    cv::Mat served = to_served(f.image, mono16, static_cast<int>(s.significant_bits));
     if (truth) {
       unsigned singles = 0, broken = 0;
       for (const auto& k : f.kernels) {
@@ -137,10 +139,16 @@ std::vector<cv::Mat> simulated_frames(const Settings& s, bool mono16, FILE* trut
         ++singles;
         broken += k.broken;
       }
-      std::fprintf(truth, "{\"frame\":%lld,\"kernels\":%zu,\"singles\":%u,\"broken_singles\":%u}\n", i,
-                   f.kernels.size(), singles, broken);
+      // content_hash: the served bytes of a whole frame (rice_tools::frame_content_hash),
+      // so a client can tell which frame of the cycle each buffer is.
+      const uint64_t hash = rice_tools::frame_content_hash(served.data, served.rows, served.cols * served.elemSize(),
+                                                           served.step);
+      std::fprintf(truth,
+                   "{\"frame\":%lld,\"kernels\":%zu,\"singles\":%u,\"broken_singles\":%u,"
+                   "\"content_hash\":\"%016" PRIx64 "\"}\n",
+                   i, f.kernels.size(), singles, broken, hash);
     }
-    frames.push_back(to_served(f.image, mono16, static_cast<int>(s.significant_bits)));
+    frames.push_back(served);
   }
   return frames;
 }
@@ -206,7 +214,7 @@ int main(int argc, char** argv) {
       .text("png-folder", "DIR", &s.png_folder, "serve the PNG frames of DIR instead of the simulator")
       .text("png-pattern", "PATTERN", &s.png_pattern, "PNG file names in DIR (printf pattern, from index 0)")
       .text("truth", "FILE", &s.truth_file,
-            "simulator: write one JSON line per frame of the cycle (frame, kernels, singles, broken_singles)")
+            "simulator: write one JSON line per frame of the cycle (frame, kernels, singles, broken_singles, content_hash)")
       .text("ready-file", "FILE", &s.ready_file, "create FILE once the camera is listening")
       .real("timeout", "S", &s.timeout_s, "exit after this many seconds (0: run until a signal)");
   bool stop = false;

@@ -46,7 +46,7 @@ camera_env = environment(gst_isolated_env + {
   'RICE_SOURCE_ROOT' : meson.project_source_root(),
 })
 test_camera_exe = executable('test_camera', 'test_camera.cpp',
-  include_directories : [rice_gst_inc, include_directories('../gst')],
+  include_directories : [rice_gst_inc, include_directories('../gst'), include_directories('../../tools')],
   link_with : gst_test_support,
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_camera', test_camera_exe, env : camera_env, suite : 'e2e', timeout : 300, is_parallel : false,

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "common/frame_hash.h"
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -123,8 +124,18 @@ class CameraProcess {
   bool ready_ = false;
 };
 
+// The string after "key": in a flat JSON line.
+std::string json_string(const std::string& line, const std::string& key) {
+  const size_t at = line.find("\"" + key + "\":\"");
+  if (at == std::string::npos) return "";
+  const size_t begin = at + key.size() + 4;
+  const size_t end = line.find('"', begin);
+  return end == std::string::npos ? "" : line.substr(begin, end - begin);
+}
+
 struct Truth {
   unsigned long long frames = 0, singles = 0, broken = 0;
+  std::vector<uint64_t> content_hashes;  // per frame of the cycle, in order
 };
 
 Truth cycle_truth(const std::string& path) {
@@ -133,8 +144,20 @@ Truth cycle_truth(const std::string& path) {
     t.frames++;
     t.singles += json_int(l, "singles");
     t.broken += json_int(l, "broken_singles");
+    t.content_hashes.push_back(std::strtoull(json_string(l, "content_hash").c_str(), nullptr, 16));
   }
   return t;
+}
+
+// The position in the camera's cycle of each frame received (-1: not a frame
+// of the cycle), from the content hashes the camera wrote.
+std::vector<long> cycle_positions(const Truth& t, const std::vector<uint64_t>& received) {
+  std::vector<long> positions;
+  for (uint64_t h : received) {
+    const auto it = std::find(t.content_hashes.begin(), t.content_hashes.end(), h);
+    positions.push_back(it == t.content_hashes.end() ? -1 : (long)(it - t.content_hashes.begin()));
+  }
+  return positions;
 }
 
 // What a pipeline run saw.
@@ -142,6 +165,7 @@ struct LiveRun {
   std::string error, error_source;
   std::vector<GstStructure*> batches;
   std::vector<GstClockTime> source_pts, sink_pts;
+  std::vector<uint64_t> source_hashes;  // frame_content_hash of each buffer the camera element pushed
   gboolean live = FALSE;
   GstClockTime min_latency = GST_CLOCK_TIME_NONE;
   bool latency_answered = false;
@@ -153,6 +177,19 @@ struct LiveRun {
 GstPadProbeReturn record_pts(GstPad*, GstPadProbeInfo* info, gpointer data) {
   auto* v = static_cast<std::vector<GstClockTime>*>(data);
   v->push_back(GST_BUFFER_PTS(GST_PAD_PROBE_INFO_BUFFER(info)));
+  return GST_PAD_PROBE_OK;
+}
+
+// The whole buffer's bytes: aravissrc's rows are packed (1360 px wide), as the camera served them.
+GstPadProbeReturn record_content_hash(GstPad*, GstPadProbeInfo* info, gpointer data) {
+  auto* v = static_cast<std::vector<uint64_t>*>(data);
+  GstMapInfo map;
+  if (!gst_buffer_map(GST_PAD_PROBE_INFO_BUFFER(info), &map, GST_MAP_READ)) {
+    v->push_back(0);
+    return GST_PAD_PROBE_OK;
+  }
+  v->push_back(rice_tools::frame_content_hash(map.data, 1, map.size, map.size));
+  gst_buffer_unmap(GST_PAD_PROBE_INFO_BUFFER(info), &map);
   return GST_PAD_PROBE_OK;
 }
 
@@ -174,6 +211,7 @@ LiveRun run_live(const std::string& description, const std::function<void(size_t
   GstPad* src_pad = gst_element_get_static_pad(camera, "src");
   GstPad* sink_pad = gst_element_get_static_pad(sink, "sink");
   gst_pad_add_probe(src_pad, GST_PAD_PROBE_TYPE_BUFFER, record_pts, &r.source_pts, nullptr);
+  gst_pad_add_probe(src_pad, GST_PAD_PROBE_TYPE_BUFFER, record_content_hash, &r.source_hashes, nullptr);
   gst_pad_add_probe(sink_pad, GST_PAD_PROBE_TYPE_BUFFER, record_pts, &r.sink_pts, nullptr);
   GstBus* bus = gst_element_get_bus(pipeline);
   gst_element_set_state(pipeline, GST_STATE_PLAYING);
@@ -260,15 +298,17 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
                              " ! fakesink name=sink sync=true");
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.sink_pts.size(), frames);
-  // No frame lost between camera and aravissrc: the camera's timestamps span
-  // frames - 1 periods of 50 ms; each frame lost would add one. (Single gaps
-  // jitter with the machine's load: the fake device catches up on a late
-  // frame with an early one.)
+  // No frame lost between camera and aravissrc, by the camera's own count:
+  // each buffer is a frame of the cycle, and each is the one after the
+  // previous. (Not by the timestamps' span: the fake device's clock jitters
+  // with the machine's load by more than a frame over 300 frames.)
   ASSERT_EQ(r.source_pts.size(), frames);
-  const double span_ms = (double)(r.source_pts.back() - r.source_pts.front()) / GST_MSECOND;
-  // A late first or last frame shortens the span by its delay; a lost one lengthens it by 50 ms.
-  EXPECT_LT(span_ms, (frames - 1) * 50.0 + 25.0) << "frames were dropped";
-  EXPECT_GT(span_ms, (frames - 1) * 50.0 - 50.0);
+  ASSERT_EQ(r.source_hashes.size(), frames);
+  const std::vector<long> positions = cycle_positions(cycle, r.source_hashes);
+  ASSERT_NE(positions[0], -1) << "the first buffer is no frame of the camera's cycle";
+  for (size_t i = 1; i < positions.size(); ++i)
+    ASSERT_EQ(positions[i], (positions[i - 1] + 1) % (long)cycle.frames)
+        << "buffer " << i << " is not the camera frame after buffer " << i - 1 << ": frames were dropped";
   // Timestamps pass through the chain unchanged.
   EXPECT_EQ(r.sink_pts, r.source_pts);
   // The elements answer the latency query of a live pipeline.
