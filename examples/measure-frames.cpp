@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       rice::segment_frame(grey, segment, binary);
       for (const rice::SegmentedObject& o : rice::extract_objects(binary, filters)) {
         if (o.flag != rice::SegmentFlag::kept) continue;
-        if (!rice::detect_single(o.contour, singles).single) continue;
+        if (!rice::detect_single(o.contour, singles, sim_params.pixels_per_mm).single) continue;
         const rice::KernelMeasure m = rice::measure_kernel(grey, o.contour, o.area_px, measure);
         batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
       }

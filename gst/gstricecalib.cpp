@@ -2,8 +2,12 @@
  * SECTION:element-ricecalib
  * @title: ricecalib
  *
- * Camera calibration for optical distortion and real-world units (thesis
- * §3.1), in two modes.
+ * The owner of the chain's scale: the mapping from image pixels to
+ * millimetres on the chute plane, attached to every frame, which every element
+ * downstream that needs millimetres reads (ricesegment's area limits,
+ * ricesingles' limits, ricelength, riceclassify's shape features). Camera
+ * calibration for optical distortion and real-world units (thesis §3.1), in
+ * two modes.
  *
  * mode=calibrate: looks for the dot-grid calibration target (§3.1.1: 1 mm dots
  * at 2 mm pitch by default) in each incoming frame; on the first frame where
@@ -14,11 +18,13 @@
  * without a usable target, it posts an error saying what it found (how many
  * dots, which lattice) and writes nothing.
  *
- * mode=apply (default): loads calibration-file at start (refusing a missing,
- * corrupt or other-version file, and frames of another size than it was
- * fitted for) and attaches it to every buffer; ricelength downstream then maps
- * each kernel's contour to millimetres before measuring (§3.0.1: calibrate the
- * contour, not the image). Without ricecalib, ricelength uses pixels-per-mm.
+ * mode=apply (default): with pixels-per-mm (and no calibration-file), attaches
+ * that uniform scale to every buffer; with calibration-file, loads it at start
+ * (refusing a missing, corrupt or other-version file, and frames of another
+ * size than it was fitted for) and attaches it to every buffer; ricelength
+ * downstream then maps each kernel's contour to millimetres before measuring
+ * (§3.0.1: calibrate the contour, not the image). Setting both is an error.
+ * Without ricecalib upstream the chain measures at 12 px/mm and warns once.
  *
  * The "rice-calibration" message (structure name "rice-calibration"): method
  * (string), calibration-file (string), width, height (int, frame size),
@@ -33,6 +39,7 @@
  * |[
  * gst-launch-1.0 filesrc location=target.png ! pngdec ! videoconvert ! video/x-raw,format=GRAY8 ! imagefreeze num-buffers=1 ! ricecalib mode=calibrate method=prm calibration-file=chute.yaml ! fakesink
  * gst-launch-1.0 aravissrc camera-name=192.168.1.20 ! video/x-raw,format=GRAY8 ! ricecalib calibration-file=chute.yaml ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=report.jsonl ! fakesink
+ * gst-launch-1.0 ricesimsrc pixels-per-mm=15 num-buffers=100 ! ricecalib pixels-per-mm=15 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
  * ]|
  */
 #include "gstricecalib.h"
@@ -52,7 +59,7 @@
 GST_DEBUG_CATEGORY_STATIC(rice_calib_debug);
 #define GST_CAT_DEFAULT rice_calib_debug
 
-enum { PROP_0, PROP_MODE, PROP_METHOD, PROP_CALIBRATION_FILE, PROP_PITCH_MM, PROP_DOT_DIAMETER_MM };
+enum { PROP_0, PROP_MODE, PROP_METHOD, PROP_CALIBRATION_FILE, PROP_PIXELS_PER_MM, PROP_PITCH_MM, PROP_DOT_DIAMETER_MM };
 
 typedef enum { RICE_CALIB_MODE_APPLY = 0, RICE_CALIB_MODE_CALIBRATE = 1 } RiceCalibMode;
 
@@ -61,7 +68,8 @@ static GType gst_rice_calib_mode_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
     static const GEnumValue values[] = {
-        {RICE_CALIB_MODE_APPLY, "Load calibration-file and attach it to every buffer", "apply"},
+        {RICE_CALIB_MODE_APPLY, "Attach pixels-per-mm, or the calibration of calibration-file, to every buffer",
+         "apply"},
         {RICE_CALIB_MODE_CALIBRATE, "Find the target, fit method, write calibration-file, end the stream",
          "calibrate"},
         {0, nullptr, nullptr},
@@ -93,6 +101,8 @@ struct CalibSettings {
   RiceCalibMode mode = RICE_CALIB_MODE_APPLY;
   rice::CalibrationMethod method = rice::CalibrationMethod::prm;
   std::string calibration_file;
+  double pixels_per_mm = rice::kDefaultPixelsPerMm;
+  bool pixels_per_mm_set = false;  // set by the user (an error beside calibration-file)
   rice::TargetParams target;
 };
 
@@ -123,6 +133,10 @@ static void gst_rice_calib_set_property(GObject* object, guint prop_id, const GV
       self->settings.calibration_file = s ? s : "";
       break;
     }
+    case PROP_PIXELS_PER_MM:
+      self->settings.pixels_per_mm = g_value_get_double(value);
+      self->settings.pixels_per_mm_set = true;
+      break;
     case PROP_PITCH_MM: self->settings.target.pitch_mm = g_value_get_double(value); break;
     case PROP_DOT_DIAMETER_MM: self->settings.target.dot_diameter_mm = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -140,6 +154,7 @@ static void gst_rice_calib_get_property(GObject* object, guint prop_id, GValue* 
       g_value_set_string(value, self->settings.calibration_file.empty() ? nullptr
                                                                         : self->settings.calibration_file.c_str());
       break;
+    case PROP_PIXELS_PER_MM: g_value_set_double(value, self->settings.pixels_per_mm); break;
     case PROP_PITCH_MM: g_value_set_double(value, self->settings.target.pitch_mm); break;
     case PROP_DOT_DIAMETER_MM: g_value_set_double(value, self->settings.target.dot_diameter_mm); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -154,13 +169,24 @@ static gboolean gst_rice_calib_start(GstBaseTransform* trans) {
   self->state.settings = self->settings;
   GST_OBJECT_UNLOCK(self);
   const CalibSettings& s = self->state.settings;
-  if (s.calibration_file.empty()) {
+  if (s.mode == RICE_CALIB_MODE_CALIBRATE && s.calibration_file.empty()) {
     GST_ELEMENT_ERROR(self, RESOURCE, NOT_FOUND,
-                      ("ricecalib needs calibration-file: the file to %s",
-                       s.mode == RICE_CALIB_MODE_APPLY ? "load (written by ricecalib mode=calibrate or rice-calib)"
-                                                       : "write the calibration to"),
+                      ("ricecalib mode=calibrate needs calibration-file: the file to write the calibration to"),
                       (nullptr));
     return FALSE;
+  }
+  if (s.mode == RICE_CALIB_MODE_APPLY && !s.calibration_file.empty() && s.pixels_per_mm_set) {
+    GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS,
+                      ("ricecalib has both pixels-per-mm (%g) and calibration-file (\"%s\"): set one. The file's "
+                       "fitted calibration holds its own scale",
+                       s.pixels_per_mm, s.calibration_file.c_str()),
+                      (nullptr));
+    return FALSE;
+  }
+  if (s.mode == RICE_CALIB_MODE_APPLY && s.calibration_file.empty()) {
+    self->state.calibration = rice::Calibration::uniform(s.pixels_per_mm);
+    GST_INFO_OBJECT(self, "uniform scale %g px/mm", s.pixels_per_mm);
+    return TRUE;
   }
   if (s.mode == RICE_CALIB_MODE_APPLY) {
     try {
@@ -315,9 +341,8 @@ static void gst_rice_calib_class_init(GstRiceCalibClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MODE,
       g_param_spec_enum("mode", "Mode",
-                        "apply: load calibration-file and attach it to every buffer, so ricelength measures in "
-                        "calibrated mm; calibrate: find the dot-grid target, fit method, write calibration-file, "
-                        "post a rice-calibration message and end the stream",
+                        "apply: attach the scale (pixels-per-mm or calibration-file) to every buffer; calibrate: "
+                        "fit method to the dot-grid target, write calibration-file and end the stream",
                         GST_TYPE_RICE_CALIB_MODE, d.mode, rw));
   g_object_class_install_property(
       gobject_class, PROP_METHOD,
@@ -328,9 +353,15 @@ static void gst_rice_calib_class_init(GstRiceCalibClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CALIBRATION_FILE,
       g_param_spec_string("calibration-file", "Calibration file",
-                          "Calibration file (YAML, documented in docs/calibration.md): read in mode=apply, "
-                          "written in mode=calibrate. Required",
+                          "Fitted calibration (YAML, docs/calibration.md): read in mode=apply, written in "
+                          "mode=calibrate; default none (apply pixels-per-mm)",
                           nullptr, rw));
+  g_object_class_install_property(
+      gobject_class, PROP_PIXELS_PER_MM,
+      g_param_spec_double("pixels-per-mm", "Pixels per mm",
+                          "Uniform scale on the chute plane attached in mode=apply without calibration-file "
+                          "(the thesis's set-up: 12)",
+                          0.01, 10000.0, d.pixels_per_mm, rw));
   g_object_class_install_property(
       gobject_class, PROP_PITCH_MM,
       g_param_spec_double("pitch-mm", "Target pitch (mm)",

@@ -33,6 +33,7 @@
 #include "classify/cascade_rule.h"
 #include "classify/length_rule.h"
 #include "classify/shape_model_file.h"
+#include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "stats/head_length_estimator.h"
 #include "shape/signature_start.h"
@@ -233,6 +234,7 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
                       (nullptr));
     return GST_FLOW_ERROR;
   }
+  const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
 
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {
@@ -246,8 +248,7 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
         continue;
       }
       if (o->contour_length == 0) continue;
-      const std::vector<cv::Point2d> contour_mm =
-          rice::contour_in_mm(rice_frame_object_contour(frame, o), frame->pixels_per_mm);
+      const std::vector<cv::Point2d> contour_mm = rice::contour_in_mm(rice_frame_object_contour(frame, o), calibration);
       const rice::Posterior p = rice::shape_posterior(*model, contour_mm, s.estimator, s.k);
       o->p_broken = p[static_cast<size_t>(model->broken_class)];
       o->grain_class = to_rice_class(rice::classify_by_posterior(o->p_broken));

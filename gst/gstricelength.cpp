@@ -10,18 +10,18 @@
  * Objects that are not single are left unmeasured (NaN).
  *
  * The boundary is found to sub-pixel precision in the grey frame by default
- * (property boundary; docs/length.md measures both models). When ricecalib
- * runs upstream, each kernel's contour is mapped to millimetres through the
- * calibration before measuring (thesis §3.0.1: calibrate the contour, not the
- * image) and pixels-per-mm is not used; without it the scale is
- * pixels-per-mm everywhere in the frame.
+ * (property boundary; docs/length.md measures both models). Each kernel's
+ * contour is mapped to millimetres through the calibration ricecalib attached
+ * to the frame (thesis §3.0.1: calibrate the contour, not the image): a
+ * uniform scale (ricecalib pixels-per-mm) or a fitted one (calibration-file).
+ * Without ricecalib upstream the scale is 12 px/mm, with one warning.
  * docs/length.md compares the definitions on simulated kernels.
  * Each measured kernel also becomes a GstVideoRegionOfInterestMeta of type
  * "rice-grain".
  *
  * ## Example launch line
  * |[
- * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricesegment ! ricesingles ! ricelength pixels-per-mm=12 definition=parallel-principal-axis ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc num-buffers=100 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength definition=parallel-principal-axis ! riceclassify ! ricebatch report-location=/dev/stdout ! fakesink
  * ]|
  */
 #include "gstricelength.h"
@@ -30,7 +30,7 @@
 #include <limits>
 
 #include "length/kernel_measure.h"
-#include "meta/rice-calibration-meta.h"
+#include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 
 static_assert((int)rice::CalibrationMethod::uniform == RICE_CALIBRATION_UNIFORM &&
@@ -43,7 +43,7 @@ static_assert((int)rice::CalibrationMethod::uniform == RICE_CALIBRATION_UNIFORM 
 GST_DEBUG_CATEGORY_STATIC(rice_length_debug);
 #define GST_CAT_DEFAULT rice_length_debug
 
-enum { PROP_0, PROP_PIXELS_PER_MM, PROP_DEFINITION, PROP_BOUNDARY };
+enum { PROP_0, PROP_DEFINITION, PROP_BOUNDARY };
 
 #define GST_TYPE_RICE_LENGTH_DEFINITION (gst_rice_length_definition_get_type())
 
@@ -103,7 +103,6 @@ static void gst_rice_length_set_property(GObject* object, guint prop_id, const G
   GstRiceLength* self = GST_RICE_LENGTH(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_PIXELS_PER_MM: self->params.pixels_per_mm = g_value_get_double(value); break;
     case PROP_DEFINITION: self->params.definition = (rice::LengthDefinition)g_value_get_enum(value); break;
     case PROP_BOUNDARY: self->params.boundary = (rice::BoundaryModel)g_value_get_enum(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -115,7 +114,6 @@ static void gst_rice_length_get_property(GObject* object, guint prop_id, GValue*
   GstRiceLength* self = GST_RICE_LENGTH(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_PIXELS_PER_MM: g_value_set_double(value, self->params.pixels_per_mm); break;
     case PROP_DEFINITION: g_value_set_enum(value, (gint)self->params.definition); break;
     case PROP_BOUNDARY: g_value_set_enum(value, (gint)self->params.boundary); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -136,8 +134,7 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   const rice::KernelMeasureParams params = self->params;
   GST_OBJECT_UNLOCK(self);
 
-  const rice::Calibration* fitted = rice_buffer_get_calibration(buffer);
-  const rice::Calibration calibration = fitted ? *fitted : rice::Calibration::uniform(params.pixels_per_mm);
+  const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
   GstVideoFrame video;
   if (!gst_video_frame_map(&video, &GST_VIDEO_FILTER(self)->in_info, buffer, GST_MAP_READ)) {
     GST_ELEMENT_ERROR(self, STREAM, FAILED, ("Could not map the frame for reading"), (nullptr));
@@ -184,14 +181,6 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
   gobject_class->set_property = gst_rice_length_set_property;
   gobject_class->get_property = gst_rice_length_get_property;
   const rice::KernelMeasureParams d;
-  g_object_class_install_property(
-      gobject_class, PROP_PIXELS_PER_MM,
-      g_param_spec_double("pixels-per-mm", "Pixels per mm",
-                          "Image scale on the chute plane, in pixels per millimetre, used to turn pixel "
-                          "measures into millimetres when no ricecalib runs upstream (12 at the thesis's set-up: "
-                          "99 px for 8.2 mm); a calibration from ricecalib replaces it",
-                          0.01, 10000.0, d.pixels_per_mm,
-                          (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   g_object_class_install_property(
       gobject_class, PROP_DEFINITION,
       g_param_spec_enum("definition", "Length definition",

@@ -42,8 +42,8 @@
 GST_DEBUG_CATEGORY_STATIC(rice_segment_debug);
 #define GST_CAT_DEFAULT rice_segment_debug
 
-enum { PROP_0, PROP_TILES_X, PROP_TILES_Y, PROP_PEAK_ETA, PROP_SMOOTH_KERNEL, PROP_SMOOTH_SIGMA, PROP_DUST_AREA,
-       PROP_CLUMP_AREA, PROP_METHOD, PROP_WINDOW, PROP_NIBLACK_K, PROP_SAUVOLA_K, PROP_SAUVOLA_RANGE, PROP_LOG_SIGMA,
+enum { PROP_0, PROP_TILES_X, PROP_TILES_Y, PROP_PEAK_ETA, PROP_SMOOTH_KERNEL, PROP_SMOOTH_SIGMA, PROP_DUST_AREA_MM2,
+       PROP_CLUMP_AREA_MM2, PROP_METHOD, PROP_WINDOW, PROP_NIBLACK_K, PROP_SAUVOLA_K, PROP_SAUVOLA_RANGE, PROP_LOG_SIGMA,
        PROP_LOG_THRESHOLD, PROP_CANNY_SIGMA, PROP_CANNY_LOW, PROP_CANNY_HIGH };
 
 #define GST_TYPE_RICE_SEGMENT_METHOD (gst_rice_segment_method_get_type())
@@ -76,7 +76,7 @@ struct _GstRiceSegment {
   GstRiceStage parent;
   // Settings, under GST_OBJECT_LOCK.
   rice::SegmentParams segment_params;
-  rice::PostFilterParams filter_params;
+  rice::PostFilterAreasMm2 filter_areas;
   // Streaming state.
   guint64 frame_index;
   cv::Mat binary;  // reused between frames
@@ -137,8 +137,8 @@ static void gst_rice_segment_set_property(GObject* object, guint prop_id, const 
       self->segment_params.edge.canny_high = high;
       break;
     }
-    case PROP_DUST_AREA: self->filter_params.dust_area_px = g_value_get_double(value); break;
-    case PROP_CLUMP_AREA: self->filter_params.clump_area_px = g_value_get_double(value); break;
+    case PROP_DUST_AREA_MM2: self->filter_areas.dust_area_mm2 = g_value_get_double(value); break;
+    case PROP_CLUMP_AREA_MM2: self->filter_areas.clump_area_mm2 = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -163,8 +163,8 @@ static void gst_rice_segment_get_property(GObject* object, guint prop_id, GValue
     case PROP_CANNY_SIGMA: g_value_set_double(value, self->segment_params.edge.canny_sigma); break;
     case PROP_CANNY_LOW: g_value_set_double(value, self->segment_params.edge.canny_low); break;
     case PROP_CANNY_HIGH: g_value_set_double(value, self->segment_params.edge.canny_high); break;
-    case PROP_DUST_AREA: g_value_set_double(value, self->filter_params.dust_area_px); break;
-    case PROP_CLUMP_AREA: g_value_set_double(value, self->filter_params.clump_area_px); break;
+    case PROP_DUST_AREA_MM2: g_value_set_double(value, self->filter_areas.dust_area_mm2); break;
+    case PROP_CLUMP_AREA_MM2: g_value_set_double(value, self->filter_areas.clump_area_mm2); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -181,8 +181,9 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   GstVideoFilter* filter = GST_VIDEO_FILTER(stage);
   GST_OBJECT_LOCK(self);
   const rice::SegmentParams segment_params = self->segment_params;
-  const rice::PostFilterParams filter_params = self->filter_params;
+  const rice::PostFilterAreasMm2 filter_areas = self->filter_areas;
   GST_OBJECT_UNLOCK(self);
+  const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
 
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, &filter->in_info, buffer, GST_MAP_READ)) {
@@ -199,6 +200,9 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   }
   std::vector<rice::SegmentedObject> objects;
   try {
+    // The area limits in pixels at the frame centre's scale.
+    const rice::PostFilterParams filter_params = rice::post_filter_params_in_px(
+        filter_areas, calibration.pixel_area_mm2(cv::Point2d((width - 1) / 2.0, (height - 1) / 2.0)));
     rice::segment_frame(gray, segment_params, self->binary);
     objects = rice::extract_objects(self->binary, filter_params);
   } catch (const std::exception& e) {
@@ -229,7 +233,7 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   const rice::SmoothHybridHistParams& t = defaults.tiles;
   const rice::LocalThresholdParams& l = defaults.local;
   const rice::EdgeParams& e = defaults.edge;
-  const rice::PostFilterParams f;
+  const rice::PostFilterAreasMm2 f;
   const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
   g_object_class_install_property(
       gobject_class, PROP_TILES_X,
@@ -260,15 +264,15 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
                           "0.5 keeps each tile's own with a little of its neighbours' (docs/segmentation.md)",
                           0.01, 1000.0, t.smooth_sigma, flags));
   g_object_class_install_property(
-      gobject_class, PROP_DUST_AREA,
-      g_param_spec_double("dust-area", "Dust area (px)",
-                          "Objects with fewer pixels are dust (thesis §3.3.2: 100 px at 12 px/mm, a tenth of a kernel)",
-                          0.0, 1e9, f.dust_area_px, flags));
+      gobject_class, PROP_DUST_AREA_MM2,
+      g_param_spec_double("dust-area-mm2", "Dust area (mm²)",
+                          "Smaller objects are dust, in mm² at the frame's scale (thesis §3.3.2: 100 px at 12 px/mm)",
+                          0.0, 1e6, f.dust_area_mm2, flags));
   g_object_class_install_property(
-      gobject_class, PROP_CLUMP_AREA,
-      g_param_spec_double("clump-area", "Clump area (px)",
-                          "Objects with more pixels are clumps (thesis §3.3.2: 2500 px at 12 px/mm, over two kernels)",
-                          0.0, 1e9, f.clump_area_px, flags));
+      gobject_class, PROP_CLUMP_AREA_MM2,
+      g_param_spec_double("clump-area-mm2", "Clump area (mm²)",
+                          "Larger objects are clumps, in mm² at the frame's scale (thesis §3.3.2: 2,500 px at 12 px/mm)",
+                          0.0, 1e6, f.clump_area_mm2, flags));
 
   g_object_class_install_property(
       gobject_class, PROP_METHOD,
@@ -343,7 +347,7 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
 
 static void gst_rice_segment_init(GstRiceSegment* self) {
   new (&self->segment_params) rice::SegmentParams();
-  new (&self->filter_params) rice::PostFilterParams();
+  new (&self->filter_areas) rice::PostFilterAreasMm2();
   new (&self->binary) cv::Mat();
   self->frame_index = 0;
 }

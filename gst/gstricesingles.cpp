@@ -3,11 +3,22 @@
  * @title: ricesingles
  *
  * Decides which objects found by ricesegment are single kernels, with the
- * Length-Width-Corner detector of thesis §4.2: an object longer than
- * max-length-mm, wider than max-width-mm, or with a perimeter pixel whose
+ * Length-Width-Corner detector of thesis §4.2: an object longer than the
+ * length limit, wider than the width limit, or with a perimeter pixel whose
  * corner-window neighbourhood is more than corner-threshold foreground (a
  * concave junction between two kernels) is "touching". Objects flagged by
- * ricesegment's post filters become "edge", "clump" or "dust".
+ * ricesegment's post filters become "edge", "clump" or "dust". Lengths and
+ * widths are in mm at the scale ricecalib attached, where each object lies.
+ *
+ * limits=learned (default): the length and width limits are learned from the
+ * flow (lib/singles/singles_limits.h): 1.24 times the whole kernel's length and
+ * 1.35 times its width (the thesis's 8.2 and 2.7 mm over its 6.6 x 2.0 mm
+ * kernel), the whole kernel being the main mode of the corner-free objects
+ * among the last 2,000. Until 200 such objects have been seen, max-length-mm
+ * and max-width-mm are used. limits=fixed: always max-length-mm and
+ * max-width-mm (the thesis's Exp. 4.4 values by default). The limits in use
+ * travel with the frame (RiceFrame.singles_max_length_mm, ...) and ricebatch
+ * reports them in every batch line.
  *
  * With thumbnails-location=DIR, every object is also written as a small
  * binary PNG into DIR/<status>/f<frame>_o<id>.png (thesis Exp. 4.8 and 5.4:
@@ -35,20 +46,49 @@
 #include "common/rice-element.h"
 #include "io/thumbnail_folder.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "common/rice-stage.h"
 #include "singles/lwc.h"
+#include "singles/singles_limits.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_singles_debug);
 #define GST_CAT_DEFAULT rice_singles_debug
 
 enum {
-  PROP_0, PROP_MAX_LENGTH_MM, PROP_MAX_WIDTH_MM, PROP_CORNER_THRESHOLD, PROP_CORNER_WINDOW, PROP_PIXELS_PER_MM,
+  PROP_0, PROP_MAX_LENGTH_MM, PROP_MAX_WIDTH_MM, PROP_CORNER_THRESHOLD, PROP_CORNER_WINDOW, PROP_LIMITS,
   PROP_THUMBNAILS_LOCATION
+};
+
+typedef enum { RICE_SINGLES_LIMITS_LEARNED = 0, RICE_SINGLES_LIMITS_FIXED = 1 } RiceSinglesLimits;
+
+#define GST_TYPE_RICE_SINGLES_LIMITS (gst_rice_singles_limits_get_type())
+static GType gst_rice_singles_limits_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    static const GEnumValue values[] = {
+        {RICE_SINGLES_LIMITS_LEARNED, "Learned from the flow's whole kernels (max-length-mm, max-width-mm until then)",
+         "learned"},
+        {RICE_SINGLES_LIMITS_FIXED, "max-length-mm and max-width-mm always (thesis §4.2)", "fixed"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceSinglesLimits", values));
+  }
+  return type;
+}
+
+struct SinglesSettings {
+  rice::LwcParams params;
+  RiceSinglesLimits limits = RICE_SINGLES_LIMITS_LEARNED;
+  std::string thumbnails_location;  // empty: no thumbnails
+};
+
+struct SinglesState {
+  rice::SinglesLimitsEstimator limits;  // the flow's corner-free objects
 };
 
 struct _GstRiceSingles {
   GstRiceStage parent;
-  rice::LwcParams params;  // under GST_OBJECT_LOCK
-  gchar* thumbnails_location;  // under GST_OBJECT_LOCK; NULL: no thumbnails
+  SinglesSettings settings;  // under GST_OBJECT_LOCK
+  SinglesState* state;       // streaming thread; created in start(), freed in stop()
 };
 
 G_DEFINE_TYPE(GstRiceSingles, gst_rice_singles, GST_TYPE_RICE_STAGE);
@@ -57,26 +97,26 @@ GST_ELEMENT_REGISTER_DEFINE(ricesingles, "ricesingles", GST_RANK_NONE, GST_TYPE_
 static void gst_rice_singles_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceSingles* self = GST_RICE_SINGLES(object);
   GST_OBJECT_LOCK(self);
+  rice::LwcParams& params = self->settings.params;
   switch (prop_id) {
-    case PROP_MAX_LENGTH_MM: self->params.max_length_mm = g_value_get_double(value); break;
-    case PROP_MAX_WIDTH_MM: self->params.max_width_mm = g_value_get_double(value); break;
-    case PROP_CORNER_THRESHOLD: self->params.corner_threshold = g_value_get_double(value) / 100.0; break;
+    case PROP_MAX_LENGTH_MM: params.max_length_mm = g_value_get_double(value); break;
+    case PROP_MAX_WIDTH_MM: params.max_width_mm = g_value_get_double(value); break;
+    case PROP_CORNER_THRESHOLD: params.corner_threshold = g_value_get_double(value) / 100.0; break;
     case PROP_CORNER_WINDOW: {
       const int w = g_value_get_int(value);
       if (w % 2 == 0) {
-        const int kept = self->params.corner_window;
+        const int kept = params.corner_window;
         GST_OBJECT_UNLOCK(self);
         RICE_WARN_REFUSED(self, "corner-window", "%d is even; the window needs a centre pixel (kept %d)", w, kept);
         return;
       }
-      self->params.corner_window = w;
+      params.corner_window = w;
       break;
     }
-    case PROP_PIXELS_PER_MM: self->params.pixels_per_mm = g_value_get_double(value); break;
+    case PROP_LIMITS: self->settings.limits = (RiceSinglesLimits)g_value_get_enum(value); break;
     case PROP_THUMBNAILS_LOCATION: {
-      g_free(self->thumbnails_location);
       const gchar* location = g_value_get_string(value);
-      self->thumbnails_location = location && *location ? g_strdup(location) : nullptr;
+      self->settings.thumbnails_location = location ? location : "";
       break;
     }
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
@@ -87,13 +127,16 @@ static void gst_rice_singles_set_property(GObject* object, guint prop_id, const 
 static void gst_rice_singles_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceSingles* self = GST_RICE_SINGLES(object);
   GST_OBJECT_LOCK(self);
+  const SinglesSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_MAX_LENGTH_MM: g_value_set_double(value, self->params.max_length_mm); break;
-    case PROP_MAX_WIDTH_MM: g_value_set_double(value, self->params.max_width_mm); break;
-    case PROP_CORNER_THRESHOLD: g_value_set_double(value, self->params.corner_threshold * 100.0); break;
-    case PROP_CORNER_WINDOW: g_value_set_int(value, self->params.corner_window); break;
-    case PROP_PIXELS_PER_MM: g_value_set_double(value, self->params.pixels_per_mm); break;
-    case PROP_THUMBNAILS_LOCATION: g_value_set_string(value, self->thumbnails_location); break;
+    case PROP_MAX_LENGTH_MM: g_value_set_double(value, s.params.max_length_mm); break;
+    case PROP_MAX_WIDTH_MM: g_value_set_double(value, s.params.max_width_mm); break;
+    case PROP_CORNER_THRESHOLD: g_value_set_double(value, s.params.corner_threshold * 100.0); break;
+    case PROP_CORNER_WINDOW: g_value_set_int(value, s.params.corner_window); break;
+    case PROP_LIMITS: g_value_set_enum(value, s.limits); break;
+    case PROP_THUMBNAILS_LOCATION:
+      g_value_set_string(value, s.thumbnails_location.empty() ? nullptr : s.thumbnails_location.c_str());
+      break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -104,10 +147,20 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
   RiceFrame* frame = gst_rice_stage_require_frame(stage, buffer);
   if (!frame) return GST_FLOW_ERROR;
   GST_OBJECT_LOCK(self);
-  const rice::LwcParams params = self->params;
-  const std::string thumbnails = self->thumbnails_location ? self->thumbnails_location : "";
+  const SinglesSettings settings = self->settings;
   GST_OBJECT_UNLOCK(self);
+  const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
+  SinglesState& state = *self->state;
 
+  // The limits learned from the frames before this one (the fixed ones until then).
+  rice::LwcParams params = settings.params;
+  bool learned = false;
+  if (settings.limits == RICE_SINGLES_LIMITS_LEARNED) {
+    const rice::SinglesLimits limits = state.limits.limits(settings.params);
+    params.max_length_mm = limits.max_length_mm;
+    params.max_width_mm = limits.max_width_mm;
+    learned = limits.learned;
+  }
   guint singles = 0;
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {
@@ -116,16 +169,19 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
       if (o->status != RICE_OBJECT_STATUS_UNKNOWN && o->status != RICE_OBJECT_STATUS_SINGLE &&
           o->status != RICE_OBJECT_STATUS_TOUCHING)
         continue;
-      const rice::LwcResult r = rice::detect_single(rice_frame_object_contour(frame, o), params);
+      const double pixels_per_mm = calibration.pixels_per_mm_at(cv::Point2d(o->centroid_x, o->centroid_y));
+      const rice::LwcResult r = rice::detect_single(rice_frame_object_contour(frame, o), params, pixels_per_mm);
+      if (r.corner_count == 0) state.limits.add(r.length_mm, r.width_mm);
       o->status = r.single ? RICE_OBJECT_STATUS_SINGLE : RICE_OBJECT_STATUS_TOUCHING;
       singles += r.single;
-      GST_TRACE_OBJECT(self, "object %u: L %.1f px W %.1f px corners %d -> %s", o->id, r.length_px, r.width_px,
+      GST_TRACE_OBJECT(self, "object %u: L %.2f mm W %.2f mm corners %d -> %s", o->id, r.length_mm, r.width_mm,
                        r.corner_count, r.single ? "single" : "touching");
     }
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Singles detection failed: %s", e.what()), (nullptr));
     return GST_FLOW_ERROR;
   }
+  const std::string& thumbnails = settings.thumbnails_location;
   if (!thumbnails.empty()) {
     try {
       for (guint i = 0; i < frame->n_objects; ++i) {
@@ -139,9 +195,13 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
       return GST_FLOW_ERROR;
     }
   }
+  frame->singles_max_length_mm = params.max_length_mm;
+  frame->singles_max_width_mm = params.max_width_mm;
+  frame->singles_limits_learned = learned;
   frame->stages |= RICE_STAGE_SINGLES;
-  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %u of %u objects single", frame->frame_index, singles,
-                 frame->n_objects);
+  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %u of %u objects single (limits %.2f x %.2f mm, %s)",
+                 frame->frame_index, singles, frame->n_objects, params.max_length_mm, params.max_width_mm,
+                 learned ? "learned" : "fixed");
   return GST_FLOW_OK;
 }
 
@@ -149,8 +209,10 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
 static gboolean gst_rice_singles_start(GstBaseTransform* trans) {
   GstRiceSingles* self = GST_RICE_SINGLES(trans);
   GST_OBJECT_LOCK(self);
-  const std::string location = self->thumbnails_location ? self->thumbnails_location : "";
+  const std::string location = self->settings.thumbnails_location;
   GST_OBJECT_UNLOCK(self);
+  delete self->state;
+  self->state = new SinglesState();
   if (location.empty()) return TRUE;
   std::error_code ec;
   std::filesystem::create_directories(location, ec);
@@ -164,9 +226,17 @@ static gboolean gst_rice_singles_start(GstBaseTransform* trans) {
   return TRUE;
 }
 
+static gboolean gst_rice_singles_stop(GstBaseTransform* trans) {
+  GstRiceSingles* self = GST_RICE_SINGLES(trans);
+  delete self->state;
+  self->state = nullptr;
+  return TRUE;
+}
+
 static void gst_rice_singles_finalize(GObject* object) {
   GstRiceSingles* self = GST_RICE_SINGLES(object);
-  g_free(self->thumbnails_location);
+  delete self->state;
+  self->settings.~SinglesSettings();
   G_OBJECT_CLASS(gst_rice_singles_parent_class)->finalize(object);
 }
 
@@ -179,13 +249,13 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_LENGTH_MM,
       g_param_spec_double("max-length-mm", "Maximum length (mm)",
-                          "Objects longer than this are touching kernels (thesis Exp. 4.4: 8.2 mm)", 0.01, 1000.0,
-                          d.max_length_mm, flags));
+                          "Longer objects are touching kernels, with limits=fixed or until learned (Exp. 4.4: 8.2)",
+                          0.01, 1000.0, d.max_length_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_WIDTH_MM,
       g_param_spec_double("max-width-mm", "Maximum width (mm)",
-                          "Objects wider than this are touching kernels (thesis Exp. 4.4: 2.7 mm)", 0.01, 1000.0,
-                          d.max_width_mm, flags));
+                          "Wider objects are touching kernels, with limits=fixed or until learned (Exp. 4.4: 2.7)",
+                          0.01, 1000.0, d.max_width_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_CORNER_THRESHOLD,
       g_param_spec_double("corner-threshold", "Corner threshold (%)",
@@ -198,11 +268,13 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
                        "Side of the square window slid along the perimeter, odd, in pixels (thesis §4.2: 7)", 3, 101,
                        d.corner_window, flags));
   g_object_class_install_property(
-      gobject_class, PROP_PIXELS_PER_MM,
-      g_param_spec_double("pixels-per-mm", "Pixels per mm",
-                          "Scale used to turn max-length-mm and max-width-mm into pixels; the rough length needs no "
-                          "calibration (thesis §4.2)",
-                          0.01, 10000.0, d.pixels_per_mm, flags));
+      gobject_class, PROP_LIMITS,
+      g_param_spec_enum("limits", "Length and width limits",
+                        "learned: from the flow's whole kernels (1.24 x length, 1.35 x width); fixed: max-length-mm "
+                        "and max-width-mm",
+                        GST_TYPE_RICE_SINGLES_LIMITS, RICE_SINGLES_LIMITS_LEARNED,
+                        (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_SINGLES_LIMITS, (GstPluginAPIFlags)0);
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice single-kernel detection",
                                         "Filter/Analyzer/Video",
                                         "Marks each object single, touching, edge, clump or dust (LWC, thesis §4.2)",
@@ -216,11 +288,12 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
                           (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
   gobject_class->finalize = gst_rice_singles_finalize;
   GST_BASE_TRANSFORM_CLASS(klass)->start = gst_rice_singles_start;
+  GST_BASE_TRANSFORM_CLASS(klass)->stop = gst_rice_singles_stop;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_singles_process;
   GST_DEBUG_CATEGORY_INIT(rice_singles_debug, "ricesingles", 0, "rice single-kernel detection");
 }
 
 static void gst_rice_singles_init(GstRiceSingles* self) {
-  new (&self->params) rice::LwcParams();
-  self->thumbnails_location = nullptr;
+  new (&self->settings) SinglesSettings();
+  self->state = nullptr;
 }

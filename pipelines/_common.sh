@@ -10,14 +10,25 @@ if [ -n "${CALIBRATION_FILE:-}" ] && [ ! -f "$CALIBRATION_FILE" ]; then
   echo "$0: CALIBRATION_FILE: no such file: $CALIBRATION_FILE (write one with pipelines/calibrate.sh)" >&2
   exit 1
 fi
+if [ -n "${CALIBRATION_FILE:-}" ] && [ -n "${PIXELS_PER_MM:-}" ]; then
+  echo "$0: set PIXELS_PER_MM or CALIBRATION_FILE, not both (the file holds its own scale)" >&2
+  exit 2
+fi
+# The scale is set once, by ricecalib at the head of the chain, and every
+# element after it reads it from the frame: PIXELS_PER_MM (default 12) as a
+# uniform scale, or CALIBRATION_FILE (written by calibrate.sh) for calibrated
+# millimetres.
+rice_calib() {
+  if [ -n "${CALIBRATION_FILE:-}" ]; then
+    echo "ricecalib calibration-file=$CALIBRATION_FILE"
+  else
+    echo "ricecalib pixels-per-mm=${PIXELS_PER_MM:-12}"
+  fi
+}
 # The measuring chain after the source; REPORT and GRAINS name the outputs.
-# With CALIBRATION_FILE set (written by calibrate.sh), ricecalib applies it
-# and lengths are calibrated millimetres; PIXELS_PER_MM is then not used.
 rice_chain() {
   local report="$1" grains="$2" batch="$3"
-  local calib=""
-  [ -n "${CALIBRATION_FILE:-}" ] && calib="ricecalib calibration-file=$CALIBRATION_FILE ! "
-  local chain="${calib}ricesegment ! ricesingles ! ricelength pixels-per-mm=${PIXELS_PER_MM:-12} ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
+  local chain="$(rice_calib) ! ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
   [ -n "$grains" ] && chain="$chain grains-location=$grains"
   echo "$chain"
 }

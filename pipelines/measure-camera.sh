@@ -20,8 +20,8 @@ usage: $0 [-e EXPOSURE_US] [-G GAIN_DB] [-p PACKET_SIZE] [-f FPS] [-W WIDTH] [-H
   -r RAW.mkv       also record the raw frames losslessly (Matroska) for measure-recording.sh
 The chain measures GRAY8 (Mono8) and GRAY16_LE (Mono10/12/16, all three as aravissrc maps them).
 Ctrl-C stops cleanly: the batch in progress is written with "partial": true.
-Environment: PIXELS_PER_MM (12), HEAD_LENGTH_MM (6.6), CALIBRATION_FILE (none: use
-PIXELS_PER_MM; a file from calibrate.sh makes lengths calibrated), RICE_BUILD (./build).
+Environment: the scale, set once: PIXELS_PER_MM (default 12) or CALIBRATION_FILE (a file from
+calibrate.sh: calibrated lengths), passed to ricecalib; HEAD_LENGTH_MM (6.6), RICE_BUILD (./build).
 USAGE
 }
 set -euo pipefail

@@ -10,8 +10,8 @@ usage: $0 [-n FRAMES] [-b BROKEN_FRACTION] [-s SEED] [-c COVERAGE] [-g BATCH_GRA
   -g BATCH_GRAINS     kernels per batch (default 5000)
   -o REPORT           batch report file (default /dev/stdout)
   -k GRAINS           per-object report file (default: none)
-Environment: PIXELS_PER_MM (12), HEAD_LENGTH_MM (6.6), CALIBRATION_FILE (none: use
-PIXELS_PER_MM; a file from calibrate.sh makes lengths calibrated), RICE_BUILD (./build).
+Environment: the scale, set once: PIXELS_PER_MM (default 12) or CALIBRATION_FILE (a file from
+calibrate.sh: calibrated lengths), passed to ricecalib; HEAD_LENGTH_MM (6.6), RICE_BUILD (./build).
 USAGE
 }
 set -euo pipefail

@@ -22,8 +22,8 @@ usage: $0 (-a ADDRESS | -S) [-e EXPOSURE_US] [-G GAIN_DB] [-p PACKET_SIZE] [-f F
 From a camera the video branch drops frames rather than hold up the
 measurement when the encoder falls behind; from the simulator it drops none.
 Ctrl-C stops cleanly (the files are finalised, the partial batch is written).
-Environment: PIXELS_PER_MM (12), HEAD_LENGTH_MM (6.6), CALIBRATION_FILE (none: use
-PIXELS_PER_MM; a file from calibrate.sh makes lengths calibrated), RICE_BUILD (./build).
+Environment: the scale, set once: PIXELS_PER_MM (default 12) or CALIBRATION_FILE (a file from
+calibrate.sh: calibrated lengths), passed to ricecalib; HEAD_LENGTH_MM (6.6), RICE_BUILD (./build).
 USAGE
 }
 set -euo pipefail

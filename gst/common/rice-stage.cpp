@@ -1,9 +1,14 @@
 #include "rice-stage.h"
 
 #include "common/rice-element.h"
+#include "meta/rice-calibration-meta.h"
 #include "meta/rice-frame-meta-impl.h"
 
-G_DEFINE_ABSTRACT_TYPE(GstRiceStage, gst_rice_stage, GST_TYPE_VIDEO_FILTER);
+struct GstRiceStagePrivate {
+  gboolean warned_default_scale;  // posted the no-ricecalib warning
+};
+
+G_DEFINE_ABSTRACT_TYPE_WITH_PRIVATE(GstRiceStage, gst_rice_stage, GST_TYPE_VIDEO_FILTER);
 
 static gboolean gst_rice_stage_sink_event(GstBaseTransform* trans, GstEvent* event) {
   if (!rice_element_check_caps_event(trans, event)) {
@@ -48,6 +53,21 @@ RiceFrame* gst_rice_stage_require_frame(GstRiceStage* stage, GstBuffer* buffer) 
   return frame;
 }
 
+const rice::Calibration& gst_rice_stage_frame_calibration(GstRiceStage* stage, GstBuffer* buffer) {
+  if (const rice::Calibration* c = rice_buffer_get_calibration(buffer)) return *c;
+  GstRiceStagePrivate* priv = (GstRiceStagePrivate*)gst_rice_stage_get_instance_private(stage);
+  if (!priv->warned_default_scale) {
+    priv->warned_default_scale = TRUE;
+    GST_ELEMENT_WARNING(stage, STREAM, FORMAT,
+                        ("No ricecalib upstream: measuring at the default %g px/mm. Put ricecalib "
+                         "pixels-per-mm=<your scale> (or calibration-file=<file>) first in the chain",
+                         rice::kDefaultPixelsPerMm),
+                        ("%s found no calibration on the buffer", GST_ELEMENT_NAME(stage)));
+  }
+  rice_buffer_set_calibration(buffer, rice::Calibration::uniform(rice::kDefaultPixelsPerMm));
+  return *rice_buffer_get_calibration(buffer);
+}
+
 static void gst_rice_stage_class_init(GstRiceStageClass* klass) {
   GstBaseTransformClass* trans_class = GST_BASE_TRANSFORM_CLASS(klass);
   rice_element_class_add_measuring_pad_templates(GST_ELEMENT_CLASS(klass));
@@ -60,5 +80,6 @@ static void gst_rice_stage_class_init(GstRiceStageClass* klass) {
 }
 
 static void gst_rice_stage_init(GstRiceStage* stage) {
+  ((GstRiceStagePrivate*)gst_rice_stage_get_instance_private(stage))->warned_default_scale = FALSE;
   gst_base_transform_set_in_place(GST_BASE_TRANSFORM(stage), TRUE);
 }

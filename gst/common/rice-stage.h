@@ -7,6 +7,7 @@
 
 #include <gst/video/gstvideofilter.h>
 
+#include "calib/calibration.h"
 #include "meta/rice-frame-meta.h"
 
 G_BEGIN_DECLS
@@ -23,5 +24,13 @@ struct _GstRiceStageClass {
 /* The buffer's record, writable, or NULL after posting an element error that
  * says which element must run upstream. */
 RiceFrame* gst_rice_stage_require_frame(GstRiceStage* stage, GstBuffer* buffer);
+
+/* The buffer's pixel-to-mm mapping. ricecalib owns it and attaches it to every
+ * frame (uniform, pixels-per-mm, or fitted, calibration-file). Without
+ * ricecalib upstream this attaches the default uniform scale
+ * (rice::kDefaultPixelsPerMm) to the buffer, so that the stages downstream
+ * measure at the same scale, and the first stage to do so posts one warning
+ * naming ricecalib. The reference lives as long as the buffer's meta. */
+const rice::Calibration& gst_rice_stage_frame_calibration(GstRiceStage* stage, GstBuffer* buffer);
 
 G_END_DECLS

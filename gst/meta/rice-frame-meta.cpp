@@ -27,6 +27,9 @@ RiceFrame* rice_frame_copy(const RiceFrame* src) {
   f->threshold_mm = src->threshold_mm;
   f->head_length_mm = src->head_length_mm;
   f->calibration_method = src->calibration_method;
+  f->singles_max_length_mm = src->singles_max_length_mm;
+  f->singles_max_width_mm = src->singles_max_width_mm;
+  f->singles_limits_learned = src->singles_limits_learned;
   if (src->n_objects) std::memcpy(f->objects, src->objects, sizeof(RiceObject) * src->n_objects);
   if (src->n_points) std::memcpy(f->contour_xy, src->contour_xy, sizeof(gint32) * 2 * src->n_points);
   return f;

@@ -26,7 +26,7 @@ G_BEGIN_DECLS
 #define RICE_FRAME_META_API_NAME "RiceFrameMetaAPI"
 #define RICE_FRAME_META_IMPL_NAME "RiceFrameMeta"
 /* Bumped whenever RiceFrame or RiceObject change layout. */
-#define RICE_FRAME_VERSION 2
+#define RICE_FRAME_VERSION 3
 
 /* Status of an object after singles detection (thesis §4.2, §3.3.2). */
 typedef enum {
@@ -53,9 +53,9 @@ typedef enum {
 } RiceStage;
 
 /* How ricelength turned pixels into millimetres (thesis §3.1): UNIFORM is
- * pixels-per-mm everywhere (no ricecalib upstream), the others a fitted
- * calibration from ricecalib. pixels_per_mm is then the scale at the frame
- * centre. */
+ * one scale everywhere (ricecalib pixels-per-mm, or the default 12 px/mm
+ * without ricecalib), the others a fitted calibration from ricecalib
+ * calibration-file. pixels_per_mm is then the scale at the frame centre. */
 typedef enum {
   RICE_CALIBRATION_UNIFORM = 0,
   RICE_CALIBRATION_PRM = 1,
@@ -97,6 +97,13 @@ typedef struct {
   gint32 *contour_xy;       /* n_points (x, y) pairs, 8-connected outer contours */
   gdouble head_length_mm;   /* whole-kernel length riceclassify used (tau's reference), 0 before it ran */
   guint32 calibration_method; /* how ricelength turned pixels into mm: RiceCalibrationMethod */
+  /* Since RICE_FRAME_VERSION 3: the Length-Width-Corner limits ricesingles
+   * used on this frame (0 before it ran), and whether they were learned from
+   * the flow (1) or are the fixed ones (0: limits=fixed, or too few
+   * candidates seen yet). */
+  gdouble singles_max_length_mm;
+  gdouble singles_max_width_mm;
+  gint32 singles_limits_learned;
 } RiceFrame;
 
 typedef struct {

@@ -20,6 +20,11 @@
 
 namespace rice {
 
+// The scale the chain assumes when nobody set one: the thesis's set-up (§4.2:
+// 99 px for the 8.2 mm length limit). ricecalib owns the scale of a stream;
+// elements fall back on this, with a warning, only without ricecalib upstream.
+constexpr double kDefaultPixelsPerMm = 12.0;
+
 enum class CalibrationMethod {
   uniform,  // no distortion model: one global scale (the UNCALIBRATED rows of Tables 3.1-3.3)
   prm,      // PRM: third-degree polynomial surfaces X(u, v), Y(u, v) (eq. 3.3, 3.4) - the thesis's recommendation

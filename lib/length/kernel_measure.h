@@ -16,7 +16,7 @@
 namespace rice {
 
 struct KernelMeasureParams {
-  double pixels_per_mm = 12.0;  // uncalibrated scale (§4.2: 99 px for 8.2 mm), for the overloads without a Calibration
+  double pixels_per_mm = kDefaultPixelsPerMm;  // uniform scale for the overloads without a Calibration
   // ROTATINGCALIPERS (the Feret length, what a caliper measures): with the
   // sub-pixel boundary the only definition within issue #6's 0.03 mm on head
   // AND broken simulated kernels (docs/length.md, `rice-eval length`).

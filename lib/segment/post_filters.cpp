@@ -52,6 +52,17 @@ RegionSums region_sums(const cv::Mat& mask) {
 
 }  // namespace
 
+PostFilterParams post_filter_params_in_px(const PostFilterAreasMm2& areas, double pixel_area_mm2) {
+  if (!std::isfinite(pixel_area_mm2) || pixel_area_mm2 <= 0.0)
+    throw std::invalid_argument("post_filter_params_in_px: pixel_area_mm2 must be > 0, got " +
+                                std::to_string(pixel_area_mm2));
+  PostFilterParams params;
+  params.dust_area_px = areas.dust_area_mm2 / pixel_area_mm2;
+  params.clump_area_px = areas.clump_area_mm2 / pixel_area_mm2;
+  validate(params);
+  return params;
+}
+
 std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
   validate(params);
   if (binary.empty()) throw std::invalid_argument("extract_objects: binary is empty");

@@ -14,6 +14,19 @@ struct PostFilterParams {
   double clump_area_px = 2500.0;  // §3.3.2: over two kernels is a clump
 };
 
+// The same limits on the chute plane, so that they keep their meaning at any
+// scale (ricesegment's dust-area-mm2, clump-area-mm2). The defaults are the
+// thesis's 100 px and 2,500 px at its 12 px/mm.
+struct PostFilterAreasMm2 {
+  double dust_area_mm2 = 100.0 / 144.0;    // 0.69 mm²
+  double clump_area_mm2 = 2500.0 / 144.0;  // 17.4 mm²
+};
+
+// The limits in pixels for pixels of pixel_area_mm2 each (the calibration's
+// Calibration::pixel_area_mm2 where the frame is measured). Throws
+// std::invalid_argument unless pixel_area_mm2 is a positive number.
+PostFilterParams post_filter_params_in_px(const PostFilterAreasMm2& areas, double pixel_area_mm2);
+
 // One connected foreground object (holes filled, 8-connected).
 struct SegmentedObject {
   Contour contour;          // outer boundary pixels, 8-connected, in image pixels

@@ -17,6 +17,13 @@ std::vector<cv::Point2d> contour_in_mm(ContourView contour_px, double pixels_per
   return mm;
 }
 
+std::vector<cv::Point2d> contour_in_mm(ContourView contour_px, const Calibration& calibration) {
+  std::vector<cv::Point2d> mm;
+  mm.reserve(contour_px.size);
+  for (const cv::Point& p : contour_px) mm.push_back(calibration.to_mm(cv::Point2d(p.x, p.y)));
+  return mm;
+}
+
 namespace {
 
 double shoelace_area(const std::vector<cv::Point2d>& p) {

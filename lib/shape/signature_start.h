@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "../calib/calibration.h"
 #include "../core/object.h"
 
 namespace rice {
@@ -23,6 +24,10 @@ struct OrientedContour {
 // The contour in millimetres: pixel coordinates divided by the scale.
 // Throws std::invalid_argument for a non-positive or non-finite scale.
 std::vector<cv::Point2d> contour_in_mm(ContourView contour_px, double pixels_per_mm);
+// The contour mapped through a calibration (§3.0.1: calibrate the contour,
+// not the image): each pixel point through Calibration::to_mm. For
+// Calibration::uniform(s) the same as contour_in_mm(contour_px, s).
+std::vector<cv::Point2d> contour_in_mm(ContourView contour_px, const Calibration& calibration);
 
 // Orients a closed contour for a signature. The principal axis is that of the
 // polygon's second moments of area (cv::moments), or of the points'

@@ -30,16 +30,14 @@ void validate(const LwcParams& params) {
     throw std::invalid_argument("LwcParams.corner_window must be odd and >= 1, got " +
                                 std::to_string(params.corner_window));
   }
-  if (!std::isfinite(params.pixels_per_mm) || params.pixels_per_mm <= 0.0) {
-    throw std::invalid_argument("LwcParams.pixels_per_mm must be > 0, got " +
-                                std::to_string(params.pixels_per_mm));
-  }
 }
 
 }  // namespace
 
-LwcResult detect_single(ContourView contour, const LwcParams& params) {
+LwcResult detect_single(ContourView contour, const LwcParams& params, double pixels_per_mm) {
   validate(params);
+  if (!std::isfinite(pixels_per_mm) || pixels_per_mm <= 0.0)
+    throw std::invalid_argument("detect_single: pixels_per_mm must be > 0, got " + std::to_string(pixels_per_mm));
   if (contour.empty()) throw std::invalid_argument("detect_single: contour is empty");
 
   // The padding keeps every window centred on a perimeter pixel inside the mask.
@@ -52,8 +50,10 @@ LwcResult detect_single(ContourView contour, const LwcParams& params) {
   const AxisMeasure axis = parallel_principal_axis(contour, region, origin);
   result.length_px = axis.length;
   result.width_px = axis.width;
-  result.too_long = result.length_px > params.max_length_mm * params.pixels_per_mm;
-  result.too_wide = result.width_px > params.max_width_mm * params.pixels_per_mm;
+  result.length_mm = result.length_px / pixels_per_mm;
+  result.width_mm = result.width_px / pixels_per_mm;
+  result.too_long = result.length_mm > params.max_length_mm;
+  result.too_wide = result.width_mm > params.max_width_mm;
 
   // §4.2 corner test. Along a straight boundary the window centred on a
   // perimeter pixel is a little over half inside the object (its centre row

@@ -1,21 +1,12 @@
 #include "head_length_estimator.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-namespace rice {
+#include "robust_mode.h"
 
-namespace {
-double median_of(std::vector<double>& v) {
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  double m = v[mid];
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
-  return m;
-}
-}  // namespace
+namespace rice {
 
 HeadLengthEstimator::HeadLengthEstimator(const HeadLengthEstimatorParams& p) : params_(p) {
   if (p.window < 1 || p.min_kernels < 1 || p.min_kernels > p.window)
@@ -33,18 +24,8 @@ void HeadLengthEstimator::add(double length_mm) {
 double HeadLengthEstimator::estimate() const {
   if (lengths_.size() < params_.min_kernels) return NAN;
   std::vector<double> all(lengths_.begin(), lengths_.end());
-  const size_t p90 = static_cast<size_t>(0.9 * static_cast<double>(all.size() - 1));
-  std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(p90), all.end());
-  double estimate = all[p90];
-  std::vector<double> in_window;
-  for (int it = 0; it < params_.iterations; ++it) {
-    in_window.clear();
-    for (double l : lengths_)
-      if (l >= params_.low * estimate && l <= params_.high * estimate) in_window.push_back(l);
-    if (in_window.empty()) break;
-    estimate = median_of(in_window);
-  }
-  return estimate;
+  const double start = quantile_of(all, 0.9);
+  return windowed_median(all, start, params_.low, params_.high, params_.iterations);
 }
 
 }  // namespace rice

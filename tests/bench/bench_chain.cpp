@@ -85,7 +85,7 @@ void BM_Stage_Singles(benchmark::State& state) {
   int singles = 0;
   for (auto _ : state) {
     for (const auto& o : segmented()[i++ % segmented().size()].objects)
-      if (o.flag == rice::SegmentFlag::kept) singles += rice::detect_single(o.contour, rice::LwcParams{}).single;
+      if (o.flag == rice::SegmentFlag::kept) singles += rice::detect_single(o.contour, rice::LwcParams{}, rice::kDefaultPixelsPerMm).single;
   }
   benchmark::DoNotOptimize(singles);
 }
@@ -115,7 +115,7 @@ void BM_Chain(benchmark::State& state) {
     const auto objects = rice::extract_objects(binary, rice::PostFilterParams{});
     batch.begin_frame(0);
     for (const auto& o : objects) {
-      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}).single) continue;
+      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}, rice::kDefaultPixelsPerMm).single) continue;
       const auto m = rice::measure_kernel(f, o.contour, o.area_px, rice::KernelMeasureParams{});  // as ricelength
       batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
     }

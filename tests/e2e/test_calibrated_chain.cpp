@@ -106,7 +106,7 @@ TEST(CalibratedChain, LengthErrorDoesNotDependOnPositionInADistortedField) {
   const std::string source = "ricesimsrc lens=8mm coverage=0.08 broken-fraction=0.2 seed=12 num-buffers=40";
   const std::string chain = " ! ricesegment ! ricesingles ! ricelength";
   const ZoneErrors calibrated = measure(source + " ! ricecalib calibration-file=" + file + chain);
-  const ZoneErrors uncalibrated = measure(source + chain + " pixels-per-mm=12");
+  const ZoneErrors uncalibrated = measure(source + " ! ricecalib pixels-per-mm=12" + chain);
   ASSERT_GT(calibrated.centre.size(), 150u);
   ASSERT_GT(calibrated.outer.size(), 150u);
   const double calibrated_shift = mean(calibrated.outer) - mean(calibrated.centre);

@@ -135,15 +135,19 @@ std::string json_string(const std::string& line, const std::string& key) {
 
 struct Truth {
   unsigned long long frames = 0, singles = 0, broken = 0;
-  std::vector<uint64_t> content_hashes;  // per frame of the cycle, in order
+  // Per frame of the cycle, in order.
+  std::vector<uint64_t> content_hashes;
+  std::vector<long long> frame_singles, frame_broken;
 };
 
 Truth cycle_truth(const std::string& path) {
   Truth t;
   for (const std::string& l : read_lines(path)) {
     t.frames++;
-    t.singles += json_int(l, "singles");
-    t.broken += json_int(l, "broken_singles");
+    t.frame_singles.push_back(json_int(l, "singles"));
+    t.frame_broken.push_back(json_int(l, "broken_singles"));
+    t.singles += t.frame_singles.back();
+    t.broken += t.frame_broken.back();
     t.content_hashes.push_back(std::strtoull(json_string(l, "content_hash").c_str(), nullptr, 16));
   }
   return t;
@@ -274,12 +278,12 @@ std::string camera_source(const std::string& format = "GRAY8") {
          " ! video/x-raw,format=" + format + ",width=1360,height=1024,framerate=20/1";
 }
 
-const char* kChain = "ricesegment ! ricesingles ! ricelength ! riceclassify";
+const char* kChain = "ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify";
 
-// Runs `frames` live frames (a whole number of the camera's 100-frame cycles,
-// so that each frame is served equally often whichever frame the stream starts
-// on) from a camera started with camera_args, read as caps_format, through the
-// whole chain; checks the batch against the truth of the frames served.
+// Runs `frames` live frames from a camera (serving a cycle of 100 simulated
+// frames) started with camera_args, read as caps_format, through the whole
+// chain; checks the batch against the truth of the frames received, each
+// identified by its content.
 void check_batch_against_truth(const std::vector<std::string>& camera_args, const std::string& caps_format,
                                unsigned frames, double min_truth_singles) {
   std::vector<std::string> args = {"--frames", "100", "--coverage", "0.03", "--seed", "11"};
@@ -288,8 +292,6 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
   ASSERT_TRUE(camera.ready()) << "rice-fake-camera did not start";
   const Truth cycle = cycle_truth(camera.truth_file());
   ASSERT_EQ(cycle.frames, 100u);
-  ASSERT_EQ(frames % 100, 0u);
-  const double cycles = frames / 100.0;
   const std::string report = temp_dir() + "/batches.jsonl";
   const LiveRun r = run_live(std::string("aravissrc name=camera-") + kAddress + " camera-name=" + kAddress +
                              " num-buffers=" + std::to_string(frames) + " ! video/x-raw,format=" + caps_format +
@@ -298,17 +300,32 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
                              " ! fakesink name=sink sync=true");
   ASSERT_EQ(r.error, "");
   ASSERT_EQ(r.sink_pts.size(), frames);
-  // No frame lost between camera and aravissrc, by the camera's own count:
-  // each buffer is a frame of the cycle, and each is the one after the
-  // previous. (Not by the timestamps' span: the fake device's clock jitters
-  // with the machine's load by more than a frame over 300 frames.)
+  // Frames lost between camera and aravissrc, by the camera's own count:
+  // each buffer is a frame of the cycle, and a gap in the cycle positions is
+  // a frame the camera served that never arrived. (Not by the timestamps'
+  // span: the fake device's clock jitters with the machine's load by more
+  // than a frame over 300 frames.) On loopback a frame is lost only when the
+  // receiving thread misses a whole frame's packets (the fake device does not
+  // resend), which a 2-core machine under 5x its load does about once in a
+  // few hundred frames; a chain too slow for the frame rate loses one in
+  // every few (aravissrc runs out of buffers), which the 1 % bound catches.
   ASSERT_EQ(r.source_pts.size(), frames);
   ASSERT_EQ(r.source_hashes.size(), frames);
   const std::vector<long> positions = cycle_positions(cycle, r.source_hashes);
-  ASSERT_NE(positions[0], -1) << "the first buffer is no frame of the camera's cycle";
-  for (size_t i = 1; i < positions.size(); ++i)
-    ASSERT_EQ(positions[i], (positions[i - 1] + 1) % (long)cycle.frames)
-        << "buffer " << i << " is not the camera frame after buffer " << i - 1 << ": frames were dropped";
+  const long n = (long)cycle.frames;
+  long dropped = 0;
+  for (size_t i = 0; i < positions.size(); ++i) {
+    ASSERT_NE(positions[i], -1) << "buffer " << i << " is no frame of the camera's cycle";
+    if (i > 0) dropped += ((positions[i] - positions[i - 1] - 1) % n + n) % n;
+  }
+  ::testing::Test::RecordProperty("frames_dropped", (int)dropped);
+  EXPECT_LE(dropped, (long)frames / 100) << dropped << " of " << frames + dropped << " camera frames were dropped";
+  // The truth of exactly the frames received.
+  double truth_singles = 0.0, truth_broken = 0.0;
+  for (long p : positions) {
+    truth_singles += cycle.frame_singles[p];
+    truth_broken += cycle.frame_broken[p];
+  }
   // Timestamps pass through the chain unchanged.
   EXPECT_EQ(r.sink_pts, r.source_pts);
   // The elements answer the latency query of a live pipeline.
@@ -323,12 +340,11 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
   gst_structure_get_uint64(r.batches[0], "frames", &batch_frames);
   gst_structure_get_double(r.batches[0], "broken_pct_count", &pct);
   EXPECT_EQ(batch_frames, frames);
-  const double truth_singles = cycles * cycle.singles;
-  const double truth_pct = 100.0 * cycle.broken / cycle.singles;
+  const double truth_pct = 100.0 * truth_broken / truth_singles;
   ASSERT_GT(truth_singles, min_truth_singles);
   // The foundation's acceptance: within 0.5 points of the truth, about as many singles.
-  EXPECT_NEAR(pct, truth_pct, 0.5) << "measured " << broken << "/" << singles << ", truth " << cycles * cycle.broken
-                                   << "/" << truth_singles;
+  EXPECT_NEAR(pct, truth_pct, 0.5) << "measured " << broken << "/" << singles << ", truth " << truth_broken << "/"
+                                   << truth_singles;
   EXPECT_NEAR((double)singles, truth_singles, 0.03 * truth_singles);
   // And the report file holds the same batch.
   const auto lines = read_lines(report);

@@ -44,8 +44,8 @@ struct TempDir {
   }
 };
 
-// clump-area 4000: a touching pair of whole kernels (about 3,000 px) reaches the LWC test.
-const char* kChain = "ricesegment clump-area=4000 ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch";
+// clump-area-mm2 27.8 (4,000 px at 12 px/mm): a touching pair of whole kernels (about 3,000 px) reaches the LWC test.
+const char* kChain = "ricesegment clump-area-mm2=27.8 ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6 ! ricebatch";
 }  // namespace
 
 TEST(RiceBatch, ClosesBatchesByCountAndReportsThePartialBatchAtEos) {

@@ -183,8 +183,67 @@ TEST(RiceCalib, RefusesAMissingOrCorruptFileAtStart) {
   g_remove(corrupt.c_str());
 
   RunResult none = run_pipeline(
-      "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricecalib ! fakesink");
+      "videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricecalib mode=calibrate ! "
+      "fakesink");
   EXPECT_NE(none.error.find("needs calibration-file"), std::string::npos) << none.error;
+}
+
+TEST(RiceCalib, PixelsPerMmAttachesThatUniformScaleToEveryBuffer) {
+  GstHarness* h = gst_harness_new_parse("ricecalib pixels-per-mm=15");
+  gst_harness_set_src_caps_str(h, gray8_caps(320, 240).c_str());
+  const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(20));
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(gst_harness_push(h, buffer_from_mat(frame, i)), GST_FLOW_OK);
+    GstBuffer* out = gst_harness_pull(h);
+    const rice::Calibration* c = calibration_of(out);
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->method(), rice::CalibrationMethod::uniform);
+    EXPECT_NEAR(c->pixels_per_mm_at({0, 0}), 15.0, 1e-9);
+    EXPECT_NEAR(c->pixels_per_mm_at({300, 200}), 15.0, 1e-9);
+    EXPECT_NEAR(c->to_mm({30, 45}).x, 2.0, 1e-12);
+    gst_buffer_unref(out);
+  }
+  gst_harness_teardown(h);
+}
+
+TEST(RiceCalib, BothPixelsPerMmAndAFileIsAnErrorNamingBoth) {
+  const std::string file = temp_path("both.yaml");
+  rice::write_calibration_file(file, rice::Calibration::uniform(10.0));
+  RunResult both = run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! "
+                                "ricecalib pixels-per-mm=15 calibration-file=" +
+                                file + " ! fakesink");
+  EXPECT_NE(both.error.find("pixels-per-mm"), std::string::npos) << both.error;
+  EXPECT_NE(both.error.find("calibration-file"), std::string::npos) << both.error;
+  g_remove(file.c_str());
+}
+
+// The scale is set once, at the head of the chain, and reaches every element:
+// a kernel drawn 90 px long is 6.0 mm at 15 px/mm and 7.5 mm at 12 px/mm
+// (no ricecalib: the default, with one warning naming ricecalib).
+TEST(RiceCalib, TheScaleReachesEveryElementAndItsAbsenceIsOneWarning) {
+  const std::string src = "videotestsrc num-buffers=1 pattern=black ! video/x-raw,format=GRAY8,width=64,height=48";
+  RunResult without = run_pipeline(src + " ! ricesegment ! ricesingles ! ricelength ! riceclassify ! fakesink");
+  EXPECT_EQ(without.error, "");
+  ASSERT_EQ(without.warnings.size(), 1u);
+  EXPECT_NE(without.warnings[0].find("ricecalib"), std::string::npos) << without.warnings[0];
+  EXPECT_NE(without.warnings[0].find("12"), std::string::npos) << without.warnings[0];
+  RunResult with = run_pipeline(src + " ! ricecalib pixels-per-mm=15 ! ricesegment ! ricesingles ! ricelength ! "
+                                      "riceclassify ! fakesink");
+  EXPECT_EQ(with.error, "");
+  EXPECT_TRUE(with.warnings.empty()) << with.warnings[0];
+
+  const cv::Mat img = draw_ellipses(300, 200, {{{150, 100}, {90, 26}, 0}});
+  GstBuffer* at15 = run_chain("ricecalib pixels-per-mm=15 ! ricesegment ! ricesingles ! ricelength", img);
+  GstBuffer* at12 = run_chain("ricesegment ! ricesingles ! ricelength", img);
+  ASSERT_EQ(frame_of(at15)->n_objects, 1u);
+  ASSERT_EQ(frame_of(at12)->n_objects, 1u);
+  EXPECT_NEAR(frame_of(at15)->objects[0].length_mm, 90.0 / 15.0, 0.1);
+  EXPECT_NEAR(frame_of(at12)->objects[0].length_mm, 90.0 / 12.0, 0.1);
+  EXPECT_NEAR(frame_of(at15)->objects[0].length_mm * 15.0, frame_of(at12)->objects[0].length_mm * 12.0, 1e-6);
+  EXPECT_DOUBLE_EQ(frame_of(at15)->pixels_per_mm, 15.0);
+  EXPECT_DOUBLE_EQ(frame_of(at12)->pixels_per_mm, 12.0);
+  gst_buffer_unref(at15);
+  gst_buffer_unref(at12);
 }
 
 TEST(RiceCalib, SixteenBitTargetsCalibrateToo) {
@@ -201,14 +260,14 @@ TEST(RiceCalib, SixteenBitTargetsCalibrateToo) {
 
 TEST(RiceCalib, RicelengthMeasuresTheContourThroughTheCalibration) {
   // A first-degree PRM with X = u / 12 mm and Y = v / 6 mm: a bar 72 px long
-  // is 6 mm lying along x and 12 mm standing along y, whatever pixels-per-mm says.
+  // is 6 mm lying along x and 12 mm standing along y.
   const std::string file = temp_path("aniso.yaml");
   auto model = std::make_shared<rice::PrmModel>(1, cv::Point2d(0, 0), 1.0, std::vector<double>{0, 1.0 / 12, 0},
                                                 std::vector<double>{0, 0, 1.0 / 6});
   rice::write_calibration_file(file, rice::Calibration(model, cv::Size(300, 300)));
   const std::string chain = "ricecalib calibration-file=" + file +
-                            " ! ricesegment ! ricesingles max-length-mm=20 max-width-mm=10 ! ricelength "
-                            "pixels-per-mm=3 boundary=pixel-squares definition=bounding-box";
+                            " ! ricesegment clump-area-mm2=40 ! ricesingles max-length-mm=20 max-width-mm=10 ! ricelength "
+                            "boundary=pixel-squares definition=bounding-box";
   cv::Mat lying(300, 300, CV_8UC1, cv::Scalar(15)), standing(300, 300, CV_8UC1, cv::Scalar(15));
   cv::rectangle(lying, cv::Rect(100, 140, 72, 24), cv::Scalar(200), cv::FILLED);
   cv::rectangle(standing, cv::Rect(140, 100, 24, 72), cv::Scalar(200), cv::FILLED);
@@ -236,7 +295,7 @@ TEST(RiceCalib, AVideoscaleAfterRicecalibKeepsTheLengthsInCalibratedMillimetres)
   cv::Mat lying(300, 300, CV_8UC1, cv::Scalar(15));
   cv::rectangle(lying, cv::Rect(100, 140, 72, 24), cv::Scalar(200), cv::FILLED);
   GstBuffer* out = run_chain("ricecalib calibration-file=" + file +
-                                 " ! videoscale ! video/x-raw,width=150,height=150 ! ricesegment ! ricesingles "
+                                 " ! videoscale ! video/x-raw,width=150,height=150 ! ricesegment clump-area-mm2=40 ! ricesingles "
                                  "max-length-mm=20 max-width-mm=10 ! ricelength boundary=pixel-squares "
                                  "definition=bounding-box",
                              lying);

@@ -16,7 +16,7 @@ TEST(RiceLength, MeasuresAnEllipseKernelInMillimetres) {
   // A 6.6 x 2.0 mm ellipse at 12 px/mm, at 30 degrees. The rasterised ellipse's
   // extent is within about a pixel (0.08 mm) of the drawn axes.
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 150}, {6.6 * 12, 2.0 * 12}, 30}});
-  GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength pixels-per-mm=12", img);
+  GstBuffer* out = run_chain("ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength", img);
   const RiceFrame* f = frame_of(out);
   ASSERT_EQ(f->n_objects, 1u);
   const RiceObject& o = f->objects[0];
@@ -46,8 +46,13 @@ TEST(RiceLength, MeasuresAnEllipseKernelInMillimetres) {
 
 TEST(RiceLength, ScaleDividesTheLength) {
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 150}, {79, 24}, 0}});
-  GstBuffer* a = run_chain("ricesegment ! ricesingles ! ricelength pixels-per-mm=12", img);
-  GstBuffer* b = run_chain("ricesegment ! ricesingles max-length-mm=20 max-width-mm=10 ! ricelength pixels-per-mm=6", img);
+  // The scale ricecalib attaches reaches ricelength; at 6 px/mm the same pixels are a kernel twice as long
+  // (with the area and size limits opened for it).
+  GstBuffer* a = run_chain("ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength", img);
+  GstBuffer* b = run_chain(
+      "ricecalib pixels-per-mm=6 ! ricesegment clump-area-mm2=100 ! ricesingles limits=fixed max-length-mm=20 "
+      "max-width-mm=10 ! ricelength",
+      img);
   EXPECT_NEAR(frame_of(b)->objects[0].length_mm, 2.0 * frame_of(a)->objects[0].length_mm, 1e-9);
   gst_buffer_unref(a);
   gst_buffer_unref(b);
@@ -55,7 +60,7 @@ TEST(RiceLength, ScaleDividesTheLength) {
 
 TEST(RiceLength, OnlySinglesAreMeasured) {
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 100}, {79, 24}, 0}, {{200, 122}, {79, 24}, 0}});
-  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles ! ricelength", img);
+  GstBuffer* out = run_chain("ricesegment clump-area-mm2=27.8 ! ricesingles ! ricelength", img);
   const RiceFrame* f = frame_of(out);
   ASSERT_EQ(f->n_objects, 1u);
   EXPECT_EQ(f->objects[0].status, RICE_OBJECT_STATUS_TOUCHING);

@@ -9,7 +9,7 @@ using namespace rice_test;
 
 namespace {
 
-const char* kMeasure = "ricesegment ! ricesingles ! ricelength pixels-per-mm=12 ! riceclassify head-length-mm=6.6";
+const char* kMeasure = "ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=6.6";
 
 // Pushes one grey frame through description and pulls the colour output
 // negotiated with out_caps (e.g. "video/x-raw,format=RGBx").

@@ -30,7 +30,7 @@ TEST(RiceSingles, SeparateKernelsAreSingleAndTouchingPairsAreNot) {
                                     });
   // Two whole 79 x 24 px kernels make about 2 x 1490 px, above the thesis's
   // clump area of 2,500 px: raise it so that the pairs reach the LWC test.
-  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles", img);
+  GstBuffer* out = run_chain("ricesegment clump-area-mm2=27.8 ! ricesingles", img);
   const RiceFrame* f = frame_of(out);
   ASSERT_NE(f, nullptr);
   EXPECT_TRUE(f->stages & RICE_STAGE_SINGLES);
@@ -86,7 +86,7 @@ TEST(RiceSinglesThumbnails, OnePngPerObjectInItsStatusFolder) {
                                     {{{100, 100}, {79, 24}, 20},                            // single
                                      {{250, 200}, {79, 24}, 0}, {{250, 222}, {79, 24}, 0},  // touching pair
                                      {{10, 150}, {79, 24}, 0}});                            // cut by the edge
-  GstBuffer* out = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir.path, img);
+  GstBuffer* out = run_chain("ricesegment clump-area-mm2=27.8 ! ricesingles thumbnails-location=" + dir.path, img);
   const RiceFrame* f = frame_of(out);
   ASSERT_EQ(f->n_objects, 3u);
   namespace fs = std::filesystem;
@@ -119,8 +119,8 @@ TEST(RiceSinglesThumbnails, Gray16FramesGiveTheSameStatusesAndThumbnails) {
                                       {{10, 150}, {79, 24}, 0}});
   cv::Mat img16;
   img8.convertTo(img16, CV_16U, 4095.0 / 255.0);
-  GstBuffer* out8 = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir8.path, img8);
-  GstBuffer* out16 = run_chain("ricesegment clump-area=4000 ! ricesingles thumbnails-location=" + dir16.path, img16);
+  GstBuffer* out8 = run_chain("ricesegment clump-area-mm2=27.8 ! ricesingles thumbnails-location=" + dir8.path, img8);
+  GstBuffer* out16 = run_chain("ricesegment clump-area-mm2=27.8 ! ricesingles thumbnails-location=" + dir16.path, img16);
   const RiceFrame* f8 = frame_of(out8);
   const RiceFrame* f16 = frame_of(out16);
   ASSERT_NE(f16, nullptr);

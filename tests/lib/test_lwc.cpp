@@ -53,8 +53,8 @@ Contour only_contour(const cv::Mat& binary) {
   return contours.empty() ? Contour{} : contours[0];
 }
 
-LwcResult detect(const cv::Mat& binary, const LwcParams& params = LwcParams{}) {
-  return detect_single(only_contour(binary), params);
+LwcResult detect(const cv::Mat& binary, const LwcParams& params = LwcParams{}, double pixels_per_mm = kB) {
+  return detect_single(only_contour(binary), params, pixels_per_mm);
 }
 
 TEST(Lwc, SingleKernelAtAnyAngleIsSingleWithNoCorner) {
@@ -212,28 +212,29 @@ TEST(Lwc, LengthAndWidthLimitsAreStrictInequalities) {
   cv::Mat binary = cv::Mat::zeros(60, 100, CV_8UC1);
   cv::rectangle(binary, cv::Rect(20, 20, 60, 20), cv::Scalar(255), cv::FILLED);
   LwcParams params;
-  params.pixels_per_mm = 10.0;
   params.max_length_mm = 6.0;
   params.max_width_mm = 2.0;
-  LwcResult r = detect(binary, params);
+  LwcResult r = detect(binary, params, 10.0);
   EXPECT_DOUBLE_EQ(r.length_px, 60.0);
   EXPECT_DOUBLE_EQ(r.width_px, 20.0);
+  EXPECT_DOUBLE_EQ(r.length_mm, 6.0);
+  EXPECT_DOUBLE_EQ(r.width_mm, 2.0);
   EXPECT_FALSE(r.too_long);
   EXPECT_FALSE(r.too_wide);
   EXPECT_TRUE(r.single);
   params.max_length_mm = 5.9;
-  r = detect(binary, params);
+  r = detect(binary, params, 10.0);
   EXPECT_TRUE(r.too_long);
   EXPECT_FALSE(r.single);
   params.max_length_mm = 6.0;
   params.max_width_mm = 1.9;
-  r = detect(binary, params);
+  r = detect(binary, params, 10.0);
   EXPECT_TRUE(r.too_wide);
   EXPECT_FALSE(r.single);
 }
 
 TEST(Lwc, SinglePixelAndThinLineDoNotCrash) {
-  const LwcResult pixel = detect_single(Contour{{5, 5}}, LwcParams{});
+  const LwcResult pixel = detect_single(Contour{{5, 5}}, LwcParams{}, kB);
   EXPECT_DOUBLE_EQ(pixel.length_px, 1.0);
   EXPECT_EQ(pixel.corner_count, 0);
   EXPECT_TRUE(pixel.single);
@@ -255,7 +256,7 @@ TEST(Lwc, ContourOnTheImageBorderIsHandled) {
 
 void expect_invalid(const LwcParams& params, const std::string& name) {
   try {
-    detect_single(Contour{{5, 5}}, params);
+    detect_single(Contour{{5, 5}}, params, kB);
     ADD_FAILURE() << "expected std::invalid_argument for " << name;
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
@@ -278,10 +279,9 @@ TEST(Lwc, RejectsInvalidParametersNamingThem) {
   p = {};
   p.corner_window = 0;
   expect_invalid(p, "corner_window");
-  p = {};
-  p.pixels_per_mm = std::nan("");
-  expect_invalid(p, "pixels_per_mm");
-  EXPECT_THROW(detect_single(Contour{}, LwcParams{}), std::invalid_argument);
+  EXPECT_THROW(detect_single(Contour{{5, 5}}, LwcParams{}, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(detect_single(Contour{{5, 5}}, LwcParams{}, 0.0), std::invalid_argument);
+  EXPECT_THROW(detect_single(Contour{}, LwcParams{}, kB), std::invalid_argument);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ std::vector<Single> simulated_singles(uint64_t seed, int frames) {
     const sim::SimFrame frame = s.next_frame();
     segment_smooth_hybrid_hist(frame.image, SmoothHybridHistParams{}, binary);
     for (const SegmentedObject& o : extract_objects(binary, PostFilterParams{})) {
-      if (o.flag != SegmentFlag::kept || !detect_single(o.contour, LwcParams{}).single) continue;
+      if (o.flag != SegmentFlag::kept || !detect_single(o.contour, LwcParams{}, 12.0).single) continue;
       for (const auto& k : frame.kernels)
         if (k.status == sim::TruthStatus::single && cv::norm(k.centroid_px - o.centroid_px) < 3.0)
           out.push_back({measure_kernel(o.contour, o.area_px, KernelMeasureParams{}).length_mm,

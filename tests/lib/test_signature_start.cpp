@@ -1,6 +1,7 @@
 #include "shape/signature_start.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,31 @@ TEST(SignatureStart, ContourInMmDividesByTheScale) {
   EXPECT_DOUBLE_EQ(mm[0].y, 2.0);
   EXPECT_DOUBLE_EQ(mm[1].y, 0.5);
   EXPECT_THROW(contour_in_mm(px, 0.0), std::invalid_argument);
+}
+
+// A model whose scale differs by axis and has an offset: each point goes through it, not through one scale.
+class AffineModel : public PlaneModel {
+ public:
+  CalibrationMethod method() const override { return CalibrationMethod::prm; }
+  cv::Point2d to_mm(cv::Point2d px) const override { return {px.x / 10.0, px.y / 20.0 + 1.0}; }
+};
+
+TEST(SignatureStart, ContourInMmGoesThroughTheCalibration) {
+  const Contour px = {{12, 24}, {0, 6}};
+  const Calibration calibration(std::make_shared<AffineModel>(), cv::Size(100, 100));
+  const auto mm = contour_in_mm(px, calibration);
+  ASSERT_EQ(mm.size(), 2u);
+  EXPECT_DOUBLE_EQ(mm[0].x, 1.2);
+  EXPECT_DOUBLE_EQ(mm[0].y, 2.2);
+  EXPECT_DOUBLE_EQ(mm[1].x, 0.0);
+  EXPECT_DOUBLE_EQ(mm[1].y, 1.3);
+  // The uniform calibration is the plain scale.
+  const auto uniform = contour_in_mm(px, Calibration::uniform(12.0));
+  const auto scaled = contour_in_mm(px, 12.0);
+  for (size_t i = 0; i < px.size(); ++i) {
+    EXPECT_DOUBLE_EQ(uniform[i].x, scaled[i].x);
+    EXPECT_DOUBLE_EQ(uniform[i].y, scaled[i].y);
+  }
 }
 
 // A kite whose +x end (3, 0) is further from the vertex mean (0.5, 0) than

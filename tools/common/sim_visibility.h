@@ -49,7 +49,7 @@ inline std::vector<ChainSingle> measure_chain_singles(const cv::Mat& image, cv::
   const rice::LengthRuleParams rule;
   rice::segment_smooth_hybrid_hist(image, rice::SmoothHybridHistParams{}, binary);
   for (const auto& o : rice::extract_objects(binary, rice::PostFilterParams{})) {
-    if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}).single) continue;
+    if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}, rice::kDefaultPixelsPerMm).single) continue;
     const rice::KernelMeasure m = rice::measure_kernel(image, o.contour, o.area_px, rice::KernelMeasureParams{});
     ChainSingle s;
     s.length_mm = m.length_mm;

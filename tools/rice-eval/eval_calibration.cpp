@@ -98,13 +98,12 @@ int run_calibration(int argc, char** argv) {
     params.lens = target.lens;
     rice::sim::ChuteSimulator simulator(params, static_cast<uint64_t>(s.seed) + 1);
     rice::LwcParams lwc;
-    lwc.pixels_per_mm = s.pixels_per_mm;
     const rice::KernelMeasureParams measure;
     for (long f = 0; f < s.frames; ++f) {
       const rice::sim::SimFrame frame = simulator.next_frame();
       for (const MatchedObject& m : segment_and_match(frame)) {
         if (m.object.flag != rice::SegmentFlag::kept || !m.truth_single(frame)) continue;
-        if (!rice::detect_single(m.object.contour, lwc).single) continue;
+        if (!rice::detect_single(m.object.contour, lwc, s.pixels_per_mm).single) continue;
         const rice::sim::KernelTruth& truth = frame.kernels[static_cast<size_t>(m.truth[0])];
         const int zone = zone_of(truth.centroid_px, size);
         for (Row& row : rows) {

@@ -78,12 +78,11 @@ std::vector<MeasuredSingle> collect_singles(const rice::sim::SimParams& p, uint6
   rice::KernelMeasureParams measure;
   measure.pixels_per_mm = p.pixels_per_mm;
   rice::LwcParams lwc;
-  lwc.pixels_per_mm = p.pixels_per_mm;
   for (int f = 0; f < frames; ++f) {
     const rice::sim::SimFrame frame = sim.next_frame();
     rice::segment_smooth_hybrid_hist(frame.image, rice::SmoothHybridHistParams{}, binary);
     for (const rice::SegmentedObject& o : rice::extract_objects(binary, rice::PostFilterParams{})) {
-      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, lwc).single) continue;
+      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, lwc, p.pixels_per_mm).single) continue;
       const rice::sim::KernelTruth* match = nullptr;
       double best = 3.0;  // px
       for (const auto& k : frame.kernels) {

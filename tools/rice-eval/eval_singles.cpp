@@ -74,7 +74,6 @@ void run_coverage(const SinglesSettings& s, double coverage) {
   params.pixels_per_mm = s.pixels_per_mm;
   rice::sim::ChuteSimulator simulator(params, static_cast<uint64_t>(s.seed));
   rice::LwcParams lwc;
-  lwc.pixels_per_mm = s.pixels_per_mm;
   rice::KernelMeasureParams measure;
   measure.pixels_per_mm = s.pixels_per_mm;
   const double tau_mm = 0.75 * params.head_length_mm;  // §4.1 length rule
@@ -87,7 +86,7 @@ void run_coverage(const SinglesSettings& s, double coverage) {
         ++flagged;
         continue;
       }
-      const rice::LwcResult r = rice::detect_single(m.object.contour, lwc);
+      const rice::LwcResult r = rice::detect_single(m.object.contour, lwc, s.pixels_per_mm);
       ObjectRecord rec;
       rec.length_px = r.length_px;
       rec.width_px = r.width_px;

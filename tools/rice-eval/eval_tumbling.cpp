@@ -184,7 +184,6 @@ int run_tumbling(int argc, char** argv) {
       params.tumbling_fraction = rate / 100.0;
       rice::sim::ChuteSimulator simulator(params, static_cast<uint64_t>(s.seed));
       rice::LwcParams lwc;
-      lwc.pixels_per_mm = s.pixels_per_mm;
       rice::KernelMeasureParams measure;
       measure.pixels_per_mm = s.pixels_per_mm;
       std::vector<double> errors;
@@ -193,7 +192,7 @@ int run_tumbling(int argc, char** argv) {
         const rice::sim::SimFrame frame = simulator.next_frame();
         for (const MatchedObject& m : segment_and_match(frame)) {
           if (m.object.flag != rice::SegmentFlag::kept || m.truth.size() != 1) continue;
-          if (!rice::detect_single(m.object.contour, lwc).single) continue;
+          if (!rice::detect_single(m.object.contour, lwc, s.pixels_per_mm).single) continue;
           const double length = rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, measure).length_mm;
           errors.push_back(length - frame.kernels[static_cast<size_t>(m.truth[0])].length_mm);
           broken += length < 0.75 * params.head_length_mm;

@@ -1,0 +1,63 @@
+// The length and width limits of the Length-Width-Corner detector (§4.2)
+// learned from the flow, so that they fit the variety being milled.
+//
+// The thesis fixed them at 8.2 mm and 2.7 mm for its long grain (6.6 x 2.0 mm):
+// a bold variety (Japonica, Arborio: 2.7-3.2 mm wide) then loses most of its
+// single kernels to "touching". Here the limits are the thesis's margins over
+// the variety's own whole kernel: 8.2 / 6.6 = 1.24 times the whole-kernel
+// length and 2.7 / 2.0 = 1.35 times its width, where the whole kernel is the
+// main mode of the objects that can be single (kept by the post filters, no
+// corner), so that at the thesis's variety the learned limits are its fixed
+// ones.
+//
+// The statistic (robust_mode.h): the whole-kernel length starts at the 75th
+// percentile of the candidates' lengths (inside the whole mode while fewer
+// than 75 % are broken fragments and fewer than 25 % touching pairs without a
+// corner) and is the median within [0.8 L, 1.25 L], three times; the width is
+// the median width of the candidates of whole length, within [0.8 W, 1.25 W].
+// Touching pairs (twice as long or twice as wide) and fragments fall outside
+// both windows.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+
+#include "lwc.h"
+
+namespace rice {
+
+struct SinglesLimitsParams {
+  size_t window = 2000;              // the most recent candidates used
+  size_t min_candidates = 200;       // the limits are learned from this many candidates on
+  double length_factor = 8.2 / 6.6;  // §4.2 Exp. 4.4: the 8.2 mm limit over the 6.6 mm kernels
+  double width_factor = 2.7 / 2.0;   // §4.2 Exp. 4.4: the 2.7 mm limit over the 2.0 mm width
+};
+
+struct SinglesLimits {
+  double max_length_mm = 0.0;
+  double max_width_mm = 0.0;
+  bool learned = false;  // false: the fallback (too few candidates yet)
+};
+
+class SinglesLimitsEstimator {
+ public:
+  // Throws std::invalid_argument for nonsense parameters.
+  explicit SinglesLimitsEstimator(const SinglesLimitsParams& params = {});
+  // One candidate: an object kept by the post filters whose LWC corner test
+  // found no corner, with its rough length and width (LwcResult). Non-finite
+  // or non-positive measures are ignored.
+  void add(double length_mm, double width_mm);
+  size_t size() const { return lengths_.size(); }
+  bool learned() const { return lengths_.size() >= params_.min_candidates; }
+  // The whole kernel's length and width; NaN until learned().
+  double whole_length_mm() const;
+  double whole_width_mm() const;
+  // The learned limits, or fallback's limits (learned = false) until learned().
+  SinglesLimits limits(const LwcParams& fallback) const;
+
+ private:
+  SinglesLimitsParams params_;
+  std::deque<double> lengths_, widths_;
+};
+
+}  // namespace rice

@@ -1,0 +1,108 @@
+#include "singles/singles_limits.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+using namespace rice;
+
+namespace {
+
+// A flow of candidates: whole kernels of length L and width W (normal, 4 %
+// relative spread), broken fragments of 1/4 to 3/4 of L, and touching pairs
+// without a corner (end to end: twice as long).
+void feed(SinglesLimitsEstimator& e, double length, double width, int n, double broken_share, double pair_share,
+          uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> rel(1.0, 0.04);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    const double r = u(rng);
+    if (r < broken_share)
+      e.add(length * (0.25 + 0.5 * u(rng)), width * rel(rng));
+    else if (r < broken_share + pair_share)
+      e.add(2.0 * length * rel(rng), width * rel(rng));
+    else
+      e.add(length * rel(rng), width * rel(rng));
+  }
+}
+
+}  // namespace
+
+TEST(SinglesLimits, TheThesisVarietyGetsTheThesisLimits) {
+  // 6.6 x 2.0 mm kernels: 8.2 and 2.7 mm (Exp. 4.4), within the sampling error of 2,000 candidates.
+  SinglesLimitsEstimator e;
+  feed(e, 6.6, 2.0, 2000, 0.10, 0.03, 1);
+  const SinglesLimits l = e.limits(LwcParams{});
+  EXPECT_TRUE(l.learned);
+  EXPECT_NEAR(l.max_length_mm, 8.2, 0.05);
+  EXPECT_NEAR(l.max_width_mm, 2.7, 0.02);
+}
+
+TEST(SinglesLimits, ABoldVarietyGetsWiderLimitsAndALongOneLonger) {
+  // Japonica-like 5.2 x 2.8 mm and Basmati-like 7.5 x 1.9 mm, 25 % broken, 5 % pairs.
+  SinglesLimitsEstimator bold, slender;
+  feed(bold, 5.2, 2.8, 2000, 0.25, 0.05, 2);
+  feed(slender, 7.5, 1.9, 2000, 0.25, 0.05, 3);
+  const SinglesLimits b = bold.limits(LwcParams{}), s = slender.limits(LwcParams{});
+  EXPECT_NEAR(b.max_width_mm, 2.8 * 1.35, 0.05);
+  EXPECT_NEAR(b.max_length_mm, 5.2 * 8.2 / 6.6, 0.08);
+  EXPECT_NEAR(s.max_length_mm, 7.5 * 8.2 / 6.6, 0.1);
+  EXPECT_NEAR(s.max_width_mm, 1.9 * 1.35, 0.03);
+  // A bold whole kernel 1.1 x its width wide is inside its variety's limit, outside the thesis's.
+  EXPECT_GT(b.max_width_mm, 2.8 * 1.1);
+  EXPECT_LT(LwcParams{}.max_width_mm, 2.8 * 1.1);
+}
+
+TEST(SinglesLimits, HeavyBreakageAndPairsDoNotPullTheWholeKernel) {
+  // 60 % broken and 20 % pairs: the 75th percentile still starts in the whole mode.
+  SinglesLimitsEstimator e;
+  feed(e, 6.0, 2.2, 2000, 0.60, 0.20, 4);
+  EXPECT_NEAR(e.whole_length_mm(), 6.0, 0.1);
+  EXPECT_NEAR(e.whole_width_mm(), 2.2, 0.03);
+}
+
+TEST(SinglesLimits, UntilEnoughCandidatesTheFallbackIsUsed) {
+  SinglesLimitsParams p;
+  p.min_candidates = 200;
+  SinglesLimitsEstimator e(p);
+  feed(e, 5.0, 3.0, 199, 0.1, 0.0, 5);
+  LwcParams fixed;
+  fixed.max_length_mm = 8.2;
+  fixed.max_width_mm = 2.7;
+  SinglesLimits l = e.limits(fixed);
+  EXPECT_FALSE(l.learned);
+  EXPECT_DOUBLE_EQ(l.max_length_mm, 8.2);
+  EXPECT_DOUBLE_EQ(l.max_width_mm, 2.7);
+  EXPECT_TRUE(std::isnan(e.whole_length_mm()));
+  feed(e, 5.0, 3.0, 1, 0.0, 0.0, 6);
+  l = e.limits(fixed);
+  EXPECT_TRUE(l.learned);
+  EXPECT_NEAR(l.max_width_mm, 3.0 * 1.35, 0.1);
+}
+
+TEST(SinglesLimits, FollowsAChangeOfVarietyWithinOneWindow) {
+  SinglesLimitsParams p;
+  p.window = 1000;
+  SinglesLimitsEstimator e(p);
+  feed(e, 6.6, 2.0, 1000, 0.1, 0.0, 7);
+  feed(e, 5.0, 3.0, 1000, 0.1, 0.0, 8);
+  EXPECT_NEAR(e.whole_width_mm(), 3.0, 0.03);
+  EXPECT_EQ(e.size(), 1000u);
+}
+
+TEST(SinglesLimits, IgnoresNonsenseAndRefusesNonsenseParameters) {
+  SinglesLimitsEstimator e;
+  e.add(NAN, 2.0);
+  e.add(5.0, -1.0);
+  e.add(INFINITY, 2.0);
+  EXPECT_EQ(e.size(), 0u);
+  SinglesLimitsParams p;
+  p.min_candidates = 0;
+  EXPECT_THROW(SinglesLimitsEstimator{p}, std::invalid_argument);
+  p = {};
+  p.width_factor = 0.9;
+  EXPECT_THROW(SinglesLimitsEstimator{p}, std::invalid_argument);
+}
