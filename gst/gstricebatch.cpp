@@ -49,6 +49,7 @@
 #include "meta/rice-frame-meta-impl.h"
 #include "stats/band_edges.h"
 #include "stats/batch_stats.h"
+#include "stats/warning_tracker.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_batch_debug);
 #define GST_CAT_DEFAULT rice_batch_debug
@@ -195,6 +196,7 @@ struct BatchState {
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
   LatestFigures latest;
   guint64 kernels_in_progress = 0;
+  rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
   std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
 };
 
@@ -394,6 +396,41 @@ static void write_lines(BatchState* st, FILE* f, const std::string& location, st
   st->writer->push(std::move(job));
 }
 
+// Sets timestamp, stream-time and running-time of ts on s (GUIDE convention 4).
+static void set_times(GstRiceBatch* self, GstStructure* s, GstClockTime ts) {
+  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
+  gst_structure_set(s, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
+                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
+                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
+                    nullptr);
+}
+
+// Each batch warning is posted when it starts (a GstMessage warning and a "rice-warning" element message,
+// state "started") and when it ends ("rice-warning", state "ended"), after the batch line that shows it.
+static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::WarningChange>& changes,
+                                 guint64 batch) {
+  BatchState* st = self->state;
+  for (const rice::WarningChange& c : changes) {
+    GstStructure* s = gst_structure_new("rice-warning", "code", G_TYPE_STRING, c.code.c_str(), "state",
+                                        G_TYPE_STRING, c.started ? "started" : "ended", "message", G_TYPE_STRING,
+                                        c.message.c_str(), "batch", G_TYPE_UINT64, batch, nullptr);
+    set_times(self, s, st->last_pts);
+    if (c.started) {
+      GST_WARNING_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s started: %s", batch, c.code.c_str(),
+                         c.message.c_str());
+      GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
+      gchar* debug = g_strdup_printf("code=%s batch=%" G_GUINT64_FORMAT " (docs/reports.md, \"Warnings\")",
+                                     c.code.c_str(), batch);
+      write_lines(st, nullptr, "", {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
+      g_error_free(error);
+      g_free(debug);
+    } else {
+      GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s ended", batch, c.code.c_str());
+    }
+    write_lines(st, nullptr, "", {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
+  }
+}
+
 static void emit_batch(GstRiceBatch* self, bool partial) {
   BatchState* st = self->state;
   const rice::BatchReport report = st->accumulator->close_batch(partial);
@@ -402,7 +439,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   st->latest.batch = report.batch;
   st->latest.kernels = report.measured;
   st->latest.broken_pct = report.broken_pct_count;
-  st->latest.ci95 = report.measured > 0 ? report.interval.half_width : NAN;
+  st->latest.ci95 = report.measured > 0 ? report.interval.wilson_half_width : NAN;
   st->latest.partial = partial;
   st->kernels_in_progress = 0;
   if (st->csv) {
@@ -415,15 +452,11 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
-  const GstClockTime ts = st->last_pts;
-  gst_structure_set(s, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
-                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
-                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
-                    nullptr);
+  set_times(self, s, st->last_pts);
   // The message goes out once the report line is on disk.
   write_lines(st, st->report, st->report_location, {rice::to_json_line(fields)}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
+  post_warning_changes(self, st->warnings.update(report.checks.warnings), report.batch);
   GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
                   report.batch, report.measured, report.broken_pct_count);
 }
@@ -466,6 +499,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   st->last_pts = pts;
   st->accumulator->set_threshold_mm(frame->threshold_mm);
   st->accumulator->set_head_length_mm(frame->head_length_mm);
+  st->accumulator->set_head_length_settled(frame->head_length_settled != 0);
   st->accumulator->begin_frame(pts_ns, frame->width, frame->height);
 
   rice::FrameObjectCounts counts;
@@ -484,8 +518,10 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
     if (o->status == RICE_OBJECT_STATUS_SINGLE) {
       rice::GrainSample g;
       g.length_mm = o->length_mm;
+      g.width_mm = o->width_mm;
       g.area_mm2 = o->area_mm2;
       g.grain_class = rice_object_class(o);
+      g.by_length_rule = frame->classes_by_length != 0;
       g.bbox_width_px = o->bbox_width;
       g.bbox_height_px = o->bbox_height;
       st->accumulator->add_grain(g);
@@ -529,6 +565,9 @@ static gboolean gst_rice_batch_sink_event(GstBaseTransform* trans, GstEvent* eve
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state) {
     if (!self->state->accumulator->empty()) emit_batch(self, true);
+    // The stream is over: every condition still on ends with it.
+    const guint64 closed = self->state->accumulator->batches_closed();
+    post_warning_changes(self, self->state->warnings.end_all(), closed > 0 ? closed - 1 : 0);
     self->state->writer->drain();  // every line on disk, every message posted, before EOS passes on
   }
   return GST_BASE_TRANSFORM_CLASS(gst_rice_batch_parent_class)->sink_event(trans, event);

@@ -221,13 +221,20 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
   RiceClassifySettings s = self->settings;
   const std::shared_ptr<const rice::ShapeModel> model = self->model;
   GST_OBJECT_UNLOCK(self);
+  bool settled = true;
   if (s.head_length_auto) {
-    // The estimate from the kernels before this frame; head-length-mm until there are enough.
+    // The estimate from the kernels before this frame; head-length-mm, provisionally, until there are enough.
     const double estimate = self->head_length->estimate();
-    if (std::isfinite(estimate)) s.cascade.length.head_length_mm = estimate;
+    settled = std::isfinite(estimate);
+    if (settled) s.cascade.length.head_length_mm = estimate;
     for (guint i = 0; i < frame->n_objects; ++i)
       if (frame->objects[i].status == RICE_OBJECT_STATUS_SINGLE) self->head_length->add(frame->objects[i].length_mm);
   }
+  // While the head length settles, the cascade decides by length alone: its margin is around a tau not known
+  // yet, and ricebatch re-decides length-rule classes once it is (frame->classes_by_length).
+  const bool length_only = s.method == rice::ClassifyMethod::length ||
+                           (s.method == rice::ClassifyMethod::cascade && !settled);
+  if (length_only) s.method = rice::ClassifyMethod::length;
   if (s.method != rice::ClassifyMethod::length && !model) {
     GST_ELEMENT_ERROR(self, CORE, STATE_CHANGE, ("method changed to shape or cascade after start: no model loaded"),
                       (nullptr));
@@ -259,6 +266,8 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
   }
   frame->threshold_mm = s.cascade.length.threshold_mm();
   frame->head_length_mm = s.cascade.length.head_length_mm;
+  frame->head_length_settled = settled ? 1 : 0;
+  frame->classes_by_length = length_only ? 1 : 0;
   frame->stages |= RICE_STAGE_CLASSIFY;
   rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
@@ -328,8 +337,10 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
       g_param_spec_boolean("head-length-auto", "Whole-kernel length from the stream",
                            "Estimate the variety's whole-kernel length from the kernels seen so far (the median of "
                            "the upper length mode of the last 5,000 kernels), so that tau follows a change of "
-                           "variety; head-length-mm is used until 200 kernels have been seen. The estimate in use "
-                           "is head_length_mm in every batch line",
+                           "variety. Until 200 kernels have been seen, head-length-mm stands in provisionally: "
+                           "ricebatch holds those kernels and counts them with the settled tau, so no batch mixes "
+                           "two thresholds (method=cascade decides by length alone meanwhile). Every batch line "
+                           "carries head_length_mm and head_length_settled",
                            FALSE, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel classification",
                                         "Filter/Analyzer/Video",

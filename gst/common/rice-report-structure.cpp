@@ -13,6 +13,20 @@ void rice_structure_set_report_fields(GstStructure* s, const rice::ReportFields&
         break;
       case Kind::real: gst_structure_set(s, f.name, G_TYPE_DOUBLE, v.real, nullptr); break;
       case Kind::string: gst_structure_set(s, f.name, G_TYPE_STRING, v.string.c_str(), nullptr); break;
+      case Kind::warnings: {
+        // A GstValueArray of "warning" structures with code and message.
+        GValue array = G_VALUE_INIT;
+        gst_value_array_init(&array, 0);
+        for (const rice::BatchWarning& w : v.warnings) {
+          GValue item = G_VALUE_INIT;
+          g_value_init(&item, GST_TYPE_STRUCTURE);
+          g_value_take_boxed(&item, gst_structure_new("warning", "code", G_TYPE_STRING, w.code.c_str(), "message",
+                                                      G_TYPE_STRING, w.message.c_str(), nullptr));
+          gst_value_array_append_and_take_value(&array, &item);
+        }
+        gst_structure_take_value(s, f.name, &array);
+        break;
+      }
       case Kind::real_array:
       case Kind::unsigned_array: {
         // Arrays become GstValueArray (gst_structure_get_array); NaN entries stay NaN.

@@ -27,6 +27,8 @@ RiceFrame* rice_frame_copy(const RiceFrame* src) {
   f->threshold_mm = src->threshold_mm;
   f->head_length_mm = src->head_length_mm;
   f->calibration_method = src->calibration_method;
+  f->head_length_settled = src->head_length_settled;
+  f->classes_by_length = src->classes_by_length;
   if (src->n_objects) std::memcpy(f->objects, src->objects, sizeof(RiceObject) * src->n_objects);
   if (src->n_points) std::memcpy(f->contour_xy, src->contour_xy, sizeof(gint32) * 2 * src->n_points);
   return f;

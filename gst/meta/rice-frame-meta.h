@@ -26,7 +26,7 @@ G_BEGIN_DECLS
 #define RICE_FRAME_META_API_NAME "RiceFrameMetaAPI"
 #define RICE_FRAME_META_IMPL_NAME "RiceFrameMeta"
 /* Bumped whenever RiceFrame or RiceObject change layout. */
-#define RICE_FRAME_VERSION 2
+#define RICE_FRAME_VERSION 3
 
 /* Status of an object after singles detection (thesis §4.2, §3.3.2). */
 typedef enum {
@@ -97,6 +97,10 @@ typedef struct {
   gint32 *contour_xy;       /* n_points (x, y) pairs, 8-connected outer contours */
   gdouble head_length_mm;   /* whole-kernel length riceclassify used (tau's reference), 0 before it ran */
   guint32 calibration_method; /* how ricelength turned pixels into mm: RiceCalibrationMethod */
+  guint32 head_length_settled; /* 1 when head_length_mm is fixed or head-length-auto has settled; 0 while it
+                                  learns (set by riceclassify). Since RICE_FRAME_VERSION 3. */
+  guint32 classes_by_length;   /* 1 when every class in the frame is the length rule's at threshold_mm
+                                  (ricebatch may re-decide them at its batch's tau). Since version 3. */
 } RiceFrame;
 
 typedef struct {

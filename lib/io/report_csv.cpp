@@ -44,6 +44,11 @@ std::string value_text(const ReportValue& v) {
       for (size_t i = 0; i < v.unsigneds.size(); ++i) out += (i ? ";" : "") + std::to_string(v.unsigneds[i]);
       return out;
     }
+    case ReportValue::Kind::warnings: {
+      std::string out;
+      for (size_t i = 0; i < v.warnings.size(); ++i) out += (i ? ";" : "") + v.warnings[i].code;
+      return out;
+    }
   }
   return "";
 }

@@ -52,6 +52,13 @@ ReportValue ReportValue::of(const std::vector<uint64_t>& v) {
   return r;
 }
 
+ReportValue ReportValue::of(const std::vector<BatchWarning>& v) {
+  ReportValue r;
+  r.kind = Kind::warnings;
+  r.warnings = v;
+  return r;
+}
+
 ReportFields batch_report_fields(const BatchReport& r) {
   const bool have = r.measured > 0;
   const double nan = not_measured();
@@ -63,7 +70,7 @@ ReportFields batch_report_fields(const BatchReport& r) {
       {"singles", ReportValue::of(r.measured)},
       {"broken_count", ReportValue::of(r.broken_count)},
       {"broken_pct_count", ReportValue::of(r.broken_pct_count)},
-      {"broken_pct_count_ci95", ReportValue::of(have ? r.interval.half_width : nan)},
+      {"broken_pct_count_ci95", ReportValue::of(have ? r.interval.wilson_half_width : nan)},
       {"broken_pct_count_wilson_low", ReportValue::of(have ? r.interval.wilson_low : nan)},
       {"broken_pct_count_wilson_high", ReportValue::of(have ? r.interval.wilson_high : nan)},
       {"mean_length_mm", ReportValue::of(r.mean_length_mm)},
@@ -77,16 +84,23 @@ ReportFields batch_report_fields(const BatchReport& r) {
       {"dust", ReportValue::of(r.counts.dust)},
   };
   f.push_back({"head_length_mm", ReportValue::of(r.head_length_mm)});
+  f.push_back({"head_length_settled", ReportValue::of(r.head_length_settled)});
   f.push_back({"mass_model", ReportValue::of(to_string(r.mass_model))});
   f.push_back({"mass_mg", ReportValue::of(r.mass_mg)});
   f.push_back({"broken_pct_mass", ReportValue::of(r.by_mass.pct)});
-  f.push_back({"broken_pct_mass_ci95", ReportValue::of(r.by_mass.half_width)});
+  f.push_back({"broken_pct_mass_ci95", ReportValue::of(r.by_mass.wilson_half_width)});
+  f.push_back({"broken_pct_mass_ci95_low", ReportValue::of(r.by_mass.wilson_low)});
+  f.push_back({"broken_pct_mass_ci95_high", ReportValue::of(r.by_mass.wilson_high)});
   f.push_back({"bias_correction", ReportValue::of(to_string(r.bias_correction))});
   f.push_back({"broken_pct_count_corrected", ReportValue::of(r.by_count_corrected.pct)});
-  f.push_back({"broken_pct_count_corrected_ci95", ReportValue::of(r.by_count_corrected.half_width)});
+  f.push_back({"broken_pct_count_corrected_ci95", ReportValue::of(r.by_count_corrected.wilson_half_width)});
+  f.push_back({"broken_pct_count_corrected_ci95_low", ReportValue::of(r.by_count_corrected.wilson_low)});
+  f.push_back({"broken_pct_count_corrected_ci95_high", ReportValue::of(r.by_count_corrected.wilson_high)});
   f.push_back({"broken_pct_count_corrected_ci95_model", ReportValue::of(r.by_count_corrected.model_half_width)});
   f.push_back({"broken_pct_mass_corrected", ReportValue::of(r.by_mass_corrected.pct)});
-  f.push_back({"broken_pct_mass_corrected_ci95", ReportValue::of(r.by_mass_corrected.half_width)});
+  f.push_back({"broken_pct_mass_corrected_ci95", ReportValue::of(r.by_mass_corrected.wilson_half_width)});
+  f.push_back({"broken_pct_mass_corrected_ci95_low", ReportValue::of(r.by_mass_corrected.wilson_low)});
+  f.push_back({"broken_pct_mass_corrected_ci95_high", ReportValue::of(r.by_mass_corrected.wilson_high)});
   f.push_back({"broken_pct_mass_corrected_ci95_model", ReportValue::of(r.by_mass_corrected.model_half_width)});
   f.push_back({"band_edges", ReportValue::of(r.bands.edges)});
   f.push_back({"band_pct_count", ReportValue::of(r.bands.pct_count)});
@@ -100,6 +114,10 @@ ReportFields batch_report_fields(const BatchReport& r) {
   f.push_back({"rolling_broken_pct_mass", ReportValue::of(r.rolling_broken_pct_mass)});
   f.push_back({"kernels_needed", ReportValue::of(r.kernels_needed)});
   f.push_back({"warning", ReportValue::text_or_null(r.warning)});
+  f.push_back({"warnings", ReportValue::of(r.checks.warnings)});
+  f.push_back({"rejected_pct", ReportValue::of(r.checks.rejected_pct)});
+  f.push_back({"median_width_mm", ReportValue::of(r.checks.median_width_mm)});
+  f.push_back({"width_ashman_d", ReportValue::of(r.checks.width_fit.ashman_d)});
   if (r.has_truth) {
     f.push_back({"truth_singles", ReportValue::of(r.truth.singles)});
     f.push_back({"truth_broken_count", ReportValue::of(r.truth.broken)});

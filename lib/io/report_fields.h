@@ -13,7 +13,7 @@
 namespace rice {
 
 struct ReportValue {
-  enum class Kind { null, boolean, integer, unsigned_integer, real, string, real_array, unsigned_array };
+  enum class Kind { null, boolean, integer, unsigned_integer, real, string, real_array, unsigned_array, warnings };
   Kind kind = Kind::null;
   bool boolean = false;
   int64_t integer = 0;
@@ -22,6 +22,7 @@ struct ReportValue {
   std::string string;
   std::vector<double> reals;         // real_array; NaN entries are written as null
   std::vector<uint64_t> unsigneds;   // unsigned_array
+  std::vector<BatchWarning> warnings;  // warnings: JSON objects {code, message}; in CSV the codes, ';'-separated
 
   static ReportValue null_value() { return {}; }
   static ReportValue of(bool v);
@@ -32,6 +33,7 @@ struct ReportValue {
   static ReportValue timestamp_ns(int64_t v);  // null if negative (unknown)
   static ReportValue of(const std::vector<double>& v);
   static ReportValue of(const std::vector<uint64_t>& v);
+  static ReportValue of(const std::vector<BatchWarning>& v);
   static ReportValue of(const std::string& v) { return of(v.c_str()); }
   static ReportValue text_or_null(const std::string& v) { return v.empty() ? null_value() : of(v); }
 };

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "wilson_interval.h"
+
 namespace rice {
 
 namespace {
@@ -13,7 +15,7 @@ template <typename YX>
 RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weighted, const VisibilityModel* model,
                              YX yx) {
   RatioEstimate r;
-  double swy = 0, swx = 0, sw = 0, sww = 0;
+  double swy = 0, swx = 0, sw = 0, sww = 0, su = 0, suu = 0;
   size_t n = 0;
   for (const GrainSample& g : grains) {
     if (g.grain_class == GrainClass::unknown) continue;
@@ -23,13 +25,31 @@ RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weight
     swx += w * x;
     sw += w;
     sww += w * w;
+    su += w * x;
+    suu += w * x * w * x;
     ++n;
   }
   if (n == 0 || !(swx > 0)) return r;
   const double ratio = swy / swx;
   r.pct = 100.0 * ratio;
   r.effective_n = sww > 0 ? sw * sw / sww : 0.0;
-  if (n < 2) return r;
+  const double kish_n = suu > 0 ? su * su / suu : 0.0;
+  const auto set_wilson = [&](double plugin_variance, double model_variance) {
+    const double share = std::min(1.0, std::max(0.0, ratio));
+    double n_star = kish_n;
+    if (share > 0.0 && share < 1.0 && plugin_variance > 0.0)
+      n_star = std::min(static_cast<double>(n), share * (1.0 - share) / plugin_variance);
+    if (!(n_star > 0.0)) return;
+    const WilsonInterval w =
+        widen_in_quadrature(wilson_interval(share, n_star), share, std::sqrt(std::max(0.0, model_variance)));
+    r.wilson_low = 100.0 * w.low;
+    r.wilson_high = 100.0 * w.high;
+    r.wilson_half_width = 100.0 * w.half_width();
+  };
+  if (n < 2) {
+    set_wilson(0.0, 0.0);
+    return r;
+  }
   double sz2 = 0;
   const bool with_model = weighted && model != nullptr;
   std::vector<double> gradient(with_model ? model->parameter_count() : 0, 0.0);  // of R, times sum w x
@@ -57,6 +77,7 @@ RatioEstimate ratio_estimate(const std::vector<GrainSample>& grains, bool weight
   r.sampling_half_width = 100.0 * 2.0 * std::sqrt(variance);
   r.model_half_width = 100.0 * 2.0 * std::sqrt(model_variance);
   r.half_width = 100.0 * 2.0 * std::sqrt(variance + model_variance);
+  set_wilson(sz2 / (swx * swx), model_variance);
   return r;
 }
 

@@ -15,8 +15,11 @@ namespace rice {
 // What a batch keeps of one measured single kernel.
 struct GrainSample {
   double length_mm = 0.0;
+  double width_mm = not_measured();  // for the scale and mixed-lot checks (batch_warnings.h)
   double area_mm2 = 0.0;
   GrainClass grain_class = GrainClass::unknown;
+  bool by_length_rule = false;  // the class is the length rule's at its frame's tau: the batch re-decides it
+                                // at the batch's tau, so that one batch uses one threshold
   double bbox_width_px = 0.0;   // for the Miles-Lantuejoul edge term
   double bbox_height_px = 0.0;
   double mass_mg = 0.0;         // filled in by the batch from its mass model
@@ -34,12 +37,22 @@ struct GrainSample {
 //           = -sum w_i^2 (dp(l_i)/dtheta_k) (y_i - R x_i) / sum w x
 // (theta: the model's line and bin shares, VisibilityModel::parameter_variance).
 // half_width is then 2 sqrt(Var_sampling + Var_model) (docs/statistics.md).
+//
+// The reported interval (wilson_*) is a Wilson score interval on the
+// effective sample size n* = R (1 - R) / Var_plugin (Korn and Graubard 1998),
+// Var_plugin = sum(w_i (y_i - R x_i))^2 / (sum w x)^2, which is n itself for
+// unit weights and counts; at R = 0 or 1, where that is undefined, Kish's
+// (sum u)^2 / sum u^2 with u = w x. Each side is then widened in quadrature
+// by the model term 1.96 sqrt(Var_model) (wilson_interval.h).
 struct RatioEstimate {
   double pct = not_measured();
   double half_width = not_measured();           // 2 sqrt(sampling + model variance)
   double sampling_half_width = not_measured();  // 2 sqrt(sampling variance): the batch's own kernels
   double model_half_width = 0.0;                // 2 sqrt(model variance): 0 without a model
   double effective_n = 0.0;                     // Kish's (sum w)^2 / sum w^2
+  double wilson_low = not_measured();           // percent: the interval the batch line reports
+  double wilson_high = not_measured();
+  double wilson_half_width = not_measured();    // (wilson_high - wilson_low) / 2: the line's ..._ci95
 };
 
 // Broken share by count: y = broken, x = 1, weighted. With model (the p(v|l)

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include "../classify/length_rule.h"
+#include "median.h"
+#include "wilson_interval.h"
 
 namespace rice {
 
@@ -34,12 +37,10 @@ ProportionInterval binomial_interval(uint64_t k, uint64_t n) {
   const double p = static_cast<double>(k) / nd;
   r.pct = 100.0 * p;
   r.half_width = 2.0 * std::sqrt(r.pct * (100.0 - r.pct) / nd);  // §4.1, Table 4.1
-  const double z = 1.959963984540054;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * nd)) / (1.0 + z2 / nd);
-  const double spread = z / (1.0 + z2 / nd) * std::sqrt(p * (1.0 - p) / nd + z2 / (4.0 * nd * nd));
-  r.wilson_low = 100.0 * std::max(0.0, centre - spread);
-  r.wilson_high = 100.0 * std::min(1.0, centre + spread);
+  const WilsonInterval w = wilson_interval(p, nd);
+  r.wilson_low = 100.0 * w.low;
+  r.wilson_high = 100.0 * w.high;
+  r.wilson_half_width = 100.0 * w.half_width();
   return r;
 }
 
@@ -97,7 +98,6 @@ void BatchAccumulator::add_truth(const FrameTruthCounts& t) {
 
 void BatchAccumulator::add_grain(GrainSample g) {
   if (!(g.length_mm >= 0.0) || !std::isfinite(g.length_mm) || g.grain_class == GrainClass::unknown) return;
-  g.mass_mg = params_.mass_model.mass_mg(std::isfinite(g.area_mm2) ? g.area_mm2 : 0.0, g.grain_class);
   switch (params_.bias_correction) {
     case BiasCorrection::none: g.weight = 1.0; break;
     case BiasCorrection::bayes: g.weight = 1.0 / params_.visibility.p_visible(g.length_mm); break;  // eq. 4.7
@@ -114,6 +114,7 @@ void BatchAccumulator::add_grain(GrainSample g) {
 }
 
 bool BatchAccumulator::full() const {
+  if (!head_length_settled_) return false;  // hold the kernels until one tau can be applied to all of them
   if (params_.batch_grains > 0 && grains_.size() >= params_.batch_grains) return true;
   if (params_.batch_seconds > 0.0 && first_pts_ns_ >= 0 &&
       static_cast<double>(last_pts_ns_ - first_pts_ns_) >= params_.batch_seconds * 1e9)
@@ -130,12 +131,21 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
   r.measured = grains_.size();
   r.threshold_mm = params_.threshold_mm;
   r.head_length_mm = params_.head_length_mm;
+  r.head_length_settled = head_length_settled_;
   r.first_pts_ns = first_pts_ns_;
   r.last_pts_ns = last_pts_ns_;
   r.mass_model = params_.mass_model.kind;
   r.bias_correction = params_.bias_correction;
   r.histogram_bin_mm = params_.histogram_bin_mm;
 
+  // One batch, one tau: the length rule's kernels are decided again with the batch's
+  // (§4.1), and the mass model (which may depend on the class) follows.
+  LengthRuleParams rule;
+  rule.broken_threshold_mm = params_.threshold_mm;
+  for (GrainSample& g : grains_) {
+    if (g.by_length_rule) g.grain_class = classify_by_length(g.length_mm, rule);
+    g.mass_mg = params_.mass_model.mass_mg(std::isfinite(g.area_mm2) ? g.area_mm2 : 0.0, g.grain_class);
+  }
   BatchSums sums;
   for (const GrainSample& g : grains_) {
     const bool broken = g.grain_class == GrainClass::broken;
@@ -153,24 +163,22 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
     lengths.reserve(grains_.size());
     for (const GrainSample& g : grains_) lengths.push_back(g.length_mm);
     r.mean_length_mm = std::accumulate(lengths.begin(), lengths.end(), 0.0) / static_cast<double>(r.measured);
-    const size_t mid = lengths.size() / 2;
-    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(mid), lengths.end());
-    double median = lengths[mid];
-    if (lengths.size() % 2 == 0)
-      median = 0.5 * (median + *std::max_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(mid)));
-    r.median_length_mm = median;
+    r.median_length_mm = median_of(lengths);
     r.kernels_needed = kernels_needed(r.broken_pct_count, params_.target_half_width_pct);
-    if (r.measured < r.kernels_needed) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "%llu kernels: fewer than the %llu needed for +-%.2f points at %.1f %% broken (thesis Table 4.1)",
-                    static_cast<unsigned long long>(r.measured), static_cast<unsigned long long>(r.kernels_needed),
-                    params_.target_half_width_pct, r.broken_pct_count);
-      r.warning = buf;
-    }
-  } else {
-    r.warning = "no kernel measured in this batch";
   }
+  BatchWarningInputs checked;
+  checked.objects = counts_.objects;
+  checked.touching = counts_.touching;
+  checked.clump = counts_.clump;
+  checked.edge = counts_.edge;
+  checked.grains = &grains_;
+  checked.ci95_half_width_pct = r.measured > 0 ? r.interval.wilson_half_width : not_measured();
+  checked.target_half_width_pct = params_.target_half_width_pct;
+  checked.threshold_mm = params_.threshold_mm;
+  checked.head_length_mm = params_.head_length_mm;
+  checked.head_length_settled = head_length_settled_;
+  r.checks = check_batch(checked, params_.warnings);
+  for (const BatchWarning& w : r.checks.warnings) r.warning += (r.warning.empty() ? "" : " ") + w.message;
   r.by_mass = broken_share_by_mass(grains_, false);
   // The model term of the interval: Bayes weights come from a fitted p(v|l).
   const VisibilityModel* model =
@@ -195,7 +203,7 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
     if (pooled.n > 0) {
       const ProportionInterval pi = binomial_interval(pooled.broken, pooled.n);
       r.rolling_broken_pct_count = pi.pct;
-      r.rolling_broken_pct_count_ci95 = pi.half_width;
+      r.rolling_broken_pct_count_ci95 = pi.wilson_half_width;
     }
     if (pooled.mass > 0) r.rolling_broken_pct_mass = 100.0 * pooled.broken_mass / pooled.mass;
   }

@@ -11,6 +11,7 @@
 
 #include "../core/object.h"
 #include "batch_estimates.h"
+#include "batch_warnings.h"
 #include "mass_model.h"
 #include "visibility_model.h"
 
@@ -37,6 +38,7 @@ struct BatchParams {
   double histogram_max_mm = 12.0;
   size_t rolling_batches = 10;           // the rolling figure pools the last N batches (0: off)
   double target_half_width_pct = 1.34;   // warn when a batch is too small for this (Table 4.1: 2,000 kernels at 10 %)
+  BatchWarningParams warnings;           // the thresholds of the batch warnings (batch_warnings.h)
 };
 
 // Counts of one frame's objects by status (what the batch saw, not only what it measured).
@@ -66,9 +68,10 @@ struct FrameTruthCounts {
 // 95 % interval of a binomial proportion, in percentage points.
 struct ProportionInterval {
   double pct = 0.0;          // 100 k / n
-  double half_width = 0.0;   // §4.1: 2 sqrt(B (100 - B) / n), the thesis's Table 4.1 figure
+  double half_width = 0.0;   // §4.1: 2 sqrt(B (100 - B) / n), the thesis's Table 4.1 figure (not reported)
   double wilson_low = 0.0;   // Wilson score interval (z = 1.96): stays inside [0, 100]
   double wilson_high = 0.0;  // and is honest for small n or B near 0
+  double wilson_half_width = 0.0;  // (wilson_high - wilson_low) / 2: the reported ..._ci95
 };
 
 // Throws std::invalid_argument when n == 0 or k > n.
@@ -85,8 +88,9 @@ struct BatchReport {
   ProportionInterval interval;  // valid when measured > 0
   double mean_length_mm = not_measured();
   double median_length_mm = not_measured();
-  double threshold_mm = 0.0;
+  double threshold_mm = 0.0;    // the one tau of the batch: length-rule classes are re-decided with it
   double head_length_mm = 0.0;
+  bool head_length_settled = true;  // false: head-length-auto had not settled when the batch closed (EOS)
   int64_t first_pts_ns = -1;    // -1: unknown
   int64_t last_pts_ns = -1;
 
@@ -111,8 +115,9 @@ struct BatchReport {
   double rolling_broken_pct_count_ci95 = not_measured();
   double rolling_broken_pct_mass = not_measured();
 
-  uint64_t kernels_needed = 0;  // for target_half_width_pct at this batch's broken %
-  std::string warning;          // empty when there is nothing to warn about
+  uint64_t kernels_needed = 0;  // for target_half_width_pct at this batch's broken % (Table 4.1)
+  BatchChecks checks;           // the warnings, and the figures they were decided on
+  std::string warning;          // the warnings' sentences in one string; empty when there are none
 
   bool has_truth = false;       // the stream carried simulator truth
   FrameTruthCounts truth;
@@ -130,8 +135,16 @@ class BatchAccumulator {
   explicit BatchAccumulator(const BatchParams& params);
 
   // The tau and whole-kernel length in force; ignored unless finite and > 0.
+  // A batch reports the last ones set before it closed, and re-decides the
+  // kernels classified by the length rule (GrainSample::by_length_rule) with
+  // that tau.
   void set_threshold_mm(double threshold_mm);
   void set_head_length_mm(double head_length_mm);
+  // Whether the head length in force has settled (head-length-auto has seen
+  // enough kernels; always true for a fixed one). While it has not, no batch
+  // closes: the kernels are held in the batch in progress until the head
+  // length settles, then counted with the settled tau.
+  void set_head_length_settled(bool settled) { head_length_settled_ = settled; }
   // Frame size in pixels, for the Miles-Lantuejoul term.
   void begin_frame(int64_t pts_ns, int frame_width_px = 0, int frame_height_px = 0);
   void add_counts(const FrameObjectCounts& counts);
@@ -158,6 +171,7 @@ class BatchAccumulator {
     double mass = 0.0, broken_mass = 0.0;
   };
   BatchParams params_;
+  bool head_length_settled_ = true;
   uint64_t batch_index_ = 0;
   uint64_t frames_ = 0;
   int frame_width_px_ = 0, frame_height_px_ = 0;

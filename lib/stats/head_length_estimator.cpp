@@ -5,17 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
-namespace rice {
+#include "median.h"
 
-namespace {
-double median_of(std::vector<double>& v) {
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  double m = v[mid];
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
-  return m;
-}
-}  // namespace
+namespace rice {
 
 HeadLengthEstimator::HeadLengthEstimator(const HeadLengthEstimatorParams& p) : params_(p) {
   if (p.window < 1 || p.min_kernels < 1 || p.min_kernels > p.window)

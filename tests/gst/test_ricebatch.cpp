@@ -196,3 +196,74 @@ TEST(RiceBatch, RefusesNonsenseBandEdges) {
   g_free(edges);
   gst_object_unref(e);
 }
+
+// Batch warnings: each condition posts one GstMessage warning and one
+// "rice-warning" element message (state "started") when it starts, and one
+// "rice-warning" (state "ended") when it ends, not one per batch.
+namespace {
+struct PostedWarnings {
+  std::vector<std::string> started, ended;  // "code@batch"
+  int gst_warnings = 0;
+  std::vector<std::string> warning_texts;
+};
+PostedWarnings collect_warnings(GstBus* bus) {
+  PostedWarnings p;
+  while (GstMessage* m = gst_bus_pop(bus)) {
+    if (GST_MESSAGE_TYPE(m) == GST_MESSAGE_WARNING) {
+      GError* e = nullptr;
+      gst_message_parse_warning(m, &e, nullptr);
+      p.gst_warnings++;
+      p.warning_texts.push_back(e ? e->message : "");
+      if (e) g_error_free(e);
+    } else if (GST_MESSAGE_TYPE(m) == GST_MESSAGE_ELEMENT &&
+               gst_structure_has_name(gst_message_get_structure(m), "rice-warning")) {
+      const GstStructure* s = gst_message_get_structure(m);
+      guint64 batch = 0;
+      gst_structure_get_uint64(s, "batch", &batch);
+      const std::string entry = std::string(gst_structure_get_string(s, "code")) + "@" + std::to_string(batch);
+      (std::string(gst_structure_get_string(s, "state")) == "started" ? p.started : p.ended).push_back(entry);
+      EXPECT_TRUE(gst_structure_has_field(s, "running-time"));
+      EXPECT_NE(gst_structure_get_string(s, "message"), nullptr);
+    }
+    gst_message_unref(m);
+  }
+  return p;
+}
+cv::Mat grid_of_kernels(int length_px) {
+  std::vector<Ellipse> kernels;
+  const int step = length_px + 20;
+  for (int y : {40, 100, 160})
+    for (int x = 20 + length_px / 2; x + length_px / 2 < 390; x += step) kernels.push_back({{double(x), double(y)}, {double(length_px), 24}, 0});
+  return draw_ellipses(400, 200, kernels);
+}
+}  // namespace
+
+TEST(RiceBatch, EachWarningIsPostedOnceWhenItStartsAndOnceWhenItEnds) {
+  TempDir dir;
+  const std::string report = dir.path + "/report.jsonl";
+  const std::string desc = std::string(kChain) + " batch-grains=20 report-location=" + report;
+  GstHarness* h = gst_harness_new_parse(desc.c_str());
+  GstBus* bus = gst_bus_new();
+  gst_element_set_bus(h->element, bus);
+  gst_harness_set_src_caps_str(h, gray8_caps(400, 200).c_str());
+  // 4 mm kernels (48 px at 12 px/mm) under tau = 4.95 mm, four frames (two batches), then 6.6 mm ones.
+  const cv::Mat short_kernels = grid_of_kernels(48), whole_kernels = grid_of_kernels(79);
+  GstClockTime pts = 0;
+  for (int i = 0; i < 6; ++i, pts += GST_SECOND / 20)
+    ASSERT_EQ(gst_harness_push(h, buffer_from_mat(i < 4 ? short_kernels : whole_kernels, pts)), GST_FLOW_OK);
+  ASSERT_TRUE(gst_harness_push_event(h, gst_event_new_eos()));  // drains: every message is posted
+  const std::vector<std::string> lines = read_lines(report);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_TRUE(has(lines[0], "{\"code\":\"all_below_threshold\",\"message\":\"All "));
+  EXPECT_TRUE(has(lines[1], "\"code\":\"all_below_threshold\""));
+  EXPECT_FALSE(has(lines[2], "all_below_threshold"));
+  EXPECT_TRUE(has(lines[2], "\"head_length_settled\":true"));
+  const PostedWarnings p = collect_warnings(bus);
+  // all_below_threshold on in batches 0 and 1, off in batch 2; few_singles (20-odd < 2,000) on until the end.
+  EXPECT_EQ(p.started, (std::vector<std::string>{"few_singles@0", "all_below_threshold@0"}));
+  EXPECT_EQ(p.ended, (std::vector<std::string>{"all_below_threshold@2", "few_singles@2"}));
+  EXPECT_EQ(p.gst_warnings, 2);  // one GstMessage warning per start
+  gst_element_set_bus(h->element, nullptr);
+  gst_object_unref(bus);
+  gst_harness_teardown(h);
+}

@@ -1,6 +1,12 @@
 // riceclassify: the length rule on drawn kernels.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <glib/gstdio.h>
+
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -225,6 +231,69 @@ TEST(RiceClassify, HeadLengthAutoFollowsTheVariety) {
   gst_structure_get_double(r.messages[r.messages.size() - 2], "threshold_mm", &tau);
   EXPECT_NEAR(last, 7.5, 0.15);
   EXPECT_NEAR(tau, 0.75 * last, 1e-9);
-  // Until 200 kernels are seen, head-length-mm stands in.
-  EXPECT_LT(first, last);
+  // The first batch waits for the estimate (200 kernels) and carries it, not the 6.6 mm stand-in.
+  EXPECT_NEAR(first, 7.5, 0.2);
+  gboolean settled = FALSE;
+  EXPECT_TRUE(gst_structure_get_boolean(r.messages.front(), "head_length_settled", &settled));
+  EXPECT_TRUE(settled);
+}
+
+namespace {
+double number_after(const std::string& line, const std::string& key) {
+  const size_t at = line.find("\"" + key + "\":");
+  if (at == std::string::npos) return NAN;
+  const std::string rest = line.substr(at + key.size() + 3);
+  return rest.rfind("null", 0) == 0 ? NAN : std::stod(rest);
+}
+}  // namespace
+
+// The field case: a short variety (5.0 mm whole kernels, none broken) under the
+// 6.6 mm stand-in (tau 4.95 mm) read half "broken" until the estimate took
+// over, and the first batch mixed both thresholds. Now the kernels seen while
+// the head length learns are held and counted with the settled tau: the first
+// batch's broken count is exactly its singles shorter than its one tau.
+TEST(RiceClassify, HeadLengthAutoFirstBatchUsesOneThreshold) {
+  gchar* dir = g_dir_make_tmp("riceclassify-XXXXXX", nullptr);
+  const std::string grains = std::string(dir) + "/grains.jsonl";
+  RunResult r = run_pipeline(
+      "ricesimsrc num-buffers=24 seed=4 head-length-mm=5.0 broken-fraction=0 ! ricesegment ! ricesingles ! "
+      "ricelength ! riceclassify head-length-auto=true head-length-mm=6.6 ! ricebatch batch-grains=100 "
+      "grains-location=" + grains + " ! fakesink",
+      "rice-batch");
+  ASSERT_EQ(r.error, "");
+  ASSERT_GE(r.messages.size(), 2u);
+  const GstStructure* first = r.messages.front();
+  double tau = 0, pct = -1, head = 0;
+  guint64 frames = 0, singles = 0, broken = 0;
+  gboolean settled = FALSE;
+  gst_structure_get_double(first, "threshold_mm", &tau);
+  gst_structure_get_double(first, "head_length_mm", &head);
+  gst_structure_get_double(first, "broken_pct_count", &pct);
+  gst_structure_get_uint64(first, "frames", &frames);
+  gst_structure_get_uint64(first, "singles", &singles);
+  gst_structure_get_uint64(first, "broken_count", &broken);
+  gst_structure_get_boolean(first, "head_length_settled", &settled);
+  EXPECT_TRUE(settled);
+  EXPECT_NEAR(head, 5.0, 0.2);
+  EXPECT_NEAR(tau, 0.75 * head, 1e-9);
+  EXPECT_GE(singles, 200u);  // held until the estimate existed
+  EXPECT_LT(pct, 2.0);       // not the 24.7 % of a mixed batch
+  // One threshold: the broken count is the singles of its frames shorter than tau (riceclassify's own
+  // classes in the object lines are the provisional ones for the early frames).
+  std::ifstream in(grains);
+  guint64 shorter = 0, measured = 0, provisional_broken = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (number_after(line, "frame") >= static_cast<double>(frames)) continue;
+    const double length = number_after(line, "length_mm");
+    if (line.find("\"status\":\"single\"") == std::string::npos || !std::isfinite(length)) continue;
+    ++measured;
+    shorter += length < tau;
+    provisional_broken += line.find("\"class\":\"broken\"") != std::string::npos;
+  }
+  EXPECT_EQ(measured, singles);
+  EXPECT_EQ(broken, shorter);
+  EXPECT_GT(provisional_broken, 10 * (broken + 1));  // what the stand-in tau said of the same kernels
+  g_remove(grains.c_str());
+  g_rmdir(dir);
+  g_free(dir);
 }

@@ -30,6 +30,18 @@ TEST(BinomialInterval, ZeroBrokenStillHasAnUpperBound) {
   EXPECT_GT(r.wilson_high, 5.0);  // ... the Wilson bound does not (z^2/(n+z^2) = 7.1 %)
 }
 
+TEST(BinomialInterval, ReportedHalfWidthIsTheWilsonOneAndIsNotZeroAtZero) {
+  // 0 of 50: the Wilson upper bound is z^2 / (n + z^2) = 3.8416 / 53.8416 = 7.135 %, so the
+  // reported half-width is 3.567 points where the thesis formula gives 0.
+  const ProportionInterval r = binomial_interval(0, 50);
+  EXPECT_NEAR(r.wilson_high, 7.135, 0.001);
+  EXPECT_NEAR(r.wilson_half_width, 3.567, 0.001);
+  // 50 of 50 mirrors it.
+  const ProportionInterval all = binomial_interval(50, 50);
+  EXPECT_NEAR(all.wilson_low, 100.0 - 7.135, 0.001);
+  EXPECT_NEAR(all.wilson_half_width, 3.567, 0.001);
+}
+
 TEST(BinomialInterval, RejectsImpossibleCounts) {
   EXPECT_THROW(binomial_interval(0, 0), std::invalid_argument);
   EXPECT_THROW(binomial_interval(5, 4), std::invalid_argument);
@@ -234,4 +246,55 @@ TEST(BatchAccumulator, PopulationTruth) {
   const BatchReport r = acc.close_batch(true);
   EXPECT_NEAR(r.truth_population_broken_pct_count, 10.0, 1e-12);
   EXPECT_NEAR(r.truth_population_broken_pct_mass, 5.0, 1e-12);
+}
+
+// head-length-auto: kernels classified while the head length learns are held,
+// and the batch counts every length-rule kernel with its one tau.
+TEST(BatchAccumulator, HoldsTheBatchUntilTheHeadLengthSettlesThenUsesOneTau) {
+  BatchParams p;
+  p.batch_grains = 4;
+  BatchAccumulator acc(p);
+  const auto frame = [&](double tau, bool settled, std::vector<double> lengths) {
+    acc.set_threshold_mm(tau);
+    acc.set_head_length_mm(tau / 0.75);
+    acc.set_head_length_settled(settled);
+    acc.begin_frame(0);
+    for (double l : lengths) {
+      GrainSample g = grain(l, 10, l < tau ? GrainClass::broken : GrainClass::head);
+      g.by_length_rule = true;
+      acc.add_grain(g);
+    }
+  };
+  // A 5.0 mm variety under the provisional 6.6 mm (tau 4.95): 4.8 mm whole kernels read as broken.
+  frame(4.95, false, {4.8, 4.9, 5.0, 2.0, 4.8});
+  EXPECT_FALSE(acc.full());  // 5 kernels, but the head length has not settled
+  // Settled at 5.0 mm: tau 3.75.
+  frame(3.75, true, {4.9, 1.5});
+  ASSERT_TRUE(acc.full());
+  const BatchReport r = acc.close_batch(false);
+  EXPECT_TRUE(r.head_length_settled);
+  EXPECT_EQ(r.threshold_mm, 3.75);
+  EXPECT_EQ(r.measured, 7u);
+  EXPECT_EQ(r.broken_count, 2u);  // 2.0 and 1.5 only: the 4.8 and 4.9 held kernels count as whole at 3.75
+}
+
+TEST(BatchAccumulator, AnUnsettledBatchClosedAtEosSaysSo) {
+  BatchAccumulator acc(BatchParams{});
+  acc.set_head_length_settled(false);
+  acc.begin_frame(0);
+  acc.add_grain(grain(6.0, 10, GrainClass::head));
+  const BatchReport r = acc.close_batch(true);
+  EXPECT_FALSE(r.head_length_settled);
+  bool unsettled = false;
+  for (const BatchWarning& w : r.checks.warnings) unsettled |= w.code == "head_length_unsettled";
+  EXPECT_TRUE(unsettled);
+}
+
+TEST(BatchAccumulator, ShapeClassesAreNotReDecided) {
+  BatchParams p;
+  p.threshold_mm = 4.95;
+  BatchAccumulator acc(p);
+  acc.begin_frame(0);
+  acc.add_grain(grain(3.0, 10, GrainClass::head));  // by_length_rule false: a shape posterior's decision
+  EXPECT_EQ(acc.close_batch(false).broken_count, 0u);
 }
