@@ -34,9 +34,12 @@ struct BatchWarningParams {
   // mixed_lot: the widths of the kernels at least half a whole kernel long
   // (fragments' caliper widths are ill-defined) fit two normal components
   // with Ashman's D above this and at least min_share in the smaller one.
-  // Measured on the simulator (docs/reports.md): one variety D < 1.1, a
-  // 70/30 blend of 7.0 x 2.0 mm and 5.2 x 2.8 mm kernels D > 5.
-  double mixed_lot_ashman_d = 2.0;
+  // Measured on the simulator's kernels (docs/reports.md): a 6.6 x 2.0 mm
+  // variety with 20 % broken gives D = 2.1 (fragments' widths are not quite
+  // the whole kernels'), a 5.2 x 2.8 mm one 0.6, a 70/30 blend of 7.0 x 2.0
+  // and 5.2 x 2.8 mm kernels 5.5. The usual D > 2 would trip on one variety;
+  // 3 sits between.
+  double mixed_lot_ashman_d = 3.0;
   double mixed_lot_min_share = 0.10;
   double mixed_lot_min_length_fraction = 0.5;  // of head_length_mm
   uint64_t mixed_lot_min_kernels = 100;

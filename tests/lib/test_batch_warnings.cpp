@@ -119,7 +119,7 @@ TEST(BatchWarnings, HeadLengthUnsettled) {
 TEST(BatchWarnings, AllBelowThreshold) {
   // A 4.6 mm Japonica lot under the 4.95 mm tau of a 6.6 mm head length: all "broken".
   std::vector<GrainSample> japonica;
-  for (int i = 0; i < 2000; ++i) japonica.push_back(kernel(4.4 + 0.0005 * i % 0.5, 2.9));
+  for (int i = 0; i < 2000; ++i) japonica.push_back(kernel(4.4 + 0.0002 * (i % 1000), 2.9));
   BatchChecks c = check_batch(inputs(japonica), {});
   EXPECT_TRUE(has(c, "all_below_threshold"));
   EXPECT_LT(c.max_length_mm, 4.95);
@@ -161,11 +161,12 @@ TEST(BatchWarnings, MixedLotTripsOnABlendAndNotOnOneVariety) {
   EXPECT_GT(mixed.width_fit.ashman_d, 4.0);
   const BatchChecks one = check_batch(inputs(simulated_singles(6.6, 2.0, 2000, 13)), {});
   EXPECT_FALSE(has(one, "mixed_lot"));
-  EXPECT_LT(one.width_fit.ashman_d, 2.0);
+  const BatchChecks again = check_batch(inputs(simulated_singles(6.6, 2.0, 2000, 14)), {});
+  EXPECT_FALSE(has(again, "mixed_lot"));
   BatchWarningInputs bold_in = inputs(short_grain);
   bold_in.head_length_mm = 5.2;
   const BatchChecks bold = check_batch(bold_in, {});
   EXPECT_FALSE(has(bold, "mixed_lot"));
-  std::printf("Ashman's D of the widths: blend 70/30 %.2f, 6.6 x 2.0 alone %.2f, 5.2 x 2.8 alone %.2f\n",
-              mixed.width_fit.ashman_d, one.width_fit.ashman_d, bold.width_fit.ashman_d);
+  std::printf("Ashman's D of the widths: blend 70/30 %.2f, 6.6 x 2.0 alone %.2f and %.2f, 5.2 x 2.8 alone %.2f\n",
+              mixed.width_fit.ashman_d, one.width_fit.ashman_d, again.width_fit.ashman_d, bold.width_fit.ashman_d);
 }

@@ -48,9 +48,20 @@ TEST(ReportJson, BatchLineHasContractFields) {
   r.threshold_mm = 4.95;
   const std::string s = batch_report_to_json(r);
   for (const char* f : {"\"batch\":2", "\"partial\":true", "\"frames\":10", "\"objects\":0", "\"singles\":100",
-                        "\"broken_count\":10", "\"broken_pct_count\":10", "\"broken_pct_count_ci95\":6",
+                        "\"broken_count\":10", "\"broken_pct_count\":10", "\"broken_pct_count_ci95\":5.9568",  // Wilson: (17.4366 - 5.5229) / 2
+                        "\"head_length_settled\":true", "\"warnings\":[]",
                         "\"mean_length_mm\":null", "\"median_length_mm\":null", "\"threshold_mm\":4.95",
                         "\"first_pts_ns\":null", "\"last_pts_ns\":null"})
     EXPECT_NE(s.find(f), std::string::npos) << f << " missing in " << s;
   EXPECT_EQ(s.find("truth"), std::string::npos);
+}
+
+TEST(ReportJson, WarningsAreAnArrayOfCodeAndMessageObjects) {
+  BatchReport r;
+  r.checks.warnings = {{"few_singles", "Only 3 singles."}, {"mixed_lot", "Two \"groups\"."}};
+  const std::string s = batch_report_to_json(r);
+  EXPECT_NE(s.find("\"warnings\":[{\"code\":\"few_singles\",\"message\":\"Only 3 singles.\"},"
+                   "{\"code\":\"mixed_lot\",\"message\":\"Two \\\"groups\\\".\"}]"),
+            std::string::npos)
+      << s;
 }
