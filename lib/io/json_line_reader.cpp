@@ -65,6 +65,49 @@ struct Parser {
     i += static_cast<size_t>(end - begin);
     return v;
   }
+  // [ {"k": "text" or number, ...}, ... ] after the '[': flat objects only.
+  JsonValue object_array() {
+    JsonValue v;
+    v.kind = JsonValue::Kind::object_array;
+    for (;;) {
+      expect('{');
+      std::map<std::string, std::string> object;
+      skip();
+      if (i < s.size() && s[i] == '}') {
+        ++i;
+      } else {
+        for (;;) {
+          skip();
+          const std::string key = string_value();
+          expect(':');
+          skip();
+          const size_t start = i;
+          if (i < s.size() && s[i] == '"') {
+            object[key] = string_value();
+          } else {
+            number_value();
+            object[key] = s.substr(start, i - start);
+          }
+          skip();
+          if (i < s.size() && s[i] == ',') {
+            ++i;
+            continue;
+          }
+          expect('}');
+          break;
+        }
+      }
+      v.objects.push_back(std::move(object));
+      skip();
+      if (i < s.size() && s[i] == ',') {
+        ++i;
+        skip();
+        continue;
+      }
+      expect(']');
+      return v;
+    }
+  }
   JsonValue value() {
     skip();
     JsonValue v;
@@ -85,6 +128,7 @@ struct Parser {
         ++i;
         return v;
       }
+      if (i < s.size() && s[i] == '{') return object_array();
       for (;;) {
         skip();
         v.numbers.push_back(literal("null") ? NAN : number_value());

@@ -1,5 +1,6 @@
 // Reads one flat JSON object (as the report lines are): values that are
-// numbers, strings, true/false, null, or arrays of numbers/nulls.
+// numbers, strings, true/false, null, arrays of numbers/nulls, or arrays of
+// flat objects of strings and numbers (the batch line's warnings).
 #pragma once
 
 #include <map>
@@ -9,12 +10,14 @@
 namespace rice {
 
 struct JsonValue {
-  enum class Kind { null, number, string, boolean, number_array };
+  enum class Kind { null, number, string, boolean, number_array, object_array };
   Kind kind = Kind::null;
   double number = 0.0;
   std::string string;
   bool boolean = false;
   std::vector<double> numbers;  // null entries are NaN
+  // object_array: each object's values as text (a number as written).
+  std::vector<std::map<std::string, std::string>> objects;
 };
 
 using JsonObject = std::map<std::string, JsonValue>;

@@ -45,9 +45,7 @@ double SinglesLimitsEstimator::whole_width_mm() const {
   std::vector<double> whole;
   for (size_t i = 0; i < lengths_.size(); ++i)
     if (lengths_[i] >= kLow * length && lengths_[i] <= kHigh * length) whole.push_back(widths_[i]);
-  std::vector<double> copy = whole;
-  const double start = median_of(copy);
-  return windowed_median(whole, start, kLow, kHigh, kIterations);
+  return windowed_median(whole, median_of(whole), kLow, kHigh, kIterations);
 }
 
 SinglesLimits SinglesLimitsEstimator::limits(const LwcParams& fallback) const {

@@ -13,15 +13,6 @@ double quantile_of(std::vector<double>& values, double q) {
   return values[rank];
 }
 
-double median_of(std::vector<double>& v) {
-  if (v.empty()) return NAN;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  double m = v[mid];
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
-  return m;
-}
-
 double windowed_median(const std::vector<double>& values, double start, double low, double high, int iterations) {
   double estimate = start;
   std::vector<double> in_window;

@@ -7,15 +7,13 @@
 
 #include <vector>
 
+#include "median.h"
+
 namespace rice {
 
 // The q-quantile (0 <= q <= 1) of values: the element of rank floor(q (n - 1))
 // of the sorted values. NaN for an empty sample. values is reordered.
 double quantile_of(std::vector<double>& values, double q);
-
-// The median (the mean of the two middle elements for an even count). NaN for
-// an empty sample. values is reordered.
-double median_of(std::vector<double>& values);
 
 // Starting from start, `iterations` times: the median of the values in
 // [low m, high m]; stops early when the window is empty (keeping the last m).

@@ -23,6 +23,21 @@ TEST(JsonLineReader, ReadsEveryKindOfValue) {
   EXPECT_TRUE(std::isnan(json_number(o, "missing")));
 }
 
+TEST(JsonLineReader, ReadsArraysOfFlatObjectsAsTheWarningsAre) {
+  const JsonObject o = parse_json_line(
+      R"({"warnings":[{"code":"few_singles","message":"Only 20, \"few\"."},{"code":"x","n":3}],"b":1,"w":[ ]})");
+  const JsonValue& w = o.at("warnings");
+  ASSERT_EQ(w.kind, JsonValue::Kind::object_array);
+  ASSERT_EQ(w.objects.size(), 2u);
+  EXPECT_EQ(w.objects[0].at("code"), "few_singles");
+  EXPECT_EQ(w.objects[0].at("message"), "Only 20, \"few\".");
+  EXPECT_EQ(w.objects[1].at("n"), "3");
+  EXPECT_DOUBLE_EQ(json_number(o, "b"), 1.0);
+  EXPECT_TRUE(o.at("w").numbers.empty());
+  EXPECT_THROW(parse_json_line(R"({"w":[{"code":"x"})"), std::invalid_argument);
+  EXPECT_THROW(parse_json_line(R"({"w":[{"code":{"nested":1}}]})"), std::invalid_argument);
+}
+
 TEST(JsonLineReader, ReadsBackWhatTheReportWriterWrites) {
   BatchReport r;
   r.batch = 4;

@@ -17,15 +17,6 @@ TEST(RobustMode, QuantileIsTheElementOfRankFloorQTimesNMinusOne) {
   EXPECT_TRUE(std::isnan(quantile_of(empty, 0.5)));
 }
 
-TEST(RobustMode, MedianOfOddAndEvenCounts) {
-  std::vector<double> odd = {3, 1, 2};
-  EXPECT_DOUBLE_EQ(median_of(odd), 2.0);
-  std::vector<double> even = {4, 1, 3, 2};
-  EXPECT_DOUBLE_EQ(median_of(even), 2.5);
-  std::vector<double> empty;
-  EXPECT_TRUE(std::isnan(median_of(empty)));
-}
-
 // Whole kernels at 6.0 mm, fragments at 2-4 mm and pairs at 12 mm: from a
 // start inside the whole mode the window keeps only the whole kernels.
 TEST(RobustMode, WindowedMedianSettlesOnTheModeItStartsIn) {
