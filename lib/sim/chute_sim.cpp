@@ -9,8 +9,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "chute_frame.h"
 #include "kernel_outline.h"
 #include "raster.h"
+#include "sim_random.h"
 
 namespace rice::sim {
 
@@ -40,63 +42,6 @@ constexpr double kMaxCutRoughnessMm = 0.04;
 // Middle pieces (broken at both ends) need room for two cuts across the width.
 constexpr double kMiddlePieceProbability = 0.3;
 constexpr double kMiddlePieceMinLengthPerWidth = 1.5;
-
-// The background takes this share of the kernels' illumination fall-off: it
-// is stray light, less directional than the strobe on the kernels.
-constexpr double kBackgroundFalloffShare = 0.5;
-
-// Dust (§3.3.2): specks well below the 100 px dust area, dimmer than kernels.
-constexpr double kDustMinAreaPx = 1.0;
-constexpr double kDustMaxAreaPx = 30.0;
-constexpr double kDustClusterProbability = 0.15;
-constexpr int kDustClusterMinSpecks = 2;
-constexpr int kDustClusterMaxSpecks = 5;
-constexpr double kDustClusterSpeckMaxAreaPx = 10.0;  // a whole cluster stays under 50 px
-constexpr double kDustClusterRadiusPx = 6.0;
-constexpr double kDustMinLevel = 30.0;
-constexpr double kDustMaxLevel = 90.0;
-
-// Explicit distributions: the standard's distribution algorithms are left to
-// the library, the engine's output is not, so frames are the same everywhere.
-double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);  // 53 bits
-}
-
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * uniform01(rng);
-}
-
-int uniform_int(std::mt19937_64& rng, int lo, int hi) {  // inclusive
-  const double u = uniform01(rng);
-  return std::min(hi, lo + static_cast<int>(u * (hi - lo + 1)));
-}
-
-double standard_normal(std::mt19937_64& rng) {  // Marsaglia polar method
-  for (;;) {
-    const double u = 2.0 * uniform01(rng) - 1.0;
-    const double v = 2.0 * uniform01(rng) - 1.0;
-    const double s = u * u + v * v;
-    if (s > 0.0 && s < 1.0) return u * std::sqrt(-2.0 * std::log(s) / s);
-  }
-}
-
-uint64_t poisson(std::mt19937_64& rng, double mean) {
-  // Knuth's product of uniforms, in chunks: a sum of independent Poisson
-  // variables is Poisson, and exp(-chunk) stays far from underflow.
-  constexpr double kChunk = 30.0;
-  uint64_t count = 0;
-  while (mean > 0.0) {
-    const double part = std::min(mean, kChunk);
-    mean -= part;
-    const double limit = std::exp(-part);
-    double product = uniform01(rng);
-    while (product > limit) {
-      ++count;
-      product *= uniform01(rng);
-    }
-  }
-  return count;
-}
 
 // Inverse of the standard normal CDF, by bisection (table building only).
 double inverse_normal_cdf(double p) {
@@ -137,20 +82,9 @@ const std::vector<float>& rim_weight_table() {
   return table;
 }
 
-// One kernel drawn on its own region of interest (which may extend beyond the
-// frame): the share of each pixel it covers, and its light premultiplied by
-// that share, before the illumination fall-off.
-struct RenderedKernel {
-  std::vector<cv::Point2d> polygon_px;
-  cv::Rect roi;       // in image pixels
-  cv::Mat coverage;   // CV_32F, roi size
-  cv::Mat light;      // CV_32F, roi size
-  cv::Mat footprint;  // CV_8U, roi size: 255 where coverage >= 0.5 inside the frame
-  cv::Rect in_frame;  // roi clipped to the frame, in image pixels
-};
-
-void render_kernel(RenderedKernel& kernel, const SimParams& params, double gain, cv::Mat& scratch) {
-  kernel.coverage = coverage_map(kernel.polygon_px, kernel.roi, params.supersample, scratch);
+void render_kernel(RenderedKernel& kernel, const std::vector<cv::Point2d>& polygon_px, const SimParams& params,
+                   double gain, cv::Mat& scratch) {
+  kernel.coverage = coverage_map(polygon_px, kernel.roi, params.supersample, scratch);
   const double rim_sigma_px = kRimSigmaPerDepth * kRimDepthMm * params.pixels_per_mm;
   cv::Mat blurred;
   cv::GaussianBlur(kernel.coverage, blurred, cv::Size(0, 0), rim_sigma_px, rim_sigma_px,
@@ -166,48 +100,6 @@ void render_kernel(RenderedKernel& kernel, const SimParams& params, double gain,
     for (int col = 0; col < kernel.roi.width; ++col) {
       const int bin = std::clamp(static_cast<int>(b[col] * kRimTableSize + 0.5f), 0, kRimTableSize);
       l[col] = c[col] * (body + rim_gain * rim_weight[static_cast<size_t>(bin)]);
-    }
-  }
-}
-
-// An irregular speck of dust of about area_px pixels around centre.
-std::vector<cv::Point2d> dust_polygon(std::mt19937_64& rng, const cv::Point2d& centre,
-                                      double area_px) {
-  constexpr int kVertices = 7;
-  const double elongation = uniform(rng, 1.0, 2.0);
-  const double angle = uniform(rng, 0.0, kPi);
-  const double radius = std::sqrt(area_px / kPi);
-  const double ca = std::cos(angle);
-  const double sa = std::sin(angle);
-  std::vector<cv::Point2d> polygon;
-  for (int i = 0; i < kVertices; ++i) {
-    const double t = 2.0 * kPi * (i + uniform(rng, -0.3, 0.3)) / kVertices;
-    const double rho = radius * uniform(rng, 0.75, 1.25);
-    const double x = rho * std::cos(t) * std::sqrt(elongation);
-    const double y = rho * std::sin(t) / std::sqrt(elongation);
-    polygon.emplace_back(centre.x + ca * x - sa * y, centre.y + sa * x + ca * y);
-  }
-  return polygon;
-}
-
-void draw_dust(cv::Mat& background, const cv::Mat& illumination, const SimParams& params,
-               std::mt19937_64& rng, const std::vector<cv::Point2d>& polygon, cv::Mat& scratch) {
-  const cv::Rect frame(0, 0, params.width, params.height);
-  const cv::Rect roi = pixel_bounds(polygon, 1);
-  const cv::Rect visible = roi & frame;
-  const double level = uniform(rng, kDustMinLevel, kDustMaxLevel);
-  if (visible.empty()) return;
-  const cv::Mat coverage = coverage_map(polygon, roi, params.supersample, scratch);
-  for (int y = visible.y; y < visible.y + visible.height; ++y) {
-    float* b = background.ptr<float>(y);
-    const float* f = illumination.ptr<float>(y);
-    const float* c = coverage.ptr<float>(y - roi.y);
-    for (int x = visible.x; x < visible.x + visible.width; ++x) {
-      const float coverage_share = c[x - roi.x];
-      if (coverage_share <= 0.0f) continue;
-      const float speck = static_cast<float>(level) * f[x];
-      const float blended = b[x] + coverage_share * (speck - b[x]);
-      b[x] = std::max(b[x], blended);
     }
   }
 }
@@ -278,24 +170,7 @@ ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
   validate(params_);
   const int w = params_.width;
   const int h = params_.height;
-  kernel_illumination_.create(h, w, CV_32F);
-  background_.create(h, w, CV_32F);
-  const double cx = 0.5 * w;
-  const double cy = 0.5 * h;
-  const double corner_sq = cx * cx + cy * cy;
-  for (int y = 0; y < h; ++y) {
-    float* k = kernel_illumination_.ptr<float>(y);
-    float* b = background_.ptr<float>(y);
-    for (int x = 0; x < w; ++x) {
-      const double dx = x + 0.5 - cx;
-      const double dy = y + 0.5 - cy;
-      const double r_sq = (dx * dx + dy * dy) / corner_sq;  // r = 1 at the corners
-      k[x] = static_cast<float>(1.0 - params_.illumination_gradient * r_sq);
-      b[x] = static_cast<float>(
-          params_.background_level *
-          (1.0 - kBackgroundFalloffShare * params_.illumination_gradient * r_sq));
-    }
-  }
+  frame_ = std::make_shared<ChuteFrame>(params_);
 
   if (params_.lens.focal_px > 0.0) {
     LensParams lens = params_.lens;
@@ -317,12 +192,7 @@ ChuteSimulator::ChuteSimulator(const SimParams& params, uint64_t seed)
                                y_hi - y_lo + 2 * margin_mm);
   }
 
-  // Allocated now, so that the first frame is not the slow one.
-  rim_weight_table();
-  coverage_frame_ = cv::Mat::zeros(h, w, CV_32F);
-  light_frame_ = cv::Mat::zeros(h, w, CV_32F);
-  background_frame_ = background_.clone();
-  if (params_.noise > 0.0) noise_frame_ = cv::Mat::zeros(h, w, CV_32F);
+  rim_weight_table();  // built now, so that the first frame is not the slow one
 
   // Mean kernel area, from nominal outlines: a head kernel, and fragments
   // over the range of broken lengths in the proportions next_frame() makes.
@@ -434,7 +304,8 @@ SimFrame ChuteSimulator::next_frame() {
     const double foreshortening = std::cos(tilt);
 
     RenderedKernel kernel;
-    kernel.polygon_px.reserve(outline.size());
+    std::vector<cv::Point2d> polygon_px;  // as seen
+    polygon_px.reserve(outline.size());
     std::vector<cv::Point2d> flat_polygon_px;  // as if lying flat: the truth's measures
     flat_polygon_px.reserve(outline.size());
     const double ca = std::cos(angle);
@@ -446,7 +317,7 @@ SimFrame ChuteSimulator::next_frame() {
         const double y = (mirror_y ? -v.y : v.y) * ppm;
         flat_polygon_px.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
         const double seen_x = x * foreshortening;
-        kernel.polygon_px.emplace_back(cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y);
+        polygon_px.emplace_back(cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y);
       }
     } else {
       // Plane mm through the lens; +0.5: the lens has pixel centres at integers, the rasteriser at +0.5.
@@ -455,20 +326,14 @@ SimFrame ChuteSimulator::next_frame() {
         const double y = mirror_y ? -v.y : v.y;
         flat_polygon_mm.emplace_back(cx + ca * x - sa * y, cy + sa * x + ca * y);
         const double seen_x = x * foreshortening;
-        kernel.polygon_px.push_back(lens_->to_px({cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y}) +
+        polygon_px.push_back(lens_->to_px({cx + ca * seen_x - sa * y, cy + sa * seen_x + ca * y}) +
                                     cv::Point2d(0.5, 0.5));
       }
     }
-    kernel.roi = pixel_bounds(kernel.polygon_px, 1);
-    kernel.in_frame = kernel.roi & frame;
-    if (kernel.in_frame.empty()) continue;
-    render_kernel(kernel, p, gain, fine_scratch_);
-    const cv::Rect local(kernel.in_frame.x - kernel.roi.x, kernel.in_frame.y - kernel.roi.y,
-                         kernel.in_frame.width, kernel.in_frame.height);
-    if (cv::countNonZero(kernel.coverage(local) > 0.0f) == 0) continue;  // not in view
-    kernel.footprint = cv::Mat::zeros(kernel.roi.size(), CV_8UC1);
-    cv::Mat footprint_in_frame = kernel.footprint(local);
-    cv::compare(kernel.coverage(local), 0.5, footprint_in_frame, cv::CMP_GE);
+    kernel.roi = pixel_bounds(polygon_px, 1);
+    if ((kernel.roi & frame).empty()) continue;
+    render_kernel(kernel, polygon_px, p, gain, fine_scratch_);
+    if (!place_in_frame(kernel, frame.size())) continue;
 
     KernelTruth truth;
     truth.id = next_kernel_id_++;
@@ -479,137 +344,30 @@ SimFrame ChuteSimulator::next_frame() {
     truth.width_mm = lens_ ? feret_px.width : feret_px.width / ppm;
     truth.area_mm2 = polygon_area(outline);
     truth.broken = broken;
-    truth.centroid_px = polygon_centroid(kernel.polygon_px);
+    truth.centroid_px = polygon_centroid(polygon_px);
     truth.tilt_rad = tilt;
     truth.angle_rad = std::fmod(feret_px.angle_rad + 2.0 * kPi, kPi);
     if (truth.angle_rad >= kPi) truth.angle_rad = 0.0;  // rounding of fmod just below pi
 
     bool cut_by_frame = false;
-    for (const auto& v : kernel.polygon_px) {
+    for (const auto& v : polygon_px) {
       if (v.x < 0.0 || v.y < 0.0 || v.x > w || v.y > h) cut_by_frame = true;
     }
-    const cv::Rect& f = kernel.in_frame;
-    const cv::Mat& fp = kernel.footprint;
-    auto any_on = [&](const cv::Rect& image_rect) {
-      return cv::countNonZero(fp(image_rect - kernel.roi.tl())) > 0;
-    };
-    if (f.x == 0 && any_on(cv::Rect(0, f.y, 1, f.height))) cut_by_frame = true;
-    if (f.y == 0 && any_on(cv::Rect(f.x, 0, f.width, 1))) cut_by_frame = true;
-    if (f.x + f.width == w && any_on(cv::Rect(w - 1, f.y, 1, f.height))) cut_by_frame = true;
-    if (f.y + f.height == h && any_on(cv::Rect(f.x, h - 1, f.width, 1))) cut_by_frame = true;
+    if (footprint_on_frame_border(kernel, frame.size())) cut_by_frame = true;
     truth.status = cut_by_frame ? TruthStatus::edge : TruthStatus::single;
 
     truths.push_back(truth);
     rendered.push_back(std::move(kernel));
   }
 
-  // Touching: a footprint 8-connected to another, i.e. overlapping it once
-  // dilated by 3x3. The ROIs carry a one-pixel empty margin, so the dilation
-  // stays inside them.
-  const cv::Mat neighbourhood = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  std::vector<bool> touching(rendered.size(), false);
-  for (size_t i = 0; i < rendered.size(); ++i) {
-    cv::Mat grown;
-    bool grown_ready = false;
-    for (size_t j = 0; j < rendered.size(); ++j) {
-      if (i == j) continue;
-      const cv::Rect grown_box(rendered[i].in_frame.x - 1, rendered[i].in_frame.y - 1,
-                               rendered[i].in_frame.width + 2, rendered[i].in_frame.height + 2);
-      const cv::Rect overlap = grown_box & rendered[j].in_frame & rendered[i].roi;
-      if (overlap.empty()) continue;
-      if (!grown_ready) {
-        cv::dilate(rendered[i].footprint, grown, neighbourhood);
-        grown_ready = true;
-      }
-      cv::Mat both;
-      cv::bitwise_and(grown(overlap - rendered[i].roi.tl()),
-                      rendered[j].footprint(overlap - rendered[j].roi.tl()), both);
-      if (cv::countNonZero(both) > 0) {
-        touching[i] = true;
-        break;
-      }
-    }
-  }
+  const std::vector<bool> touching = touching_kernels(rendered);
   for (size_t i = 0; i < truths.size(); ++i) {
     if (touching[i] && truths[i].status == TruthStatus::single) {
       truths[i].status = TruthStatus::touching;
     }
   }
 
-  // Composite: where kernels overlap, the brighter wins. The frame-sized
-  // buffers are kept between frames: fresh ones cost page faults.
-  coverage_frame_.create(h, w, CV_32F);
-  light_frame_.create(h, w, CV_32F);
-  coverage_frame_.setTo(0);
-  light_frame_.setTo(0);
-  for (const auto& kernel : rendered) {
-    const cv::Rect local = kernel.in_frame - kernel.roi.tl();
-    cv::Mat c = coverage_frame_(kernel.in_frame);
-    cv::Mat l = light_frame_(kernel.in_frame);
-    cv::max(c, kernel.coverage(local), c);
-    cv::max(l, kernel.light(local), l);
-  }
-
-  background_.copyTo(background_frame_);
-  cv::Mat& background = background_frame_;
-  if (p.dust > 0.0) {
-    const double specks_per_cluster = 0.5 * (kDustClusterMinSpecks + kDustClusterMaxSpecks);
-    const double specks_per_event =
-        1.0 - kDustClusterProbability + kDustClusterProbability * specks_per_cluster;
-    const uint64_t events =
-        poisson(rng_, p.dust * static_cast<double>(w) * h / 10000.0 / specks_per_event);
-    for (uint64_t e = 0; e < events; ++e) {
-      const cv::Point2d centre(uniform(rng_, 0.0, w), uniform(rng_, 0.0, h));
-      // Areas log-uniform: many tiny specks, a few larger ones.
-      if (uniform01(rng_) < kDustClusterProbability) {
-        const int specks = uniform_int(rng_, kDustClusterMinSpecks, kDustClusterMaxSpecks);
-        for (int s = 0; s < specks; ++s) {
-          const cv::Point2d offset(uniform(rng_, -kDustClusterRadiusPx, kDustClusterRadiusPx),
-                                   uniform(rng_, -kDustClusterRadiusPx, kDustClusterRadiusPx));
-          const double area =
-              kDustMinAreaPx *
-              std::exp(uniform01(rng_) * std::log(kDustClusterSpeckMaxAreaPx / kDustMinAreaPx));
-          draw_dust(background, kernel_illumination_, p, rng_,
-                    dust_polygon(rng_, centre + offset, area), fine_scratch_);
-        }
-      } else {
-        const double area =
-            kDustMinAreaPx * std::exp(uniform01(rng_) * std::log(kDustMaxAreaPx / kDustMinAreaPx));
-        draw_dust(background, kernel_illumination_, p, rng_, dust_polygon(rng_, centre, area),
-                  fine_scratch_);
-      }
-    }
-  }
-
-  // pixel = background * (1 - c) + kernel light (premultiplied by c) falling
-  // off with the illumination, plus sensor noise, rounded and saturated.
-  const bool noisy = p.noise > 0.0;
-  if (noisy) {
-    noise_frame_.create(h, w, CV_32F);
-    cv::RNG noise_rng(rng_());
-    noise_rng.fill(noise_frame_, cv::RNG::NORMAL, 0.0, p.noise);
-  }
-  result.image.create(h, w, CV_8UC1);
-  // The composite's coverage is the max over kernels, so the truth mask is the
-  // union of the kernels' footprints: what the image shows above half contrast.
-  const bool mask = p.render_truth_mask;
-  if (mask) result.truth_mask.create(h, w, CV_8UC1);
-  for (int y = 0; y < h; ++y) {
-    const float* b = background.ptr<float>(y);
-    const float* c = coverage_frame_.ptr<float>(y);
-    const float* l = light_frame_.ptr<float>(y);
-    const float* f = kernel_illumination_.ptr<float>(y);
-    const float* n = noisy ? noise_frame_.ptr<float>(y) : nullptr;
-    uint8_t* out = result.image.ptr<uint8_t>(y);
-    for (int x = 0; x < w; ++x) {
-      const float value = b[x] * (1.0f - c[x]) + l[x] * f[x] + (noisy ? n[x] : 0.0f);
-      out[x] = cv::saturate_cast<uint8_t>(value);
-    }
-    if (mask) {
-      uint8_t* m = result.truth_mask.ptr<uint8_t>(y);
-      for (int x = 0; x < w; ++x) m[x] = c[x] >= 0.5f ? 255 : 0;
-    }
-  }
+  frame_->compose(rendered, rng_, result);
   result.kernels = std::move(truths);
   return result;
 }

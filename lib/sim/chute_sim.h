@@ -13,6 +13,8 @@
 
 namespace rice::sim {
 
+class ChuteFrame;
+
 struct SimParams {
   int width = 1360;                    // §3.3.3: 1360x1024 sensor
   int height = 1024;
@@ -63,6 +65,8 @@ struct KernelTruth {
   double tilt_rad = 0.0;      // tumbling (§4.3): tilt out of the glass plane, 0 = flat. The outline seen is
                               // foreshortened by cos(tilt) along the kernel's axis; length_mm, width_mm,
                               // area_mm2 and angle_rad stay those of the kernel lying flat.
+  int variety = -1;           // real-kernel scene (real_kernel_scene.h): index of the photo's variety; -1 here
+  double parent_length_mm = 0.0;  // real-kernel scene: a broken piece's parent length; 0 when not broken
 };
 
 struct SimFrame {
@@ -87,15 +91,9 @@ class ChuteSimulator {
   cv::Rect2d placement_mm_;                // with a lens: where kernel centres are placed on the plane
   uint64_t frame_index_ = 0;
   int next_kernel_id_ = 0;
-  cv::Mat kernel_illumination_;  // CV_32F: light fall-off on the kernels
-  cv::Mat background_;           // CV_32F: background grey level with its fall-off
+  std::shared_ptr<ChuteFrame> frame_;  // lighting, background, dust, noise (chute_frame.h)
   double kernel_density_px_ = 0.0;  // kernel centres per pixel of the placement area
-  // Work buffers kept between frames.
-  cv::Mat fine_scratch_;     // CV_8U supersampled mask of one kernel or speck
-  cv::Mat coverage_frame_;   // CV_32F kernel coverage of the frame
-  cv::Mat light_frame_;      // CV_32F kernel light of the frame
-  cv::Mat background_frame_; // CV_32F background with dust
-  cv::Mat noise_frame_;      // CV_32F sensor noise
+  cv::Mat fine_scratch_;  // CV_8U supersampled mask of one kernel, kept between frames
 };
 
 // Validates params, throwing std::invalid_argument with the field name.

@@ -1,0 +1,235 @@
+#include "real_kernel_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "chute_frame.h"
+#include "sim_random.h"
+
+namespace rice::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Per-kernel brightness spread, as the synthetic scene's (chute_sim.cpp).
+constexpr double kKernelGainSd = 0.02;
+
+// Centres are placed this much beyond half the longest kernel outside the frame.
+constexpr double kExtraMarginMm = 0.2;
+
+// A kept piece's mean area per head kernel's: the cut fractions are uniform
+// in [1/4, 3/4], so the kept length is half the parent's on average.
+constexpr double kMeanPieceAreaShare = 0.5;
+
+// The placed kernel: patch pixel (continuous coordinates, pixel (u, v)
+// covering [u, u+1)) to frame pixel, q = centre + scale * R * F * (p - pivot).
+struct Placement {
+  cv::Point2d centre;
+  double scale = 1.0;
+  double angle = 0.0;
+  bool flip = false;  // the kernel seen from its other side
+  cv::Point2d pivot;
+  cv::Point2d map(const cv::Point2d& p) const {
+    const double x = p.x - pivot.x;
+    const double y = (flip ? -1.0 : 1.0) * (p.y - pivot.y);
+    const double c = std::cos(angle), s = std::sin(angle);
+    return {centre.x + scale * (c * x - s * y), centre.y + scale * (s * x + c * y)};
+  }
+};
+
+// Coverage and premultiplied light of a patch placed in the frame: warped
+// bilinearly at supersample x the frame's resolution and area-averaged down.
+void render_patch(RenderedKernel& kernel, const cv::Mat& mask, const cv::Mat& grey, double level_gain,
+                  const Placement& placement, int supersample) {
+  const std::vector<cv::Point2d> corners = {
+      placement.map({0, 0}), placement.map({double(mask.cols), 0}),
+      placement.map({double(mask.cols), double(mask.rows)}), placement.map({0, double(mask.rows)})};
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& c : corners) {
+    x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+  }
+  kernel.roi = cv::Rect(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, 0, 0);
+  kernel.roi.width = static_cast<int>(std::ceil(x1)) + 1 - kernel.roi.x;
+  kernel.roi.height = static_cast<int>(std::ceil(y1)) + 1 - kernel.roi.y;
+  // Index coordinates (pixel centres at integers) of the fine grid from the
+  // patch's: f = s * (map(p + 0.5) - roi.tl) - 0.5.
+  const double s = supersample;
+  const cv::Point2d o = placement.map({0.5, 0.5});
+  const cv::Point2d ex = placement.map({1.5, 0.5}) - o;
+  const cv::Point2d ey = placement.map({0.5, 1.5}) - o;
+  const cv::Matx23d to_fine(s * ex.x, s * ey.x, s * (o.x - kernel.roi.x) - 0.5,  //
+                            s * ex.y, s * ey.y, s * (o.y - kernel.roi.y) - 0.5);
+  const cv::Size fine_size(kernel.roi.width * supersample, kernel.roi.height * supersample);
+  cv::Mat share, light;
+  mask.convertTo(share, CV_32F, 1.0 / 255.0);
+  grey.convertTo(light, CV_32F, level_gain);
+  light = light.mul(share);
+  cv::Mat fine_share, fine_light;
+  cv::warpAffine(share, fine_share, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+  cv::warpAffine(light, fine_light, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+  cv::resize(fine_share, kernel.coverage, kernel.roi.size(), 0, 0, cv::INTER_AREA);
+  cv::resize(fine_light, kernel.light, kernel.roi.size(), 0, 0, cv::INTER_AREA);
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+std::vector<double> parse_blend(const std::string& spec, const std::vector<std::string>& varieties) {
+  std::vector<double> shares(varieties.size(), 0.0);
+  if (spec.empty()) {
+    std::fill(shares.begin(), shares.end(), varieties.empty() ? 0.0 : 1.0 / varieties.size());
+    return shares;
+  }
+  std::string known;
+  for (const auto& v : varieties) known += (known.empty() ? "" : ", ") + v;
+  size_t begin = 0;
+  while (begin <= spec.size()) {
+    const size_t end = std::min(spec.find(',', begin), spec.size());
+    const std::string item = spec.substr(begin, end - begin);
+    const size_t colon = item.rfind(':');
+    require(colon != std::string::npos && colon > 0,
+            "blend: '" + item + "' is not VARIETY:SHARE (e.g. \"Basmati:0.5,Karacadag:0.5\")");
+    const std::string name = item.substr(0, colon);
+    const std::string number = item.substr(colon + 1);
+    char* stop = nullptr;
+    const double share = std::strtod(number.c_str(), &stop);
+    require(!number.empty() && *stop == '\0' && std::isfinite(share) && share >= 0.0,
+            "blend: the share of " + name + " ('" + number + "') must be a number >= 0");
+    const auto it = std::find(varieties.begin(), varieties.end(), name);
+    require(it != varieties.end(), "blend: unknown variety '" + name + "' (known: " + known + ")");
+    shares[static_cast<size_t>(it - varieties.begin())] += share;
+    begin = end + 1;
+  }
+  double total = 0.0;
+  for (double s : shares) total += s;
+  require(total > 0.0, "blend: the shares must not all be 0");
+  for (double& s : shares) s /= total;
+  return shares;
+}
+
+RealKernelScene::~RealKernelScene() = default;
+
+RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, const RealSceneParams& params,
+                                 uint64_t seed)
+    : photos_(std::move(photos)), params_(params), rng_(seed) {
+  require(photos_ != nullptr, "RealKernelScene: no photo set");
+  validate(params_.frame);
+  validate(params_.cut);
+  require(std::isfinite(params_.kernels_pixels_per_mm) && params_.kernels_pixels_per_mm > 0.1 &&
+              params_.kernels_pixels_per_mm <= 1000.0,
+          "RealSceneParams.kernels_pixels_per_mm must be in (0.1, 1000]");
+  shares_ = parse_blend(params_.blend, photos_->varieties);
+  kernels_of_variety_.assign(photos_->varieties.size(), {});
+  for (size_t i = 0; i < photos_->kernels.size(); ++i) {
+    kernels_of_variety_[static_cast<size_t>(photos_->kernels[i].variety)].push_back(static_cast<int>(i));
+  }
+  const double kppm = params_.kernels_pixels_per_mm;
+  double mean_area_mm2 = 0.0;
+  double longest_mm = 0.0;
+  for (size_t v = 0; v < shares_.size(); ++v) {
+    if (shares_[v] <= 0.0) continue;
+    require(!kernels_of_variety_[v].empty(),
+            "RealKernelScene: the blend asks for " + photos_->varieties[v] + " but " + photos_->folder +
+                " holds no usable photo of it");
+    double area = 0.0;
+    for (int k : kernels_of_variety_[v]) {
+      const OutlineMeasure& t = photos_->kernels[static_cast<size_t>(k)].truth;
+      area += t.area_px / (kppm * kppm);
+      longest_mm = std::max(longest_mm, t.length_px / kppm);
+    }
+    mean_area_mm2 += shares_[v] * area / kernels_of_variety_[v].size();
+  }
+  const double bf = params_.frame.broken_fraction;
+  mean_area_mm2 *= (1.0 - bf) + bf * kMeanPieceAreaShare;
+  const double ppm = params_.frame.pixels_per_mm;
+  // Boolean model, as the synthetic scene: centres a Poisson process of this
+  // density leave exp(-density * mean area) of the frame uncovered.
+  kernel_density_px_ = -std::log(1.0 - params_.frame.coverage) / (mean_area_mm2 * ppm * ppm);
+  margin_mm_ = 0.5 * longest_mm + kExtraMarginMm;
+  frame_ = std::make_unique<ChuteFrame>(params_.frame);
+}
+
+SimFrame RealKernelScene::next_frame() {
+  const SimParams& p = params_.frame;
+  const double ppm = p.pixels_per_mm;
+  const double kppm = params_.kernels_pixels_per_mm;
+  const cv::Size frame_size(p.width, p.height);
+  SimFrame result;
+  result.index = frame_index_++;
+
+  const double margin_px = margin_mm_ * ppm;
+  const double place_w = p.width + 2.0 * margin_px;
+  const double place_h = p.height + 2.0 * margin_px;
+  const uint64_t candidates = poisson(rng_, kernel_density_px_ * place_w * place_h);
+
+  std::vector<RenderedKernel> rendered;
+  std::vector<KernelTruth> truths;
+  for (uint64_t c = 0; c < candidates; ++c) {
+    const int id = next_kernel_id_++;
+    Placement placement;
+    // Uniform shares of the placement area: the same draws at any frame scale.
+    placement.centre = {-margin_px + place_w * uniform01(rng_), -margin_px + place_h * uniform01(rng_)};
+    placement.angle = uniform(rng_, 0.0, 2.0 * kPi);
+    placement.flip = uniform01(rng_) < 0.5;
+    placement.scale = ppm / kppm;
+    const double pick = uniform01(rng_);
+    size_t variety = 0;
+    for (double cumulative = shares_[0]; variety + 1 < shares_.size() && pick >= cumulative;) {
+      cumulative += shares_[++variety];
+    }
+    while (shares_[variety] <= 0.0) --variety;  // rounding at the top end lands on a variety with a share
+    const std::vector<int>& pool = kernels_of_variety_[variety];
+    const PhotoKernel& photo =
+        photos_->kernels[static_cast<size_t>(pool[static_cast<size_t>(uniform_int(rng_, 0, int(pool.size()) - 1))])];
+    const bool broken = uniform01(rng_) < p.broken_fraction;
+    const double gain = 1.0 + kKernelGainSd * std::clamp(standard_normal(rng_), -2.5, 2.5);
+
+    CutKernel cut;
+    if (broken) cut = cut_kernel(photo, params_.cut, rng_, params_.measure);
+    const cv::Mat& mask = broken ? cut.mask : photo.mask;
+    const OutlineMeasure& measure = broken ? cut.truth : photo.truth;
+    placement.pivot = measure.centroid_px;
+
+    RenderedKernel kernel;
+    const double level_gain = gain * p.kernel_level / std::max(photo.kernel_grey, 1.0);
+    render_patch(kernel, mask, photo.grey, level_gain, placement, p.supersample);
+    if (!place_in_frame(kernel, frame_size)) continue;
+
+    KernelTruth truth;
+    truth.id = id;
+    truth.length_mm = measure.length_px / kppm;
+    truth.width_mm = measure.width_px / kppm;
+    truth.area_mm2 = measure.area_px / (kppm * kppm);
+    truth.broken = broken;
+    truth.parent_length_mm = broken ? cut.parent_length_px / kppm : 0.0;
+    truth.variety = static_cast<int>(variety);
+    truth.centroid_px = placement.centre;
+    const cv::Point2d axis = placement.map(measure.end1) - placement.map(measure.end0);
+    truth.angle_rad = std::fmod(std::atan2(axis.y, axis.x) + 2.0 * kPi, kPi);
+    if (truth.angle_rad >= kPi) truth.angle_rad = 0.0;  // rounding of fmod just below pi
+    const cv::Rect local = kernel.in_frame - kernel.roi.tl();
+    const bool partly_outside = cv::sum(kernel.coverage)[0] - cv::sum(kernel.coverage(local))[0] > 1e-4;
+    truth.status = (partly_outside || footprint_on_frame_border(kernel, frame_size)) ? TruthStatus::edge
+                                                                                    : TruthStatus::single;
+    truths.push_back(truth);
+    rendered.push_back(std::move(kernel));
+  }
+
+  const std::vector<bool> touching = touching_kernels(rendered);
+  for (size_t i = 0; i < truths.size(); ++i) {
+    if (touching[i] && truths[i].status == TruthStatus::single) truths[i].status = TruthStatus::touching;
+  }
+  frame_->compose(rendered, rng_, result);
+  result.kernels = std::move(truths);
+  return result;
+}
+
+}  // namespace rice::sim

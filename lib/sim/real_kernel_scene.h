@@ -1,0 +1,73 @@
+// Real-kernel scene: chute frames composed from photographed kernels
+// (kernel_photos.h) instead of the synthetic outline model, rotated and
+// placed at random, some cut into broken pieces (kernel_cut.h), varieties
+// blended in given shares; the frame's lighting, dust and noise, and the
+// touching and edge status, are those of the synthetic scene (chute_frame.h).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "chute_sim.h"
+#include "kernel_cut.h"
+#include "kernel_photos.h"
+
+namespace rice::sim {
+
+class ChuteFrame;
+
+struct RealSceneParams {
+  // The frame: width, height, pixels_per_mm (frame scale), coverage,
+  // broken_fraction, illumination_gradient, dust, noise, background_level,
+  // kernel_level (the photos' median kernel grey is mapped to it),
+  // supersample, render_truth_mask. The synthetic kernel shape (head_*,
+  // broken_*_fraction), tumbling and lens fields are not used.
+  SimParams frame;
+  // Photo scale, photo pixels per mm. Koklu set: 26 px/mm, from the median
+  // Basmati Feret length against published milled Basmati lengths
+  // (docs/real-kernels.md, "The scene").
+  double kernels_pixels_per_mm = 26.0;
+  // Shares of the varieties, "Basmati:0.5,Karacadag:0.5" (normalised to sum
+  // 1; varieties not named are left out). Empty: every variety equally.
+  std::string blend;
+  CutParams cut;               // how broken kernels are cut
+  KernelPhotoParams measure;   // outline definition of the cut pieces' truth
+};
+
+// Shares per variety of varieties (summing to 1) from a blend spec. Throws
+// std::invalid_argument naming an unknown variety or a malformed share.
+std::vector<double> parse_blend(const std::string& spec, const std::vector<std::string>& varieties);
+
+// Deterministic per seed: the same (photos, params, seed) gives the same frames.
+// Truth in mm comes from the photo masks at photo resolution divided by
+// kernels_pixels_per_mm, whatever the frame scale; ids count every kernel
+// drawn (in view or not), so the same seed at another frame scale gives the
+// same kernels under the same ids.
+class RealKernelScene {
+ public:
+  // Throws std::invalid_argument naming the offending parameter, or when
+  // photos holds no kernel of a variety with a share.
+  RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, const RealSceneParams& params, uint64_t seed);
+  ~RealKernelScene();
+  SimFrame next_frame();
+  const RealSceneParams& params() const { return params_; }
+  const std::vector<std::string>& varieties() const { return photos_->varieties; }
+  const std::vector<double>& variety_shares() const { return shares_; }
+
+ private:
+  std::shared_ptr<const KernelPhotoSet> photos_;
+  RealSceneParams params_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<ChuteFrame> frame_;
+  std::vector<double> shares_;
+  std::vector<std::vector<int>> kernels_of_variety_;  // indices into photos_->kernels
+  double kernel_density_px_ = 0.0;  // kernel centres per frame pixel
+  double margin_mm_ = 0.0;          // centres are placed this far beyond the frame
+  uint64_t frame_index_ = 0;
+  int next_kernel_id_ = 0;
+};
+
+}  // namespace rice::sim
