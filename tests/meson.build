@@ -67,12 +67,17 @@ lib_tests = [
   'test_lens_model',
   'test_raster',
   'test_target_render',
+  'test_iso_contour',
+  'test_kernel_photos',
+  'test_kernel_cut',
+  'test_real_kernel_scene',
 ]
 
 foreach t : lib_tests
   exe = executable(t, 'lib' / t + '.cpp',
     dependencies : [rice_dep, gtest_dep],
-    include_directories : include_directories('.'))
+    include_directories : include_directories('.'),
+    cpp_args : ['-DRICE_TEST_DATA_DIR="' + meson.current_source_dir() / 'data' + '"'])
   test(t, exe, suite : 'lib', timeout : 300)
 endforeach
 

@@ -8,6 +8,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +19,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/chute_sim.h"
+#include "sim/kernel_photos.h"
+#include "sim/real_kernel_scene.h"
 #include "sim/lens_model.h"
 #include "sim/target_render.h"
 
@@ -46,6 +52,11 @@ struct Settings {
   std::string target_name = "target.png";
   rice::sim::TargetRenderParams target_params;
   double offset_x_mm = 0.0, offset_y_mm = 0.0, target_width_mm = 0.0, target_height_mm = 0.0;
+  // Real-kernel scene (real_kernel_scene.h) instead of the synthetic kernels.
+  std::string kernels;
+  double kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
+  std::string blend;
+  bool list_kernels = false;
 };
 
 // The lens of the settings: the preset at --pixels-per-mm, then the coefficients given.
@@ -134,6 +145,17 @@ std::vector<Option> make_options(Settings& s) {
       {"target-dust", "V", Kind::real, &s.target_params.dust, "target: dark specks (3..40 px) per 10,000 pixels"},
       {"target-noise", "V", Kind::real, &s.target_params.noise, "target: grey-level noise standard deviation"},
       {"bit-depth", "N", Kind::integer, &s.target_params.bit_depth, "target: 8 or 16 bits per pixel"},
+      {"kernels", "DIR", Kind::text, &s.kernels,
+       "compose the frames from real single-kernel photos (dark background) instead of synthetic kernels: DIR holds "
+       "one sub-folder of photos per variety (e.g. data/koklu) or is one variety's folder; the truth adds variety "
+       "and parent_length_mm (docs/real-kernels.md)"},
+      {"kernels-pixels-per-mm", "V", Kind::real, &s.kernels_pixels_per_mm,
+       "--kernels: scale of the photos, photo pixels per mm (the Koklu set's estimate, docs/real-kernels.md)"},
+      {"blend", "SPEC", Kind::text, &s.blend,
+       "--kernels: shares of the varieties, e.g. Basmati:0.5,Karacadag:0.5 (default: all equally)"},
+      {"list-kernels", nullptr, Kind::flag, &s.list_kernels,
+       "--kernels: print per variety the photos used and skipped and the median truth length, width and area "
+       "in mm, then exit (no --output needed)"},
       {"help", nullptr, Kind::flag, &s.help, "show this help and exit"},
   };
 }
@@ -169,7 +191,10 @@ void print_help(const std::vector<Option>& options) {
       "and their ground truth as JSON Lines, one line per kernel at least partly in\n"
       "view: frame, id, length_mm (Feret), width_mm, area_mm2, broken, status\n"
       "(single, touching or edge), x and y (centroid, pixels), angle_rad, tilt_rad\n"
-      "(tumbling, 0 when flat; the lengths are those of the kernel lying flat).\n\n"
+      "(tumbling, 0 when flat; the lengths are those of the kernel lying flat).\n"
+      "With --kernels DIR the kernels are real photographed ones (their truth from\n"
+      "each photo's mask at photo resolution), and each line adds variety and\n"
+      "parent_length_mm (the whole kernel's length for a broken piece, else 0).\n\n"
       "Options (--name VALUE or --name=VALUE):\n");
   for (const auto& o : options) {
     std::string left = std::string("  --") + o.name;
@@ -272,13 +297,66 @@ bool parse_args(int argc, char** argv, Settings& settings, std::string& error) {
 }
 
 // JSON string of a fixed, known set of characters (status names): no escaping needed.
-void write_truth_line(std::FILE* out, uint64_t frame, const rice::sim::KernelTruth& k) {
+// varieties: the real-kernel scene's, whose truth adds variety and parent_length_mm.
+void write_truth_line(std::FILE* out, uint64_t frame, const rice::sim::KernelTruth& k,
+                      const std::vector<std::string>* varieties) {
   std::fprintf(out,
                "{\"frame\":%" PRIu64
                ",\"id\":%d,\"length_mm\":%.6g,\"width_mm\":%.6g,\"area_mm2\":%.6g,"
-               "\"broken\":%s,\"status\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"angle_rad\":%.6g,\"tilt_rad\":%.6g}\n",
+               "\"broken\":%s,\"status\":\"%s\",\"x\":%.4f,\"y\":%.4f,\"angle_rad\":%.6g,\"tilt_rad\":%.6g",
                frame, k.id, k.length_mm, k.width_mm, k.area_mm2, k.broken ? "true" : "false",
                rice::sim::to_string(k.status), k.centroid_px.x, k.centroid_px.y, k.angle_rad, k.tilt_rad);
+  if (varieties && k.variety >= 0 && k.variety < static_cast<int>(varieties->size())) {
+    // Variety names are folder names: escape the two JSON specials.
+    std::string name;
+    for (char c : (*varieties)[static_cast<size_t>(k.variety)]) {
+      if (c == '"' || c == '\\') name += '\\';
+      name += c;
+    }
+    std::fprintf(out, ",\"variety\":\"%s\",\"parent_length_mm\":%.6g", name.c_str(), k.parent_length_mm);
+  }
+  std::fputs("}\n", out);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// --list-kernels: what the photo set gives, per variety.
+int list_kernels(const rice::sim::KernelPhotoSet& set, double kernels_pixels_per_mm) {
+  const double k = kernels_pixels_per_mm;
+  std::printf("rice-sim: %s at %g photo px/mm (truth: Feret length and caliper width of the mask's smooth outline, "
+              "definition A; B = grey iso-contour at half contrast)\n",
+              set.folder.c_str(), k);
+  std::printf("%-12s %6s %7s %10s %9s %9s %10s %12s %12s\n", "variety", "used", "skipped", "length_px", "length_mm",
+              "width_mm", "area_mm2", "B-A_len_mm", "|B-A|_p90_mm");
+  for (size_t v = 0; v < set.varieties.size(); ++v) {
+    std::vector<double> length_px, width, area, diff, abs_diff;
+    for (const auto& kernel : set.kernels) {
+      if (kernel.variety != static_cast<int>(v)) continue;
+      length_px.push_back(kernel.truth.length_px);
+      width.push_back(kernel.truth.width_px / k);
+      area.push_back(kernel.truth.area_px / (k * k));
+      diff.push_back((kernel.half_contrast_length_px - kernel.truth.length_px) / k);
+      abs_diff.push_back(std::fabs(diff.back()));
+    }
+    size_t skipped = 0;
+    const std::string prefix = (std::filesystem::path(set.folder) / set.varieties[v]).string();
+    for (const auto& s : set.skipped) {
+      if (s.file.rfind(prefix, 0) == 0 || set.varieties.size() == 1) ++skipped;
+    }
+    std::sort(abs_diff.begin(), abs_diff.end());
+    const double p90 = abs_diff.empty() ? NAN : abs_diff[std::min(abs_diff.size() - 1, abs_diff.size() * 9 / 10)];
+    std::printf("%-12s %6zu %7zu %10.2f %9.3f %9.3f %10.3f %12.4f %12.4f\n", set.varieties[v].c_str(), length_px.size(),
+                skipped, median(length_px), median(length_px) / k, median(width), median(area), median(diff), p90);
+  }
+  std::map<std::string, int> reasons;
+  for (const auto& s : set.skipped) reasons[s.reason]++;
+  for (const auto& [reason, count] : reasons) std::printf("skipped: %d photo(s): %s\n", count, reason.c_str());
+  return 0;
 }
 
 // "--coverage: " for a library message naming SimParams.coverage.
@@ -355,6 +433,17 @@ int main(int argc, char** argv) {
     print_help(make_options(defaults));
     return 0;
   }
+  std::shared_ptr<rice::sim::KernelPhotoSet> photos;
+  if (!settings.kernels.empty()) {
+    try {
+      photos = std::make_shared<rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(settings.kernels));
+    } catch (const std::exception& e) {
+      return fail(std::string("--kernels: ") + e.what(), 1);
+    }
+    if (settings.list_kernels) return list_kernels(*photos, settings.kernels_pixels_per_mm);
+  } else if (settings.list_kernels) {
+    return fail("--list-kernels needs --kernels DIR", 2);
+  }
   if (settings.output.empty()) return fail("--output DIR is required (see --help)", 2);
   if (settings.frames < 1 || settings.frames > 100000) {
     return fail("--frames must be in [1, 100000]", 2);
@@ -402,11 +491,32 @@ int main(int argc, char** argv) {
     }
   }
 
-  rice::sim::ChuteSimulator simulator(settings.params, settings.seed);
+  std::function<rice::sim::SimFrame()> next_frame;
+  std::unique_ptr<rice::sim::ChuteSimulator> simulator;
+  std::unique_ptr<rice::sim::RealKernelScene> scene;
+  const std::vector<std::string>* varieties = nullptr;
+  if (photos) {
+    rice::sim::RealSceneParams scene_params;
+    scene_params.frame = settings.params;
+    scene_params.kernels_pixels_per_mm = settings.kernels_pixels_per_mm;
+    scene_params.blend = settings.blend;
+    try {
+      scene = std::make_unique<rice::sim::RealKernelScene>(photos, scene_params, settings.seed);
+    } catch (const std::invalid_argument& e) {
+      std::fclose(truth);
+      if (raw) std::fclose(raw);
+      return fail(std::string("--kernels: ") + e.what(), 2);
+    }
+    varieties = &scene->varieties();
+    next_frame = [&] { return scene->next_frame(); };
+  } else {
+    simulator = std::make_unique<rice::sim::ChuteSimulator>(settings.params, settings.seed);
+    next_frame = [&] { return simulator->next_frame(); };
+  }
   uint64_t kernels = 0;
   uint64_t broken = 0;
   for (long long n = 0; n < settings.frames; ++n) {
-    const rice::sim::SimFrame frame = simulator.next_frame();
+    const rice::sim::SimFrame frame = next_frame();
     char name[64];
     std::snprintf(name, sizeof name, "frame_%05" PRIu64 ".png", frame.index);
     const fs::path image_path = folder / name;
@@ -428,7 +538,7 @@ int main(int argc, char** argv) {
       return fail("cannot write images into '" + settings.output + "'", 1);
     }
     for (const auto& k : frame.kernels) {
-      write_truth_line(truth, frame.index, k);
+      write_truth_line(truth, frame.index, k, varieties);
       ++kernels;
       if (k.broken) ++broken;
     }

@@ -62,6 +62,8 @@ void validate(const KernelPhotoParams& p) {
     throw std::invalid_argument("KernelPhotoParams.min_kernel_area_px must be >= 1");
   if (!(p.second_object_share > 0.0 && p.second_object_share <= 1.0))
     throw std::invalid_argument("KernelPhotoParams.second_object_share must be in (0, 1]");
+  if (!(p.min_contrast >= 1.0 && p.min_contrast <= 255.0))
+    throw std::invalid_argument("KernelPhotoParams.min_contrast must be in [1, 255]");
   if (p.patch_margin_px < 1 || p.patch_margin_px > 100)
     throw std::invalid_argument("KernelPhotoParams.patch_margin_px must be in [1, 100]");
   if (!(p.outline_blur_sigma_px >= 0.3 && p.outline_blur_sigma_px <= 5.0))
@@ -116,6 +118,12 @@ std::optional<PhotoKernel> extract_kernel(const cv::Mat& photo, const KernelPhot
     cv::Mat eight;
     grey.convertTo(eight, CV_8U, grey.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
     grey = eight;
+  }
+  double darkest = 0.0, brightest = 0.0;
+  cv::minMaxLoc(grey, &darkest, &brightest);
+  if (brightest - darkest < params.min_contrast) {
+    skip_reason = "no kernel";
+    return std::nullopt;
   }
   cv::Mat binary;
   cv::threshold(grey, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);

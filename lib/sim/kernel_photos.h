@@ -23,6 +23,9 @@ struct KernelPhotoParams {
   // Smallest kernel: below this the photo has no kernel (Koklu kernels at
   // about 26 px/mm are 2,000 to 9,000 px).
   double min_kernel_area_px = 300.0;
+  // Fewer grey levels than this between the photo's darkest and brightest
+  // pixel: no kernel (Otsu would split the noise of an empty photo).
+  double min_contrast = 40.0;
   // A second object of at least this share of the largest's area makes the
   // photo ambiguous (more than one large object); smaller ones are dust.
   double second_object_share = 0.1;

@@ -16,6 +16,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The dust and noise draw from a stream apart from the kernels', whose count
+// depends on the frame's size in pixels: the kernels stay the same at any scale.
+constexpr uint64_t kFrameStream = 0x6672616d65ULL;  // "frame"
+
 // Per-kernel brightness spread, as the synthetic scene's (chute_sim.cpp).
 constexpr double kKernelGainSd = 0.02;
 
@@ -119,7 +123,7 @@ RealKernelScene::~RealKernelScene() = default;
 
 RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, const RealSceneParams& params,
                                  uint64_t seed)
-    : photos_(std::move(photos)), params_(params), rng_(seed) {
+    : photos_(std::move(photos)), params_(params), rng_(seed), frame_rng_(seed ^ kFrameStream) {
   require(photos_ != nullptr, "RealKernelScene: no photo set");
   validate(params_.frame);
   validate(params_.cut);
@@ -227,7 +231,7 @@ SimFrame RealKernelScene::next_frame() {
   for (size_t i = 0; i < truths.size(); ++i) {
     if (touching[i] && truths[i].status == TruthStatus::single) truths[i].status = TruthStatus::touching;
   }
-  frame_->compose(rendered, rng_, result);
+  frame_->compose(rendered, frame_rng_, result);
   result.kernels = std::move(truths);
   return result;
 }

@@ -60,7 +60,8 @@ class RealKernelScene {
  private:
   std::shared_ptr<const KernelPhotoSet> photos_;
   RealSceneParams params_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_;        // the kernels
+  std::mt19937_64 frame_rng_;  // dust and noise
   std::unique_ptr<ChuteFrame> frame_;
   std::vector<double> shares_;
   std::vector<std::vector<int>> kernels_of_variety_;  // indices into photos_->kernels

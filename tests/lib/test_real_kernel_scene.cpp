@@ -1,0 +1,186 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "koklu_test_photos.h"
+#include "sim/real_kernel_scene.h"
+
+namespace {
+
+using rice::sim::RealKernelScene;
+using rice::sim::RealSceneParams;
+using rice::sim::SimFrame;
+
+std::shared_ptr<const rice::sim::KernelPhotoSet> test_photos() {
+  static const auto photos =
+      std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(koklu_test_dir()));
+  return photos;
+}
+
+RealSceneParams small_scene(double pixels_per_mm = 12.0, double width_mm = 40.0, double height_mm = 30.0) {
+  RealSceneParams p;
+  p.frame.pixels_per_mm = pixels_per_mm;
+  p.frame.width = static_cast<int>(std::lround(width_mm * pixels_per_mm));
+  p.frame.height = static_cast<int>(std::lround(height_mm * pixels_per_mm));
+  p.frame.coverage = 0.1;
+  p.frame.broken_fraction = 0.3;
+  return p;
+}
+
+TEST(RealKernelScene, SameSeedGivesTheSameFrames) {
+  RealKernelScene a(test_photos(), small_scene(), 3), b(test_photos(), small_scene(), 3);
+  for (int f = 0; f < 3; ++f) {
+    const SimFrame x = a.next_frame(), y = b.next_frame();
+    ASSERT_EQ(x.kernels.size(), y.kernels.size());
+    EXPECT_EQ(cv::countNonZero(x.image != y.image), 0);
+    for (size_t i = 0; i < x.kernels.size(); ++i) {
+      EXPECT_EQ(x.kernels[i].id, y.kernels[i].id);
+      EXPECT_EQ(x.kernels[i].length_mm, y.kernels[i].length_mm);
+      EXPECT_EQ(x.kernels[i].status, y.kernels[i].status);
+    }
+  }
+  RealKernelScene c(test_photos(), small_scene(), 4);
+  RealKernelScene d(test_photos(), small_scene(), 3);
+  EXPECT_GT(cv::countNonZero(c.next_frame().image != d.next_frame().image), 0);
+}
+
+TEST(RealKernelScene, CoverageIsTheRequestedOne) {
+  for (double coverage : {0.05, 0.15}) {
+    RealSceneParams p = small_scene(12.0, 80.0, 60.0);
+    p.frame.coverage = coverage;
+    p.frame.render_truth_mask = true;
+    RealKernelScene scene(test_photos(), p, 9);
+    double covered = 0.0;
+    constexpr int kFrames = 8;
+    for (int f = 0; f < kFrames; ++f) {
+      const SimFrame frame = scene.next_frame();
+      covered += cv::countNonZero(frame.truth_mask) / double(frame.truth_mask.total());
+    }
+    // Tolerance: a 960 x 720 frame holds about 50 (5 %) to 150 (15 %) kernels,
+    // a Poisson count, over 8 frames ~6 % relative standard error at 5 %;
+    // the broken pieces' mean area is taken as half a kernel's.
+    EXPECT_NEAR(covered / kFrames, coverage, 0.2 * coverage) << coverage;
+  }
+}
+
+TEST(RealKernelScene, TruthInMmDoesNotDependOnTheFrameScale) {
+  std::map<int, rice::sim::KernelTruth> at_12;
+  std::map<int, rice::sim::KernelTruth> seen[2];
+  const double scales[2] = {8.0, 20.0};
+  {
+    RealKernelScene scene(test_photos(), small_scene(12.0), 21);
+    for (int f = 0; f < 3; ++f)
+      for (const auto& k : scene.next_frame().kernels) at_12[k.id] = k;
+  }
+  for (int s = 0; s < 2; ++s) {
+    RealKernelScene scene(test_photos(), small_scene(scales[s]), 21);
+    for (int f = 0; f < 3; ++f)
+      for (const auto& k : scene.next_frame().kernels) seen[s][k.id] = k;
+  }
+  int compared = 0;
+  for (const auto& [id, k] : at_12) {
+    for (int s = 0; s < 2; ++s) {
+      const auto it = seen[s].find(id);
+      if (it == seen[s].end()) continue;  // in view at one scale only: at the border
+      ++compared;
+      EXPECT_EQ(it->second.length_mm, k.length_mm) << id;
+      EXPECT_EQ(it->second.width_mm, k.width_mm) << id;
+      EXPECT_EQ(it->second.area_mm2, k.area_mm2) << id;
+      EXPECT_EQ(it->second.broken, k.broken) << id;
+      EXPECT_EQ(it->second.variety, k.variety) << id;
+      // Same place on the chute: the centroid scales with the frame.
+      EXPECT_NEAR(it->second.centroid_px.x / scales[s], k.centroid_px.x / 12.0, 1e-6) << id;
+    }
+  }
+  EXPECT_GT(compared, static_cast<int>(at_12.size()));  // most kernels at both other scales
+}
+
+TEST(RealKernelScene, TruthComesFromThePhotosAtPhotoResolution) {
+  RealSceneParams p = small_scene();
+  p.frame.broken_fraction = 0.0;
+  RealKernelScene scene(test_photos(), p, 5);
+  std::set<double> photo_lengths_mm;
+  for (const auto& k : test_photos()->kernels) photo_lengths_mm.insert(k.truth.length_px / p.kernels_pixels_per_mm);
+  const SimFrame frame = scene.next_frame();
+  ASSERT_FALSE(frame.kernels.empty());
+  for (const auto& k : frame.kernels) {
+    EXPECT_EQ(photo_lengths_mm.count(k.length_mm), 1u) << k.id;
+    EXPECT_FALSE(k.broken);
+    EXPECT_EQ(k.parent_length_mm, 0.0);
+  }
+}
+
+TEST(RealKernelScene, BrokenKernelsAreShorterThanThreeQuartersOfTheirParent) {
+  RealSceneParams p = small_scene();
+  p.frame.broken_fraction = 1.0;
+  RealKernelScene scene(test_photos(), p, 6);
+  int n = 0;
+  for (int f = 0; f < 3; ++f) {
+    for (const auto& k : scene.next_frame().kernels) {
+      ++n;
+      EXPECT_TRUE(k.broken);
+      EXPECT_LT(k.length_mm, 0.75 * k.parent_length_mm);
+      EXPECT_GT(k.length_mm, 0.2 * k.parent_length_mm);
+    }
+  }
+  EXPECT_GT(n, 30);
+}
+
+TEST(RealKernelScene, BlendSharesAreRespected) {
+  RealSceneParams p = small_scene(12.0, 80.0, 60.0);
+  p.frame.coverage = 0.15;
+  p.blend = "Basmati:3,Karacadag:1";
+  RealKernelScene scene(test_photos(), p, 8);
+  ASSERT_EQ(scene.variety_shares().size(), 5u);
+  EXPECT_DOUBLE_EQ(scene.variety_shares()[1], 0.75);
+  EXPECT_DOUBLE_EQ(scene.variety_shares()[4], 0.25);
+  int basmati = 0, total = 0;
+  for (int f = 0; f < 6; ++f) {
+    for (const auto& k : scene.next_frame().kernels) {
+      ++total;
+      ASSERT_TRUE(k.variety == 1 || k.variety == 4) << k.variety;
+      if (k.variety == 1) ++basmati;
+    }
+  }
+  ASSERT_GT(total, 400);
+  // Binomial: sd of the share sqrt(0.75 * 0.25 / 400) = 0.022; 3 sd.
+  EXPECT_NEAR(double(basmati) / total, 0.75, 0.066);
+}
+
+TEST(RealKernelScene, BadBlendThrowsNamingTheVariety) {
+  RealSceneParams p = small_scene();
+  p.blend = "Basmati:0.5,Carnaroli:0.5";
+  try {
+    RealKernelScene scene(test_photos(), p, 1);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("Carnaroli"), std::string::npos) << e.what();
+  }
+  p.blend = "Basmati:x";
+  EXPECT_THROW(RealKernelScene(test_photos(), p, 1), std::invalid_argument);
+  p.blend = "";
+  p.kernels_pixels_per_mm = -1.0;
+  EXPECT_THROW(RealKernelScene(test_photos(), p, 1), std::invalid_argument);
+}
+
+TEST(RealKernelScene, KernelsCutByTheFrameAreEdge) {
+  RealKernelScene scene(test_photos(), small_scene(), 12);
+  int edge = 0;
+  for (int f = 0; f < 3; ++f) {
+    const SimFrame frame = scene.next_frame();
+    for (const auto& k : frame.kernels) {
+      const double half_mm = 0.5 * k.length_mm * 12.0;
+      const bool inside = k.centroid_px.x > half_mm + 2 && k.centroid_px.y > half_mm + 2 &&
+                          k.centroid_px.x < frame.image.cols - half_mm - 2 &&
+                          k.centroid_px.y < frame.image.rows - half_mm - 2;
+      if (inside) EXPECT_NE(k.status, rice::sim::TruthStatus::edge) << k.id;
+      if (k.status == rice::sim::TruthStatus::edge) ++edge;
+    }
+  }
+  EXPECT_GT(edge, 0);
+}
+
+}  // namespace
