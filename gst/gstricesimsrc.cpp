@@ -16,9 +16,15 @@
  * scene=target shows the dot-grid calibration target instead of rice, so that
  * ricecalib can be tested against a known lens (docs/calibration.md).
  *
+ * kernels=DIR composes the frames from real photographed kernels
+ * (lib/sim/real_kernel_scene.h, docs/real-kernels.md), blended by variety
+ * (blend=), at kernels-pixels-per-mm; the truth's kernel structures add
+ * variety and parent-length-mm.
+ *
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=200 broken-fraction=0.25 seed=7 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc kernels=/work/shared/data/koklu blend=Basmati:0.8,Karacadag:0.2 num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=1000 report-location=/dev/stdout ! fakesink
  * gst-launch-1.0 ricesimsrc scene=target lens=8mm num-buffers=1 ! ricecalib mode=calibrate calibration-file=chute.yaml ! fakesink
  * ]|
  */
@@ -31,6 +37,8 @@
 
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/chute_sim.h"
+#include "sim/kernel_photos.h"
+#include "sim/real_kernel_scene.h"
 #include "sim/target_render.h"
 #include "stats/mass_model.h"
 
@@ -40,7 +48,8 @@ GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
 enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
   PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
-  PROP_MASS_SCATTER, PROP_TUMBLING, PROP_SCENE, PROP_LENS, PROP_LENS_OVERRIDES, PROP_TARGET_ROTATION_DEG
+  PROP_MASS_SCATTER, PROP_TUMBLING, PROP_SCENE, PROP_LENS, PROP_LENS_OVERRIDES, PROP_TARGET_ROTATION_DEG,
+  PROP_KERNELS, PROP_KERNELS_PIXELS_PER_MM, PROP_BLEND
 };
 
 typedef enum { RICE_SIM_SCENE_RICE = 0, RICE_SIM_SCENE_TARGET = 1 } RiceSimScene;
@@ -76,9 +85,13 @@ struct _GstRiceSimSrc {
   gchar* lens;                   // lens preset name (lib/sim/lens_model.h)
   GstStructure* lens_overrides;  // optional fields replacing the preset's values
   gdouble target_rotation_deg;
+  gchar* kernels;                  // folder of real kernel photos (lib/sim/kernel_photos.h); null: synthetic kernels
+  gdouble kernels_pixels_per_mm;   // their scale
+  gchar* blend;                    // variety shares, "Basmati:0.5,Karacadag:0.5"
   // Streaming state.
   cv::Mat* target_image;  // scene=target: the rendered target, sent every frame
   std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
+  std::unique_ptr<rice::sim::RealKernelScene>* real_scene;  // kernels=: used instead of simulator
   std::mt19937_64* mass_rng;  // true kernel masses, seeded from seed
   GstVideoInfo info;
   guint64 n_frames;
@@ -125,6 +138,15 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
       break;
     }
     case PROP_TARGET_ROTATION_DEG: self->target_rotation_deg = g_value_get_double(value); break;
+    case PROP_KERNELS:
+      g_free(self->kernels);
+      self->kernels = g_value_dup_string(value);
+      break;
+    case PROP_KERNELS_PIXELS_PER_MM: self->kernels_pixels_per_mm = g_value_get_double(value); break;
+    case PROP_BLEND:
+      g_free(self->blend);
+      self->blend = g_value_dup_string(value);
+      break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -156,6 +178,9 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_LENS: g_value_set_string(value, self->lens); break;
     case PROP_LENS_OVERRIDES: gst_value_set_structure(value, self->lens_overrides); break;
     case PROP_TARGET_ROTATION_DEG: g_value_set_double(value, self->target_rotation_deg); break;
+    case PROP_KERNELS: g_value_set_string(value, self->kernels); break;
+    case PROP_KERNELS_PIXELS_PER_MM: g_value_set_double(value, self->kernels_pixels_per_mm); break;
+    case PROP_BLEND: g_value_set_string(value, self->blend); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -225,6 +250,10 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
   const std::string lens_name = self->lens ? self->lens : "none";
   GstStructure* overrides = self->lens_overrides ? gst_structure_copy(self->lens_overrides) : nullptr;
   const double target_rotation_deg = self->target_rotation_deg;
+  const std::string kernels = self->kernels ? self->kernels : "";
+  rice::sim::RealSceneParams scene_params;
+  scene_params.kernels_pixels_per_mm = self->kernels_pixels_per_mm;
+  scene_params.blend = self->blend ? self->blend : "";
   GST_OBJECT_UNLOCK(self);
   try {
     params.lens = lens_from_settings(lens_name.c_str(), overrides, params.pixels_per_mm);
@@ -241,6 +270,14 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
     }
     self->simulator = new std::unique_ptr<rice::sim::ChuteSimulator>(
         std::make_unique<rice::sim::ChuteSimulator>(params, seed));
+    if (!kernels.empty() && scene == RICE_SIM_SCENE_RICE) {
+      scene_params.frame = params;
+      auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(kernels));
+      GST_INFO_OBJECT(self, "kernels=%s: %zu kernel photos used, %zu skipped", kernels.c_str(),
+                      photos->kernels.size(), photos->skipped.size());
+      self->real_scene = new std::unique_ptr<rice::sim::RealKernelScene>(
+          std::make_unique<rice::sim::RealKernelScene>(photos, scene_params, seed));
+    }
   } catch (const std::exception& e) {
     if (overrides) gst_structure_free(overrides);
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid simulator settings: %s", e.what()), (nullptr));
@@ -255,6 +292,8 @@ static gboolean gst_rice_sim_src_stop(GstBaseSrc* src) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
   delete self->simulator;
   self->simulator = nullptr;
+  delete self->real_scene;
+  self->real_scene = nullptr;
   delete self->target_image;
   self->target_image = nullptr;
   delete self->mass_rng;
@@ -277,7 +316,8 @@ static void gst_rice_sim_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstCl
 // mass; the singles (single and wholly in view: what the chain should
 // measure); and the population (centroid inside the frame: an unbiased
 // sample of the flow whatever the kernels touch).
-static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim::SimFrame& sim) {
+static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim::SimFrame& sim,
+                         const std::vector<std::string>* varieties) {
   GstStructure* s = rice_buffer_add_sim_truth(buffer);
   if (!s) return;
   GST_OBJECT_LOCK(self);
@@ -320,6 +360,9 @@ static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim
                                          (gboolean)k.broken, "status", G_TYPE_STRING, rice::sim::to_string(k.status),
                                          "x", G_TYPE_DOUBLE, k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y,
                                          "tilt-deg", G_TYPE_DOUBLE, k.tilt_rad * 180.0 / G_PI, nullptr);
+    if (varieties && k.variety >= 0 && k.variety < (int)varieties->size())
+      gst_structure_set(ks, "variety", G_TYPE_STRING, (*varieties)[(size_t)k.variety].c_str(), "parent-length-mm",
+                        G_TYPE_DOUBLE, k.parent_length_mm, nullptr);
     g_value_take_boxed(&v, ks);
     gst_value_list_append_and_take_value(&kernels, &v);
   }
@@ -338,6 +381,8 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   rice::sim::SimFrame sim;
   if (self->target_image)
     sim.image = *self->target_image;
+  else if (self->real_scene)
+    sim = (*self->real_scene)->next_frame();
   else
     sim = (*self->simulator)->next_frame();
   const int width = GST_VIDEO_INFO_WIDTH(&self->info), height = GST_VIDEO_INFO_HEIGHT(&self->info);
@@ -368,7 +413,8 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   GST_BUFFER_OFFSET(buffer) = self->n_frames;
   GST_BUFFER_OFFSET_END(buffer) = self->n_frames + 1;
   self->n_frames++;
-  if (!self->target_image) attach_truth(self, buffer, sim);
+  if (!self->target_image)
+    attach_truth(self, buffer, sim, self->real_scene ? &(*self->real_scene)->varieties() : nullptr);
   *out = buffer;
   return GST_FLOW_OK;
 }
@@ -377,6 +423,8 @@ static void gst_rice_sim_src_finalize(GObject* object) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
   self->params.~SimParams();
   g_free(self->lens);
+  g_free(self->kernels);
+  g_free(self->blend);
   if (self->lens_overrides) gst_structure_free(self->lens_overrides);
   G_OBJECT_CLASS(gst_rice_sim_src_parent_class)->finalize(object);
 }
@@ -475,6 +523,22 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
       g_param_spec_double("target-rotation-deg", "Target rotation (degrees)",
                           "scene=target: rotation of the target's rows from the image x axis", -360.0, 360.0, 0.0,
                           flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KERNELS,
+      g_param_spec_string("kernels", "Kernel photos",
+                          "Folder of real single-kernel photos on a dark background (one sub-folder per variety, or "
+                          "one variety's folder) composing the frames instead of synthetic kernels; NULL: synthetic",
+                          nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KERNELS_PIXELS_PER_MM,
+      g_param_spec_double("kernels-pixels-per-mm", "Kernel photo scale",
+                          "kernels=: scale of the photos, photo pixels per mm (Koklu set: 26, docs/real-kernels.md)",
+                          0.1, 1000.0, rice::sim::RealSceneParams().kernels_pixels_per_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_BLEND,
+      g_param_spec_string("blend", "Variety blend",
+                          "kernels=: shares of the varieties, e.g. \"Basmati:0.5,Karacadag:0.5\"; NULL: all equally",
+                          nullptr, flags));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_SCENE, (GstPluginAPIFlags)0);
   g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
@@ -508,6 +572,10 @@ static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
   self->lens_overrides = nullptr;
   self->target_rotation_deg = 0.0;
   self->target_image = nullptr;
+  self->kernels = nullptr;
+  self->kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
+  self->blend = nullptr;
+  self->real_scene = nullptr;
   gst_video_info_init(&self->info);
   self->n_frames = 0;
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
