@@ -271,7 +271,7 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CLUMP_AREA_MM2,
       g_param_spec_double("clump-area-mm2", "Clump area (mm²)",
-                          "Larger objects are clumps, in mm² at the frame's scale (thesis §3.3.2: 2,500 px at 12 px/mm)",
+                          "Larger objects are clumps, in mm² at the frame's scale (thesis §3.3.2: 17.4; one Ipsala kernel is up to 28)",
                           0.0, 1e6, f.clump_area_mm2, flags));
 
   g_object_class_install_property(

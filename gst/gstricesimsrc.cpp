@@ -24,7 +24,7 @@
  * ## Example launch line
  * |[
  * gst-launch-1.0 ricesimsrc num-buffers=200 broken-fraction=0.25 seed=7 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout ! fakesink
- * gst-launch-1.0 ricesimsrc kernels=/work/shared/data/koklu blend=Basmati:0.8,Karacadag:0.2 num-buffers=100 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=1000 report-location=/dev/stdout ! fakesink
+ * gst-launch-1.0 ricesimsrc kernels=tests/data/koklu blend=Basmati:0.8,Karacadag:0.2 num-buffers=100 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=1000 report-location=/dev/stdout ! fakesink
  * gst-launch-1.0 ricesimsrc scene=target lens=8mm num-buffers=1 ! ricecalib mode=calibrate calibration-file=chute.yaml ! fakesink
  * ]|
  */

@@ -15,11 +15,16 @@ struct PostFilterParams {
 };
 
 // The same limits on the chute plane, so that they keep their meaning at any
-// scale (ricesegment's dust-area-mm2, clump-area-mm2). The defaults are the
-// thesis's 100 px and 2,500 px at its 12 px/mm.
+// scale (ricesegment's dust-area-mm2, clump-area-mm2). The dust limit is the
+// thesis's 100 px at its 12 px/mm. Its clump limit, 2,500 px (17.4 mm²), is
+// "over two kernels" of its 6.6 x 2 mm long grain but less than one bold
+// kernel: Ipsala kernels of the Koklu set are 21 mm² at the median and up to
+// 28 mm² (docs/real-kernels.md), so 40 mm² keeps every single kernel of the
+// five varieties and still flags a clump of two bold ones. Objects between
+// the two limits go to the single-kernel test, which calls clumps touching.
 struct PostFilterAreasMm2 {
-  double dust_area_mm2 = 100.0 / 144.0;    // 0.69 mm²
-  double clump_area_mm2 = 2500.0 / 144.0;  // 17.4 mm²
+  double dust_area_mm2 = 100.0 / 144.0;  // 0.69 mm²: §3.3.2's 100 px at 12 px/mm
+  double clump_area_mm2 = 40.0;          // measured on real kernels (above); §3.3.2 had 17.4 mm²
 };
 
 // The limits in pixels for pixels of pixel_area_mm2 each (the calibration's

@@ -97,10 +97,12 @@ cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpe
 }
 
 CutKernel cut_kernel(const PhotoKernel& parent, const CutParams& params, std::mt19937_64& rng,
-                     const KernelPhotoParams& measure_params) {
+                     const KernelPhotoParams& measure_params, double reference_length_px) {
   validate(params);
   CutKernel cut;
   cut.parent_length_px = parent.truth.length_px;
+  const double limit_length_px =
+      reference_length_px > 0.0 ? std::min(reference_length_px, cut.parent_length_px) : cut.parent_length_px;
   for (int attempt = 0; attempt <= params.max_attempts; ++attempt) {
     cut.spec = draw_spec(parent.truth, params, rng);
     // The last resort of a kernel hardly longer than wide: the shortest cut, straight.
@@ -112,7 +114,7 @@ CutKernel cut_kernel(const PhotoKernel& parent, const CutParams& params, std::mt
     }
     cut.mask = cut_mask(parent.mask, parent.truth, cut.spec);
     cut.truth = measure_mask(cut.mask, measure_params);
-    if (cut.truth.length_px < params.broken_limit_share * cut.parent_length_px) break;
+    if (cut.truth.length_px < params.broken_limit_share * limit_length_px) break;
   }
   return cut;
 }

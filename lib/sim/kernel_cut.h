@@ -23,7 +23,9 @@ struct CutParams {
   int max_jag_vertices = 5;
   double jag_amplitude_share = 0.06;  // jagged: vertices off the cut line by up to this share of the length
   // A fragment is broken by definition: shorter than this share of its
-  // parent's length (the chain's rule is length < 3/4 of the head length).
+  // parent's length and of the reference length (the variety's median whole
+  // kernel: the standards' broken kernel is under 3/4 of the average whole
+  // kernel, and the chain's rule is length < 3/4 of the head length).
   double broken_limit_share = 0.75;
   int max_attempts = 20;  // draws before the fraction is forced down to min_fraction
 };
@@ -51,11 +53,11 @@ struct CutKernel {
 cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpec& spec);
 
 // A random cut (type, fraction, slant, jag, end each uniform) of parent whose
-// piece is shorter than broken_limit_share of parent's length: draws again
-// (up to max_attempts) while it is not. Throws std::invalid_argument for
-// invalid params.
+// piece is shorter than broken_limit_share of the shorter of parent's length
+// and reference_length_px (0: parent's): draws again (up to max_attempts)
+// while it is not. Throws std::invalid_argument for invalid params.
 CutKernel cut_kernel(const PhotoKernel& parent, const CutParams& params, std::mt19937_64& rng,
-                     const KernelPhotoParams& measure_params = {});
+                     const KernelPhotoParams& measure_params = {}, double reference_length_px = 0.0);
 
 void validate(const CutParams& params);
 

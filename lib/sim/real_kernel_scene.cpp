@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../stats/median.h"
 #include "chute_frame.h"
 #include "sim_random.h"
 
@@ -136,6 +137,12 @@ RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, c
     kernels_of_variety_[static_cast<size_t>(photos_->kernels[i].variety)].push_back(static_cast<int>(i));
   }
   const double kppm = params_.kernels_pixels_per_mm;
+  head_length_mm_.assign(photos_->varieties.size(), 0.0);
+  for (size_t v = 0; v < kernels_of_variety_.size(); ++v) {
+    std::vector<double> lengths;
+    for (int k : kernels_of_variety_[v]) lengths.push_back(photos_->kernels[static_cast<size_t>(k)].truth.length_px);
+    if (!lengths.empty()) head_length_mm_[v] = median_of(lengths) / kppm;
+  }
   double mean_area_mm2 = 0.0;
   double longest_mm = 0.0;
   for (size_t v = 0; v < shares_.size(); ++v) {
@@ -197,7 +204,7 @@ SimFrame RealKernelScene::next_frame() {
     const double gain = 1.0 + kKernelGainSd * std::clamp(standard_normal(rng_), -2.5, 2.5);
 
     CutKernel cut;
-    if (broken) cut = cut_kernel(photo, params_.cut, rng_, params_.measure);
+    if (broken) cut = cut_kernel(photo, params_.cut, rng_, params_.measure, head_length_mm_[variety] * kppm);
     const cv::Mat& mask = broken ? cut.mask : photo.mask;
     const OutlineMeasure& measure = broken ? cut.truth : photo.truth;
     placement.pivot = measure.centroid_px;
@@ -212,7 +219,8 @@ SimFrame RealKernelScene::next_frame() {
     truth.length_mm = measure.length_px / kppm;
     truth.width_mm = measure.width_px / kppm;
     truth.area_mm2 = measure.area_px / (kppm * kppm);
-    truth.broken = broken;
+    // The standards' definition: under 3/4 of the variety's whole kernel.
+    truth.broken = truth.length_mm < 0.75 * head_length_mm_[variety];
     truth.parent_length_mm = broken ? cut.parent_length_px / kppm : 0.0;
     truth.variety = static_cast<int>(variety);
     truth.centroid_px = placement.centre;

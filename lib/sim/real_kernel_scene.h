@@ -56,6 +56,11 @@ class RealKernelScene {
   const RealSceneParams& params() const { return params_; }
   const std::vector<std::string>& varieties() const { return photos_->varieties; }
   const std::vector<double>& variety_shares() const { return shares_; }
+  // The median truth length of each variety's photo kernels, mm: the head
+  // length of the standards' definition. A kernel's truth is broken when it
+  // is shorter than 3/4 of its variety's (cut pieces always are; a photo of
+  // a short, chipped kernel may be too).
+  const std::vector<double>& variety_head_length_mm() const { return head_length_mm_; }
 
  private:
   std::shared_ptr<const KernelPhotoSet> photos_;
@@ -64,6 +69,7 @@ class RealKernelScene {
   std::mt19937_64 frame_rng_;  // dust and noise
   std::unique_ptr<ChuteFrame> frame_;
   std::vector<double> shares_;
+  std::vector<double> head_length_mm_;  // per variety
   std::vector<std::vector<int>> kernels_of_variety_;  // indices into photos_->kernels
   double kernel_density_px_ = 0.0;  // kernel centres per frame pixel
   double margin_mm_ = 0.0;          // centres are placed this far beyond the frame

@@ -11,7 +11,7 @@ namespace rice {
 namespace {
 constexpr double kLow = 0.8, kHigh = 1.25;  // the whole-kernel window, as for the head length
 constexpr int kIterations = 3;
-constexpr double kStartQuantile = 0.75;
+constexpr double kStartQuantile = 0.9;
 }  // namespace
 
 SinglesLimitsEstimator::SinglesLimitsEstimator(const SinglesLimitsParams& p) : params_(p) {
@@ -40,12 +40,10 @@ double SinglesLimitsEstimator::whole_length_mm() const {
 }
 
 double SinglesLimitsEstimator::whole_width_mm() const {
-  const double length = whole_length_mm();
-  if (!std::isfinite(length)) return NAN;
-  std::vector<double> whole;
-  for (size_t i = 0; i < lengths_.size(); ++i)
-    if (lengths_[i] >= kLow * length && lengths_[i] <= kHigh * length) whole.push_back(widths_[i]);
-  return windowed_median(whole, median_of(whole), kLow, kHigh, kIterations);
+  if (!learned()) return NAN;
+  std::vector<double> all(widths_.begin(), widths_.end());
+  const double start = quantile_of(all, kStartQuantile);
+  return windowed_median(all, start, kLow, kHigh, kIterations);
 }
 
 SinglesLimits SinglesLimitsEstimator::limits(const LwcParams& fallback) const {

@@ -10,13 +10,15 @@
 // corner), so that at the thesis's variety the learned limits are its fixed
 // ones.
 //
-// The statistic (robust_mode.h): the whole-kernel length starts at the 75th
-// percentile of the candidates' lengths (inside the whole mode while fewer
-// than 75 % are broken fragments and fewer than 25 % touching pairs without a
-// corner) and is the median within [0.8 L, 1.25 L], three times; the width is
-// the median width of the candidates of whole length, within [0.8 W, 1.25 W].
-// Touching pairs (twice as long or twice as wide) and fragments fall outside
-// both windows.
+// The statistic (robust_mode.h): the whole-kernel length starts at the 90th
+// percentile of the candidates' lengths and is the median within
+// [0.8 L, 1.25 L], three times; the width likewise from the 90th percentile of
+// the widths. For one variety the start lies in its whole mode while fewer
+// than 90 % of the candidates are fragments and fewer than 10 % touching pairs
+// without a corner, and the window excludes both. In a blend the start lies in
+// the mode of the longest (widest) variety, so that the limits keep every
+// variety's single kernels (a mode-of-the-majority limit threw away every
+// bold kernel of a blend); the corner test still catches pairs.
 #pragma once
 
 #include <cstddef>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <glib/gstdio.h>
 
@@ -119,4 +120,35 @@ TEST(ChainInputs, RawFileGivesTheSameResultAsRicesimsrc) {
   EXPECT_GT(direct.singles, 50u);
   EXPECT_EQ(from_file.singles, direct.singles);
   EXPECT_EQ(from_file.broken, direct.broken);
+}
+
+// One scale, set once: the same field of view (113 x 85 mm, the thesis's
+// 1360 x 1024 at 12 px/mm) rendered at 8, 12 and 20 px/mm and measured with
+// ricecalib pixels-per-mm set to the render's scale and nothing else changed.
+// Every scale finds its singles (recall within 1 % of the 12 px/mm run's) and
+// its broken % within the 95 % interval of its truth. (The simulator places
+// kernels in pixels, so each scale draws other kernels: each is compared
+// with its own truth.)
+TEST(ChainScale, EightTwelveAndTwentyPixelsPerMmMeasureAlike) {
+  struct AtScale {
+    double recall, pct, truth_pct, ci95;
+  };
+  std::vector<AtScale> runs;
+  for (int ppm : {8, 12, 20}) {
+    const int width = (int)std::lround(1360.0 * ppm / 12.0), height = (int)std::lround(1024.0 * ppm / 12.0);
+    const std::string ppm_text = std::to_string(ppm);
+    const std::string desc = "ricesimsrc num-buffers=150 coverage=0.03 seed=21 broken-fraction=0.2 pixels-per-mm=" +
+                             ppm_text + " width=" + std::to_string(width) + " height=" + std::to_string(height) +
+                             " ! ricecalib pixels-per-mm=" + ppm_text + " ! " + kChain + " ! fakesink";
+    const RunResult r = run_pipeline(desc, "rice-batch");
+    for (const std::string& w : r.warnings)
+      EXPECT_EQ(w.find("No ricecalib"), std::string::npos) << "ricecalib was upstream: " << w;
+    const BatchFigures b = only_batch(r);
+    ASSERT_GT(b.truth_singles, 1500u) << ppm;
+    runs.push_back({(double)b.singles / b.truth_singles, b.pct, b.truth_pct, b.ci95});
+  }
+  for (size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_NEAR(runs[i].recall, runs[1].recall, 0.01) << "scale " << i;
+    EXPECT_NEAR(runs[i].pct, runs[i].truth_pct, runs[i].ci95) << "scale " << i;
+  }
 }

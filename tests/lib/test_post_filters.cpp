@@ -356,19 +356,19 @@ TEST(ExtractObjects, RejectsInvalidInputNamingIt) {
 
 }  // namespace
 
-// The limits in mm² mean the same area at any scale: the thesis's 100 px and
-// 2,500 px at 12 px/mm (1/144 mm² per pixel), 44.4 px and 1,111 px at 8 px/mm,
-// 277.8 px and 6,944 px at 20 px/mm.
-TEST(PostFilterAreas, DefaultsAreTheThesisPixelsAt12PxPerMmAndScaleWithThePixelArea) {
+// The limits in mm² mean the same area at any scale: the thesis's 100 px of
+// dust at 12 px/mm (1/144 mm² per pixel), 44.4 px at 8 px/mm; 40 mm² of clump
+// is 5,760 px at 12 px/mm, 2,560 px at 8 and 16,000 px at 20.
+TEST(PostFilterAreas, LimitsInMm2ScaleWithThePixelArea) {
   const rice::PostFilterAreasMm2 areas;
   const PostFilterParams at12 = rice::post_filter_params_in_px(areas, 1.0 / 144.0);
   EXPECT_NEAR(at12.dust_area_px, 100.0, 1e-9);
-  EXPECT_NEAR(at12.clump_area_px, 2500.0, 1e-9);
+  EXPECT_NEAR(at12.clump_area_px, 5760.0, 1e-9);
   const PostFilterParams at8 = rice::post_filter_params_in_px(areas, 1.0 / 64.0);
   EXPECT_NEAR(at8.dust_area_px, 100.0 * 64.0 / 144.0, 1e-9);
-  EXPECT_NEAR(at8.clump_area_px, 2500.0 * 64.0 / 144.0, 1e-9);
+  EXPECT_NEAR(at8.clump_area_px, 2560.0, 1e-9);
   const PostFilterParams at20 = rice::post_filter_params_in_px(areas, 1.0 / 400.0);
-  EXPECT_NEAR(at20.clump_area_px, 2500.0 * 400.0 / 144.0, 1e-9);
+  EXPECT_NEAR(at20.clump_area_px, 16000.0, 1e-9);
   EXPECT_THROW(rice::post_filter_params_in_px(areas, 0.0), std::invalid_argument);
   EXPECT_THROW(rice::post_filter_params_in_px(areas, std::nan("")), std::invalid_argument);
   rice::PostFilterAreasMm2 inverted;

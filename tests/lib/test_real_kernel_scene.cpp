@@ -108,7 +108,8 @@ TEST(RealKernelScene, TruthComesFromThePhotosAtPhotoResolution) {
   ASSERT_FALSE(frame.kernels.empty());
   for (const auto& k : frame.kernels) {
     EXPECT_EQ(photo_lengths_mm.count(k.length_mm), 1u) << k.id;
-    EXPECT_FALSE(k.broken);
+    // Whole photos: broken only if shorter than 3/4 of the variety's median (a chipped photo).
+    EXPECT_EQ(k.broken, k.length_mm < 0.75 * scene.variety_head_length_mm()[static_cast<size_t>(k.variety)]) << k.id;
     EXPECT_EQ(k.parent_length_mm, 0.0);
   }
 }
@@ -123,6 +124,8 @@ TEST(RealKernelScene, BrokenKernelsAreShorterThanThreeQuartersOfTheirParent) {
       ++n;
       EXPECT_TRUE(k.broken);
       EXPECT_LT(k.length_mm, 0.75 * k.parent_length_mm);
+      // and below 3/4 of its variety's median whole kernel: broken by the standards' definition too
+      EXPECT_LT(k.length_mm, 0.75 * scene.variety_head_length_mm()[static_cast<size_t>(k.variety)]);
       EXPECT_GT(k.length_mm, 0.2 * k.parent_length_mm);
     }
   }

@@ -57,11 +57,29 @@ TEST(SinglesLimits, ABoldVarietyGetsWiderLimitsAndALongOneLonger) {
 }
 
 TEST(SinglesLimits, HeavyBreakageAndPairsDoNotPullTheWholeKernel) {
-  // 60 % broken and 20 % pairs: the 75th percentile still starts in the whole mode.
+  // 75 % broken and 6 % pairs: the 90th percentile still starts in the whole mode.
   SinglesLimitsEstimator e;
-  feed(e, 6.0, 2.2, 2000, 0.60, 0.20, 4);
+  feed(e, 6.0, 2.2, 2000, 0.75, 0.06, 4);
   EXPECT_NEAR(e.whole_length_mm(), 6.0, 0.1);
   EXPECT_NEAR(e.whole_width_mm(), 2.2, 0.03);
+}
+
+// A blend of a long slender and a short bold variety (Basmati 7.5 x 1.85 mm,
+// Karacadag 4.5 x 2.8 mm, half each): the limits keep the single kernels of
+// both, the length from the longer, the width from the wider.
+TEST(SinglesLimits, ABlendGetsLimitsThatKeepEveryVariety) {
+  SinglesLimitsEstimator e;
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> rel(1.0, 0.04);
+  for (int i = 0; i < 2000; ++i) {
+    if (i % 2) e.add(7.5 * rel(rng), 1.85 * rel(rng));
+    else e.add(4.5 * rel(rng), 2.8 * rel(rng));
+  }
+  const SinglesLimits l = e.limits(LwcParams{});
+  EXPECT_NEAR(l.max_length_mm, 7.5 * 8.2 / 6.6, 0.15);
+  EXPECT_NEAR(l.max_width_mm, 2.8 * 1.35, 0.1);
+  EXPECT_GT(l.max_length_mm, 7.5 * 1.12);  // 3 sd above the long variety
+  EXPECT_GT(l.max_width_mm, 2.8 * 1.12);
 }
 
 TEST(SinglesLimits, UntilEnoughCandidatesTheFallbackIsUsed) {
