@@ -28,7 +28,7 @@ test('test_pipelines', find_program('test_pipelines.sh'),
 
 stats_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'stats.registry'})
 test('test_stats_tools', find_program('test_stats_tools.sh'),
-  args : [meson.project_build_root()],
+  args : [meson.project_build_root(), meson.project_source_root()],
   env : stats_env, suite : 'e2e', timeout : 600,
   depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe, rice_eval_exe])
 

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The batch-statistics tools as a user runs them: rice-mass-fit on weighed
 # kernels, rice-visibility from the simulator, ricebatch with the Bayes
-# correction and a mass model file, rice-plot on the report.
+# correction and a mass model file, rice-plot on the report, rice-eval's
+# subcommands on small runs. Arguments: the build root, the source root.
 set -euo pipefail
 build=$1
+source=${2:-$(dirname "$0")/../..}
 tools="$build/tools"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -66,4 +68,16 @@ if "$tools/rice-eval" segment --edge-locator sharp 2> "$tmp/err"; then fail "ric
 if "$tools/rice-eval" segment --smooth-sigma 0 2> "$tmp/err"; then fail "rice-eval segment took --smooth-sigma 0"; fi
 grep -q -- "--smooth-sigma" "$tmp/err" || fail "the error does not name --smooth-sigma: $(cat "$tmp/err")"
 if "$tools/rice-eval" segment --field-images -1 2> "$tmp/err"; then fail "rice-eval segment took --field-images -1"; fi
+
+# rice-eval real (behind docs/real-kernels.md; the full run takes minutes): the
+# default chain on the real-kernel scene from the six test photos per variety.
+"$tools/rice-eval" real --help | grep -q -- "--kernels DIR" || fail "real --help lacks --kernels"
+if "$tools/rice-eval" real 2> "$tmp/err"; then fail "rice-eval real ran without --kernels"; fi
+"$tools/rice-eval" real --kernels "$source/tests/data/koklu" --frames 5 > "$tmp/real.md"
+for section in "### Singles per variety" "### Length on real outlines" "### Broken % on the real scene"; do
+  grep -qF "$section" "$tmp/real.md" || fail "rice-eval real lacks '$section': $(cat "$tmp/real.md")"
+done
+for v in Arborio Basmati Ipsala Jasmine Karacadag; do
+  [ "$(grep -c "^| $v |" "$tmp/real.md")" -ge 4 ] || fail "rice-eval real: too few rows for $v"
+done
 echo "stats tools OK"

@@ -1,4 +1,4 @@
-// Shared by the length, singles and tumbling subcommands of rice-eval:
+// Shared by the length, singles, tumbling and real subcommands of rice-eval:
 // option parsing, sample moments, and simulated frames segmented by the
 // default chain with each object matched to the simulator's truth.
 #pragma once
@@ -195,11 +195,14 @@ struct MatchedObject {
 };
 
 // The default segmentation (SMOOTHHYBRIDHIST, §3.3 post filters) of a frame,
-// each object with the truth kernels whose centroids lie inside it.
-inline std::vector<MatchedObject> segment_and_match(const rice::sim::SimFrame& frame) {
+// each object with the truth kernels whose centroids lie inside it. filters:
+// the post filters' limits in pixels (the thesis's 100 / 2,500 px by default;
+// ricesegment's are post_filter_params_in_px of its mm² limits at the frame's scale).
+inline std::vector<MatchedObject> segment_and_match(const rice::sim::SimFrame& frame,
+                                                    const rice::PostFilterParams& filters = {}) {
   cv::Mat binary;
   rice::segment_smooth_hybrid_hist(frame.image, rice::SmoothHybridHistParams{}, binary);
-  std::vector<rice::SegmentedObject> objects = rice::extract_objects(binary, rice::PostFilterParams{});
+  std::vector<rice::SegmentedObject> objects = rice::extract_objects(binary, filters);
   std::vector<MatchedObject> matched;
   matched.reserve(objects.size());
   for (auto& o : objects) {

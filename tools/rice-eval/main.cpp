@@ -19,6 +19,8 @@ const rice_eval::Subcommand kSubcommands[] = {
      rice_eval::run_cascade},
     {"calibration", "kernel lengths across a distorted field, per calibration method (§3.1, issue #4)",
      rice_eval::run_calibration},
+    {"real", "default chain on the real-kernel scene per variety: singles, length, broken % (docs/real-kernels.md)",
+     rice_eval::run_real},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 
