@@ -48,7 +48,10 @@ struct ReachingObject {
   rice::LwcResult fixed;    // with the thesis's fixed 8.2 / 2.7 mm
   bool truth_single = false;
   int truth_kernels = 0;            // truth centroids inside the object
+  bool overlapping = false;         // kernels drawn over each other: object area under 90 % of their truth areas' sum
+  bool limits_learned = false;      // the learned limits were in use (not the fixed fallback) in this frame
   double truth_length_mm = NAN;     // truth singles only
+  double truth_width_mm = NAN;      // truth singles only
   bool truth_broken = false;        // truth singles only: a cut piece
   double measured_length_mm = NAN;  // ricelength's default measure; only for objects detected single by either
 };
@@ -74,7 +77,8 @@ struct LotResult {
 struct SinglesCounts {
   long tp = 0, fp = 0, fn = 0;  // fn: truth singles reaching LWC, rejected
   long fn_too_long = 0, fn_too_wide = 0, fn_corner = 0;
-  long fp_no_kernel = 0, fp_several = 0, fp_one_not_single = 0;
+  long fn_unlearned = 0;  // of fn: while the learned mode still used the fixed fallback
+  long fp_no_kernel = 0, fp_several = 0, fp_overlapping = 0, fp_one_not_single = 0;
   long detected_broken = 0;  // detected singles shorter than tau
 };
 
@@ -89,14 +93,16 @@ SinglesCounts count_singles(const LotResult& r, bool learned, double tau_mm) {
         ++c.fp;
         if (o.truth_kernels == 0)
           ++c.fp_no_kernel;
-        else if (o.truth_kernels > 1)
+        else if (o.truth_kernels > 1) {
           ++c.fp_several;
-        else
+          c.fp_overlapping += o.overlapping;
+        } else
           ++c.fp_one_not_single;
       }
       c.detected_broken += o.measured_length_mm < tau_mm;
     } else if (o.truth_single) {
       ++c.fn;
+      c.fn_unlearned += learned && !o.limits_learned;
       if (d.corner_count > 0)
         ++c.fn_corner;  // reasons may overlap; counted in this order
       else if (d.too_long)
@@ -171,9 +177,15 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
       o.fixed = rice::detect_single(m.object.contour, fixed_params, s.pixels_per_mm);
       o.truth_single = truth_single;
       o.truth_kernels = static_cast<int>(m.truth.size());
+      o.limits_learned = limits.learned;
+      double truth_area_px = 0.0;
+      for (int k : m.truth)
+        truth_area_px += frame.kernels[static_cast<size_t>(k)].area_mm2 * s.pixels_per_mm * s.pixels_per_mm;
+      o.overlapping = m.truth.size() > 1 && m.object.area_px < 0.9 * truth_area_px;
       if (truth_single) {
         const rice::sim::KernelTruth& k = frame.kernels[static_cast<size_t>(m.truth[0])];
         o.truth_length_mm = k.length_mm;
+        o.truth_width_mm = k.width_mm;
         o.truth_broken = k.broken;
         ++r.fate.reaching;
       }
@@ -233,15 +245,50 @@ void print_singles(const std::vector<LotResult>& results) {
       "the clump limit) or edge by the post filters, or in no object (centroid outside every segmented outline). "
       "Rejected by LWC, one reason each, in this order: a corner, too long, too wide. False singles: no truth "
       "centroid (dust, or a piece of a kernel whose centroid lies elsewhere), several centroids (touching or "
-      "overlapping kernels), one centroid of a kernel not single (its partner's centroid outside the object).\n\n"
+      "overlapping kernels; of them, overlapping: the object's area under 90 %% of the kernels' summed truth area, "
+      "kernels drawn over each other, which the scene allows as the synthetic one does), one centroid of a kernel "
+      "not single (its partner's centroid outside the object). Rejected while unlearned: truth singles rejected "
+      "while ricesingles still used the fixed 8.2 / 2.7 mm (fewer than 200 candidates so far).\n\n"
       "| variety | limits | lost: dust | lost: clump | lost: edge | lost: no object | rejected: corner | rejected: too "
-      "long | rejected: too wide | FP: no centroid | FP: several | FP: one, not single |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "long | rejected: too wide | rejected while unlearned | FP: no centroid | FP: several | FP: several, "
+      "overlapping | FP: one, not single |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for_each_row(results, [](const LotResult& r, bool learned, const SinglesCounts& c) {
-    std::printf("| %s | %s | %ld | %ld | %ld | %ld | %ld | %ld | %ld | %ld | %ld | %ld |\n", r.lot.name.c_str(),
-                learned ? "learned" : "fixed", r.fate.dust, r.fate.clump, r.fate.edge, r.fate.not_segmented,
-                c.fn_corner, c.fn_too_long, c.fn_too_wide, c.fp_no_kernel, c.fp_several, c.fp_one_not_single);
+    std::printf("| %s | %s | %ld | %ld | %ld | %ld | %ld | %ld | %ld | %s | %ld | %ld | %ld | %ld |\n",
+                r.lot.name.c_str(), learned ? "learned" : "fixed", r.fate.dust, r.fate.clump, r.fate.edge,
+                r.fate.not_segmented, c.fn_corner, c.fn_too_long, c.fn_too_wide,
+                learned ? std::to_string(c.fn_unlearned).c_str() : "-", c.fp_no_kernel, c.fp_several, c.fp_overlapping,
+                c.fp_one_not_single);
   });
+  std::printf(
+      "\nTruth singles rejected by LWC with the learned limits as too long or too wide (no corner): the median "
+      "truth length and width (mm) of those rejected, and the median rough LWC length and width (the principal-axis "
+      "extent of the pixel squares, what the limits are compared with) of those rejected and of all truth singles "
+      "reaching LWC.\n\n"
+      "| variety | too long n | truth L | rough L | too wide n | truth W | rough W | all: truth L | all: rough L | "
+      "all: truth W | all: rough W |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const LotResult& r : results) {
+    std::vector<double> long_truth, long_rough, wide_truth, wide_rough, truth_l, rough_l, truth_w, rough_w;
+    for (const ReachingObject& o : r.objects) {
+      if (!o.truth_single) continue;
+      truth_l.push_back(o.truth_length_mm);
+      rough_l.push_back(o.learned.length_mm);
+      truth_w.push_back(o.truth_width_mm);
+      rough_w.push_back(o.learned.width_mm);
+      if (o.learned.single || o.learned.corner_count > 0) continue;
+      if (o.learned.too_long) {
+        long_truth.push_back(o.truth_length_mm);
+        long_rough.push_back(o.learned.length_mm);
+      } else if (o.learned.too_wide) {
+        wide_truth.push_back(o.truth_width_mm);
+        wide_rough.push_back(o.learned.width_mm);
+      }
+    }
+    std::printf("| %s | %zu | %.2f | %.2f | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", r.lot.name.c_str(),
+                long_truth.size(), rice::median_of(long_truth), rice::median_of(long_rough), wide_truth.size(),
+                rice::median_of(wide_truth), rice::median_of(wide_rough), rice::median_of(truth_l),
+                rice::median_of(rough_l), rice::median_of(truth_w), rice::median_of(rough_w));
+  }
   std::printf("\n");
 }
 
