@@ -373,7 +373,11 @@ int run_real(int argc, char** argv) {
     const std::vector<std::string> names = s.varieties == "none"
                                                ? std::vector<std::string>{}
                                                : (s.varieties.empty() ? photos->varieties : split_list(s.varieties));
-    for (const std::string& v : names) lots.push_back({v, v + ":1"});
+    for (const std::string& v : names) {
+      if (std::find(photos->varieties.begin(), photos->varieties.end(), v) == photos->varieties.end())
+        return options.error("--varieties: no variety '" + v + "' in " + s.kernels);
+      lots.push_back({v, v + ":1"});
+    }
     if (!s.blend.empty()) lots.push_back({"blend " + s.blend, s.blend});
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
