@@ -13,10 +13,11 @@
  * limits=learned (default): the length and width limits are learned from the
  * flow (lib/singles/singles_limits.h): 1.24 times the whole kernel's length and
  * 1.35 times its width (the thesis's 8.2 and 2.7 mm over its 6.6 x 2.0 mm
- * kernel), the whole kernel being the main mode of the corner-free objects
- * among the last 2,000. Until 200 such objects have been seen, max-length-mm
- * and max-width-mm are used. limits=fixed: always max-length-mm and
- * max-width-mm (the thesis's Exp. 4.4 values by default). The limits in use
+ * kernel), the whole kernel being the mode of the longest and of the widest
+ * variety among the last 2,000 corner-free objects. Until 200 such objects
+ * have been seen, 12 x 4.5 mm (what whole rice of any variety can be).
+ * limits=fixed: always max-length-mm and max-width-mm (the thesis's Exp. 4.4
+ * values by default). The limits in use
  * travel with the frame (RiceFrame.singles_max_length_mm, ...) and ricebatch
  * reports them in every batch line.
  *
@@ -65,8 +66,7 @@ static GType gst_rice_singles_limits_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
     static const GEnumValue values[] = {
-        {RICE_SINGLES_LIMITS_LEARNED, "Learned from the flow's whole kernels (max-length-mm, max-width-mm until then)",
-         "learned"},
+        {RICE_SINGLES_LIMITS_LEARNED, "Learned from the flow's whole kernels (12 x 4.5 mm until then)", "learned"},
         {RICE_SINGLES_LIMITS_FIXED, "max-length-mm and max-width-mm always (thesis §4.2)", "fixed"},
         {0, nullptr, nullptr},
     };
@@ -152,15 +152,10 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
   const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
   SinglesState& state = *self->state;
 
-  // The limits learned from the frames before this one (the fixed ones until then).
-  rice::LwcParams params = settings.params;
-  bool learned = false;
-  if (settings.limits == RICE_SINGLES_LIMITS_LEARNED) {
-    const rice::SinglesLimits limits = state.limits.limits(settings.params);
-    params.max_length_mm = limits.max_length_mm;
-    params.max_width_mm = limits.max_width_mm;
-    learned = limits.learned;
-  }
+  // The limits learned from the frames before this one (the warm-up ones until then).
+  const bool learning = settings.limits == RICE_SINGLES_LIMITS_LEARNED;
+  const rice::LwcParams params = learning ? state.limits.lwc_params(settings.params) : settings.params;
+  const bool learned = learning && state.limits.learned();
   guint singles = 0;
   try {
     for (guint i = 0; i < frame->n_objects; ++i) {
@@ -249,12 +244,12 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_LENGTH_MM,
       g_param_spec_double("max-length-mm", "Maximum length (mm)",
-                          "Longer objects are touching kernels, with limits=fixed or until learned (Exp. 4.4: 8.2)",
+                          "Longer objects are touching kernels, with limits=fixed (thesis Exp. 4.4: 8.2)",
                           0.01, 1000.0, d.max_length_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_WIDTH_MM,
       g_param_spec_double("max-width-mm", "Maximum width (mm)",
-                          "Wider objects are touching kernels, with limits=fixed or until learned (Exp. 4.4: 2.7)",
+                          "Wider objects are touching kernels, with limits=fixed (thesis Exp. 4.4: 2.7)",
                           0.01, 1000.0, d.max_width_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_CORNER_THRESHOLD,

@@ -46,6 +46,17 @@ double SinglesLimitsEstimator::whole_width_mm() const {
   return windowed_median(all, start, kLow, kHigh, kIterations);
 }
 
+LwcParams SinglesLimitsEstimator::lwc_params(const LwcParams& base) const {
+  LwcParams warmup = base;
+  warmup.max_length_mm = params_.warmup_max_length_mm;
+  warmup.max_width_mm = params_.warmup_max_width_mm;
+  const SinglesLimits l = limits(warmup);
+  LwcParams out = base;
+  out.max_length_mm = l.max_length_mm;
+  out.max_width_mm = l.max_width_mm;
+  return out;
+}
+
 SinglesLimits SinglesLimitsEstimator::limits(const LwcParams& fallback) const {
   SinglesLimits out;
   out.max_length_mm = fallback.max_length_mm;

@@ -33,6 +33,14 @@ struct SinglesLimitsParams {
   size_t min_candidates = 200;       // the limits are learned from this many candidates on
   double length_factor = 8.2 / 6.6;  // §4.2 Exp. 4.4: the 8.2 mm limit over the 6.6 mm kernels
   double width_factor = 2.7 / 2.0;   // §4.2 Exp. 4.4: the 2.7 mm limit over the 2.0 mm width
+  // Until learned: what whole milled rice of any variety can be (extra-long
+  // basmati about 8.5 mm, the boldest about 3.6 mm wide; the same bounds as
+  // the batch's scale_implausible check, batch_warnings.h), so that the first
+  // frames keep a bold variety's kernels (the thesis's 2.7 mm threw away
+  // 3 % to 9 % of the first batch's bold kernels on real photos,
+  // docs/real-kernels.md); the corner test still catches touching pairs.
+  double warmup_max_length_mm = 12.0;
+  double warmup_max_width_mm = 4.5;
 };
 
 struct SinglesLimits {
@@ -56,6 +64,9 @@ class SinglesLimitsEstimator {
   double whole_width_mm() const;
   // The learned limits, or fallback's limits (learned = false) until learned().
   SinglesLimits limits(const LwcParams& fallback) const;
+  // base with the limits to use now: the learned ones, or the warm-up ones
+  // until learned() (what ricesingles limits=learned applies to a frame).
+  LwcParams lwc_params(const LwcParams& base) const;
 
  private:
   SinglesLimitsParams params_;

@@ -266,7 +266,7 @@ TEST(RiceCalib, RicelengthMeasuresTheContourThroughTheCalibration) {
                                                 std::vector<double>{0, 0, 1.0 / 6});
   rice::write_calibration_file(file, rice::Calibration(model, cv::Size(300, 300)));
   const std::string chain = "ricecalib calibration-file=" + file +
-                            " ! ricesegment clump-area-mm2=40 ! ricesingles max-length-mm=20 max-width-mm=10 ! ricelength "
+                            " ! ricesegment clump-area-mm2=40 ! ricesingles limits=fixed max-length-mm=20 max-width-mm=10 ! ricelength "
                             "boundary=pixel-squares definition=bounding-box";
   cv::Mat lying(300, 300, CV_8UC1, cv::Scalar(15)), standing(300, 300, CV_8UC1, cv::Scalar(15));
   cv::rectangle(lying, cv::Rect(100, 140, 72, 24), cv::Scalar(200), cv::FILLED);
@@ -295,7 +295,7 @@ TEST(RiceCalib, AVideoscaleAfterRicecalibKeepsTheLengthsInCalibratedMillimetres)
   cv::Mat lying(300, 300, CV_8UC1, cv::Scalar(15));
   cv::rectangle(lying, cv::Rect(100, 140, 72, 24), cv::Scalar(200), cv::FILLED);
   GstBuffer* out = run_chain("ricecalib calibration-file=" + file +
-                                 " ! videoscale ! video/x-raw,width=150,height=150 ! ricesegment clump-area-mm2=40 ! ricesingles "
+                                 " ! videoscale ! video/x-raw,width=150,height=150 ! ricesegment clump-area-mm2=40 ! ricesingles limits=fixed "
                                  "max-length-mm=20 max-width-mm=10 ! ricelength boundary=pixel-squares "
                                  "definition=bounding-box",
                              lying);

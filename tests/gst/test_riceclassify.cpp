@@ -220,7 +220,7 @@ TEST(RiceClassifyShape, PropertiesAreRegisteredEnums) {
 TEST(RiceClassify, HeadLengthAutoFollowsTheVariety) {
   RunResult r = run_pipeline(
       "ricesimsrc num-buffers=40 seed=3 head-length-mm=7.5 broken-fraction=0.2 ! ricesegment clump-area-mm2=27.8 ! "
-      "ricesingles max-length-mm=9.5 ! ricelength ! riceclassify head-length-auto=true head-length-mm=6.6 ! "
+      "ricesingles limits=fixed max-length-mm=9.5 ! ricelength ! riceclassify head-length-auto=true head-length-mm=6.6 ! "
       "ricebatch batch-grains=400 ! fakesink",
       "rice-batch");
   ASSERT_EQ(r.error, "");

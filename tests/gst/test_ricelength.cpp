@@ -140,7 +140,7 @@ TEST(RiceLength, PerimeterOfSinglesNaNForOthers) {
   GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength boundary=pixel-squares", rectangle_frame());
   EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, (0.980 * 188 - 0.091 * 4 + M_PI) / 12.0, 1e-9);
   gst_buffer_unref(out);
-  out = run_chain("ricesegment ! ricesingles max-width-mm=1 ! ricelength", rectangle_frame());
+  out = run_chain("ricesegment ! ricesingles limits=fixed max-width-mm=1 ! ricelength", rectangle_frame());
   EXPECT_EQ(frame_of(out)->objects[0].status, RICE_OBJECT_STATUS_TOUCHING);
   EXPECT_TRUE(std::isnan(frame_of(out)->objects[0].perimeter_mm));
   gst_buffer_unref(out);

@@ -54,7 +54,7 @@ TEST(RiceSingles, EdgeObjectsKeepTheirStatus) {
 TEST(RiceSingles, MaxWidthPropertyIsUsed) {
   // With max-width-mm 1.5, a 2 mm wide kernel counts as touching.
   const cv::Mat img = draw_ellipses(400, 300, {{{200, 150}, {79, 24}, 0}});
-  GstBuffer* out = run_chain("ricesegment ! ricesingles max-width-mm=1.5", img);
+  GstBuffer* out = run_chain("ricesegment ! ricesingles limits=fixed max-width-mm=1.5", img);
   EXPECT_EQ(count_status(frame_of(out), RICE_OBJECT_STATUS_TOUCHING), 1u);
   gst_buffer_unref(out);
 }

@@ -124,3 +124,20 @@ TEST(SinglesLimits, IgnoresNonsenseAndRefusesNonsenseParameters) {
   p.width_factor = 0.9;
   EXPECT_THROW(SinglesLimitsEstimator{p}, std::invalid_argument);
 }
+
+// Before 200 candidates: what whole rice can be (12 x 4.5 mm), not the
+// thesis's 2.7 mm width, so that a bold variety's first kernels are kept.
+TEST(SinglesLimits, WarmUpLimitsKeepAnyRiceThenTheLearnedOnesApply) {
+  SinglesLimitsEstimator e;
+  LwcParams base;
+  base.corner_window = 9;
+  LwcParams now = e.lwc_params(base);
+  EXPECT_DOUBLE_EQ(now.max_length_mm, 12.0);
+  EXPECT_DOUBLE_EQ(now.max_width_mm, 4.5);
+  EXPECT_EQ(now.corner_window, 9);
+  feed(e, 6.6, 2.0, 300, 0.1, 0.0, 10);
+  now = e.lwc_params(base);
+  EXPECT_NEAR(now.max_length_mm, 8.2, 0.1);
+  EXPECT_NEAR(now.max_width_mm, 2.7, 0.05);
+  EXPECT_EQ(now.corner_window, 9);
+}

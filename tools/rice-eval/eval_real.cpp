@@ -49,7 +49,7 @@ struct ReachingObject {
   bool truth_single = false;
   int truth_kernels = 0;            // truth centroids inside the object
   bool overlapping = false;         // kernels drawn over each other: object area under 90 % of their truth areas' sum
-  bool limits_learned = false;      // the learned limits were in use (not the fixed fallback) in this frame
+  bool limits_learned = false;      // the learned limits were in use (not the warm-up ones) in this frame
   double truth_length_mm = NAN;     // truth singles only
   double truth_width_mm = NAN;      // truth singles only
   bool truth_broken = false;        // truth singles only: a cut piece
@@ -155,10 +155,8 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
       r.fate.broken_in_view += k.broken;
     }
     // As gst_rice_singles_process: the limits learned from the frames before this one.
-    const rice::SinglesLimits limits = estimator.limits(fixed_params);
-    rice::LwcParams learned_params = fixed_params;
-    learned_params.max_length_mm = limits.max_length_mm;
-    learned_params.max_width_mm = limits.max_width_mm;
+    const rice::LwcParams learned_params = estimator.lwc_params(fixed_params);
+    const bool limits_learned = estimator.learned();
     std::vector<bool> seen(frame.kernels.size(), false);
     for (const MatchedObject& m : segment_and_match(frame, filters)) {
       const bool truth_single = m.truth_single(frame);
@@ -177,7 +175,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
       o.fixed = rice::detect_single(m.object.contour, fixed_params, s.pixels_per_mm);
       o.truth_single = truth_single;
       o.truth_kernels = static_cast<int>(m.truth.size());
-      o.limits_learned = limits.learned;
+      o.limits_learned = limits_learned;
       double truth_area_px = 0.0;
       for (int k : m.truth)
         truth_area_px += frame.kernels[static_cast<size_t>(k)].area_mm2 * s.pixels_per_mm * s.pixels_per_mm;
@@ -248,7 +246,7 @@ void print_singles(const std::vector<LotResult>& results) {
       "overlapping kernels; of them, overlapping: the object's area under 90 %% of the kernels' summed truth area, "
       "kernels drawn over each other, which the scene allows as the synthetic one does), one centroid of a kernel "
       "not single (its partner's centroid outside the object). Rejected while unlearned: truth singles rejected "
-      "while ricesingles still used the fixed 8.2 / 2.7 mm (fewer than 200 candidates so far).\n\n"
+      "while ricesingles still used its warm-up limits, 12 x 4.5 mm (fewer than 200 candidates so far).\n\n"
       "| variety | limits | lost: dust | lost: clump | lost: edge | lost: no object | rejected: corner | rejected: too "
       "long | rejected: too wide | rejected while unlearned | FP: no centroid | FP: several | FP: several, "
       "overlapping | FP: one, not single |\n"
