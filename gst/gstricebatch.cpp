@@ -183,6 +183,7 @@ struct LatestFigures {
   guint64 batch = 0, kernels = 0;
   double broken_pct = NAN, ci95 = NAN;
   bool partial = false;
+  std::string warnings;  // the batch's warning codes, ", " between them
 };
 
 struct BatchState {
@@ -441,6 +442,9 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   st->latest.broken_pct = report.broken_pct_count;
   st->latest.ci95 = report.measured > 0 ? report.interval.wilson_half_width : NAN;
   st->latest.partial = partial;
+  st->latest.warnings.clear();
+  for (const rice::BatchWarning& w : report.checks.warnings)
+    st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
   st->kernels_in_progress = 0;
   if (st->csv) {
     std::vector<std::string> csv_lines;
@@ -557,7 +561,8 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
     gst_structure_set(figures, "has-batch", G_TYPE_BOOLEAN, (gboolean)f.has_batch, "batch", G_TYPE_UINT64, f.batch,
                       "kernels", G_TYPE_UINT64, f.kernels, "broken-pct", G_TYPE_DOUBLE, f.broken_pct,
                       "broken-pct-ci95", G_TYPE_DOUBLE, f.ci95, "partial", G_TYPE_BOOLEAN, (gboolean)f.partial,
-                      "kernels-in-progress", G_TYPE_UINT64, st->kernels_in_progress, nullptr);
+                      "kernels-in-progress", G_TYPE_UINT64, st->kernels_in_progress, "warnings", G_TYPE_STRING,
+                      f.warnings.c_str(), nullptr);
   }
   // A report file that could not be written stops the stream (the error is on the bus).
   return st->writer->failed() ? GST_FLOW_ERROR : GST_FLOW_OK;

@@ -240,6 +240,7 @@ static GstFlowReturn gst_rice_overlay_transform_frame(GstVideoFilter* filter, Gs
     if (gst_structure_get_uint64(f, "kernels-in-progress", &v)) legend.kernels_in_progress = v;
     gst_structure_get_double(f, "broken-pct", &legend.broken_pct);
     gst_structure_get_double(f, "broken-pct-ci95", &legend.ci95_half_width);
+    if (const gchar* w = gst_structure_get_string(f, "warnings")) legend.warnings = w;
   }
 
   const cv::Mat grey = rice_frame_grey_view(in);

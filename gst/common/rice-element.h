@@ -62,7 +62,8 @@ gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* c
  * (guint64, its 0-based index), kernels (guint64, its measured kernels),
  * broken-pct and broken-pct-ci95 (double, broken % by count and its 95 %
  * half-width, thesis §4.1), partial (boolean), kernels-in-progress (guint64,
- * measured kernels of the batch now filling). riceoverlay draws them; no
+ * measured kernels of the batch now filling), warnings (string, the batch's
+ * warning codes separated by ", ", empty for none). riceoverlay draws them; no
  * element recomputes them. */
 #define RICE_BATCH_FIGURES_META_NAME "RiceBatchFiguresMeta"
 #define RICE_BATCH_FIGURES_STRUCTURE_NAME "rice-batch-figures"

@@ -190,6 +190,7 @@ std::vector<std::string> overlay_legend_lines(const OverlayLegend& legend) {
     std::snprintf(text, sizeof text, "no batch reported yet");
   }
   lines.emplace_back(text);
+  if (legend.has_batch && !legend.warnings.empty()) lines.push_back("warnings: " + legend.warnings);
   std::snprintf(text, sizeof text, "next batch: %llu kernels so far",
                 static_cast<unsigned long long>(legend.kernels_in_progress));
   lines.emplace_back(text);

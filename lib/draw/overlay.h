@@ -58,6 +58,7 @@ struct OverlayLegend {
   double ci95_half_width = 0.0;      // its 95 % half-width (§4.1)
   bool partial = false;              // the batch closed early (end of stream)
   uint64_t kernels_in_progress = 0;  // measured kernels of the batch now filling
+  std::string warnings;              // that batch's warning codes ("mixed_lot, few_singles"); empty: none
 };
 
 struct OverlayStyle {
@@ -91,7 +92,8 @@ void draw_overlay(cv::Mat& out, OverlayChannelOrder order, const std::vector<Ove
                   const OverlayLegend& legend, const OverlayStyle& style);
 
 // The legend's text lines (without the colour key), e.g.
-// "batch 3: 12.40 % broken +/- 1.34 (2000 kernels)".
+// "batch 3: 12.40 % broken +/- 1.34 (2000 kernels)", and "warnings: ..."
+// when the batch had any (docs/reports.md lists the codes).
 std::vector<std::string> overlay_legend_lines(const OverlayLegend& legend);
 
 }  // namespace rice

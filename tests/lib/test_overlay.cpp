@@ -154,6 +154,13 @@ TEST(Overlay, LegendLinesCarryTheReportedFigures) {
   EXPECT_EQ(lines[0], "batch 3: 12.40 % broken +/- 1.34 (2000 kernels)");
   legend.partial = true;
   EXPECT_EQ(overlay_legend_lines(legend)[0], "batch 3 (partial): 12.40 % broken +/- 1.34 (2000 kernels)");
+  // The batch's warnings, on a line of their own, before the batch in progress.
+  EXPECT_EQ(overlay_legend_lines(legend).size(), 2u);
+  legend.warnings = "mixed_lot, few_singles";
+  lines = overlay_legend_lines(legend);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1], "warnings: mixed_lot, few_singles");
+  EXPECT_EQ(lines[2], "next batch: 523 kernels so far");
 }
 
 TEST(Overlay, LegendDarkensTheTopLeftCornerOnly) {
