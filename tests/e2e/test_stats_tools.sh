@@ -80,4 +80,27 @@ done
 for v in Arborio Basmati Ipsala Jasmine Karacadag; do
   [ "$(grep -c "^| $v |" "$tmp/real.md")" -ge 4 ] || fail "rice-eval real: too few rows for $v"
 done
+
+# Singles per variety on the six test photos each (30 frames, the default
+# chain): with the learned limits, recall at least 0.98 for every variety (the
+# issue's aim; on the full 500-photo set Jasmine misses it, 0.90:
+# docs/real-kernels.md) and at least the fixed limits' recall; precision at
+# least 0.98 (the aim, 0.995, is not met: kernels drawn over each other,
+# docs/real-kernels.md).
+"$tools/rice-eval" real --kernels "$source/tests/data/koklu" --frames 30 > "$tmp/real30.md"
+sed -n '/^### Singles per variety/,/^Where truth/p' "$tmp/real30.md" | awk -F'|' '
+  $3 ~ /learned|fixed/ {
+    v = $2; gsub(/ /, "", v); l = $3; gsub(/ /, "", l); recall[v, l] = $10 + 0; precision[v, l] = $12 + 0; seen[v] = 1
+  }
+  END {
+    bad = 0; n = 0
+    for (v in seen) {
+      n++
+      if (recall[v, "learned"] < 0.98) { print v ": recall " recall[v, "learned"] " < 0.98"; bad = 1 }
+      if (recall[v, "learned"] < recall[v, "fixed"]) { print v ": learned recall below that of the fixed limits"; bad = 1 }
+      if (precision[v, "learned"] < 0.98) { print v ": precision " precision[v, "learned"] " < 0.98"; bad = 1 }
+    }
+    if (n != 5) { print "expected 5 varieties, read " n; bad = 1 }
+    exit bad
+  }' || fail "rice-eval real singles per variety: $(cat "$tmp/real30.md")"
 echo "stats tools OK"
