@@ -18,6 +18,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "stats/median.h"
 #include "sim/chute_sim.h"
 #include "sim/kernel_photos.h"
 #include "sim/real_kernel_scene.h"
@@ -318,13 +319,6 @@ void write_truth_line(std::FILE* out, uint64_t frame, const rice::sim::KernelTru
   std::fputs("}\n", out);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // --list-kernels: what the photo set gives, per variety.
 int list_kernels(const rice::sim::KernelPhotoSet& set, double kernels_pixels_per_mm) {
   const double k = kernels_pixels_per_mm;
@@ -351,7 +345,8 @@ int list_kernels(const rice::sim::KernelPhotoSet& set, double kernels_pixels_per
     std::sort(abs_diff.begin(), abs_diff.end());
     const double p90 = abs_diff.empty() ? NAN : abs_diff[std::min(abs_diff.size() - 1, abs_diff.size() * 9 / 10)];
     std::printf("%-12s %6zu %7zu %10.2f %9.3f %9.3f %10.3f %12.4f %12.4f\n", set.varieties[v].c_str(), length_px.size(),
-                skipped, median(length_px), median(length_px) / k, median(width), median(area), median(diff), p90);
+                skipped, rice::median_of(length_px), rice::median_of(length_px) / k, rice::median_of(width),
+                rice::median_of(area), rice::median_of(diff), p90);
   }
   std::map<std::string, int> reasons;
   for (const auto& s : set.skipped) reasons[s.reason]++;

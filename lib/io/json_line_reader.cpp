@@ -65,39 +65,47 @@ struct Parser {
     i += static_cast<size_t>(end - begin);
     return v;
   }
+  // {"key": <member(key)>, ...}: the braces, keys and commas of an object;
+  // member reads each value.
+  template <typename Member>
+  void object(Member member) {
+    expect('{');
+    skip();
+    if (i < s.size() && s[i] == '}') {
+      ++i;
+      return;
+    }
+    for (;;) {
+      skip();
+      const std::string key = string_value();
+      expect(':');
+      member(key);
+      skip();
+      if (i < s.size() && s[i] == ',') {
+        ++i;
+        continue;
+      }
+      expect('}');
+      return;
+    }
+  }
   // [ {"k": "text" or number, ...}, ... ] after the '[': flat objects only.
   JsonValue object_array() {
     JsonValue v;
     v.kind = JsonValue::Kind::object_array;
     for (;;) {
-      expect('{');
-      std::map<std::string, std::string> object;
-      skip();
-      if (i < s.size() && s[i] == '}') {
-        ++i;
-      } else {
-        for (;;) {
-          skip();
-          const std::string key = string_value();
-          expect(':');
-          skip();
-          const size_t start = i;
-          if (i < s.size() && s[i] == '"') {
-            object[key] = string_value();
-          } else {
-            number_value();
-            object[key] = s.substr(start, i - start);
-          }
-          skip();
-          if (i < s.size() && s[i] == ',') {
-            ++i;
-            continue;
-          }
-          expect('}');
-          break;
+      std::map<std::string, std::string> flat;
+      object([&](const std::string& key) {
+        skip();
+        const size_t start = i;
+        if (i < s.size() && s[i] == '"') {
+          flat[key] = string_value();
+        } else {
+          number_value();
+          flat[key] = s.substr(start, i - start);
         }
-      }
-      v.objects.push_back(std::move(object));
+      });
+      v.objects.push_back(std::move(flat));
       skip();
       if (i < s.size() && s[i] == ',') {
         ++i;
@@ -153,22 +161,7 @@ struct Parser {
 JsonObject parse_json_line(const std::string& line) {
   Parser p{line};
   JsonObject out;
-  p.expect('{');
-  p.skip();
-  if (p.i < line.size() && line[p.i] == '}') return out;
-  for (;;) {
-    p.skip();
-    const std::string key = p.string_value();
-    p.expect(':');
-    out[key] = p.value();
-    p.skip();
-    if (p.i < line.size() && line[p.i] == ',') {
-      ++p.i;
-      continue;
-    }
-    p.expect('}');
-    break;
-  }
+  p.object([&](const std::string& key) { out[key] = p.value(); });
   return out;
 }
 
