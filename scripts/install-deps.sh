@@ -13,6 +13,14 @@ packages=(
   # GigE Vision cameras: aravissrc is in libaravis-0.8-0 (the
   # GStreamer plugin); pkg-config aravis-0.8 also needs libusb-1.0-0-dev.
   libaravis-0.8-0 libaravis-dev libusb-1.0-0-dev
+  # The mill: results to an MQTT broker (the tests start their own
+  # mosquitto on a free loopback port), the dashboard's HTTP server
+  # (libsoup 3), its browser test (headless Chromium) and TLS test CA
+  # (openssl).
+  mosquitto mosquitto-clients libmosquitto-dev libsoup-3.0-dev
+  chromium openssl
+  # Hostile files: libFuzzer targets with AddressSanitizer and UBSan.
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()
