@@ -104,6 +104,7 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
   link_args : segment_fuzz_sanitize)
 test('test_segment_fuzz', segment_fuzz_exe, suite : 'lib', timeout : 300)
 
+subdir('mqtt')
 subdir('gst')
 subdir('e2e')
 if get_option('benchmarks').allowed()

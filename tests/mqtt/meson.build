@@ -1,0 +1,15 @@
+# A broker each test starts itself (loopback, free port, own configuration),
+# a test CA for TLS and a collecting subscriber: shared by the MQTT tests
+# (ricepublish, rice-dashboard).
+mosquitto_dep = dependency('libmosquitto')
+mqtt_test_support = static_library('mqtt_test_support',
+  'mqtt_test_broker.cpp', 'mqtt_test_subscriber.cpp', 'test_ca.cpp',
+  dependencies : [mosquitto_dep, dependency('threads')])
+mqtt_test_support_dep = declare_dependency(link_with : mqtt_test_support,
+  include_directories : include_directories('.'),
+  dependencies : [mosquitto_dep, dependency('threads')])
+
+test('test_mqtt_test_broker',
+  executable('test_mqtt_test_broker', 'test_mqtt_test_broker.cpp',
+    dependencies : [mqtt_test_support_dep, gtest_dep]),
+  suite : 'mqtt', timeout : 120)
