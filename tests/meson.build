@@ -32,6 +32,8 @@ lib_tests = [
   'test_report_json',
   'test_report_csv',
   'test_json_line_reader',
+  'test_broker_address',
+  'test_credentials_file',
   'test_band_edges',
   'test_head_length_estimator',
   'test_robust_mode',
