@@ -107,6 +107,7 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
 test('test_segment_fuzz', segment_fuzz_exe, suite : 'lib', timeout : 300)
 
 subdir('mqtt')
+subdir('dashboard')
 subdir('gst')
 subdir('e2e')
 if get_option('benchmarks').allowed()

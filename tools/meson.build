@@ -47,3 +47,32 @@ rice_fake_camera_exe = executable('rice-fake-camera', 'rice-fake-camera.cpp',
 # Kernel thumbnail folders back into labelled sets (thesis Exp. 4.8, 5.4).
 rice_labels_exe = executable('rice-labels', 'rice-labels.cpp',
   dependencies : [rice_dep, opencv_dep], install : true)
+
+# rice-dashboard: a live page of every line publishing to an MQTT broker.
+# HTTP by libsoup 3, MQTT by libmosquitto, JSON by json-glib; the page, script
+# and style compiled in as a GResource (served from memory, never from disk).
+gnome = import('gnome')
+rice_dashboard_assets = gnome.compile_resources('rice-dashboard-assets',
+  'rice-dashboard/assets/dashboard.gresource.xml',
+  source_dir : 'rice-dashboard/assets')
+json_glib_dep = dependency('json-glib-1.0')
+soup_dep = dependency('libsoup-3.0')
+rice_dashboard_inc = include_directories('.', 'rice-dashboard')
+# The framework-free model and the message decoding, shared with the tests.
+rice_dashboard_core = static_library('rice_dashboard_core',
+  'rice-dashboard/line_state.cpp',
+  'rice-dashboard/topic_route.cpp',
+  'rice-dashboard/listen_address.cpp',
+  'rice-dashboard/dashboard_json.cpp',
+  'rice-dashboard/broker_message.cpp',
+  include_directories : rice_dashboard_inc,
+  dependencies : [rice_dep, json_glib_dep])
+rice_dashboard_core_dep = declare_dependency(link_with : rice_dashboard_core,
+  include_directories : rice_dashboard_inc, dependencies : [rice_dep, json_glib_dep])
+rice_dashboard_exe = executable('rice-dashboard',
+  'rice-dashboard/main.cpp',
+  'rice-dashboard/mqtt_subscriber.cpp',
+  'rice-dashboard/dashboard_server.cpp',
+  rice_dashboard_assets,
+  dependencies : [rice_dashboard_core_dep, soup_dep, dependency('libmosquitto'), dependency('threads')],
+  install : true)

@@ -64,3 +64,17 @@ test_recording_exe = executable('test_recording', 'test_recording.cpp',
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_recording', test_recording_exe, env : recording_env, suite : 'e2e', timeout : 300,
   depends : [gstrice])
+
+# rice-dashboard in headless Chromium against a test broker fed by two
+# simulated lines (the real chain's batch lines and JPEG snapshots). The page's
+# screenshot goes to the build folder (docs/img/dashboard.png is one of them).
+dashboard_browser_env = environment(gst_isolated_env + {
+  'GST_REGISTRY_1_0' : meson.current_build_dir() / 'dashboard.registry',
+  'RICE_DASHBOARD' : rice_dashboard_exe.full_path(),
+  'RICE_DASHBOARD_SCREENSHOT' : meson.current_build_dir() / 'dashboard.png',
+})
+test_dashboard_browser_exe = executable('test_dashboard_browser',
+  'test_dashboard_browser.cpp', 'headless_chromium.cpp',
+  dependencies : [mqtt_test_support_dep, rice_dep, json_glib_dep, soup_dep, gtest_dep])
+test('test_dashboard_browser', test_dashboard_browser_exe, env : dashboard_browser_env, suite : 'e2e',
+  timeout : 600, depends : [gstrice, rice_dashboard_exe])
