@@ -18,6 +18,8 @@ packages=(
   # (libsoup 3), its browser test (headless Chromium) and TLS test CA
   # (openssl).
   mosquitto mosquitto-clients libmosquitto-dev libsoup-3.0-dev
+  # rice-dashboard reads the broker's JSON with json-glib.
+  libjson-glib-dev
   chromium openssl
   # Hostile files: libFuzzer targets with AddressSanitizer and UBSan.
   clang-14 libfuzzer-14-dev

@@ -74,7 +74,16 @@ dashboard_browser_env = environment(gst_isolated_env + {
   'RICE_DASHBOARD_SCREENSHOT' : meson.current_build_dir() / 'dashboard.png',
 })
 test_dashboard_browser_exe = executable('test_dashboard_browser',
-  'test_dashboard_browser.cpp', 'headless_chromium.cpp',
+  'test_dashboard_browser.cpp', 'headless_chromium.cpp', 'dashboard_test_support.cpp',
   dependencies : [mqtt_test_support_dep, rice_dep, json_glib_dep, soup_dep, gtest_dep])
 test('test_dashboard_browser', test_dashboard_browser_exe, env : dashboard_browser_env, suite : 'e2e',
   timeout : 600, depends : [gstrice, rice_dashboard_exe])
+
+# rice-dashboard against a test broker, no browser: TLS with a test CA and a
+# password file, a wrong password, malformed messages.
+test_dashboard_broker_exe = executable('test_dashboard_broker',
+  'test_dashboard_broker.cpp', 'dashboard_test_support.cpp',
+  dependencies : [mqtt_test_support_dep, json_glib_dep, soup_dep, gtest_dep])
+test('test_dashboard_broker', test_dashboard_broker_exe,
+  env : {'RICE_DASHBOARD' : rice_dashboard_exe.full_path()}, suite : 'e2e',
+  timeout : 300, depends : [rice_dashboard_exe])

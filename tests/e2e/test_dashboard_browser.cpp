@@ -5,13 +5,10 @@
 // page, a line name with markup shown literally, and a line that stops
 // (its publisher killed: the broker's last will) turning offline while the
 // page stays open.
-#include <fcntl.h>
 #include <json-glib/json-glib.h>
 #include <libsoup/soup.h>
 #include <mosquitto.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -32,106 +29,24 @@
 #include <thread>
 #include <vector>
 
+#include "dashboard_test_support.h"
 #include "headless_chromium.h"
 #include "io/json_line_reader.h"
 #include "io/json_writer.h"
 #include "mqtt_test_broker.h"
 
-extern char** environ;
-
 namespace {
 
 using namespace std::chrono_literals;
+using rice_test::ChildProcess;
+using rice_test::http_get;
+using rice_test::read_text_file;
 namespace fs = std::filesystem;
 
 // A line name no HTML page should ever turn into markup ('/' cannot be in
 // an MQTT topic level, so no closing tag).
 const std::string kMarkupLine = "<img src=x onerror=alert(1)> & \"l2\"";
 const std::string kPlainLine = "line-1";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log_file) {
-  std::vector<char*> argv;
-  std::vector<std::string> copy = args;
-  for (std::string& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
-
-// Waits for pid up to timeout (then kills it); returns its exit status or -1.
-int wait_exit(pid_t pid, std::chrono::seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(50ms);
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// A process killed at the end of the scope, whatever happened.
-struct Child {
-  pid_t pid = -1;
-  ~Child() { stop(SIGTERM); }
-  void stop(int signal) {
-    if (pid <= 0) return;
-    kill(pid, signal);
-    wait_exit(pid, 10s);  // kills it if the signal was not enough
-    pid = -1;
-  }
-};
-
-bool port_accepts(int port) {
-  GSocketClient* client = g_socket_client_new();
-  GSocketConnection* connection =
-      g_socket_client_connect_to_host(client, ("127.0.0.1:" + std::to_string(port)).c_str(), 0, nullptr, nullptr);
-  const bool ok = connection != nullptr;
-  if (connection) g_object_unref(connection);
-  g_object_unref(client);
-  return ok;
-}
-
-struct Fetched {
-  guint status = 0;
-  std::string body;
-};
-
-Fetched http_get(const std::string& url) {
-  SoupSession* session = soup_session_new_with_options("timeout", 10u, nullptr);
-  SoupMessage* message = soup_message_new("GET", url.c_str());
-  Fetched fetched;
-  GError* error = nullptr;
-  GBytes* bytes = soup_session_send_and_read(session, message, nullptr, &error);
-  if (bytes) {
-    gsize size = 0;
-    const char* data = static_cast<const char*>(g_bytes_get_data(bytes, &size));
-    fetched.body.assign(data, size);
-    g_bytes_unref(bytes);
-  }
-  if (error) g_error_free(error);
-  fetched.status = soup_message_get_status(message);
-  g_object_unref(message);
-  g_object_unref(session);
-  return fetched;
-}
 
 // One line's publisher: a libmosquitto client that publishes and waits for
 // the broker's acknowledgement of every QoS 1 message.
@@ -192,7 +107,7 @@ pid_t start_chain(const std::string& folder, const std::string& stem, int seed, 
                                    "report-location=" + folder + "/" + stem + ".jsonl", "!", "riceoverlay", "!",
                                    "videoconvert", "!", "jpegenc", "!", "multifilesink",
                                    "location=" + folder + "/" + stem + "-%03d.jpg"};
-  return spawn(args, folder + "/" + stem + ".log");
+  return rice_test::spawn_process(args, folder + "/" + stem + ".log");
 }
 
 LineOutput read_chain(const std::string& folder, const std::string& stem, const std::string& name) {
@@ -208,7 +123,7 @@ LineOutput read_chain(const std::string& folder, const std::string& stem, const 
     out.last_count_pct = rice::json_number(batch, "broken_pct_count");
     out.last_mass_pct = rice::json_number(batch, "broken_pct_mass");
   }
-  out.last_jpeg = read_file(folder + "/" + stem + "-059.jpg");
+  out.last_jpeg = read_text_file(folder + "/" + stem + "-059.jpg");
   return out;
 }
 
@@ -285,8 +200,8 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   // broken kernels asked of the simulator.
   const pid_t chain1 = start_chain(folder, "line1", 11, 0.10);
   const pid_t chain2 = start_chain(folder, "line2", 12, 0.25);
-  ASSERT_EQ(wait_exit(chain1, 300s), 0) << read_file(folder + "/line1.log");
-  ASSERT_EQ(wait_exit(chain2, 300s), 0) << read_file(folder + "/line2.log");
+  ASSERT_EQ(rice_test::wait_process(chain1, 300s), 0) << read_text_file(folder + "/line1.log");
+  ASSERT_EQ(rice_test::wait_process(chain2, 300s), 0) << read_text_file(folder + "/line2.log");
   const LineOutput line1 = read_chain(folder, "line1", kPlainLine);
   const LineOutput line2 = read_chain(folder, "line2", kMarkupLine);
   ASSERT_GE(line1.batch_lines.size(), 3u);
@@ -299,19 +214,19 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
 
   rice_test::MqttTestBroker broker;
   const int http_port = rice_test::free_loopback_port();
-  Child dashboard;
+  ChildProcess dashboard;
   const std::string dashboard_log = folder + "/dashboard.log";
-  dashboard.pid = spawn({dashboard_exe, "--broker", broker.url(), "--listen", "127.0.0.1:" + std::to_string(http_port)},
+  dashboard.pid = rice_test::spawn_process({dashboard_exe, "--broker", broker.url(), "--listen", "127.0.0.1:" + std::to_string(http_port)},
                         dashboard_log);
-  for (int i = 0; i < 100 && !port_accepts(http_port); ++i) std::this_thread::sleep_for(100ms);
-  ASSERT_TRUE(port_accepts(http_port)) << read_file(dashboard_log);
+  for (int i = 0; i < 100 && !rice_test::loopback_port_accepts(http_port); ++i) std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(rice_test::loopback_port_accepts(http_port)) << read_text_file(dashboard_log);
   const std::string base = "http://127.0.0.1:" + std::to_string(http_port);
 
   // The line that will stop: a client holding the broker's last will for its
   // status, killed later without a word (as a crashed pipeline would be).
   const std::string status2 = "rice/" + kMarkupLine + "/status";
-  Child line2_will;
-  line2_will.pid = spawn({"mosquitto_sub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()), "-t",
+  ChildProcess line2_will;
+  line2_will.pid = rice_test::spawn_process({"mosquitto_sub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()), "-t",
                           "rice/will-holder/nothing", "-q", "1", "--will-topic", status2, "--will-payload", "offline",
                           "--will-qos", "1", "--will-retain"},
                          folder + "/will.log");
@@ -353,7 +268,7 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   ASSERT_TRUE(browser.wait_for(card_shows(kPlainLine, "online", line1.last_batch) + " && " +
                                    card_shows(kMarkupLine, "online", line2.last_batch),
                                30s))
-      << browser.evaluate("document.body.innerText") << "\n" << read_file(dashboard_log);
+      << browser.evaluate("document.body.innerText") << "\n" << read_text_file(dashboard_log);
   // The snapshots have loaded.
   ASSERT_TRUE(browser.wait_for("Array.from(document.querySelectorAll('img.snapshot')).every(i => i.naturalWidth > 0)", 20s));
 
@@ -377,7 +292,7 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
             "true");
 
   // The API agrees, and the replayed batch was dropped.
-  const Fetched api = http_get(base + "/api/lines");
+  const rice_test::HttpResponse api = http_get(base + "/api/lines");
   ASSERT_EQ(api.status, 200u);
   JsonParser* parser = json_parser_new();
   ASSERT_TRUE(json_parser_load_from_data(parser, api.body.c_str(), -1, nullptr)) << api.body;
@@ -397,7 +312,7 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   g_object_unref(parser);
   // The snapshot route gives back the JPEG bytes; unknown paths are 404.
   char* escaped = g_uri_escape_string(kMarkupLine.c_str(), nullptr, FALSE);
-  const Fetched image = http_get(base + "/lines/" + escaped + "/image.jpg");
+  const rice_test::HttpResponse image = http_get(base + "/lines/" + escaped + "/image.jpg");
   g_free(escaped);
   EXPECT_EQ(image.status, 200u);
   EXPECT_TRUE(image.body == line2.last_jpeg);

@@ -241,14 +241,15 @@ function drawTrend(canvas, trend) {
     for (const k of [TREND.COUNT, TREND.COUNT_HIGH, TREND.MASS, TREND.MASS_HIGH]) if (isNumber(p[k])) top = Math.max(top, p[k]);
   top = Math.min(100, Math.ceil(top * 1.15 / 5) * 5);
   const t0 = trend[0][TREND.T], t1 = trend[trend.length - 1][TREND.T];
-  const pad = Math.max((t1 - t0) * 0.04, 5000);
+  const pad = (t1 - t0) * 0.04 + 500;
   const start = t0 - pad, span = t1 - t0 + 2 * pad;
   const box = { left: 44, right: width - 10, top: 8, bottom: height - 22 };
   box.x = t => box.left + (t - start) / span * (box.right - box.left);
   box.y = v => box.bottom - v / top * (box.bottom - box.top);
   yAxis(g, box, top, ' %', false);
-  g.textAlign = 'center'; g.textBaseline = 'top'; g.fillStyle = COLOURS.axis;
+  g.textBaseline = 'top'; g.fillStyle = COLOURS.axis;
   for (let i = 0; i <= 4; ++i) {
+    g.textAlign = i === 0 ? 'left' : i === 4 ? 'right' : 'center';
     const t = start + span * i / 4;
     const options = { hour: '2-digit', minute: '2-digit', hourCycle: 'h23' };
     if (span < 10 * 60 * 1000) options.second = '2-digit';
