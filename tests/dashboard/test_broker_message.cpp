@@ -1,9 +1,9 @@
-#include "broker_message.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+
+#include "broker_message.h"
 
 using namespace rice_dashboard;
 
@@ -54,8 +54,9 @@ TEST(BrokerMessage, ReadsStreamIdAndMassInterval) {
 }
 
 TEST(BrokerMessage, FallsBackToValuePlusMinusHalfWidthClippedAtZero) {
-  const BatchMessage m = decode_batch("{\"batch\":3,\"broken_pct_mass\":2.0,\"broken_pct_mass_ci95\":3.0,"
-                                      "\"broken_pct_count\":99.0,\"broken_pct_count_ci95\":2.5}");
+  const BatchMessage m = decode_batch(
+      "{\"batch\":3,\"broken_pct_mass\":2.0,\"broken_pct_mass_ci95\":3.0,"
+      "\"broken_pct_count\":99.0,\"broken_pct_count_ci95\":2.5}");
   EXPECT_DOUBLE_EQ(m.point.mass_low, 0.0);
   EXPECT_DOUBLE_EQ(m.point.mass_high, 5.0);
   EXPECT_DOUBLE_EQ(m.point.count_low, 96.5);

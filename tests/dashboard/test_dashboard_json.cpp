@@ -1,10 +1,10 @@
-#include "dashboard_json.h"
-
 #include <gtest/gtest.h>
 #include <json-glib/json-glib.h>
 
 #include <cmath>
 #include <limits>
+
+#include "dashboard_json.h"
 
 using namespace rice_dashboard;
 

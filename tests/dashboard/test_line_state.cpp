@@ -1,6 +1,6 @@
-#include "line_state.h"
-
 #include <gtest/gtest.h>
+
+#include "line_state.h"
 
 using namespace rice_dashboard;
 

@@ -1,8 +1,8 @@
-#include "listen_address.h"
-
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+
+#include "listen_address.h"
 
 using namespace rice_dashboard;
 

@@ -1,6 +1,6 @@
-#include "topic_route.h"
-
 #include <gtest/gtest.h>
+
+#include "topic_route.h"
 
 using namespace rice_dashboard;
 

@@ -27,7 +27,7 @@ struct ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
   ~ChildProcess() { stop(15); }
-  bool running() const;  // still alive (not exited)
+  bool running() const;   // still alive (not exited)
   void stop(int signal);  // signal, then a bounded wait, then SIGKILL
 };
 

@@ -73,11 +73,22 @@ HeadlessChromium::HeadlessChromium(int width, int height, std::chrono::milliseco
 
   const std::string profile = "--user-data-dir=" + folder_ + "/profile";
   const std::string window = "--window-size=" + std::to_string(width) + "," + std::to_string(height);
-  std::vector<std::string> args = {kChromium, "--headless=new", "--no-sandbox", "--disable-gpu",
-                                   "--remote-debugging-pipe", "--no-first-run", "--no-default-browser-check",
-                                   "--hide-scrollbars", "--disable-extensions", "--disable-background-networking",
-                                   "--disable-component-update", "--disable-sync", "--mute-audio",
-                                   profile, window, "about:blank"};
+  std::vector<std::string> args = {kChromium,
+                                   "--headless=new",
+                                   "--no-sandbox",
+                                   "--disable-gpu",
+                                   "--remote-debugging-pipe",
+                                   "--no-first-run",
+                                   "--no-default-browser-check",
+                                   "--hide-scrollbars",
+                                   "--disable-extensions",
+                                   "--disable-background-networking",
+                                   "--disable-component-update",
+                                   "--disable-sync",
+                                   "--mute-audio",
+                                   profile,
+                                   window,
+                                   "about:blank"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -109,8 +120,8 @@ HeadlessChromium::HeadlessChromium(int width, int height, std::chrono::milliseco
 
   // The page chromium opened on about:blank, and a session attached to it.
   Parser targets = parse(call("Target.getTargets", "{}", false));
-  JsonArray* infos = json_object_get_array_member(json_node_get_object(json_parser_get_root(targets.get())),
-                                                  "targetInfos");
+  JsonArray* infos =
+      json_object_get_array_member(json_node_get_object(json_parser_get_root(targets.get())), "targetInfos");
   std::string target_id;
   for (guint i = 0; infos && i < json_array_get_length(infos); ++i) {
     JsonObject* info = json_array_get_object_element(infos, i);
@@ -163,7 +174,8 @@ std::string HeadlessChromium::read_message(std::chrono::steady_clock::time_point
       pending_.erase(0, end + 1);
       return message;
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) throw std::runtime_error("chromium did not answer in time; its log:\n" + log());
     pollfd fd{from_browser_, POLLIN, 0};
     const int ready = poll(&fd, 1, static_cast<int>(left.count()));
@@ -178,8 +190,8 @@ std::string HeadlessChromium::read_message(std::chrono::steady_clock::time_point
 
 std::string HeadlessChromium::call(const std::string& method, const std::string& params, bool page) {
   const int id = next_id_++;
-  std::string message = "{\"id\":" + std::to_string(id) + ",\"method\":" + rice::json_quote(method.c_str()) +
-                        ",\"params\":" + params;
+  std::string message =
+      "{\"id\":" + std::to_string(id) + ",\"method\":" + rice::json_quote(method.c_str()) + ",\"params\":" + params;
   if (page) message += ",\"sessionId\":" + rice::json_quote(session_id_.c_str());
   message += "}";
   message.push_back('\0');
@@ -203,8 +215,8 @@ void HeadlessChromium::navigate(const std::string& url) {
 }
 
 std::string HeadlessChromium::evaluate(const std::string& expression) {
-  Parser parser = parse(call("Runtime.evaluate", "{\"expression\":" + rice::json_quote(expression.c_str()) +
-                                                     ",\"returnByValue\":true}"));
+  Parser parser = parse(
+      call("Runtime.evaluate", "{\"expression\":" + rice::json_quote(expression.c_str()) + ",\"returnByValue\":true}"));
   JsonObject* result = json_node_get_object(json_parser_get_root(parser.get()));
   if (json_object_has_member(result, "exceptionDetails"))
     throw std::runtime_error("the page threw on " + expression + ": " +
@@ -225,8 +237,8 @@ bool HeadlessChromium::wait_for(const std::string& condition, std::chrono::milli
 
 void HeadlessChromium::screenshot(const std::string& png_path) {
   Parser metrics = parse(call("Page.getLayoutMetrics", "{}"));
-  JsonObject* size = json_object_get_object_member(json_node_get_object(json_parser_get_root(metrics.get())),
-                                                   "cssContentSize");
+  JsonObject* size =
+      json_object_get_object_member(json_node_get_object(json_parser_get_root(metrics.get())), "cssContentSize");
   const double width = json_object_get_double_member(size, "width");
   const double height = json_object_get_double_member(size, "height");
   Parser shot = parse(call("Page.captureScreenshot",

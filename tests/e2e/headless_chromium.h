@@ -4,9 +4,10 @@
 // stays open and live, and take a screenshot. Every wait is bounded.
 #pragma once
 
+#include <sys/types.h>
+
 #include <chrono>
 #include <string>
-#include <sys/types.h>
 
 typedef struct _JsonNode JsonNode;
 

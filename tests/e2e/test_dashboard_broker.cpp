@@ -1,11 +1,10 @@
 // rice-dashboard against a test broker without a browser: TLS with a test CA
 // and a password from a credentials file, a wrong password reported rather
 // than hung on, and malformed messages refused, counted and survived.
+#include <gtest/gtest.h>
 #include <json-glib/json-glib.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -101,12 +100,12 @@ TEST(DashboardBroker, ReadsALineOverTlsWithAPasswordFromAFile) {
 
   ChildProcess dashboard;
   const std::string log = folder.path + "/dashboard.log";
-  const std::string base =
-      start_dashboard(dashboard, {"--broker", broker.url(), "--ca-file", ca.ca_file, "--credentials-file",
-                                  write_credentials(folder.path, options.user, options.password)},
-                      log);
-  const std::vector<std::string> tls = {"-p", std::to_string(broker.port()), "--cafile", ca.ca_file,
-                                        "-u", options.user, "-P", options.password};
+  const std::string base = start_dashboard(dashboard,
+                                           {"--broker", broker.url(), "--ca-file", ca.ca_file, "--credentials-file",
+                                            write_credentials(folder.path, options.user, options.password)},
+                                           log);
+  const std::vector<std::string> tls = {
+      "-p", std::to_string(broker.port()), "--cafile", ca.ca_file, "-u", options.user, "-P", options.password};
   auto with = [&](std::vector<std::string> args) {
     args.insert(args.begin(), tls.begin(), tls.end());
     return args;

@@ -5,13 +5,12 @@
 // page, a line name with markup shown literally, and a line that stops
 // (its publisher killed: the broker's last will) turning offline while the
 // page stays open.
+#include <gtest/gtest.h>
 #include <json-glib/json-glib.h>
 #include <libsoup/soup.h>
 #include <mosquitto.h>
 #include <signal.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
@@ -74,8 +73,8 @@ class LinePublisher {
       std::lock_guard<std::mutex> lock(mutex_);
       ++sent_;
     }
-    const int rc = mosquitto_publish(client_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
-                                     payload.data(), 1, retain);
+    const int rc =
+        mosquitto_publish(client_, nullptr, topic.c_str(), static_cast<int>(payload.size()), payload.data(), 1, retain);
     if (rc != MOSQ_ERR_SUCCESS) throw std::runtime_error("publish on " + topic + ": " + mosquitto_strerror(rc));
   }
   bool wait_acknowledged(std::chrono::milliseconds timeout) {
@@ -100,12 +99,35 @@ struct LineOutput {
 };
 
 pid_t start_chain(const std::string& folder, const std::string& stem, int seed, double broken) {
-  std::vector<std::string> args = {"gst-launch-1.0", "-q", "ricesimsrc", "num-buffers=60",
-                                   "seed=" + std::to_string(seed), "broken-fraction=" + std::to_string(broken),
-                                   "!", "ricecalib", "pixels-per-mm=12", "!", "ricesegment", "!", "ricesingles",
-                                   "!", "ricelength", "!", "riceclassify", "!", "ricebatch", "batch-grains=300",
-                                   "report-location=" + folder + "/" + stem + ".jsonl", "!", "riceoverlay", "!",
-                                   "videoconvert", "!", "jpegenc", "!", "multifilesink",
+  std::vector<std::string> args = {"gst-launch-1.0",
+                                   "-q",
+                                   "ricesimsrc",
+                                   "num-buffers=60",
+                                   "seed=" + std::to_string(seed),
+                                   "broken-fraction=" + std::to_string(broken),
+                                   "!",
+                                   "ricecalib",
+                                   "pixels-per-mm=12",
+                                   "!",
+                                   "ricesegment",
+                                   "!",
+                                   "ricesingles",
+                                   "!",
+                                   "ricelength",
+                                   "!",
+                                   "riceclassify",
+                                   "!",
+                                   "ricebatch",
+                                   "batch-grains=300",
+                                   "report-location=" + folder + "/" + stem + ".jsonl",
+                                   "!",
+                                   "riceoverlay",
+                                   "!",
+                                   "videoconvert",
+                                   "!",
+                                   "jpegenc",
+                                   "!",
+                                   "multifilesink",
                                    "location=" + folder + "/" + stem + "-%03d.jpg"};
   return rice_test::spawn_process(args, folder + "/" + stem + ".log");
 }
@@ -129,8 +151,8 @@ LineOutput read_chain(const std::string& folder, const std::string& stem, const 
 
 // ricepublish's batch message: the batch line plus stream_id and line.
 std::string batch_message(const std::string& batch_line, const std::string& stream_id, const std::string& line) {
-  return "{\"stream_id\":" + rice::json_quote(stream_id.c_str()) + ",\"line\":" + rice::json_quote(line.c_str()) +
-         "," + batch_line.substr(1);
+  return "{\"stream_id\":" + rice::json_quote(stream_id.c_str()) + ",\"line\":" + rice::json_quote(line.c_str()) + "," +
+         batch_line.substr(1);
 }
 
 // What the page shows, read from its DOM: per card, the text of its parts.
@@ -182,7 +204,8 @@ const Card* card_named(const std::vector<Card>& cards, const std::string& name) 
 // its facts start with "batch <n> ".
 std::string card_shows(const std::string& name, const std::string& status, int batch) {
   return "Array.from(document.querySelectorAll('section.line')).some(s => "
-         "s.querySelector('.line-name').textContent === " + rice::json_quote(name.c_str()) +
+         "s.querySelector('.line-name').textContent === " +
+         rice::json_quote(name.c_str()) +
          " && s.querySelector('.status').textContent === " + rice::json_quote(status.c_str()) +
          " && s.querySelector('.facts').textContent.startsWith('batch " + std::to_string(batch) + " '))";
 }
@@ -216,8 +239,8 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   const int http_port = rice_test::free_loopback_port();
   ChildProcess dashboard;
   const std::string dashboard_log = folder + "/dashboard.log";
-  dashboard.pid = rice_test::spawn_process({dashboard_exe, "--broker", broker.url(), "--listen", "127.0.0.1:" + std::to_string(http_port)},
-                        dashboard_log);
+  dashboard.pid = rice_test::spawn_process(
+      {dashboard_exe, "--broker", broker.url(), "--listen", "127.0.0.1:" + std::to_string(http_port)}, dashboard_log);
   for (int i = 0; i < 100 && !rice_test::loopback_port_accepts(http_port); ++i) std::this_thread::sleep_for(100ms);
   ASSERT_TRUE(rice_test::loopback_port_accepts(http_port)) << read_text_file(dashboard_log);
   const std::string base = "http://127.0.0.1:" + std::to_string(http_port);
@@ -226,10 +249,10 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   // status, killed later without a word (as a crashed pipeline would be).
   const std::string status2 = "rice/" + kMarkupLine + "/status";
   ChildProcess line2_will;
-  line2_will.pid = rice_test::spawn_process({"mosquitto_sub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()), "-t",
-                          "rice/will-holder/nothing", "-q", "1", "--will-topic", status2, "--will-payload", "offline",
-                          "--will-qos", "1", "--will-retain"},
-                         folder + "/will.log");
+  line2_will.pid = rice_test::spawn_process(
+      {"mosquitto_sub", "-h", "127.0.0.1", "-p", std::to_string(broker.port()), "-t", "rice/will-holder/nothing", "-q",
+       "1", "--will-topic", status2, "--will-payload", "offline", "--will-qos", "1", "--will-retain"},
+      folder + "/will.log");
 
   // Both lines publish at once, as ricepublish does: status, snapshot,
   // health, then one batch line every 100 ms; line 1 replays a batch at the
@@ -256,8 +279,7 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   // The page is open before the lines start: what it shows comes live.
   rice_test::HeadlessChromium browser(1400, 1000);
   browser.navigate(base + "/");
-  ASSERT_TRUE(browser.wait_for("document.getElementById('stream').textContent === 'page: live'", 20s))
-      << browser.log();
+  ASSERT_TRUE(browser.wait_for("document.getElementById('stream').textContent === 'page: live'", 20s)) << browser.log();
 
   std::thread publisher1(publish_line, line1, "line-1-stream", true);
   std::thread publisher2(publish_line, line2, "line-2-stream", false);
@@ -265,12 +287,14 @@ TEST(DashboardBrowser, ShowsTwoLinesLiveLiterallyAndTurnsAStoppedLineOffline) {
   publisher2.join();
   ASSERT_FALSE(publish_failed) << broker.log();
 
-  ASSERT_TRUE(browser.wait_for(card_shows(kPlainLine, "online", line1.last_batch) + " && " +
-                                   card_shows(kMarkupLine, "online", line2.last_batch),
-                               30s))
-      << browser.evaluate("document.body.innerText") << "\n" << read_text_file(dashboard_log);
+  ASSERT_TRUE(browser.wait_for(
+      card_shows(kPlainLine, "online", line1.last_batch) + " && " + card_shows(kMarkupLine, "online", line2.last_batch),
+      30s))
+      << browser.evaluate("document.body.innerText") << "\n"
+      << read_text_file(dashboard_log);
   // The snapshots have loaded.
-  ASSERT_TRUE(browser.wait_for("Array.from(document.querySelectorAll('img.snapshot')).every(i => i.naturalWidth > 0)", 20s));
+  ASSERT_TRUE(
+      browser.wait_for("Array.from(document.querySelectorAll('img.snapshot')).every(i => i.naturalWidth > 0)", 20s));
 
   std::vector<Card> cards = read_cards(browser);
   ASSERT_EQ(cards.size(), 2u);

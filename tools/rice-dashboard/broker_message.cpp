@@ -57,12 +57,16 @@ bool trailing_content(const std::string& text) {
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (quote) {
-      if (c == '\\') ++i;
-      else if (c == quote) quote = 0;
+      if (c == '\\')
+        ++i;
+      else if (c == quote)
+        quote = 0;
       continue;
     }
-    if (c == '"' || c == '\'') quote = c;  // json-glib also reads single quotes
-    else if (c == '{' || c == '[') ++depth;
+    if (c == '"' || c == '\'')
+      quote = c;  // json-glib also reads single quotes
+    else if (c == '{' || c == '[')
+      ++depth;
     else if ((c == '}' || c == ']') && --depth == 0)
       return text.find_first_not_of(" \t\r\n", i + 1) != std::string::npos;
   }
@@ -72,8 +76,8 @@ bool trailing_content(const std::string& text) {
 // Parses payload as one JSON object; what names the message in errors.
 ParserPtr parse_object(const std::string& payload, const char* what) {
   if (payload.size() > kMaxJsonBytes)
-    throw std::invalid_argument(std::string(what) + " is " + std::to_string(payload.size()) +
-                                " bytes, more than the " + std::to_string(kMaxJsonBytes) + " accepted");
+    throw std::invalid_argument(std::string(what) + " is " + std::to_string(payload.size()) + " bytes, more than the " +
+                                std::to_string(kMaxJsonBytes) + " accepted");
   if (!g_utf8_validate(payload.data(), static_cast<gssize>(payload.size()), nullptr))
     throw std::invalid_argument(std::string(what) + " is not UTF-8 text");
   ParserPtr parser(json_parser_new_immutable());
@@ -84,10 +88,10 @@ ParserPtr parse_object(const std::string& payload, const char* what) {
     throw std::invalid_argument(message);
   }
   JsonNode* root = json_parser_get_root(parser.get());
-  if (!root || !JSON_NODE_HOLDS_OBJECT(root))
-    throw std::invalid_argument(std::string(what) + " is not a JSON object");
+  if (!root || !JSON_NODE_HOLDS_OBJECT(root)) throw std::invalid_argument(std::string(what) + " is not a JSON object");
   if (trailing_content(payload))
-    throw std::invalid_argument(std::string(what) + " is not JSON: more follows the first object (one object per message)");
+    throw std::invalid_argument(std::string(what) +
+                                " is not JSON: more follows the first object (one object per message)");
   if (!all_finite(root)) throw std::invalid_argument(std::string(what) + " holds a number out of range");
   return parser;
 }
@@ -104,13 +108,19 @@ std::string number_text(double value) {
 // JSON text of node on one line; every number finite (all_finite).
 void encode(JsonNode* node, std::string& out) {
   switch (JSON_NODE_TYPE(node)) {
-    case JSON_NODE_NULL: out += "null"; return;
+    case JSON_NODE_NULL:
+      out += "null";
+      return;
     case JSON_NODE_VALUE: {
       const GType type = json_node_get_value_type(node);
-      if (type == G_TYPE_INT64) out += std::to_string(json_node_get_int(node));
-      else if (type == G_TYPE_DOUBLE) out += number_text(json_node_get_double(node));
-      else if (type == G_TYPE_BOOLEAN) out += json_node_get_boolean(node) ? "true" : "false";
-      else out += rice::json_quote(json_node_get_string(node));
+      if (type == G_TYPE_INT64)
+        out += std::to_string(json_node_get_int(node));
+      else if (type == G_TYPE_DOUBLE)
+        out += number_text(json_node_get_double(node));
+      else if (type == G_TYPE_BOOLEAN)
+        out += json_node_get_boolean(node) ? "true" : "false";
+      else
+        out += rice::json_quote(json_node_get_string(node));
       return;
     }
     case JSON_NODE_ARRAY: {

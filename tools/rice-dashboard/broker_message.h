@@ -11,9 +11,9 @@
 
 namespace rice_dashboard {
 
-constexpr size_t kMaxJsonBytes = 1 << 20;       // a batch line is a few kB
-constexpr size_t kMaxStatusBytes = 64;          // "online" / "offline"
-constexpr size_t kMaxImageBytes = 16u << 20;    // a JPEG of one frame
+constexpr size_t kMaxJsonBytes = 1 << 20;     // a batch line is a few kB
+constexpr size_t kMaxStatusBytes = 64;        // "online" / "offline"
+constexpr size_t kMaxImageBytes = 16u << 20;  // a JPEG of one frame
 
 // Throws std::invalid_argument saying what is wrong: not JSON, not an
 // object, no integer "batch", a number out of range, too long.

@@ -169,8 +169,7 @@ void DashboardServer::serve_events(SoupServerMessage* message, bool head) {
 }
 
 void DashboardServer::send(SoupServerMessage* message, const std::string& text) {
-  soup_message_body_append(soup_server_message_get_response_body(message), SOUP_MEMORY_COPY, text.data(),
-                           text.size());
+  soup_message_body_append(soup_server_message_get_response_body(message), SOUP_MEMORY_COPY, text.data(), text.size());
   soup_server_message_unpause(message);
 }
 

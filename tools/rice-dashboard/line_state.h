@@ -50,10 +50,10 @@ struct LineState {
 };
 
 struct LineBookLimits {
-  double history_hours = 8.0;    // trend points older than this are dropped
-  size_t max_points = 20000;     // per line, whatever their age
-  size_t max_lines = 64;         // lines beyond this are refused (a rogue publisher)
-  size_t dedup_keys = 100000;    // (stream_id, batch) keys remembered per line
+  double history_hours = 8.0;  // trend points older than this are dropped
+  size_t max_points = 20000;   // per line, whatever their age
+  size_t max_lines = 64;       // lines beyond this are refused (a rogue publisher)
+  size_t dedup_keys = 100000;  // (stream_id, batch) keys remembered per line
 };
 
 class LineBook {

@@ -55,8 +55,12 @@ struct Dashboard {
           outcome = book.add_batch(line, decode_batch(payload), now);
           if (outcome == LineBook::Outcome::added) point = &book.find(line)->trend.back();
           break;
-        case TopicKind::status: outcome = book.set_status(line, decode_status(payload), now); break;
-        case TopicKind::health: outcome = book.set_health(line, decode_health(payload), now); break;
+        case TopicKind::status:
+          outcome = book.set_status(line, decode_status(payload), now);
+          break;
+        case TopicKind::health:
+          outcome = book.set_health(line, decode_health(payload), now);
+          break;
         case TopicKind::image:
           check_jpeg(payload);
           outcome = book.set_image(line, payload, now);
@@ -97,17 +101,17 @@ int main(int argc, char** argv) {
   double history_hours = LineBookLimits{}.history_hours;
   long long max_lines = static_cast<long long>(LineBookLimits{}.max_lines);
 
-  rice_cli::Options cli(
-      "rice-dashboard [OPTION...]",
-      "Serves a live page of every production line publishing to an MQTT broker under\n"
-      "<prefix>/<line>/batch|status|health|image (ricepublish's topics): broken % by count\n"
-      "and by mass with their 95 % intervals, their trend, the length histogram, health,\n"
-      "warnings, online/offline and the last snapshot, updated by server-sent events.\n"
-      "Also GET /api/lines (JSON). Read-only; listens on loopback unless told otherwise.");
+  rice_cli::Options cli("rice-dashboard [OPTION...]",
+                        "Serves a live page of every production line publishing to an MQTT broker under\n"
+                        "<prefix>/<line>/batch|status|health|image (ricepublish's topics): broken % by count\n"
+                        "and by mass with their 95 % intervals, their trend, the length histogram, health,\n"
+                        "warnings, online/offline and the last snapshot, updated by server-sent events.\n"
+                        "Also GET /api/lines (JSON). Read-only; listens on loopback unless told otherwise.");
   cli.text("broker", "URL", &broker_text, "the broker, mqtt://host:port or mqtts://host:port (TLS)")
       .text("topic-prefix", "PREFIX", &prefix, "first topic levels, before the line name")
       .text("listen", "IP:PORT", &listen_text, "where the page is served; 0.0.0.0:8080 opens it to the network")
-      .text("credentials-file", "FILE", &credentials_file, "user=/password= lines for the broker (not on the command line)")
+      .text("credentials-file", "FILE", &credentials_file,
+            "user=/password= lines for the broker (not on the command line)")
       .text("ca-file", "FILE", &ca_file, "CA certificate (PEM) to trust for mqtts:// (default: the system's)")
       .real("history-hours", "H", &history_hours, "hours of batches kept for the trend")
       .integer("max-lines", "N", &max_lines, "most lines shown; more are ignored with a message");
@@ -141,7 +145,8 @@ int main(int argc, char** argv) {
   LineBookLimits limits;
   limits.history_hours = history_hours;
   limits.max_lines = static_cast<size_t>(max_lines);
-  Dashboard dashboard{prefix, LineBook(limits), BrokerState{rice::to_string(config.broker), false, "connecting"}, nullptr};
+  Dashboard dashboard{prefix, LineBook(limits), BrokerState{rice::to_string(config.broker), false, "connecting"},
+                      nullptr};
 
   GMainLoop* loop = g_main_loop_new(nullptr, FALSE);
   std::unique_ptr<MqttSubscriber> subscriber;

@@ -24,7 +24,9 @@ void init_library() {
 
 MqttSubscriber::MqttSubscriber(const SubscriberConfig& config, GMainContext* context, MessageHandler message_handler,
                                ConnectionHandler connection_handler)
-    : config_(config), context_(context), on_message_(std::move(message_handler)),
+    : config_(config),
+      context_(context),
+      on_message_(std::move(message_handler)),
       on_connection_(std::move(connection_handler)) {
   init_library();
   client_ = mosquitto_new(nullptr, true, this);
@@ -59,12 +61,12 @@ void MqttSubscriber::start() {
   const int rc = mosquitto_connect_async(client_, config_.broker.host.c_str(), config_.broker.port, kKeepAliveSeconds);
   if (rc != MOSQ_ERR_SUCCESS)
     post([this, rc] {
-      on_connection_(false, "cannot reach " + rice::to_string(config_.broker) + ": " + mosquitto_strerror(rc) +
-                                " (retrying)");
+      on_connection_(false,
+                     "cannot reach " + rice::to_string(config_.broker) + ": " + mosquitto_strerror(rc) + " (retrying)");
     });
   const int loop = mosquitto_loop_start(client_);
-  if (loop != MOSQ_ERR_SUCCESS) throw std::runtime_error(std::string("cannot start the MQTT thread: ") +
-                                                          mosquitto_strerror(loop));
+  if (loop != MOSQ_ERR_SUCCESS)
+    throw std::runtime_error(std::string("cannot start the MQTT thread: ") + mosquitto_strerror(loop));
 }
 
 void MqttSubscriber::post(std::function<void()> work) {

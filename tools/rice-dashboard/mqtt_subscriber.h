@@ -18,9 +18,9 @@ namespace rice_dashboard {
 
 struct SubscriberConfig {
   rice::BrokerAddress broker;
-  std::string user;      // empty = anonymous
+  std::string user;  // empty = anonymous
   std::string password;
-  std::string ca_file;   // TLS: the CA to trust; empty = the system's CAs
+  std::string ca_file;  // TLS: the CA to trust; empty = the system's CAs
   std::string topic_prefix = "rice";
 };
 

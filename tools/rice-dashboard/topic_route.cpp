@@ -10,10 +10,14 @@ constexpr TopicKind kKinds[] = {TopicKind::batch, TopicKind::status, TopicKind::
 
 const char* to_string(TopicKind kind) {
   switch (kind) {
-    case TopicKind::batch: return "batch";
-    case TopicKind::status: return "status";
-    case TopicKind::health: return "health";
-    case TopicKind::image: return "image";
+    case TopicKind::batch:
+      return "batch";
+    case TopicKind::status:
+      return "status";
+    case TopicKind::health:
+      return "health";
+    case TopicKind::image:
+      return "image";
   }
   return "?";
 }
@@ -33,8 +37,7 @@ std::vector<std::string> subscription_filters(const std::string& prefix) {
 }
 
 std::optional<TopicRoute> route_topic(const std::string& prefix, const std::string& topic) {
-  if (topic.size() <= prefix.size() + 1 || topic.compare(0, prefix.size(), prefix) != 0 ||
-      topic[prefix.size()] != '/')
+  if (topic.size() <= prefix.size() + 1 || topic.compare(0, prefix.size(), prefix) != 0 || topic[prefix.size()] != '/')
     return std::nullopt;
   const std::string rest = topic.substr(prefix.size() + 1);
   const size_t slash = rest.find('/');

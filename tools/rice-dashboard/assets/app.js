@@ -156,7 +156,8 @@ function render(line) {
     c.facts.textContent = 'no batch yet · last message ' + ago(d.last_message_ms);
   }
   renderWarnings(c.warnings, b);
-  renderHealth(c.health, d.health);
+  // The health topic's object; else the one the batch line carries, if any.
+  renderHealth(c.health, d.health || (b && b.health && typeof b.health === 'object' ? b.health : null));
   c.rejected.textContent = d.rejected > 0
     ? d.rejected + ' message(s) refused, the last: ' + (d.last_rejection || '') : '';
   if (d.image_version > 0) {
@@ -320,6 +321,8 @@ function showBroker(broker) {
   const p = document.getElementById('broker');
   p.textContent = 'broker: ' + broker.message;
   p.className = 'broker ' + (broker.connected ? 'up' : 'down');
+  // Without the broker, what the cards show is only as of the last contact.
+  document.body.classList.toggle('broker-down', !broker.connected);
 }
 
 function connect() {
@@ -333,12 +336,14 @@ function connect() {
     for (const data of snapshot.lines) upsert(data);
     stream.textContent = 'page: live';
     stream.className = 'stream up';
+    document.body.classList.remove('stream-down');
   });
   source.addEventListener('line', event => upsert(JSON.parse(event.data)));
   source.addEventListener('broker', event => showBroker(JSON.parse(event.data)));
   source.onerror = () => {
     stream.textContent = 'page: lost the dashboard, reconnecting';
     stream.className = 'stream down';
+    document.body.classList.add('stream-down');
   };
 }
 
