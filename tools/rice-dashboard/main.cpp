@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
     config.broker = rice::parse_broker_address(broker_text);
     check_topic_prefix(prefix);
     listen = parse_listen_address(listen_text);
-    if (!(history_hours > 0)) throw std::invalid_argument("--history-hours must be above 0");
+    if (!(history_hours > 0 && history_hours <= 24 * 366))
+      throw std::invalid_argument("--history-hours must be above 0 and at most a year (8784)");
     if (max_lines < 1) throw std::invalid_argument("--max-lines must be at least 1");
     if (!credentials_file.empty()) {
       const rice::Credentials credentials = rice::read_credentials_file(credentials_file);

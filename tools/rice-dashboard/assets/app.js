@@ -231,6 +231,15 @@ function drawSeries(g, box, points, value, low, high, colour) {
   g.lineWidth = 1;
 }
 
+function timeRange() {
+  let t0 = Infinity;
+  for (const line of lines.values()) if (line.trend.length > 0) t0 = Math.min(t0, line.trend[0][TREND.T]);
+  let t1 = Date.now() + clockOffsetMs;
+  for (const line of lines.values())
+    if (line.trend.length > 0) t1 = Math.max(t1, line.trend[line.trend.length - 1][TREND.T]);
+  return [Math.min(t0, t1), t1];
+}
+
 function drawTrend(canvas, trend) {
   const { g, width, height } = prepare(canvas);
   if (trend.length === 0) {
@@ -241,8 +250,10 @@ function drawTrend(canvas, trend) {
   for (const p of trend)
     for (const k of [TREND.COUNT, TREND.COUNT_HIGH, TREND.MASS, TREND.MASS_HIGH]) if (isNumber(p[k])) top = Math.max(top, p[k]);
   top = Math.min(100, Math.ceil(top * 1.15 / 5) * 5);
-  const t0 = trend[0][TREND.T], t1 = trend[trend.length - 1][TREND.T];
-  const pad = (t1 - t0) * 0.04 + 500;
+  // One time axis for every card: from the oldest point any line still has
+  // to now, so the lines can be compared and a silent line shows its gap.
+  const [t0, t1] = timeRange();
+  const pad = (t1 - t0) * 0.02 + 500;
   const start = t0 - pad, span = t1 - t0 + 2 * pad;
   const box = { left: 44, right: width - 10, top: 8, bottom: height - 22 };
   box.x = t => box.left + (t - start) / span * (box.right - box.left);
@@ -315,6 +326,9 @@ function upsert(data) {
   const oldest = Date.now() + clockOffsetMs - historyMs;
   while (line.trend.length > 0 && line.trend[0][TREND.T] < oldest) line.trend.shift();
   render(line);
+  // The time axis is shared: the other cards' trends move with it.
+  if (Array.isArray(data.point))
+    for (const other of lines.values()) if (other !== line) drawTrend(other.card.trendCanvas, other.trend);
 }
 
 function showBroker(broker) {
