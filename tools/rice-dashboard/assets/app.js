@@ -130,7 +130,9 @@ function renderHealth(dl, health) {
     dl.append(el('dd', 'none', 'no health message yet'));
     return;
   }
-  for (const [key, value] of flatten(health, '', [])) dl.append(el('dt', '', key), el('dd', '', value));
+  // ricepublish puts stream_id and line first: the card already says which line.
+  for (const [key, value] of flatten(health, '', []))
+    if (key !== 'stream_id' && key !== 'line') dl.append(el('dt', '', key), el('dd', '', value));
 }
 
 function render(line) {
