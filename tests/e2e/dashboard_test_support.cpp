@@ -77,9 +77,9 @@ bool loopback_port_accepts(int port) {
   return ok;
 }
 
-HttpResponse http_get(const std::string& url) {
+HttpResponse http_request(const std::string& method, const std::string& url) {
   SoupSession* session = soup_session_new_with_options("timeout", 10u, nullptr);
-  SoupMessage* message = soup_message_new("GET", url.c_str());
+  SoupMessage* message = soup_message_new(method.c_str(), url.c_str());
   HttpResponse response;
   GError* error = nullptr;
   GBytes* bytes = soup_session_send_and_read(session, message, nullptr, &error);
@@ -91,6 +91,14 @@ HttpResponse http_get(const std::string& url) {
   }
   if (error) g_error_free(error);
   response.status = soup_message_get_status(message);
+  SoupMessageHeaders* headers = soup_message_get_response_headers(message);
+  const auto header = [headers](const char* name) {
+    const char* value = soup_message_headers_get_one(headers, name);
+    return std::string(value ? value : "");
+  };
+  response.content_type = header("Content-Type");
+  response.content_security_policy = header("Content-Security-Policy");
+  response.allow = header("Allow");
   g_object_unref(message);
   g_object_unref(session);
   return response;

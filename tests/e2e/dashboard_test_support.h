@@ -36,7 +36,12 @@ bool loopback_port_accepts(int port);
 struct HttpResponse {
   unsigned status = 0;  // 0 when no answer
   std::string body;
+  std::string content_type;
+  std::string content_security_policy;
+  std::string allow;
 };
-HttpResponse http_get(const std::string& url);  // 10 s timeout
+// method (GET, HEAD, POST, …) with an empty body; 10 s timeout.
+HttpResponse http_request(const std::string& method, const std::string& url);
+inline HttpResponse http_get(const std::string& url) { return http_request("GET", url); }
 
 }  // namespace rice_test

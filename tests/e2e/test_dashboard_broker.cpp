@@ -173,3 +173,39 @@ TEST(DashboardBroker, RefusesMalformedMessagesCountsThemAndGoesOn) {
   EXPECT_EQ(rice_test::http_get(base + "/lines/bad/image.jpg").status, 404u);
   EXPECT_TRUE(dashboard.running());
 }
+
+TEST(DashboardBroker, ServesAFixedReadOnlyTableOfRoutes) {
+  Folder folder("routes");
+  rice_test::MqttTestBroker broker;
+  ChildProcess dashboard;
+  const std::string base = start_dashboard(dashboard, {"--broker", broker.url()}, folder.path + "/dashboard.log");
+  // The page and its two assets, from the program itself.
+  const rice_test::HttpResponse page = rice_test::http_get(base + "/");
+  EXPECT_EQ(page.status, 200u);
+  EXPECT_EQ(page.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(page.body.find("<script src=\"/app.js\""), std::string::npos);
+  EXPECT_EQ(page.body.find("http"), std::string::npos);  // nothing from elsewhere: no URL at all
+  // No inline script allowed, nothing from another origin.
+  EXPECT_NE(page.content_security_policy.find("default-src 'none'"), std::string::npos);
+  EXPECT_NE(page.content_security_policy.find("script-src 'self'"), std::string::npos);
+  EXPECT_EQ(page.content_security_policy.find("unsafe-inline"), std::string::npos);
+  const rice_test::HttpResponse script = rice_test::http_get(base + "/app.js");
+  EXPECT_EQ(script.status, 200u);
+  EXPECT_EQ(script.content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(script.body.find("innerHTML"), std::string::npos);  // text only
+  EXPECT_EQ(rice_test::http_get(base + "/style.css").content_type, "text/css; charset=utf-8");
+  EXPECT_EQ(rice_test::http_get(base + "/api/lines").content_type, "application/json");
+  const rice_test::HttpResponse events = rice_test::http_request("HEAD", base + "/events");
+  EXPECT_EQ(events.status, 200u);
+  EXPECT_EQ(events.content_type, "text/event-stream");
+  // Read-only: every other method refused, and says which are allowed.
+  for (const char* method : {"POST", "PUT", "DELETE", "PATCH"}) {
+    const rice_test::HttpResponse refused = rice_test::http_request(method, base + "/api/lines");
+    EXPECT_EQ(refused.status, 405u) << method;
+    EXPECT_EQ(refused.allow, "GET, HEAD") << method;
+  }
+  // No path names a file: the source's own files, the build's, /etc are 404.
+  for (const char* path : {"/index.html", "/assets/app.js", "/etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/app.js/",
+                           "/lines/", "/lines//image.jpg", "/lines/x/../../etc/passwd/image.jpg"})
+    EXPECT_EQ(rice_test::http_get(base + path).status, 404u) << path;
+}
