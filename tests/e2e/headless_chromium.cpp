@@ -115,9 +115,30 @@ HeadlessChromium::HeadlessChromium(int width, int height, std::chrono::milliseco
   from_browser_ = from_pipe[0];
   if (rc != 0) {
     pid_ = -1;
+    close(to_browser_);
+    close(from_browser_);
+    std::error_code ignored;
+    std::filesystem::remove_all(folder_, ignored);
     throw std::runtime_error(std::string("cannot start ") + kChromium + ": " + std::strerror(rc));
   }
+  // A write to the pipe of a chromium that died must be an error, not SIGPIPE.
+  signal(SIGPIPE, SIG_IGN);
 
+  try {
+    attach(width, height);
+  } catch (...) {
+    // No destructor runs for a constructor that throws: stop chromium here.
+    kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    close(to_browser_);
+    close(from_browser_);
+    std::error_code ignored;
+    std::filesystem::remove_all(folder_, ignored);
+    throw;
+  }
+}
+
+void HeadlessChromium::attach(int width, int height) {
   // The page chromium opened on about:blank, and a session attached to it.
   Parser targets = parse(call("Target.getTargets", "{}", false));
   JsonArray* infos =

@@ -39,6 +39,7 @@ class HeadlessChromium {
   // (or the browser with session_id empty) and returns the "result" text.
   std::string call(const std::string& method, const std::string& params, bool page = true);
   std::string read_message(std::chrono::steady_clock::time_point deadline);
+  void attach(int width, int height);  // to the page chromium opened, at that size
 
   std::string folder_;
   pid_t pid_ = -1;
