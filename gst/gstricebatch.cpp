@@ -42,11 +42,14 @@
 #include <thread>
 #include <vector>
 
+#include "common/rice-batch-figures.h"
 #include "common/rice-report-structure.h"
+#include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
 #include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "sim/batch_truth.h"
 #include "stats/band_edges.h"
 #include "stats/batch_stats.h"
 #include "stats/warning_tracker.h"
@@ -178,16 +181,9 @@ class ReportWriter {
 };
 
 // The figures riceoverlay draws: those of the last closed batch.
-struct LatestFigures {
-  bool has_batch = false;
-  guint64 batch = 0, kernels = 0;
-  double broken_pct = NAN, ci95 = NAN;
-  bool partial = false;
-  std::string warnings;  // the batch's warning codes, ", " between them
-};
-
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
+  rice::sim::BatchTruthAccumulator truth;  // the simulator's truth over the same frames, when the stream has it
   FILE* report = nullptr;
   FILE* grains = nullptr;
   FILE* csv = nullptr;
@@ -195,8 +191,7 @@ struct BatchState {
   bool csv_header_written = false;
   guint64 frames_seen = 0;
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
-  LatestFigures latest;
-  guint64 kernels_in_progress = 0;
+  RiceBatchFigures latest;  // attached to every buffer passed on (riceoverlay draws them)
   rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
   std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
 };
@@ -435,17 +430,17 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
 static void emit_batch(GstRiceBatch* self, bool partial) {
   BatchState* st = self->state;
   const rice::BatchReport report = st->accumulator->close_batch(partial);
-  const rice::ReportFields fields = rice::batch_report_fields(report);
+  rice::ReportFields fields = rice::batch_report_fields(report);
+  if (st->truth.has_truth()) rice::sim::append_truth_fields(fields, st->truth.close());
   st->latest.has_batch = true;
   st->latest.batch = report.batch;
   st->latest.kernels = report.measured;
   st->latest.broken_pct = report.broken_pct_count;
-  st->latest.ci95 = report.measured > 0 ? report.interval.wilson_half_width : NAN;
+  st->latest.broken_pct_ci95 = report.measured > 0 ? report.interval.wilson_half_width : NAN;
   st->latest.partial = partial;
   st->latest.warnings.clear();
   for (const rice::BatchWarning& w : report.checks.warnings)
     st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
-  st->kernels_in_progress = 0;
   if (st->csv) {
     std::vector<std::string> csv_lines;
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
@@ -463,24 +458,6 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   post_warning_changes(self, st->warnings.update(report.checks.warnings), report.batch);
   GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
                   report.batch, report.measured, report.broken_pct_count);
-}
-
-static rice::FrameTruthCounts truth_counts(const GstStructure* truth) {
-  rice::FrameTruthCounts t;
-  guint singles = 0, broken = 0, population = 0, population_broken = 0;
-  gst_structure_get_uint(truth, "singles", &singles);
-  gst_structure_get_uint(truth, "broken-singles", &broken);
-  gst_structure_get_uint(truth, "population", &population);
-  gst_structure_get_uint(truth, "population-broken", &population_broken);
-  gst_structure_get_double(truth, "singles-mass-mg", &t.singles_mass_mg);
-  gst_structure_get_double(truth, "broken-singles-mass-mg", &t.broken_mass_mg);
-  gst_structure_get_double(truth, "population-mass-mg", &t.population_mass_mg);
-  gst_structure_get_double(truth, "population-broken-mass-mg", &t.population_broken_mass_mg);
-  t.singles = singles;
-  t.broken = broken;
-  t.population = population;
-  t.population_broken = population_broken;
-  return t;
 }
 
 static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buffer) {
@@ -531,9 +508,6 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
       g.bbox_width_px = o->bbox_width;
       g.bbox_height_px = o->bbox_height;
       st->accumulator->add_grain(g);
-      // What the accumulator counts (it skips unclassified kernels and missing lengths).
-      if (g.grain_class != rice::GrainClass::unknown && std::isfinite(g.length_mm) && g.length_mm >= 0)
-        st->kernels_in_progress++;
     }
     if (st->grains) {
       rice::ObjectRecord r;
@@ -552,18 +526,13 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
     }
   }
   st->accumulator->add_counts(counts);
-  if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));
+  rice::sim::FrameTruth truth;
+  if (rice_sim_truth_get(buffer, &truth)) st->truth.add(truth.counts);
   if (st->grains) write_lines(st, st->grains, st->grains_location, std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
-  if (GstStructure* figures = rice_buffer_add_batch_figures(buffer)) {
-    const LatestFigures& f = st->latest;
-    gst_structure_set(figures, "has-batch", G_TYPE_BOOLEAN, (gboolean)f.has_batch, "batch", G_TYPE_UINT64, f.batch,
-                      "kernels", G_TYPE_UINT64, f.kernels, "broken-pct", G_TYPE_DOUBLE, f.broken_pct,
-                      "broken-pct-ci95", G_TYPE_DOUBLE, f.ci95, "partial", G_TYPE_BOOLEAN, (gboolean)f.partial,
-                      "kernels-in-progress", G_TYPE_UINT64, st->kernels_in_progress, "warnings", G_TYPE_STRING,
-                      f.warnings.c_str(), nullptr);
-  }
+  st->latest.kernels_in_progress = st->accumulator->grains_in_batch();
+  rice_batch_figures_set(buffer, st->latest);
   // A report file that could not be written stops the stream (the error is on the bus).
   return st->writer->failed() ? GST_FLOW_ERROR : GST_FLOW_OK;
 }

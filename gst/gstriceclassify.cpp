@@ -33,6 +33,7 @@
 #include "classify/cascade_rule.h"
 #include "classify/length_rule.h"
 #include "classify/shape_model_file.h"
+#include "common/rice-enum.h"
 #include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "stats/head_length_estimator.h"
@@ -80,21 +81,8 @@ static GType gst_rice_classify_method_get_type(void) {
 static GType gst_rice_knn_estimator_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
-    static const GEnumValue values[] = {
-        {(gint)rice::KnnEstimator::prop, "PROP: neighbour proportions (eq. 2.38)", "prop"},
-        {(gint)rice::KnnEstimator::wprop, "WPROP: Atiya's weighted neighbours (eq. 2.39)", "wprop"},
-        {(gint)rice::KnnEstimator::votingsplit, "VOTINGSPLIT table (§5.1.1)", "votingsplit"},
-        {(gint)rice::KnnEstimator::rank, "RANK table (§5.1.2)", "rank"},
-        {(gint)rice::KnnEstimator::distance, "DISTANCE table (§5.1.3)", "distance"},
-        {(gint)rice::KnnEstimator::confmat, "CONFMAT confusion matrix (§5.1.4)", "confmat"},
-        {(gint)rice::KnnEstimator::distance_votingsplit, "DISTANCE+VOTINGSPLIT (§5.1.5)", "distance-votingsplit"},
-        {(gint)rice::KnnEstimator::rank_votingsplit, "RANK+VOTINGSPLIT (§5.1.5)", "rank-votingsplit"},
-        {(gint)rice::KnnEstimator::confmat_rank, "CONFMAT+RANK (§5.1.5)", "confmat-rank"},
-        {(gint)rice::KnnEstimator::confmat_rank_votingsplit, "CONFMAT+RANK+VOTINGSPLIT (§5.1.5)",
-         "confmat-rank-votingsplit"},
-        {0, nullptr, nullptr},
-    };
-    g_once_init_leave(&type, g_enum_register_static("GstRiceKnnEstimator", values));
+    g_once_init_leave(&type, rice_enum_register("GstRiceKnnEstimator", rice::all_knn_estimators(),
+                                                rice::nick, rice::to_string, rice::summary));
   }
   return type;
 }

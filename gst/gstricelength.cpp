@@ -25,6 +25,7 @@
  * ]|
  */
 #include "gstricelength.h"
+#include "common/rice-enum.h"
 #include "common/rice-frame-view.h"
 
 #include <limits>
@@ -51,24 +52,8 @@ enum { PROP_0, PROP_DEFINITION, PROP_BOUNDARY };
 static GType gst_rice_length_definition_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
-    static const GEnumValue values[] = {
-        {(gint)rice::LengthDefinition::principal_axis,
-         "PRINCIPALAXIS: major axis of the ellipse of inertia (thesis §2.4)", "principal-axis"},
-        {(gint)rice::LengthDefinition::parallel_principal_axis,
-         "PARALLELPRINCIPALAXIS: boundary projected on the principal axis (thesis eq. 2.21-2.22)",
-         "parallel-principal-axis"},
-        {(gint)rice::LengthDefinition::longest_chord, "LONGESTCHORD: longest chord between boundary pixels",
-         "longest-chord"},
-        {(gint)rice::LengthDefinition::longest_centroid_chord,
-         "LONGESTCENTROIDCHORD: longest boundary chord through the centroid", "longest-centroid-chord"},
-        {(gint)rice::LengthDefinition::rotating_calipers, "ROTATINGCALIPERS: Feret diameter", "rotating-calipers"},
-        {(gint)rice::LengthDefinition::bounding_box, "BOUNDINGBOX: longer side of the axis-aligned box",
-         "bounding-box"},
-        {(gint)rice::LengthDefinition::minimum_bounding_box,
-         "MINIMUMBOUNDINGBOX: longer side of the minimum-area rectangle", "minimum-bounding-box"},
-        {0, nullptr, nullptr},
-    };
-    g_once_init_leave(&type, g_enum_register_static("GstRiceLengthDefinition", values));
+    g_once_init_leave(&type, rice_enum_register("GstRiceLengthDefinition", rice::all_length_definitions(),
+                                                rice::to_string, rice::thesis_name, rice::summary));
   }
   return type;
 }

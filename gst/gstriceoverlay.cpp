@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/rice-batch-figures.h"
 #include "common/rice-element.h"
 #include "draw/overlay.h"
 #include "meta/rice-frame-meta-impl.h"
@@ -228,19 +229,16 @@ static GstFlowReturn gst_rice_overlay_transform_frame(GstVideoFilter* filter, Gs
     objects.push_back(d);
   }
   rice::OverlayLegend legend;
-  if (const GstStructure* f = rice_buffer_get_batch_figures(in->buffer)) {
-    gboolean has_batch = FALSE, partial = FALSE;
-    gst_structure_get_boolean(f, "has-batch", &has_batch);
-    gst_structure_get_boolean(f, "partial", &partial);
-    legend.has_batch = has_batch;
-    legend.partial = partial;
-    guint64 v = 0;
-    if (gst_structure_get_uint64(f, "batch", &v)) legend.batch = v;
-    if (gst_structure_get_uint64(f, "kernels", &v)) legend.kernels = v;
-    if (gst_structure_get_uint64(f, "kernels-in-progress", &v)) legend.kernels_in_progress = v;
-    gst_structure_get_double(f, "broken-pct", &legend.broken_pct);
-    gst_structure_get_double(f, "broken-pct-ci95", &legend.ci95_half_width);
-    if (const gchar* w = gst_structure_get_string(f, "warnings")) legend.warnings = w;
+  RiceBatchFigures f;
+  if (rice_batch_figures_get(in->buffer, &f)) {
+    legend.has_batch = f.has_batch;
+    legend.partial = f.partial;
+    legend.batch = f.batch;
+    legend.kernels = f.kernels;
+    legend.kernels_in_progress = f.kernels_in_progress;
+    legend.broken_pct = f.broken_pct;
+    legend.ci95_half_width = f.broken_pct_ci95;
+    legend.warnings = f.warnings;
   }
 
   const cv::Mat grey = rice_frame_grey_view(in);

@@ -28,6 +28,7 @@
  * ]|
  */
 #include "gstricesegment.h"
+#include "common/rice-enum.h"
 #include "common/rice-frame-view.h"
 
 #include <opencv2/core.hpp>
@@ -52,22 +53,8 @@ enum { PROP_0, PROP_TILES_X, PROP_TILES_Y, PROP_PEAK_ETA, PROP_SMOOTH_KERNEL, PR
 static GType gst_rice_segment_method_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
-    static const GEnumValue values[] = {
-        {(gint)rice::SegmentMethod::naive, "NAIVETHRESH: global threshold halfway between the class means", "naive"},
-        {(gint)rice::SegmentMethod::globalhist, "GLOBALHIST: Otsu's global threshold", "globalhist"},
-        {(gint)rice::SegmentMethod::minerror, "MINERRORTHRESH: Kittler-Illingworth minimum-error threshold",
-         "minerror"},
-        {(gint)rice::SegmentMethod::hybridhist, "HYBRIDHIST: Otsu per tile, empty tiles background (§3.3.1)",
-         "hybridhist"},
-        {(gint)rice::SegmentMethod::smoothhybridhist,
-         "SMOOTHHYBRIDHIST: Otsu per tile, Gaussian-smoothed and interpolated (§3.3.1)", "smoothhybridhist"},
-        {(gint)rice::SegmentMethod::localvar, "LOCALVAR: Niblack local threshold (eq. 2.17)", "localvar"},
-        {(gint)rice::SegmentMethod::localvarratio, "LOCALVARRATIO: Sauvola local threshold, integral images",
-         "localvarratio"},
-        {(gint)rice::SegmentMethod::log, "EDGELOG: Laplacian of Gaussian, edges filled", "log"},
-        {(gint)rice::SegmentMethod::canny, "EDGECANNY: Canny edges, closed and filled", "canny"},
-        {0, nullptr, nullptr}};
-    g_once_init_leave(&type, g_enum_register_static("GstRiceSegmentMethod", values));
+    g_once_init_leave(&type, rice_enum_register("GstRiceSegmentMethod", rice::all_segment_methods(),
+                                                rice::to_string, rice::thesis_name, rice::summary));
   }
   return type;
 }

@@ -35,12 +35,12 @@
 #include <cstring>
 #include <memory>
 
+#include "common/rice-sim-truth.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/chute_sim.h"
 #include "sim/kernel_photos.h"
 #include "sim/real_kernel_scene.h"
 #include "sim/target_render.h"
-#include "stats/mass_model.h"
 
 GST_DEBUG_CATEGORY_STATIC(rice_sim_src_debug);
 #define GST_CAT_DEFAULT rice_sim_src_debug
@@ -312,66 +312,15 @@ static void gst_rice_sim_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstCl
   }
 }
 
-// The truth of one frame: every kernel at least partly in view with its true
-// mass; the singles (single and wholly in view: what the chain should
-// measure); and the population (centroid inside the frame: an unbiased
-// sample of the flow whatever the kernels touch).
+// The truth of one frame (lib/sim/frame_truth.h) with the kernels' true
+// masses, drawn from the element's own stream of random numbers.
 static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim::SimFrame& sim,
                          const std::vector<std::string>* varieties) {
-  GstStructure* s = rice_buffer_add_sim_truth(buffer);
-  if (!s) return;
   GST_OBJECT_LOCK(self);
   const double scatter = self->mass_scatter;
   GST_OBJECT_UNLOCK(self);
-  // True masses come from the class lines of Table 4.10, so that the chain's
-  // default single line is, as in a mill, a model and not the truth.
-  rice::MassModel truth_model;
-  truth_model.kind = rice::MassModelKind::by_class;
-  guint singles = 0, broken_singles = 0, population = 0, population_broken = 0;
-  double singles_mass = 0, broken_singles_mass = 0, population_mass = 0, population_broken_mass = 0;
-  GValue kernels = G_VALUE_INIT;
-  gst_value_list_init(&kernels, (guint)sim.kernels.size());
-  for (const rice::sim::KernelTruth& k : sim.kernels) {
-    const double mass = rice::simulated_kernel_mass_mg(
-        k.area_mm2, k.broken ? rice::GrainClass::broken : rice::GrainClass::head, truth_model, scatter,
-        *self->mass_rng);
-    if (k.status == rice::sim::TruthStatus::single) {
-      singles++;
-      singles_mass += mass;
-      if (k.broken) {
-        broken_singles++;
-        broken_singles_mass += mass;
-      }
-    }
-    if (k.centroid_px.x >= 0 && k.centroid_px.y >= 0 && k.centroid_px.x < sim.image.cols &&
-        k.centroid_px.y < sim.image.rows) {
-      population++;
-      population_mass += mass;
-      if (k.broken) {
-        population_broken++;
-        population_broken_mass += mass;
-      }
-    }
-    GValue v = G_VALUE_INIT;
-    g_value_init(&v, GST_TYPE_STRUCTURE);
-    GstStructure* ks = gst_structure_new("rice-sim-kernel", "id", G_TYPE_INT, k.id, "length-mm", G_TYPE_DOUBLE,
-                                         k.length_mm, "width-mm", G_TYPE_DOUBLE, k.width_mm, "area-mm2", G_TYPE_DOUBLE,
-                                         k.area_mm2, "mass-mg", G_TYPE_DOUBLE, mass, "broken", G_TYPE_BOOLEAN,
-                                         (gboolean)k.broken, "status", G_TYPE_STRING, rice::sim::to_string(k.status),
-                                         "x", G_TYPE_DOUBLE, k.centroid_px.x, "y", G_TYPE_DOUBLE, k.centroid_px.y,
-                                         "tilt-deg", G_TYPE_DOUBLE, k.tilt_rad * 180.0 / G_PI, nullptr);
-    if (varieties && k.variety >= 0 && k.variety < (int)varieties->size())
-      gst_structure_set(ks, "variety", G_TYPE_STRING, (*varieties)[(size_t)k.variety].c_str(), "parent-length-mm",
-                        G_TYPE_DOUBLE, k.parent_length_mm, nullptr);
-    g_value_take_boxed(&v, ks);
-    gst_value_list_append_and_take_value(&kernels, &v);
-  }
-  gst_structure_set(s, "singles", G_TYPE_UINT, singles, "broken-singles", G_TYPE_UINT, broken_singles,
-                    "singles-mass-mg", G_TYPE_DOUBLE, singles_mass, "broken-singles-mass-mg", G_TYPE_DOUBLE,
-                    broken_singles_mass, "population", G_TYPE_UINT, population, "population-broken", G_TYPE_UINT,
-                    population_broken, "population-mass-mg", G_TYPE_DOUBLE, population_mass,
-                    "population-broken-mass-mg", G_TYPE_DOUBLE, population_broken_mass, nullptr);
-  gst_structure_take_value(s, "kernels", &kernels);
+  const std::vector<double> masses = rice::sim::draw_true_masses_mg(sim, scatter, *self->mass_rng);
+  rice_sim_truth_set(buffer, rice::sim::count_frame_truth(sim, masses, varieties));
 }
 
 static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) {

@@ -6,6 +6,8 @@ rice_gst_sources = files(
   'common/rice-element.cpp',
   'common/rice-stage.cpp',
   'common/rice-report-structure.cpp',
+  'common/rice-sim-truth.cpp',
+  'common/rice-batch-figures.cpp',
   'meta/rice-frame-meta.cpp',
   'meta/rice-calibration-meta.cpp',
   'gstricecalib.cpp',

@@ -47,6 +47,8 @@ lib_tests = [
   'test_batch_estimates',
   'test_kernel_outline',
   'test_chute_sim',
+  'test_frame_truth',
+  'test_batch_truth',
   'test_signature_start',
   'test_contour_signature',
   'test_curvature_histogram',
@@ -84,7 +86,7 @@ lib_tests = [
 
 foreach t : lib_tests
   exe = executable(t, 'lib' / t + '.cpp',
-    dependencies : [rice_dep, gtest_dep],
+    dependencies : [rice_eval_dep, gtest_dep],
     include_directories : include_directories('.'),
     cpp_args : ['-DRICE_TEST_DATA_DIR="' + meson.current_source_dir() / 'data' + '"'])
   test(t, exe, suite : 'lib', timeout : 300)
@@ -99,7 +101,7 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
         '../lib/segment/global_threshold.cpp', '../lib/segment/local_threshold.cpp',
         '../lib/segment/edge_segment.cpp', '../lib/segment/segmenter.cpp', '../lib/segment/grey_binning.cpp',
         '../lib/segment/post_filters.cpp',
-        '../lib/segment/segmentation_metrics.cpp'),
+        '../lib/eval/segmentation_metrics.cpp'),
   dependencies : [opencv_dep, gtest_dep],
   include_directories : include_directories('../lib'),
   cpp_args : segment_fuzz_sanitize,

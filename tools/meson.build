@@ -23,11 +23,11 @@ rice_eval_sources = files(
   'rice-eval/eval_real.cpp',
 )
 rice_train_exe = executable('rice-train', 'rice-train.cpp',
-  dependencies : [rice_dep, opencv_dep],
+  dependencies : [rice_eval_dep, opencv_dep],
   install : true)
 
 rice_eval_exe = executable('rice-eval', rice_eval_sources,
-  dependencies : [rice_dep, opencv_dep, eigen_dep],
+  dependencies : [rice_eval_dep, opencv_dep, eigen_dep],
   install : true)
 
 # Batch statistics tools (thesis §4.4, §4.5).
@@ -37,7 +37,7 @@ rice_mass_fit_exe = executable('rice-mass-fit', 'rice-mass-fit.cpp',
 rice_visibility_exe = executable('rice-visibility', 'rice-visibility.cpp',
   include_directories : tools_inc, dependencies : [rice_dep, opencv_dep], install : true)
 rice_plot_exe = executable('rice-plot', 'rice-plot.cpp',
-  include_directories : tools_inc, dependencies : [rice_dep, opencv_dep], install : true)
+  include_directories : tools_inc, dependencies : [rice_eval_dep, opencv_dep], install : true)
 
 # A GigE Vision camera for tests and demonstrations (Aravis's fake device).
 aravis_dep = dependency('aravis-0.8', version : '>= 0.8')

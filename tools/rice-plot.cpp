@@ -12,7 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/cli.h"
-#include "io/json_line_reader.h"
+#include "eval/json_line_reader.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include "classify/shape_model_file.h"
 #include "io/thumbnail_folder.h"
-#include "knn/feature_csv.h"
+#include "eval/feature_csv.h"
 #include "shape/shape_features.h"
 #include "shape/signature_start.h"
 

@@ -71,28 +71,3 @@ gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* c
   *accepted = TRUE;
   return TRUE;
 }
-
-static void rice_batch_figures_meta_register(void) {
-  static gsize done = 0;
-  static const gchar* tags[] = {nullptr};  // no tags: every transform keeps it
-  if (g_once_init_enter(&done)) {
-    gst_meta_register_custom(RICE_BATCH_FIGURES_META_NAME, tags, nullptr, nullptr, nullptr);
-    g_once_init_leave(&done, 1);
-  }
-}
-
-GstStructure* rice_buffer_add_batch_figures(GstBuffer* buffer) {
-  rice_batch_figures_meta_register();
-  GstCustomMeta* m = gst_buffer_get_custom_meta(buffer, RICE_BATCH_FIGURES_META_NAME);
-  if (!m) m = gst_buffer_add_custom_meta(buffer, RICE_BATCH_FIGURES_META_NAME);
-  if (!m) return nullptr;
-  GstStructure* s = gst_custom_meta_get_structure(m);
-  gst_structure_set_name(s, RICE_BATCH_FIGURES_STRUCTURE_NAME);
-  return s;
-}
-
-const GstStructure* rice_buffer_get_batch_figures(GstBuffer* buffer) {
-  rice_batch_figures_meta_register();
-  GstCustomMeta* m = gst_buffer_get_custom_meta(buffer, RICE_BATCH_FIGURES_META_NAME);
-  return m ? gst_custom_meta_get_structure(m) : nullptr;
-}

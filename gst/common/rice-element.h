@@ -55,20 +55,3 @@ void rice_element_extend_unfiltered_caps_answer(GstPadDirection direction, GstQu
 /* For GstBaseTransform::accept_caps: lets raw video of any format through on
  * the sink pad, for the same reason. Returns TRUE when it decided. */
 gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* caps, gboolean* accepted);
-
-/* The latest batch figures, attached by ricebatch to every buffer it passes on
- * as a GstCustomMeta named RICE_BATCH_FIGURES_META_NAME holding a structure
- * "rice-batch-figures": has-batch (boolean: a batch has closed), batch
- * (guint64, its 0-based index), kernels (guint64, its measured kernels),
- * broken-pct and broken-pct-ci95 (double, broken % by count and its 95 %
- * half-width, thesis §4.1), partial (boolean), kernels-in-progress (guint64,
- * measured kernels of the batch now filling), warnings (string, the batch's
- * warning codes separated by ", ", empty for none). riceoverlay draws them; no
- * element recomputes them. */
-#define RICE_BATCH_FIGURES_META_NAME "RiceBatchFiguresMeta"
-#define RICE_BATCH_FIGURES_STRUCTURE_NAME "rice-batch-figures"
-
-/* The structure of a new figures meta on buffer (writable), or NULL. */
-GstStructure* rice_buffer_add_batch_figures(GstBuffer* buffer);
-/* The buffer's figures, or NULL when no ricebatch ran upstream. */
-const GstStructure* rice_buffer_get_batch_figures(GstBuffer* buffer);

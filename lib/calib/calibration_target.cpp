@@ -6,12 +6,13 @@
 #include <deque>
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
+#include "core/math_constants.h"
+#include "stats/median.h"
 
 namespace rice {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSizeRange = 2.0;  // dot areas within [median / 2, median * 2]
 
 struct Dot {
@@ -73,12 +74,6 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
   char buffer[512];
   std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
   return buffer;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 // The seed: a dot whose four nearest neighbours form a cross of two roughly
@@ -221,7 +216,7 @@ TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params) {
   }
   std::vector<double> areas;
   for (const auto& d : candidates) areas.push_back(d.area);
-  const double median_area = median(areas);
+  const double median_area = median_of(areas);
   std::vector<Dot> dots;
   for (const auto& d : candidates) {
     if (d.area < median_area / kSizeRange || d.area > median_area * kSizeRange) {
@@ -329,7 +324,7 @@ TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params) {
           near.push_back(dots[static_cast<size_t>(nodes[static_cast<size_t>(it->second)].dot)].area);
       }
     if (near.size() < 3) continue;
-    const double m = median(near);
+    const double m = median_of(near);
     if (std::abs(dots[static_cast<size_t>(nodes[q].dot)].area - m) > params.max_area_deviation * m) dropped[q] = true;
   }
   for (size_t q = 0; q < nodes.size(); ++q)
@@ -358,7 +353,7 @@ TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params) {
   }
   result.columns = max_c - min_c + 1;
   result.rows = max_r - min_r + 1;
-  result.pitch_px_estimate = median(spacings);
+  result.pitch_px_estimate = median_of(spacings);
   result.dots_off_lattice = result.dots_found - static_cast<int>(result.points.size());
   result.field_share = hull_share(result.points, gray.size());
 

@@ -121,15 +121,6 @@ ReportFields batch_report_fields(const BatchReport& r) {
   f.push_back({"rejected_pct", ReportValue::of(r.checks.rejected_pct)});
   f.push_back({"median_width_mm", ReportValue::of(r.checks.median_width_mm)});
   f.push_back({"width_ashman_d", ReportValue::of(r.checks.width_fit.ashman_d)});
-  if (r.has_truth) {
-    f.push_back({"truth_singles", ReportValue::of(r.truth.singles)});
-    f.push_back({"truth_broken_count", ReportValue::of(r.truth.broken)});
-    f.push_back({"truth_broken_pct_count", ReportValue::of(r.truth_broken_pct_count)});
-    f.push_back({"truth_broken_pct_mass", ReportValue::of(r.truth_broken_pct_mass)});
-    f.push_back({"truth_population", ReportValue::of(r.truth.population)});
-    f.push_back({"truth_population_broken_pct_count", ReportValue::of(r.truth_population_broken_pct_count)});
-    f.push_back({"truth_population_broken_pct_mass", ReportValue::of(r.truth_population_broken_pct_mass)});
-  }
   return f;
 }
 

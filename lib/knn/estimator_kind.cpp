@@ -22,6 +22,22 @@ const char* to_string(KnnEstimator e) {
   return "?";
 }
 
+const char* summary(KnnEstimator e) {
+  switch (e) {
+    case KnnEstimator::prop: return "neighbour proportions (eq. 2.38)";
+    case KnnEstimator::wprop: return "Atiya's weighted neighbours (eq. 2.39)";
+    case KnnEstimator::votingsplit: return "table of votes split by distance (§5.1.1)";
+    case KnnEstimator::rank: return "table by neighbour rank (§5.1.2)";
+    case KnnEstimator::distance: return "table by neighbour distance (§5.1.3)";
+    case KnnEstimator::confmat: return "confusion matrix (§5.1.4)";
+    case KnnEstimator::distance_votingsplit:
+    case KnnEstimator::rank_votingsplit:
+    case KnnEstimator::confmat_rank:
+    case KnnEstimator::confmat_rank_votingsplit: return "combined tables (§5.1.5)";
+  }
+  return "?";
+}
+
 const char* nick(KnnEstimator e) {
   switch (e) {
     case KnnEstimator::prop: return "prop";

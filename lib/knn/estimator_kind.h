@@ -21,6 +21,8 @@ enum class KnnEstimator {
 
 // The thesis's name, e.g. "RANK+VOTINGSPLIT".
 const char* to_string(KnnEstimator estimator);
+// What the estimator is, in a few words (the element's enum descriptions).
+const char* summary(KnnEstimator estimator);
 // A lower-case name with '-' for '+', e.g. "rank-votingsplit" (GEnum nick).
 const char* nick(KnnEstimator estimator);
 // Either form, any case; throws std::invalid_argument listing the names.

@@ -30,6 +30,19 @@ const char* thesis_name(LengthDefinition definition) {
   return "UNKNOWN";
 }
 
+const char* summary(LengthDefinition definition) {
+  switch (definition) {
+    case LengthDefinition::principal_axis: return "major axis of the ellipse of inertia (thesis §2.4)";
+    case LengthDefinition::parallel_principal_axis: return "boundary projected on the principal axis (thesis eq. 2.21-2.22)";
+    case LengthDefinition::longest_chord: return "longest chord between boundary pixels";
+    case LengthDefinition::longest_centroid_chord: return "longest boundary chord through the centroid";
+    case LengthDefinition::rotating_calipers: return "Feret diameter";
+    case LengthDefinition::bounding_box: return "longer side of the axis-aligned box";
+    case LengthDefinition::minimum_bounding_box: return "longer side of the minimum-area rectangle";
+  }
+  return "unknown";
+}
+
 const std::vector<LengthDefinition>& all_length_definitions() {
   static const std::vector<LengthDefinition> all{
       LengthDefinition::principal_axis,         LengthDefinition::parallel_principal_axis,

@@ -22,6 +22,9 @@ const char* to_string(LengthDefinition definition);
 // The thesis's name, e.g. "PARALLELPRINCIPALAXIS".
 const char* thesis_name(LengthDefinition definition);
 
+// What the definition measures, in a few words (the element's enum descriptions).
+const char* summary(LengthDefinition definition);
+
 // Parses a hyphenated name (as to_string gives). Throws std::invalid_argument
 // naming the accepted values for anything else.
 LengthDefinition parse_length_definition(const std::string& name);

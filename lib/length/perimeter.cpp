@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+#include "core/math_constants.h"
+
 namespace rice {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Vossepoel & Smeulders (1982), "Vector code probability and metrication
 // error in the representation of straight lines of finite length".
 constexpr double kAxialStep = 0.980;
@@ -54,9 +56,9 @@ double perimeter(ContourView contour, const cv::Matx22d& cell) {
 
 double polygon_perimeter(const std::vector<cv::Point2d>& polygon) {
   if (polygon.empty()) throw std::invalid_argument("polygon_perimeter: polygon is empty");
-  double length = 0.0;
-  for (size_t i = 0; i < polygon.size(); ++i) length += cv::norm(polygon[(i + 1) % polygon.size()] - polygon[i]);
-  return length;
+  // cv::arcLength takes 32-bit points (about 1e-7 relative: far below a pixel).
+  const std::vector<cv::Point2f> as_float(polygon.begin(), polygon.end());
+  return cv::arcLength(as_float, /*closed=*/true);
 }
 
 }  // namespace rice

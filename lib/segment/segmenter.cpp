@@ -16,18 +16,19 @@ struct MethodName {
   SegmentMethod method;
   const char* nick;
   const char* thesis;
+  const char* summary;
 };
 
 constexpr MethodName kMethodNames[] = {
-    {SegmentMethod::naive, "naive", "NAIVETHRESH"},
-    {SegmentMethod::globalhist, "globalhist", "GLOBALHIST"},
-    {SegmentMethod::minerror, "minerror", "MINERRORTHRESH"},
-    {SegmentMethod::hybridhist, "hybridhist", "HYBRIDHIST"},
-    {SegmentMethod::smoothhybridhist, "smoothhybridhist", "SMOOTHHYBRIDHIST"},
-    {SegmentMethod::localvar, "localvar", "LOCALVAR"},
-    {SegmentMethod::localvarratio, "localvarratio", "LOCALVARRATIO"},
-    {SegmentMethod::log, "log", "EDGELOG"},
-    {SegmentMethod::canny, "canny", "EDGECANNY"},
+    {SegmentMethod::naive, "naive", "NAIVETHRESH", "global threshold halfway between the class means"},
+    {SegmentMethod::globalhist, "globalhist", "GLOBALHIST", "Otsu's global threshold"},
+    {SegmentMethod::minerror, "minerror", "MINERRORTHRESH", "Kittler-Illingworth minimum-error threshold"},
+    {SegmentMethod::hybridhist, "hybridhist", "HYBRIDHIST", "Otsu per tile, empty tiles background (§3.3.1)"},
+    {SegmentMethod::smoothhybridhist, "smoothhybridhist", "SMOOTHHYBRIDHIST", "Otsu per tile, Gaussian-smoothed and interpolated (§3.3.1)"},
+    {SegmentMethod::localvar, "localvar", "LOCALVAR", "Niblack local threshold (eq. 2.17)"},
+    {SegmentMethod::localvarratio, "localvarratio", "LOCALVARRATIO", "Sauvola local threshold, integral images"},
+    {SegmentMethod::log, "log", "EDGELOG", "Laplacian of Gaussian, edges filled"},
+    {SegmentMethod::canny, "canny", "EDGECANNY", "Canny edges, closed and filled"},
 };
 
 const MethodName& name_of(SegmentMethod method) {
@@ -69,6 +70,8 @@ const std::vector<SegmentMethod>& all_segment_methods() {
 const char* to_string(SegmentMethod method) { return name_of(method).nick; }
 
 const char* thesis_name(SegmentMethod method) { return name_of(method).thesis; }
+
+const char* summary(SegmentMethod method) { return name_of(method).summary; }
 
 SegmentMethod parse_segment_method(const std::string& name) {
   std::string valid;

@@ -46,6 +46,8 @@ const std::vector<SegmentMethod>& all_segment_methods();
 const char* to_string(SegmentMethod method);
 // The thesis's name: "NAIVETHRESH", "GLOBALHIST", ..., "EDGECANNY".
 const char* thesis_name(SegmentMethod method);
+// What the method does, in a few words (the element's enum descriptions).
+const char* summary(SegmentMethod method);
 // The method named by to_string's name; throws std::invalid_argument listing
 // the valid names otherwise.
 SegmentMethod parse_segment_method(const std::string& name);

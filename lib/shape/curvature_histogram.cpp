@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include "signature_start.h"
+#include "core/math_constants.h"
 
 namespace rice {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 std::vector<double> curvature_histogram(const std::vector<cv::Point2d>& contour_mm,

@@ -26,12 +26,6 @@ std::vector<cv::Point2d> contour_in_mm(ContourView contour_px, const Calibration
 
 namespace {
 
-double shoelace_area(const std::vector<cv::Point2d>& p) {
-  double twice = 0.0;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) twice += p[j].x * p[i].y - p[i].x * p[j].y;
-  return 0.5 * twice;
-}
-
 // Principal-axis angle from second central moments.
 double axis_angle(double mu20, double mu11, double mu02) { return 0.5 * std::atan2(2.0 * mu11, mu20 - mu02); }
 
@@ -44,7 +38,9 @@ OrientedContour orient_contour(const std::vector<cv::Point2d>& contour) {
       throw std::invalid_argument("orient_contour: contour point is not finite");
 
   std::vector<cv::Point2d> pts = contour;
-  if (shoelace_area(pts) < 0.0) std::reverse(pts.begin(), pts.end());
+  // cv::contourArea takes 32-bit points; only the sign of the area is used.
+  const std::vector<cv::Point2f> as_float(pts.begin(), pts.end());
+  if (cv::contourArea(as_float, /*oriented=*/true) < 0.0) std::reverse(pts.begin(), pts.end());
 
   OrientedContour out;
   for (const auto& p : pts) out.centroid += p;

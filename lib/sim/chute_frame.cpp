@@ -7,12 +7,12 @@
 
 #include "raster.h"
 #include "sim_random.h"
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The background takes this share of the kernels' illumination fall-off: it
 // is stray light, less directional than the strobe on the kernels.

@@ -13,12 +13,12 @@
 #include "kernel_outline.h"
 #include "raster.h"
 #include "sim_random.h"
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Every head kernel is at least this share of the nominal head length, and
 // every fragment shorter than broken_max_fraction <= this share, so the truth

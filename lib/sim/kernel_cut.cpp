@@ -8,12 +8,12 @@
 
 #include "raster.h"
 #include "sim_random.h"
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Share of the parent's width the jag's vertices spread over, either side of the axis.
 constexpr double kJagSpanPerWidth = 0.6;

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <opencv2/imgproc.hpp>
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Dense samples of the analytic outline before it is resampled evenly by arc
 // length: enough that the chords deviate from the curve by far less than a
@@ -213,24 +214,20 @@ std::vector<cv::Point2d> points_of(const std::vector<TaggedVertex>& polygon) {
 }  // namespace
 
 std::vector<cv::Point2d> convex_hull(const std::vector<cv::Point2d>& points) {
-  std::vector<cv::Point2d> sorted = points;
-  std::sort(sorted.begin(), sorted.end(), [](const cv::Point2d& a, const cv::Point2d& b) {
+  std::vector<cv::Point2d> distinct = points;
+  std::sort(distinct.begin(), distinct.end(), [](const cv::Point2d& a, const cv::Point2d& b) {
     return a.x < b.x || (a.x == b.x && a.y < b.y);
   });
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  if (sorted.size() < 3) return sorted;
-  std::vector<cv::Point2d> hull(2 * sorted.size());
-  size_t k = 0;
-  for (const auto& p : sorted) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
-    hull[k++] = p;
-  }
-  const size_t lower_size = k + 1;
-  for (size_t i = sorted.size() - 1; i-- > 0;) {
-    while (k >= lower_size && cross(hull[k - 2], hull[k - 1], sorted[i]) <= 0.0) --k;
-    hull[k++] = sorted[i];
-  }
-  hull.resize(k - 1);
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (distinct.size() < 3) return distinct;
+  // cv::convexHull takes 32-bit points: it chooses the vertices on a float
+  // copy, and the hull returned is made of the exact double points.
+  const std::vector<cv::Point2f> as_float(distinct.begin(), distinct.end());
+  std::vector<int> indices;
+  cv::convexHull(as_float, indices, /*clockwise=*/false, /*returnPoints=*/false);
+  std::vector<cv::Point2d> hull;
+  hull.reserve(indices.size());
+  for (const int i : indices) hull.push_back(distinct[static_cast<size_t>(i)]);
   return hull;
 }
 

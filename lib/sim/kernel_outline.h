@@ -77,8 +77,8 @@ struct FeretMeasure {
 // Fewer than two distinct points give length 0.
 FeretMeasure feret_measure(const std::vector<cv::Point2d>& points);
 
-// Convex hull in double precision (Andrew's monotone chain), counter-clockwise
-// in a y-up frame, without collinear points.
+// Convex hull (cv::convexHull), counter-clockwise in a y-up frame, without
+// collinear or repeated points; its vertices are the input's double points.
 std::vector<cv::Point2d> convex_hull(const std::vector<cv::Point2d>& points);
 
 // Shoelace area of a simple polygon, always >= 0.

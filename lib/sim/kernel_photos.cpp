@@ -10,19 +10,13 @@
 
 #include "iso_contour.h"
 #include "kernel_outline.h"
+#include "stats/median.h"
 
 namespace rice::sim {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-double median_of(std::vector<uint8_t> values) {
-  if (values.empty()) return 0.0;
-  const size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
-}
 
 std::vector<uint8_t> grey_where(const cv::Mat& grey, const cv::Mat& mask, bool inside) {
   std::vector<uint8_t> values;

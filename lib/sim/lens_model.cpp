@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool finite(double v) { return std::isfinite(v); }
 

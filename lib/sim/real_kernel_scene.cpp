@@ -10,12 +10,12 @@
 #include "../stats/median.h"
 #include "chute_frame.h"
 #include "sim_random.h"
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The dust and noise draw from a stream apart from the kernels', whose count
 // depends on the frame's size in pixels: the kernels stay the same at any scale.

@@ -7,12 +7,12 @@
 #include <stdexcept>
 
 #include "raster.h"
+#include "core/math_constants.h"
 
 namespace rice::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDustMinAreaPx = 3.0;   // below the 65 px dust filter of §3.1.1 ...
 constexpr double kDustMaxAreaPx = 40.0;  // ... so the detector must drop them
 

@@ -21,13 +21,6 @@ const char* to_string(BiasCorrection c) {
   return "none";
 }
 
-BiasCorrection parse_bias_correction(const std::string& name) {
-  if (name == "none") return BiasCorrection::none;
-  if (name == "bayes") return BiasCorrection::bayes;
-  if (name == "miles-lantuejoul") return BiasCorrection::miles_lantuejoul;
-  throw std::invalid_argument("bias correction must be none, bayes or miles-lantuejoul, not '" + name + "'");
-}
-
 ProportionInterval binomial_interval(uint64_t k, uint64_t n) {
   if (n == 0) throw std::invalid_argument("binomial_interval: sample size n is 0");
   if (k > n) throw std::invalid_argument("binomial_interval: k (" + std::to_string(k) +
@@ -82,18 +75,6 @@ void BatchAccumulator::add_counts(const FrameObjectCounts& c) {
   counts_.edge += c.edge;
   counts_.clump += c.clump;
   counts_.dust += c.dust;
-}
-
-void BatchAccumulator::add_truth(const FrameTruthCounts& t) {
-  has_truth_ = true;
-  truth_.singles += t.singles;
-  truth_.broken += t.broken;
-  truth_.singles_mass_mg += t.singles_mass_mg;
-  truth_.broken_mass_mg += t.broken_mass_mg;
-  truth_.population += t.population;
-  truth_.population_broken += t.population_broken;
-  truth_.population_mass_mg += t.population_mass_mg;
-  truth_.population_broken_mass_mg += t.population_broken_mass_mg;
 }
 
 void BatchAccumulator::add_grain(GrainSample g) {
@@ -211,23 +192,8 @@ BatchReport BatchAccumulator::close_batch(bool partial) {
     if (pooled.mass > 0) r.rolling_broken_pct_mass = 100.0 * pooled.broken_mass / pooled.mass;
   }
 
-  r.has_truth = has_truth_;
-  r.truth = truth_;
-  if (has_truth_) {
-    if (truth_.singles > 0)
-      r.truth_broken_pct_count = 100.0 * static_cast<double>(truth_.broken) / static_cast<double>(truth_.singles);
-    if (truth_.singles_mass_mg > 0) r.truth_broken_pct_mass = 100.0 * truth_.broken_mass_mg / truth_.singles_mass_mg;
-    if (truth_.population > 0)
-      r.truth_population_broken_pct_count =
-          100.0 * static_cast<double>(truth_.population_broken) / static_cast<double>(truth_.population);
-    if (truth_.population_mass_mg > 0)
-      r.truth_population_broken_pct_mass = 100.0 * truth_.population_broken_mass_mg / truth_.population_mass_mg;
-  }
-
   frames_ = 0;
   counts_ = FrameObjectCounts{};
-  has_truth_ = false;
-  truth_ = FrameTruthCounts{};
   grains_.clear();
   first_pts_ns_ = -1;
   last_pts_ns_ = -1;

@@ -23,7 +23,6 @@ enum class BiasCorrection {
   miles_lantuejoul,  // eq. 2.23: the frame-edge term only, from each kernel's extents
 };
 const char* to_string(BiasCorrection correction);
-BiasCorrection parse_bias_correction(const std::string& name);  // throws std::invalid_argument
 
 struct BatchParams {
   uint64_t batch_grains = 25000;  // close a batch once it holds this many measured singles (0: no count limit)
@@ -49,20 +48,6 @@ struct FrameObjectCounts {
   uint64_t edge = 0;
   uint64_t clump = 0;
   uint64_t dust = 0;
-};
-
-// Ground truth of a simulated frame: the kernels the simulator marks single
-// and complete (what the chain should measure), and the population (kernels
-// whose centroid lies in the frame, whatever they touch: the flow itself).
-struct FrameTruthCounts {
-  uint64_t singles = 0;
-  uint64_t broken = 0;
-  double singles_mass_mg = 0.0;
-  double broken_mass_mg = 0.0;
-  uint64_t population = 0;
-  uint64_t population_broken = 0;
-  double population_mass_mg = 0.0;
-  double population_broken_mass_mg = 0.0;
 };
 
 // 95 % interval of a binomial proportion, in percentage points.
@@ -123,13 +108,6 @@ struct BatchReport {
   uint64_t kernels_needed = 0;  // for target_half_width_pct at this batch's broken % (Table 4.1)
   BatchChecks checks;           // the warnings, and the figures they were decided on
   std::string warning;          // the warnings' sentences in one string; empty when there are none
-
-  bool has_truth = false;       // the stream carried simulator truth
-  FrameTruthCounts truth;
-  double truth_broken_pct_count = not_measured();
-  double truth_broken_pct_mass = not_measured();
-  double truth_population_broken_pct_count = not_measured();
-  double truth_population_broken_pct_mass = not_measured();
 };
 
 // Gathers frames into batches. Batches hold whole frames: a batch closes at the
@@ -159,7 +137,6 @@ class BatchAccumulator {
   // Frame size in pixels, for the Miles-Lantuejoul term.
   void begin_frame(int64_t pts_ns, int frame_width_px = 0, int frame_height_px = 0);
   void add_counts(const FrameObjectCounts& counts);
-  void add_truth(const FrameTruthCounts& truth);
   // A measured single kernel; kernels with an unknown class or a length that
   // is NaN or negative are ignored.
   void add_grain(GrainSample grain);
@@ -171,6 +148,8 @@ class BatchAccumulator {
   }
 
   bool empty() const { return frames_ == 0; }
+  // The measured kernels the batch now filling counts so far (those add_grain kept).
+  uint64_t grains_in_batch() const { return grains_.size(); }
   bool full() const;
   // Closes the current batch and starts the next; partial marks an early close (EOS).
   BatchReport close_batch(bool partial);
@@ -189,8 +168,6 @@ class BatchAccumulator {
   uint64_t frames_ = 0;
   int frame_width_px_ = 0, frame_height_px_ = 0;
   FrameObjectCounts counts_;
-  bool has_truth_ = false;
-  FrameTruthCounts truth_;
   std::vector<GrainSample> grains_;
   int64_t first_pts_ns_ = -1;
   int64_t last_pts_ns_ = -1;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
+#include "core/math_constants.h"
 
 namespace rice {
 
@@ -32,7 +33,7 @@ double simulated_kernel_mass_mg(double area_mm2, GrainClass grain_class, const M
   // Box-Muller from the engine's raw output, so the draw is the same on every standard library.
   const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
   const double u2 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
-  const double e = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2) * relative_sd;
+  const double e = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2) * relative_sd;
   return model.mass_mg(area_mm2, grain_class) * (1.0 + std::max(-0.9, e));
 }
 

@@ -64,3 +64,8 @@ test_recording_exe = executable('test_recording', 'test_recording.cpp',
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_recording', test_recording_exe, env : recording_env, suite : 'e2e', timeout : 300,
   depends : [gstrice])
+
+# The installed librice headers hold the product: no evaluation code, and no
+# installed header includes one that is not installed.
+test('test_installed_headers', find_program('test_installed_headers.py'),
+  args : [meson.project_build_root()], suite : 'e2e', timeout : 60)

@@ -8,10 +8,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/object.h"
+#include "core/math_constants.h"
 
 namespace rice_test_shapes {
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 // Ellipse of semi-axes a >= b centred at (cx, cy), its a axis at angle_deg
 // from +x towards +y.

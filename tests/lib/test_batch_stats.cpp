@@ -1,6 +1,7 @@
 #include "stats/batch_stats.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -109,20 +110,28 @@ TEST(BatchAccumulator, EmptyBatchHasNoFigures) {
   EXPECT_TRUE(std::isnan(r.median_length_mm));
 }
 
-TEST(BatchAccumulator, TruthAndCountsAccumulate) {
+TEST(BatchAccumulator, GrainsInBatchAreTheKernelsItCounts) {
+  BatchAccumulator acc(BatchParams{});
+  acc.begin_frame(0);
+  acc.add_grain(6.5, GrainClass::head);
+  acc.add_grain(3.0, GrainClass::broken);
+  acc.add_grain(6.0, GrainClass::unknown);                             // not classified: not counted
+  acc.add_grain(std::numeric_limits<double>::quiet_NaN(), GrainClass::head);  // no length: not counted
+  acc.add_grain(-1.0, GrainClass::head);
+  EXPECT_EQ(acc.grains_in_batch(), 2u);
+  EXPECT_EQ(acc.close_batch(true).measured, 2u);
+  EXPECT_EQ(acc.grains_in_batch(), 0u);
+}
+
+TEST(BatchAccumulator, CountsAccumulate) {
   BatchAccumulator acc(BatchParams{});
   acc.begin_frame(0);
   acc.add_counts({10, 6, 2, 1, 1, 0});
-  acc.add_truth({6, 1});
   acc.begin_frame(1);
   acc.add_counts({4, 2, 0, 2, 0, 0});
-  acc.add_truth({3, 2});
   const BatchReport r = acc.close_batch(false);
-  EXPECT_TRUE(r.has_truth);
   EXPECT_EQ(r.counts.objects, 14u);
   EXPECT_EQ(r.counts.edge, 3u);
-  EXPECT_EQ(r.truth.singles, 9u);
-  EXPECT_NEAR(r.truth_broken_pct_count, 100.0 * 3.0 / 9.0, 1e-12);
 }
 
 TEST(BatchAccumulator, RejectsNonsenseParameters) {
@@ -232,20 +241,6 @@ TEST(BatchAccumulator, RollingPoolsTheLastBatches) {
   EXPECT_NEAR(reports[2].rolling_broken_pct_count, 75.0, 1e-9);  // (5 + 10) / 20
   EXPECT_EQ(reports[2].rolling_batches, 2u);
   EXPECT_EQ(reports[2].rolling_singles, 20u);
-}
-
-TEST(BatchAccumulator, PopulationTruth) {
-  BatchAccumulator acc(BatchParams{});
-  acc.begin_frame(0);
-  FrameTruthCounts t;
-  t.population = 40;
-  t.population_broken = 4;
-  t.population_mass_mg = 600;
-  t.population_broken_mass_mg = 30;
-  acc.add_truth(t);
-  const BatchReport r = acc.close_batch(true);
-  EXPECT_NEAR(r.truth_population_broken_pct_count, 10.0, 1e-12);
-  EXPECT_NEAR(r.truth_population_broken_pct_mass, 5.0, 1e-12);
 }
 
 // head-length-auto: kernels classified while the head length learns are held,

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/chute_sim.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -16,7 +17,7 @@ using rice::sim::SimFrame;
 using rice::sim::SimParams;
 using rice::sim::TruthStatus;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 bool centroid_in_frame(const KernelTruth& k, const SimParams& p) {
   return k.centroid_px.x >= 0.0 && k.centroid_px.y >= 0.0 && k.centroid_px.x < p.width &&

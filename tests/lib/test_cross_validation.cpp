@@ -1,4 +1,4 @@
-#include "knn/cross_validation.h"
+#include "eval/cross_validation.h"
 
 #include <cmath>
 #include <random>

@@ -5,10 +5,11 @@
 #include <stdexcept>
 
 #include "segment/edge_segment.h"
+#include "core/math_constants.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 // An anti-aliased bright disk (radius r, centre c) on a dark background:
 // each pixel's coverage from 8x8 supersampling; truth = coverage >= 0.5.

@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "segment/eval_scenes.h"
+#include "eval/eval_scenes.h"
 #include "sim/kernel_outline.h"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "knn/feature_csv.h"
+#include "eval/feature_csv.h"
 
 #include <fstream>
 #include <stdexcept>

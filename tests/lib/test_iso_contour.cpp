@@ -4,13 +4,14 @@
 
 #include "sim/iso_contour.h"
 #include "sim/kernel_outline.h"
+#include "core/math_constants.h"
 
 namespace {
 
 using rice::sim::iso_contours;
 using rice::sim::largest_iso_contour;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 // A cone R - distance: its zero level is the circle of radius R; along the
 // grid edges the distance is not linear, so the interpolated crossings sit

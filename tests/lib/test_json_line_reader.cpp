@@ -1,4 +1,4 @@
-#include "io/json_line_reader.h"
+#include "eval/json_line_reader.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -4,6 +4,7 @@
 
 #include "koklu_test_photos.h"
 #include "sim/kernel_cut.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -11,7 +12,7 @@ using rice::sim::BreakType;
 using rice::sim::CutParams;
 using rice::sim::CutSpec;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 rice::sim::PhotoKernel ellipse_kernel() {
   std::string reason;

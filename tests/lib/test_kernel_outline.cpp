@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/kernel_outline.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -18,7 +19,7 @@ using rice::sim::Outline;
 using rice::sim::polygon_area;
 using rice::sim::polygon_centroid;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 Outline rectangle(double w, double h, double angle, cv::Point2d offset) {
   Outline r = {{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}};
@@ -155,6 +156,23 @@ TEST(ConvexHull, DropsInteriorAndCollinearPoints) {
   const auto hull = convex_hull(points);
   ASSERT_EQ(hull.size(), 4u);
   EXPECT_NEAR(polygon_area(hull), 4.0, 1e-12);
+}
+
+TEST(ConvexHull, IsCounterClockwiseAndMadeOfTheExactInputPoints) {
+  // Points a float copy cannot tell apart from their neighbours' exact values.
+  std::vector<cv::Point2d> points;
+  for (int i = 0; i < 40; ++i) {
+    const double t = 2 * kPi * i / 40;
+    points.push_back({1000.123456789 + 3 * std::cos(t), 700.987654321 + 2 * std::sin(t)});
+  }
+  points.push_back({1000.1, 700.9});  // interior
+  const auto hull = convex_hull(points);
+  ASSERT_EQ(hull.size(), 40u);
+  double twice_signed_area = 0.0;
+  for (size_t i = 0, j = hull.size() - 1; i < hull.size(); j = i++)
+    twice_signed_area += hull[j].x * hull[i].y - hull[i].x * hull[j].y;
+  EXPECT_GT(twice_signed_area, 0.0);  // counter-clockwise with y up
+  for (const auto& h : hull) EXPECT_NE(std::find(points.begin(), points.end(), h), points.end());
 }
 
 TEST(PolygonArea, KnownShapesEitherOrientation) {

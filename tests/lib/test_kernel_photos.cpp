@@ -11,6 +11,7 @@
 
 #include "koklu_test_photos.h"
 #include "sim/kernel_photos.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -19,7 +20,7 @@ using rice::sim::extract_kernel;
 using rice::sim::KernelPhotoError;
 using rice::sim::load_kernel_photos;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 TEST(KernelPhotos, EllipsePhotoGivesItsAnalyticLengthWidthAndArea) {
   // Semi-axes 80 and 25 px: Feret length 2a = 160, width 2b = 50, area pi a b.

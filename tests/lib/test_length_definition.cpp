@@ -33,3 +33,11 @@ TEST(LengthDefinition, UnknownNameIsRefusedWithTheAcceptedList) {
     EXPECT_NE(message.find("rotating-calipers"), std::string::npos) << message;
   }
 }
+
+TEST(LengthDefinition, EveryDefinitionHasASummary) {
+  for (const LengthDefinition d : all_length_definitions()) {
+    EXPECT_GT(std::string(summary(d)).size(), 5u) << to_string(d);
+    EXPECT_NE(std::string(summary(d)), "unknown") << to_string(d);
+  }
+  EXPECT_EQ(std::string(summary(LengthDefinition::rotating_calipers)), "Feret diameter");
+}

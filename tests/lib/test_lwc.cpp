@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "singles/lwc.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -16,7 +17,7 @@ using rice::detect_single;
 using rice::LwcParams;
 using rice::LwcResult;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 // A head kernel of 6.6 x 2 mm at the default 12 px/mm.
 constexpr double kA = 39.6;
 constexpr double kB = 12.0;

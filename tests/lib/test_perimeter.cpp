@@ -47,3 +47,11 @@ TEST(Perimeter, PolygonVerticesAreMeasuredAsThePolygon) {
 }
 
 TEST(Perimeter, EmptyContourThrows) { EXPECT_THROW(perimeter_px(Contour{}), std::invalid_argument); }
+
+TEST(PolygonPerimeter, SumsTheClosedPolygonsSides) {
+  // Sides worked out by hand: 3 + 4 + 3 + 4, and a 3-4-5 triangle.
+  EXPECT_NEAR(polygon_perimeter({{10.5, 20.25}, {13.5, 20.25}, {13.5, 24.25}, {10.5, 24.25}}), 14.0, 1e-5);
+  EXPECT_NEAR(polygon_perimeter({{0, 0}, {3, 0}, {0, 4}}), 12.0, 1e-5);
+  EXPECT_NEAR(polygon_perimeter({{1, 1}}), 0.0, 1e-12);
+  EXPECT_THROW(polygon_perimeter({}), std::invalid_argument);
+}

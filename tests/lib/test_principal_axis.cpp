@@ -8,6 +8,7 @@
 
 #include "analytic_shapes.h"
 #include "length/principal_axis.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -15,7 +16,7 @@ using rice::AxisMeasure;
 using rice::Contour;
 using rice::parallel_principal_axis;
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 const double kSqrt2 = std::sqrt(2.0);
 
 using rice_test_shapes::ellipse_mask;

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "segment/post_filters.h"
-#include "segment/segmentation_metrics.h"
+#include "eval/segmentation_metrics.h"
 #include "segment/segmenter.h"
 
 namespace {

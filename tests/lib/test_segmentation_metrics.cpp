@@ -4,7 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "segment/segmentation_metrics.h"
+#include "eval/segmentation_metrics.h"
 
 namespace {
 

@@ -242,3 +242,11 @@ TEST(Segmenter, RefusesBadInput) {
 }
 
 }  // namespace
+
+TEST(Segmenter, EveryMethodHasAThesisNameAndASummary) {
+  for (const SegmentMethod m : rice::all_segment_methods()) {
+    EXPECT_FALSE(std::string(rice::thesis_name(m)).empty()) << rice::to_string(m);
+    EXPECT_GT(std::string(rice::summary(m)).size(), 5u) << rice::to_string(m);
+  }
+  EXPECT_EQ(std::string(rice::summary(SegmentMethod::globalhist)), "Otsu's global threshold");
+}

@@ -1,4 +1,4 @@
-#include "stats/singles_error_model.h"
+#include "eval/singles_error_model.h"
 
 #include <stdexcept>
 

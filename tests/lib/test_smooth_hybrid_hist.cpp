@@ -7,11 +7,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "segment/eval_scenes.h"
+#include "eval/eval_scenes.h"
 #include "segment/segmenter.h"
-#include "segment/segmentation_metrics.h"
+#include "eval/segmentation_metrics.h"
 #include "segment/smooth_hybrid_hist.h"
 #include "sim/chute_sim.h"
+#include "core/math_constants.h"
 
 namespace {
 
@@ -23,7 +24,7 @@ using rice::TileThresholds;
 
 constexpr int kWidth = 1360;
 constexpr int kHeight = 1024;
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 // A kernel-like ellipse: centre, semi-axes (px) and the angle of the a axis
 // from +x towards +y (degrees).

@@ -6,12 +6,13 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+#include "core/math_constants.h"
 
 using namespace rice;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 
 // Whether point q lies inside the closed polygon (crossing rule).
 bool inside(const std::vector<cv::Point2d>& polygon, cv::Point2d q) {

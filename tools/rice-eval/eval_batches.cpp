@@ -20,6 +20,8 @@
 #include "stats/batch_stats.h"
 #include "stats/mass_model.h"
 #include "stats/visibility_model.h"
+#include "sim/batch_truth.h"
+#include "sim/frame_truth.h"
 #include "subcommands.h"
 
 namespace rice_eval {
@@ -48,11 +50,11 @@ struct Summary {
 };
 
 void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bayes, const rice::BatchReport& ml,
-         double flow_pct) {
-  const double truth = none.truth_population_broken_pct_count;
+         const rice::sim::BatchTruth& batch_truth, double flow_pct) {
+  const double truth = batch_truth.population_broken_pct_count;
   s.batches++;
   s.truth_population += truth;
-  s.truth_singles += none.truth_broken_pct_count;
+  s.truth_singles += batch_truth.broken_pct_count;
   s.uncorrected += none.broken_pct_count;
   s.bayes += bayes.by_count_corrected.pct;
   s.ml += ml.by_count_corrected.pct;
@@ -62,9 +64,9 @@ void add(Summary& s, const rice::BatchReport& none, const rice::BatchReport& bay
   s.abs_uncorrected += std::abs(none.broken_pct_count - truth);
   s.abs_bayes += std::abs(bayes.by_count_corrected.pct - truth);
   s.abs_ml += std::abs(ml.by_count_corrected.pct - truth);
-  s.mass_err_singles += none.by_mass.pct - none.truth_broken_pct_mass;
-  s.mass_abs_singles += std::abs(none.by_mass.pct - none.truth_broken_pct_mass);
-  s.mass_err_population += bayes.by_mass_corrected.pct - none.truth_population_broken_pct_mass;
+  s.mass_err_singles += none.by_mass.pct - batch_truth.broken_pct_mass;
+  s.mass_abs_singles += std::abs(none.by_mass.pct - batch_truth.broken_pct_mass);
+  s.mass_err_population += bayes.by_mass_corrected.pct - batch_truth.population_broken_pct_mass;
   s.covers_uncorrected += std::abs(none.broken_pct_count - flow_pct) <= none.interval.half_width;
   s.covers_bayes += std::abs(bayes.by_count_corrected.pct - flow_pct) <= bayes.by_count_corrected.half_width;
   s.covers_ml += std::abs(ml.by_count_corrected.pct - flow_pct) <= ml.by_count_corrected.half_width;
@@ -329,8 +331,6 @@ int run_batches(int argc, char** argv) {
       bayes_p.bias_correction = rice::BiasCorrection::bayes;
       bayes_p.visibility = visibility;
       ml_p.bias_correction = rice::BiasCorrection::miles_lantuejoul;
-      rice::MassModel truth_mass;
-      truth_mass.kind = rice::MassModelKind::by_class;
       Summary summary;
       for (size_t si = 0; si < seeds.size(); ++si) {
         const double seed = seeds[si];
@@ -340,29 +340,13 @@ int run_batches(int argc, char** argv) {
         rice::sim::ChuteSimulator sim(p, static_cast<uint64_t>(seed));
         std::mt19937_64 mass_rng(static_cast<uint64_t>(seed) ^ 0x6d617373ULL);
         rice::BatchAccumulator none(bp), bayes(bayes_p), ml(ml_p);
+        rice::sim::BatchTruthAccumulator truth;
         cv::Mat binary;
         for (long long done = 0; done < batches;) {
           const rice::sim::SimFrame frame = sim.next_frame();
-          rice::FrameTruthCounts truth;
-          for (const auto& k : frame.kernels) {
-            const double mass = rice::simulated_kernel_mass_mg(
-                k.area_mm2, k.broken ? rice::GrainClass::broken : rice::GrainClass::head, truth_mass, mass_scatter,
-                mass_rng);
-            if (k.status == rice::sim::TruthStatus::single) {
-              truth.singles++;
-              truth.singles_mass_mg += mass;
-              if (k.broken) truth.broken++, truth.broken_mass_mg += mass;
-            }
-            if (rice_cli::centroid_in_frame(k, p)) {
-              truth.population++;
-              truth.population_mass_mg += mass;
-              if (k.broken) truth.population_broken++, truth.population_broken_mass_mg += mass;
-            }
-          }
-          for (rice::BatchAccumulator* acc : {&none, &bayes, &ml}) {
-            acc->begin_frame(-1, p.width, p.height);
-            acc->add_truth(truth);
-          }
+          truth.add(rice::sim::count_frame_truth(frame, rice::sim::draw_true_masses_mg(frame, mass_scatter, mass_rng))
+                        .counts);
+          for (rice::BatchAccumulator* acc : {&none, &bayes, &ml}) acc->begin_frame(-1, p.width, p.height);
           for (const rice_cli::ChainSingle& c : rice_cli::measure_chain_singles(frame.image, binary)) {
             rice::GrainSample g;
             g.length_mm = c.length_mm;
@@ -375,11 +359,12 @@ int run_batches(int argc, char** argv) {
           if (none.full()) {
             const rice::BatchReport rn = none.close_batch(false), rb = bayes.close_batch(false),
                                     rm = ml.close_batch(false);
-            add(summary, rn, rb, rm, 100.0 * share);
+            const rice::sim::BatchTruth rt = truth.close();
+            add(summary, rn, rb, rm, rt, 100.0 * share);
             if (per_batch) {
               std::printf("  batch seed %.0f #%lld: flow %.3f uncorrected %.3f bayes %.3f (half-width %.3f: "
                           "sampling %.3f, model %.3f)\n",
-                          seed, done, rn.truth_population_broken_pct_count, rn.broken_pct_count,
+                          seed, done, rt.population_broken_pct_count, rn.broken_pct_count,
                           rb.by_count_corrected.pct, rb.by_count_corrected.half_width,
                           rb.by_count_corrected.sampling_half_width, rb.by_count_corrected.model_half_width);
               std::fflush(stdout);  // a batch takes seconds: show it when it closes, also in a file

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "io/json_writer.h"
-#include "knn/cross_validation.h"
+#include "eval/cross_validation.h"
 #include "knn/estimator_kind.h"
-#include "knn/feature_csv.h"
+#include "eval/feature_csv.h"
 #include "subcommands.h"
 
 namespace rice_eval {

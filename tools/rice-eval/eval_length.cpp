@@ -18,12 +18,13 @@
 #include "length/plane_outline.h"
 #include "length/principal_axis.h"
 #include "subcommands.h"
+#include "core/math_constants.h"
 
 namespace rice_eval {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 constexpr double kSigmaModelPx = 0.40824829046386301637;  // 1 / sqrt(6), theorems 3.1-3.3
 
 struct LengthSettings {

@@ -3,7 +3,7 @@
 // (position in a field with illumination fall-off, Table 3.8), its fall-off
 // sweep and full field, SMOOTHHYBRIDHIST's sigma, and the time per frame of
 // each method (Table 3.9), on scenes rendered with ground truth by
-// lib/segment/eval_scenes.h (eval_segment_scenes.h), scored as in
+// lib/eval/eval_scenes.h (eval_segment_scenes.h), scored as in
 // eval_segment_scoring.h; optionally the images of eval_segment_images.h.
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,7 @@
 #include "eval_segment_scenes.h"
 #include "eval_segment_scoring.h"
 #include "eval_segment_settings.h"
-#include "segment/eval_scenes.h"
+#include "eval/eval_scenes.h"
 #include "segment/segmenter.h"
 #include "subcommands.h"
 
@@ -31,23 +31,39 @@ namespace {
 using namespace segment_eval;
 using rice::SegmentMethod;
 
-// Thesis Tables 3.7, 3.8 (ME, SEME, MHD) and 3.9 (ms), in all_segment_methods() order.
+// Thesis Tables 3.7, 3.8 (ME, SEME, MHD) and 3.9 (ms), by method.
 struct ThesisRow {
+  SegmentMethod method;
   double exp36[3];
   double exp37[3];
   double time_ms;
 };
 const ThesisRow kThesis[] = {
-    {{0.007, 0.076, 0.022}, {0.013, 0.111, 0.024}, 1513},  // NAIVETHRESH
-    {{0.007, 0.072, 0.021}, {0.010, 0.096, 0.019}, 375},   // GLOBALHIST
-    {{0.064, 0.709, 0.570}, {0.094, 0.892, 0.951}, 407},   // MINERRORTHRESH
-    {{0.006, 0.065, 0.016}, {0.006, 0.061, 0.011}, 406},   // HYBRIDHIST
-    {{0.001, 0.009, 0.001}, {0.002, 0.014, 0.002}, 469},   // SMOOTHHYBRIDHIST
-    {{0.307, 0.371, 0.041}, {0.013, 0.126, 0.039}, 555},   // LOCALVAR
-    {{0.270, 0.913, 0.949}, {0.091, 0.872, 0.895}, 443},   // LOCALVARRATIO
-    {{0.013, 0.132, 0.059}, {0.015, 0.132, 0.033}, 676},   // EDGELOG
-    {{0.027, 0.300, 0.127}, {0.034, 0.334, 0.181}, 1122},  // EDGECANNY
+    {SegmentMethod::naive, {0.007, 0.076, 0.022}, {0.013, 0.111, 0.024}, 1513},
+    {SegmentMethod::globalhist, {0.007, 0.072, 0.021}, {0.010, 0.096, 0.019}, 375},
+    {SegmentMethod::minerror, {0.064, 0.709, 0.570}, {0.094, 0.892, 0.951}, 407},
+    {SegmentMethod::hybridhist, {0.006, 0.065, 0.016}, {0.006, 0.061, 0.011}, 406},
+    {SegmentMethod::smoothhybridhist, {0.001, 0.009, 0.001}, {0.002, 0.014, 0.002}, 469},
+    {SegmentMethod::localvar, {0.307, 0.371, 0.041}, {0.013, 0.126, 0.039}, 555},
+    {SegmentMethod::localvarratio, {0.270, 0.913, 0.949}, {0.091, 0.872, 0.895}, 443},
+    {SegmentMethod::log, {0.013, 0.132, 0.059}, {0.015, 0.132, 0.033}, 676},
+    {SegmentMethod::canny, {0.027, 0.300, 0.127}, {0.034, 0.334, 0.181}, 1122},
 };
+
+// The thesis's row for a method; null for a method the thesis did not test.
+const ThesisRow* thesis_row(SegmentMethod method) {
+  for (const ThesisRow& row : kThesis)
+    if (row.method == method) return &row;
+  return nullptr;
+}
+
+// "%.3f" of a thesis figure, or "n/a" for a method the thesis did not test.
+std::string thesis_figure(const ThesisRow* row, const double ThesisRow::*field, const char* format) {
+  if (!row) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, format, row->*field);
+  return text;
+}
 
 void print_table(const char* title, const std::vector<TableRow>& rows, bool exp36, long observations) {
   const auto& methods = rice::all_segment_methods();
@@ -56,9 +72,15 @@ void print_table(const char* title, const std::vector<TableRow>& rows, bool exp3
   std::printf("| method | ME | SEME | MHD | MHD (px) | thesis ME | thesis SEME | thesis MHD |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (size_t m = 0; m < methods.size(); ++m) {
-    const double* t = exp36 ? kThesis[m].exp36 : kThesis[m].exp37;
-    std::printf("| %s | %.3f | %.3f | %.3f | %.2f | %.3f | %.3f | %.3f |\n", rice::thesis_name(methods[m]), rows[m].me,
-                rows[m].seme, rows[m].mhd, rows[m].mhd_px, t[0], t[1], t[2]);
+    std::string thesis = "n/a | n/a | n/a";
+    if (const ThesisRow* row = thesis_row(methods[m])) {
+      const double* t = exp36 ? row->exp36 : row->exp37;
+      char text[64];
+      std::snprintf(text, sizeof text, "%.3f | %.3f | %.3f", t[0], t[1], t[2]);
+      thesis = text;
+    }
+    std::printf("| %s | %.3f | %.3f | %.3f | %.2f | %s |\n", rice::thesis_name(methods[m]), rows[m].me, rows[m].seme,
+                rows[m].mhd, rows[m].mhd_px, thesis.c_str());
   }
   std::printf("\n");
 }
@@ -216,7 +238,7 @@ void print_help() {
       "Usage: rice-eval segment [OPTION...]\n"
       "Thesis §3.3.3: the nine contour-extraction methods (ricesegment method=) scored by\n"
       "ME (eq. 2.19), SEME (eq. 2.20) and normalised MHD (§2.3) against the truth mask, on\n"
-      "a formation of nine kernels rendered with truth (lib/segment/eval_scenes.h):\n"
+      "a formation of nine kernels rendered with truth (lib/eval/eval_scenes.h):\n"
       "  Experiment 3.6  three background qualities (Table 3.6 levels), Table 3.7\n"
       "  Experiment 3.7  ten positions across a field with illumination fall-off, Table 3.8\n"
       "  Table 3.9       time per 1360x1024 frame of each method with the post filters\n"
@@ -450,8 +472,8 @@ int run_segment(int argc, char** argv) {
     }
     std::vector<double> sorted = times;
     std::sort(sorted.begin(), sorted.end());
-    std::printf("| %s | %.2f | %.2f | %.0f |\n", rice::thesis_name(methods[m]), mean_of(times),
-                sorted[sorted.size() / 2], kThesis[m].time_ms);
+    std::printf("| %s | %.2f | %.2f | %s |\n", rice::thesis_name(methods[m]), mean_of(times),
+                sorted[sorted.size() / 2], thesis_figure(thesis_row(methods[m]), &ThesisRow::time_ms, "%.0f").c_str());
   }
   std::printf("\n");
 

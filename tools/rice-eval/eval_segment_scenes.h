@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "eval_segment_settings.h"
-#include "segment/eval_scenes.h"
+#include "eval/eval_scenes.h"
 
 namespace rice_eval::segment_eval {
 

@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "length/subpixel_edge.h"
-#include "segment/segmentation_metrics.h"
+#include "eval/segmentation_metrics.h"
 
 namespace rice_eval::segment_eval {
 

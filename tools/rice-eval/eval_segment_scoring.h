@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "length/subpixel_edge.h"
-#include "segment/eval_scenes.h"
+#include "eval/eval_scenes.h"
 #include "segment/post_filters.h"
 #include "segment/segmenter.h"
 

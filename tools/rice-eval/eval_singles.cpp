@@ -11,7 +11,7 @@
 #include "kernel_eval_common.h"
 #include "length/kernel_measure.h"
 #include "singles/lwc.h"
-#include "stats/singles_error_model.h"
+#include "eval/singles_error_model.h"
 #include "subcommands.h"
 
 namespace rice_eval {

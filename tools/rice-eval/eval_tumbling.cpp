@@ -14,12 +14,13 @@
 #include "length/principal_axis.h"
 #include "singles/lwc.h"
 #include "subcommands.h"
+#include "core/math_constants.h"
 
 namespace rice_eval {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using rice::kPi;
 constexpr double kMeanLengthMm = 6.369;  // Exp. 4.6
 constexpr double kLengthSdMm = 0.56;
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "neighbours.h"
+#include "knn/neighbours.h"
 
 namespace rice {
 

@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "estimator_kind.h"
-#include "knn_feature_model.h"
-#include "neighbours.h"
+#include "knn/estimator_kind.h"
+#include "knn/knn_feature_model.h"
+#include "knn/neighbours.h"
 
 namespace rice {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "posterior_combination.h"
+#include "knn/posterior_combination.h"
 
 namespace rice {
 

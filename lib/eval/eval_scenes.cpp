@@ -8,13 +8,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "../sim/kernel_outline.h"
+#include "sim/kernel_outline.h"
+#include "core/math_constants.h"
 
 namespace rice {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSupersample = 4;
 constexpr double kRimDepthMm = 0.15;  // as the simulator
 constexpr double kPixelsPerMmForRim = 12.0;
