@@ -16,8 +16,8 @@
  * uniform scale (ricecalib pixels-per-mm) or a fitted one (calibration-file).
  * Without ricecalib upstream the scale is 12 px/mm, with one warning.
  * docs/length.md compares the definitions on simulated kernels.
- * Each measured kernel also becomes a GstVideoRegionOfInterestMeta of type
- * "rice-grain".
+ * (riceclassify, the last stage to change a kernel, turns each measured
+ * kernel into a GstVideoRegionOfInterestMeta.)
  *
  * ## Example launch line
  * |[
@@ -157,7 +157,6 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   frame->pixels_per_mm = calibration.pixels_per_mm_at(cv::Point2d((frame->width - 1) / 2.0, (frame->height - 1) / 2.0));
   frame->calibration_method = (guint32)calibration.method();
   frame->stages |= RICE_STAGE_LENGTH;
-  rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
 }
 

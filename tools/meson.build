@@ -46,4 +46,4 @@ rice_fake_camera_exe = executable('rice-fake-camera', 'rice-fake-camera.cpp',
 
 # Kernel thumbnail folders back into labelled sets (thesis Exp. 4.8, 5.4).
 rice_labels_exe = executable('rice-labels', 'rice-labels.cpp',
-  dependencies : [rice_dep, opencv_dep], install : true)
+  include_directories : tools_inc, dependencies : [rice_dep, opencv_dep], install : true)

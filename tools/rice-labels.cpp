@@ -10,25 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "common/cli.h"
 #include "io/thumbnail_folder.h"
 #include "length/kernel_measure.h"
 
 namespace {
-
-void print_help() {
-  std::printf(
-      "Usage: rice-labels [OPTION...] DIR\n"
-      "Reads a kernel thumbnail folder, DIR/<label>/f<frame>_o<id>.png (ricesingles\n"
-      "thumbnails-location=DIR writes one per object in a folder per status; move files\n"
-      "between folders, or into new ones such as broken/ or head/, to correct the labels;\n"
-      "thesis Exp. 4.8, 5.4), and prints the labelled set as CSV: label, frame, id,\n"
-      "length_mm (ROTATINGCALIPERS on pixel squares: a thumbnail has no grey levels), width_mm, area_mm2, perimeter_mm, path.\n"
-      "Files that do not follow the naming pattern are listed on stderr and skipped.\n\n"
-      "Options:\n"
-      "  --pixels-per-mm V   image scale of the thumbnails [12]\n"
-      "  --summary           print per label: count, mean length and width instead of the CSV\n"
-      "  --help              show this help and exit\n");
-}
 
 int fail(const std::string& message, int code) {
   std::fprintf(stderr, "rice-labels: %s\n", message.c_str());
@@ -40,37 +26,22 @@ int fail(const std::string& message, int code) {
 int main(int argc, char** argv) {
   rice::KernelMeasureParams params;
   bool summary = false;
-  std::string dir;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      print_help();
-      return 0;
-    }
-    if (arg == "--summary") {
-      summary = true;
-    } else if (arg == "--pixels-per-mm" || arg.rfind("--pixels-per-mm=", 0) == 0) {
-      std::string value;
-      if (arg == "--pixels-per-mm") {
-        if (i + 1 >= argc) return fail("--pixels-per-mm needs a value", 2);
-        value = argv[++i];
-      } else {
-        value = arg.substr(std::strlen("--pixels-per-mm="));
-      }
-      char* end = nullptr;
-      errno = 0;
-      params.pixels_per_mm = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || errno == ERANGE || !(params.pixels_per_mm > 0.0) ||
-          !std::isfinite(params.pixels_per_mm))
-        return fail("--pixels-per-mm: '" + value + "' is not a number > 0", 2);
-    } else if (arg.rfind("--", 0) == 0) {
-      return fail("unknown option '" + arg + "' (see --help)", 2);
-    } else if (dir.empty()) {
-      dir = arg;
-    } else {
-      return fail("unexpected argument '" + arg + "': give one folder (see --help)", 2);
-    }
-  }
+  rice_cli::Options options(
+      "rice-labels [OPTION...] DIR",
+      "Reads a kernel thumbnail folder, DIR/<label>/f<frame>_o<id>.png (ricesingles\n"
+      "thumbnails-location=DIR writes one per object in a folder per status; move files\n"
+      "between folders, or into new ones such as broken/ or head/, to correct the labels;\n"
+      "thesis Exp. 4.8, 5.4), and prints the labelled set as CSV: label, frame, id,\n"
+      "length_mm (ROTATINGCALIPERS on pixel squares: a thumbnail has no grey levels), width_mm, area_mm2,\n"
+      "perimeter_mm, path. Files that do not follow the naming pattern are listed on stderr and skipped.");
+  options.real("pixels-per-mm", "V", &params.pixels_per_mm, "image scale of the thumbnails")
+      .flag("summary", &summary, "print per label: count, mean length and width instead of the CSV");
+  std::vector<std::string> positionals;
+  bool stop = false;
+  if (const int rc = options.parse(argc, argv, 1, &positionals, &stop); rc != 0 || stop) return rc;
+  if (!(params.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be > 0");
+  if (positionals.size() > 1) return options.error("unexpected argument '" + positionals[1] + "': give one folder");
+  const std::string dir = positionals.empty() ? "" : positionals[0];
   if (dir.empty()) return fail("the thumbnail folder DIR is required (see --help)", 2);
 
   std::vector<std::string> skipped;

@@ -29,10 +29,22 @@ TEST(RiceClassify, ThreeQuartersOfHeadLengthByDefault) {
   EXPECT_EQ(object_at_x(f, 100)->p_broken, 0.0);
   EXPECT_EQ(object_at_x(f, 300)->grain_class, RICE_GRAIN_CLASS_BROKEN);
   EXPECT_EQ(object_at_x(f, 300)->p_broken, 1.0);
-  const GstStructure* s = gst_video_region_of_interest_meta_get_param(
-      gst_buffer_get_video_region_of_interest_meta_id(out, (gint)object_at_x(f, 300)->id), "rice-grain");
+  // One region-of-interest meta of type rice-grain per measured kernel, written once, with its figures.
+  guint rois = 0;
+  gpointer state = nullptr;
+  while (gst_buffer_iterate_meta_filtered(out, &state, GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE)) ++rois;
+  EXPECT_EQ(rois, 2u);
+  GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, (gint)object_at_x(f, 300)->id);
+  ASSERT_NE(roi, nullptr);
+  EXPECT_EQ(roi->roi_type, g_quark_from_string("rice-grain"));
+  const GstStructure* s = gst_video_region_of_interest_meta_get_param(roi, "rice-grain");
   ASSERT_NE(s, nullptr);
   EXPECT_STREQ(gst_structure_get_string(s, "class"), "broken");
+  EXPECT_STREQ(gst_structure_get_string(s, "status"), "single");
+  double length = 0;
+  ASSERT_TRUE(gst_structure_get_double(s, "length-mm", &length));
+  EXPECT_DOUBLE_EQ(length, object_at_x(f, 300)->length_mm);
+  EXPECT_NE(gst_video_region_of_interest_meta_get_param(roi, "detection"), nullptr);
   gst_buffer_unref(out);
 }
 

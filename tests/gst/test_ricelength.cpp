@@ -1,4 +1,4 @@
-// ricelength: millimetre measures of drawn kernels and the ROI metas.
+// ricelength: millimetre measures of drawn kernels.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,18 +29,8 @@ TEST(RiceLength, MeasuresAnEllipseKernelInMillimetres) {
   EXPECT_NEAR(std::fmod(angle_deg + 360.0, 180.0), 30.0, 3.0);  // either way along the line
   EXPECT_DOUBLE_EQ(f->pixels_per_mm, 12.0);
   EXPECT_TRUE(f->stages & RICE_STAGE_LENGTH);
-
-  // One region-of-interest meta of type rice-grain with the same figures.
-  GstVideoRegionOfInterestMeta* roi = gst_buffer_get_video_region_of_interest_meta_id(out, 0);
-  ASSERT_NE(roi, nullptr);
-  EXPECT_EQ(roi->roi_type, g_quark_from_string("rice-grain"));
-  const GstStructure* s = gst_video_region_of_interest_meta_get_param(roi, "rice-grain");
-  ASSERT_NE(s, nullptr);
-  double length = 0;
-  ASSERT_TRUE(gst_structure_get_double(s, "length-mm", &length));
-  EXPECT_DOUBLE_EQ(length, o.length_mm);
-  EXPECT_STREQ(gst_structure_get_string(s, "status"), "single");
-  EXPECT_NE(gst_video_region_of_interest_meta_get_param(roi, "detection"), nullptr);
+  // The region-of-interest metas are riceclassify's to write, once (test_riceclassify).
+  EXPECT_EQ(gst_buffer_get_video_region_of_interest_meta_id(out, 0), nullptr);
   gst_buffer_unref(out);
 }
 

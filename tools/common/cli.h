@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,20 @@ class Options {
     return add({name, metavar, Kind::texts, target, help});
   }
   Options& flag(const char* name, bool* target, const char* help) { return add({name, nullptr, Kind::flag, target, help}); }
+  // parse() then only reports --help through *stop: the caller prints its own.
+  Options& caller_prints_help() {
+    caller_prints_help_ = true;
+    return *this;
+  }
+  // An option whose setter parses the value itself (metavar nullptr: a flag,
+  // the setter gets ""); a setter throws std::exception with a message that
+  // names the option.
+  Options& custom(const char* name, const char* metavar, std::function<void(const std::string&)> setter,
+                  const char* help) {
+    Option o{name, metavar, Kind::custom, nullptr, help};
+    o.setter = std::move(setter);
+    return add(std::move(o));
+  }
 
   // Parses argv[first..]; positional arguments go to positionals. Returns 0 to
   // go on, or the exit code to return (0 after --help, 2 after an error).
@@ -36,7 +52,7 @@ class Options {
     for (int i = first; i < argc; ++i) {
       std::string arg = argv[i];
       if (arg == "--help" || arg == "-h") {
-        print_help();
+        if (!caller_prints_help_) print_help();
         if (stop) *stop = true;
         return 0;
       }
@@ -55,14 +71,19 @@ class Options {
       }
       const Option* o = find(name);
       if (!o) return error("unknown option --" + name);
-      if (o->kind == Kind::flag) {
+      if (o->kind == Kind::flag || (o->kind == Kind::custom && !o->metavar)) {
         if (has_value) return error("--" + name + " takes no value");
-        *static_cast<bool*>(o->target) = true;
+        if (o->kind == Kind::flag) *static_cast<bool*>(o->target) = true;
+        if (o->kind == Kind::custom && !call(*o, "")) return 2;
         continue;
       }
       if (!has_value) {
         if (i + 1 >= argc) return error("--" + name + " needs a value");
         value = argv[++i];
+      }
+      if (o->kind == Kind::custom) {
+        if (!call(*o, value)) return 2;
+        continue;
       }
       std::string why;
       if (!set(*o, value, why)) return error("--" + name + ": " + why);
@@ -71,7 +92,13 @@ class Options {
   }
 
   void print_help() const {
-    std::printf("Usage: %s\n%s\n\nOptions:\n", usage_.c_str(), description_.c_str());
+    std::printf("Usage: %s\n%s\n\n", usage_.c_str(), description_.c_str());
+    print_options();
+  }
+
+  // The options' list alone (for a tool that prints its own introduction).
+  void print_options() const {
+    std::printf("Options (--name VALUE or --name=VALUE):\n");
     for (const Option& o : options_) {
       std::string left = std::string("--") + o.name + (o.metavar ? std::string(" ") + o.metavar : "");
       std::printf("  %-28s %s%s\n", left.c_str(), o.help, default_text(o).c_str());
@@ -85,14 +112,25 @@ class Options {
   }
 
  private:
-  enum class Kind { real, integer, text, texts, flag };
+  enum class Kind { real, integer, text, texts, flag, custom };
   struct Option {
     const char* name;
     const char* metavar;
     Kind kind;
     void* target;
     const char* help;
+    std::function<void(const std::string&)> setter = nullptr;  // Kind::custom
   };
+  // Runs a custom option's setter; false after printing its error.
+  bool call(const Option& o, const std::string& value) const {
+    try {
+      o.setter(value);
+    } catch (const std::exception& e) {
+      error(e.what());
+      return false;
+    }
+    return true;
+  }
   Options& add(Option o) {
     options_.push_back(o);
     return *this;
@@ -102,7 +140,12 @@ class Options {
       if (name == o.name) return &o;
     return nullptr;
   }
-  std::string program() const { return usage_.substr(0, usage_.find(' ')); }
+  // The usage up to its first " [" ("rice-eval segment [OPTION...]" names
+  // "rice-eval segment"), else its first word.
+  std::string program() const {
+    const size_t options = usage_.find(" [");
+    return usage_.substr(0, options != std::string::npos ? options : usage_.find(' '));
+  }
   static std::string default_text(const Option& o) {
     char buf[64];
     switch (o.kind) {
@@ -139,12 +182,14 @@ class Options {
       }
       case Kind::text: *static_cast<std::string*>(o.target) = value; return true;
       case Kind::texts: static_cast<std::vector<std::string>*>(o.target)->push_back(value); return true;
-      case Kind::flag: return true;
+      case Kind::flag:
+      case Kind::custom: return true;
     }
     return false;
   }
   std::string usage_, description_;
   std::vector<Option> options_;
+  bool caller_prints_help_ = false;
 };
 
 }  // namespace rice_cli

@@ -22,6 +22,7 @@
 #include "eval_segment_settings.h"
 #include "eval/eval_scenes.h"
 #include "segment/segmenter.h"
+#include "kernel_eval_common.h"
 #include "subcommands.h"
 
 namespace rice_eval {
@@ -233,144 +234,91 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
   std::printf("\n");
 }
 
-void print_help() {
+void print_help(const std::vector<rice_eval::EvalOption>& options) {
   std::printf(
       "Usage: rice-eval segment [OPTION...]\n"
-      "Thesis §3.3.3: the nine contour-extraction methods (ricesegment method=) scored by\n"
+      "Thesis §3.3.3: the contour-extraction methods (ricesegment method=) scored by\n"
       "ME (eq. 2.19), SEME (eq. 2.20) and normalised MHD (§2.3) against the truth mask, on\n"
       "a formation of nine kernels rendered with truth (lib/eval/eval_scenes.h):\n"
       "  Experiment 3.6  three background qualities (Table 3.6 levels), Table 3.7\n"
       "  Experiment 3.7  ten positions across a field with illumination fall-off, Table 3.8\n"
       "  Table 3.9       time per 1360x1024 frame of each method with the post filters\n"
       "The thesis's figures are printed beside ours. Each frame goes through the method\n"
-      "and the post filters of §3.3.2 (holes filled, dust removed) before scoring.\n\n"
-      "Options:\n"
-      "  --images-per-background N  Exp. 3.6 images of the formation per background [20]\n"
-      "  --images-per-position N    Exp. 3.7 images per position (10 positions) [2]\n"
-      "  --falloff F                light fall-off to the corners, 0..1 [0.5]\n"
-      "  --rim-level L              Exp. 3.7: grey level of the kernels' rim at full light; the\n"
-      "                             body is 185, so 185 draws kernels without a rim [235]\n"
-      "  --timing-frames N          frames timed per method [10]\n"
-      "  --no-sweep                 skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)\n"
-      "  --length-contour           also score the sweep's and the full field's images on the contour\n"
-      "                             ricelength measures (each boundary moved to the grey-level edge)\n"
-      "  --edge-locator NAME        that edge: area (ricelength's default) or half-contrast [area]\n"
-      "  --field-images N           Exp. 3.7 on a full field (the formation at 12 places in one\n"
-      "                             frame): images per fall-off, 0 to skip [2]\n"
-      "  --smooth-sigma S           SMOOTHHYBRIDHIST's Gaussian over the tile grid, in tiles, for\n"
-      "                             every table (ricesegment smooth-sigma) [%g]\n"
-      "  --sigma-sweep              also SMOOTHHYBRIDHIST at sigma 0.25 to 2 against GLOBALHIST, on\n"
-      "                             the Table 3.8 case and the full field\n"
-      "  --seed S                   kernels, dust and noise [1]\n"
-      "  --strip PATH               also write a PNG of one kernel's contour per method\n"
-      "  --field-image PATH         also write a PNG of the full field at fall-off 0.9 under\n"
-      "                             GLOBALHIST and SMOOTHHYBRIDHIST\n"
-      "  --help                     this text\n",
-      rice::SmoothHybridHistParams{}.smooth_sigma);
+      "and the post filters of §3.3.2 (holes filled, dust removed) before scoring.\n");
+  rice_eval::print_eval_options(options);
 }
 
-long parse_long(const std::string& name, const std::string& text, long lo, long hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < lo || v > hi) {
-    throw std::invalid_argument("--" + name + ": '" + text + "' is not an integer in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
-  }
-  return v;
-}
-
-double parse_double(const std::string& name, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
-    throw std::invalid_argument("--" + name + ": '" + text + "' is not a number in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
-  }
-  return v;
-}
-
-// Returns false after printing the error; sets *help for --help.
-bool parse_args(int argc, char** argv, SegmentEvalSettings& s, bool* help) {
-  *help = false;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      std::string arg = argv[i];
-      if (arg == "--help" || arg == "-h") {
-        *help = true;
-        return true;
-      }
-      if (arg.rfind("--", 0) != 0) throw std::invalid_argument("unexpected argument '" + arg + "'");
-      if (arg == "--no-sweep") {
-        s.sweep = false;
-        continue;
-      }
-      if (arg == "--length-contour") {
-        s.length_contour = true;
-        continue;
-      }
-      if (arg == "--sigma-sweep") {
-        s.sigma_sweep = true;
-        continue;
-      }
-      std::string name = arg.substr(2);
-      std::string value;
-      const size_t eq = name.find('=');
-      if (eq != std::string::npos) {
-        value = name.substr(eq + 1);
-        name = name.substr(0, eq);
-      } else {
-        if (i + 1 >= argc) throw std::invalid_argument("--" + name + " needs a value");
-        value = argv[++i];
-      }
-      if (name == "images-per-background") {
-        s.images_per_background = parse_long(name, value, 1, 10000);
-      } else if (name == "images-per-position") {
-        s.images_per_position = parse_long(name, value, 1, 10000);
-      } else if (name == "edge-locator") {
-        if (value == "area") {
-          s.edge.locator = rice::EdgeLocator::area;
-        } else if (value == "half-contrast") {
-          s.edge.locator = rice::EdgeLocator::half_contrast;
-        } else {
-          throw std::invalid_argument("--edge-locator: '" + value + "' is not area or half-contrast");
-        }
-      } else if (name == "smooth-sigma") {
-        s.smooth_sigma = parse_double(name, value, 0.01, 1000.0);
-      } else if (name == "field-images") {
-        s.field_images = parse_long(name, value, 0, 10000);
-      } else if (name == "falloff") {
-        s.falloff = parse_double(name, value, 0.0, 1.0);
-      } else if (name == "rim-level") {
-        s.rim_level = parse_double(name, value, 0.0, 255.0);
-      } else if (name == "timing-frames") {
-        s.timing_frames = parse_long(name, value, 1, 10000);
-      } else if (name == "seed") {
-        s.seed = parse_long(name, value, 0, 1L << 40);
-      } else if (name == "strip") {
-        if (value.empty()) throw std::invalid_argument("--strip needs a file name");
-        s.strip_path = value;
-      } else if (name == "field-image") {
-        if (value.empty()) throw std::invalid_argument("--field-image needs a file name");
-        s.field_image_path = value;
-      } else {
-        throw std::invalid_argument("unknown option '--" + name + "' (see rice-eval segment --help)");
-      }
-    }
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "rice-eval segment: %s\n", e.what());
-    return false;
-  }
-  return true;
+// The command line's options, each setting its field of s.
+std::vector<rice_eval::EvalOption> segment_options(SegmentEvalSettings& s) {
+  using rice_eval::parse_count;
+  using rice_eval::parse_number;
+  static char sigma_help[160];  // the help names the library's default
+  std::snprintf(sigma_help, sizeof sigma_help,
+                "SMOOTHHYBRIDHIST's Gaussian over the tile grid, in tiles, for every table (ricesegment "
+                "smooth-sigma) [%g]",
+                rice::SmoothHybridHistParams{}.smooth_sigma);
+  return {
+      {"images-per-background", "N", "Exp. 3.6 images of the formation per background [20]",
+       [&s](const std::string& v) { s.images_per_background = parse_count("images-per-background", v, 1, 10000); }},
+      {"images-per-position", "N", "Exp. 3.7 images per position (10 positions) [2]",
+       [&s](const std::string& v) { s.images_per_position = parse_count("images-per-position", v, 1, 10000); }},
+      {"falloff", "F", "light fall-off to the corners, 0..1 [0.5]",
+       [&s](const std::string& v) { s.falloff = parse_number("falloff", v, 0.0, 1.0); }},
+      {"rim-level", "L",
+       "Exp. 3.7: grey level of the kernels' rim at full light; the body is 185, so 185 draws kernels without a "
+       "rim [235]",
+       [&s](const std::string& v) { s.rim_level = parse_number("rim-level", v, 0.0, 255.0); }},
+      {"timing-frames", "N", "frames timed per method [10]",
+       [&s](const std::string& v) { s.timing_frames = parse_count("timing-frames", v, 1, 10000); }},
+      {"no-sweep", nullptr, "skip the Exp. 3.7 fall-off sweep (0.3, 0.5, 0.7, 0.9)",
+       [&s](const std::string&) { s.sweep = false; }},
+      {"length-contour", nullptr,
+       "also score the sweep's and the full field's images on the contour ricelength measures (each boundary "
+       "moved to the grey-level edge)",
+       [&s](const std::string&) { s.length_contour = true; }},
+      {"edge-locator", "NAME", "that edge: area (ricelength's default) or half-contrast [area]",
+       [&s](const std::string& v) {
+         if (v == "area") {
+           s.edge.locator = rice::EdgeLocator::area;
+         } else if (v == "half-contrast") {
+           s.edge.locator = rice::EdgeLocator::half_contrast;
+         } else {
+           throw std::invalid_argument("--edge-locator: '" + v + "' is not area or half-contrast");
+         }
+       }},
+      {"field-images", "N",
+       "Exp. 3.7 on a full field (the formation at 12 places in one frame): images per fall-off, 0 to skip [2]",
+       [&s](const std::string& v) { s.field_images = parse_count("field-images", v, 0, 10000); }},
+      {"smooth-sigma", "S", sigma_help,
+       [&s](const std::string& v) { s.smooth_sigma = parse_number("smooth-sigma", v, 0.01, 1000.0); }},
+      {"sigma-sweep", nullptr,
+       "also SMOOTHHYBRIDHIST at sigma 0.25 to 2 against GLOBALHIST, on the Table 3.8 case and the full field",
+       [&s](const std::string&) { s.sigma_sweep = true; }},
+      {"seed", "S", "kernels, dust and noise [1]",
+       [&s](const std::string& v) { s.seed = parse_count("seed", v, 0, 1L << 40); }},
+      {"strip", "PATH", "also write a PNG of one kernel's contour per method",
+       [&s](const std::string& v) {
+         if (v.empty()) throw std::invalid_argument("--strip needs a file name");
+         s.strip_path = v;
+       }},
+      {"field-image", "PATH",
+       "also write a PNG of the full field at fall-off 0.9 under GLOBALHIST and SMOOTHHYBRIDHIST",
+       [&s](const std::string& v) {
+         if (v.empty()) throw std::invalid_argument("--field-image needs a file name");
+         s.field_image_path = v;
+       }},
+  };
 }
 
 }  // namespace
 
 int run_segment(int argc, char** argv) {
   SegmentEvalSettings s;
+  const std::vector<rice_eval::EvalOption> options = segment_options(s);
   bool help = false;
-  if (!parse_args(argc, argv, s, &help)) return 2;
+  if (!rice_eval::parse_eval_options(argc, argv, options, &help, "segment")) return 2;
   if (help) {
-    print_help();
+    print_help(options);
     return 0;
   }
   const auto& methods = rice::all_segment_methods();

@@ -14,6 +14,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "../common/cli.h"
+
 #include "segment/post_filters.h"
 #include "segment/smooth_hybrid_hist.h"
 #include "sim/chute_sim.h"
@@ -48,59 +50,24 @@ inline long parse_count(const std::string& name, const std::string& text, long l
   return v;
 }
 
+// The subcommand's options as the tools' one parser (tools/common/cli.h).
+inline rice_cli::Options eval_cli(const std::vector<EvalOption>& options, const char* command) {
+  rice_cli::Options cli(std::string("rice-eval ") + command + " [OPTION...]", "");
+  cli.caller_prints_help();
+  for (const EvalOption& o : options) cli.custom(o.name, o.metavar, o.set, o.help);
+  return cli;
+}
+
 // Parses argv (argv[0] is the subcommand); returns false and prints the
 // message on a bad argument; sets *help on --help / -h.
 inline bool parse_eval_options(int argc, char** argv, const std::vector<EvalOption>& options, bool* help,
                                const char* command) {
-  *help = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      *help = true;
-      return true;
-    }
-    if (arg.rfind("--", 0) != 0) {
-      std::fprintf(stderr, "rice-eval %s: unexpected argument '%s' (see --help)\n", command, arg.c_str());
-      return false;
-    }
-    std::string name = arg.substr(2), value;
-    bool has_value = false;
-    if (const size_t eq = name.find('='); eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name.resize(eq);
-      has_value = true;
-    }
-    const EvalOption* option = nullptr;
-    for (const auto& o : options)
-      if (name == o.name) option = &o;
-    if (!option) {
-      std::fprintf(stderr, "rice-eval %s: unknown option '--%s' (see --help)\n", command, name.c_str());
-      return false;
-    }
-    if (option->metavar && !has_value) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "rice-eval %s: --%s needs a value\n", command, name.c_str());
-        return false;
-      }
-      value = argv[++i];
-    }
-    try {
-      option->set(value);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rice-eval %s: %s\n", command, e.what());
-      return false;
-    }
-  }
-  return true;
+  return eval_cli(options, command).parse(argc, argv, 1, nullptr, help) == 0;
 }
 
 inline void print_eval_options(const std::vector<EvalOption>& options) {
-  std::printf("\nOptions (--name VALUE or --name=VALUE):\n");
-  for (const auto& o : options) {
-    std::string left = std::string("  --") + o.name + (o.metavar ? std::string(" ") + o.metavar : "");
-    std::printf("%-28s %s\n", left.c_str(), o.help);
-  }
-  std::printf("  %-26s %s\n", "--help", "show this help and exit");
+  std::printf("\n");
+  eval_cli(options, "").print_options();
 }
 
 // Mean, standard deviation (n - 1), skewness and (Pearson, not excess) kurtosis.
