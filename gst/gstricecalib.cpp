@@ -341,31 +341,27 @@ static void gst_rice_calib_class_init(GstRiceCalibClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MODE,
       g_param_spec_enum("mode", "Mode",
-                        "apply: attach the scale (pixels-per-mm or calibration-file) to every buffer; calibrate: "
-                        "fit method to the dot-grid target, write calibration-file and end the stream",
+                        "apply: attach the scale to every buffer; calibrate: fit the dot-grid target, write calibration-file, end the stream",
                         GST_TYPE_RICE_CALIB_MODE, d.mode, rw));
   g_object_class_install_property(
       gobject_class, PROP_METHOD,
       g_param_spec_enum("method", "Calibration method",
-                        "Model fitted in mode=calibrate (thesis §3.1; docs/calibration.md compares them). In "
-                        "mode=apply the file says which model it holds",
+                        "Model fitted in mode=calibrate (in mode=apply the file names its model)",
                         GST_TYPE_RICE_CALIB_METHOD, (gint)d.method, rw));
   g_object_class_install_property(
       gobject_class, PROP_CALIBRATION_FILE,
       g_param_spec_string("calibration-file", "Calibration file",
-                          "Fitted calibration (YAML, docs/calibration.md): read in mode=apply, written in "
-                          "mode=calibrate; default none (apply pixels-per-mm)",
+                          "Fitted calibration file (YAML): read in mode=apply, written in mode=calibrate",
                           nullptr, rw));
   g_object_class_install_property(
       gobject_class, PROP_PIXELS_PER_MM,
       g_param_spec_double("pixels-per-mm", "Pixels per mm",
-                          "Uniform scale on the chute plane attached in mode=apply without calibration-file "
-                          "(the thesis's set-up: 12)",
+                          "Uniform scale on the chute plane, in px/mm (mode=apply without calibration-file)",
                           0.01, 10000.0, d.pixels_per_mm, rw));
   g_object_class_install_property(
       gobject_class, PROP_PITCH_MM,
       g_param_spec_double("pitch-mm", "Target pitch (mm)",
-                          "Centre-to-centre distance of the target's dots in mm (thesis §3.1.1: 2 mm); mode=calibrate",
+                          "Dot pitch of the calibration target, in mm (mode=calibrate)",
                           0.01, 1000.0, d.target.pitch_mm, rw));
   g_object_class_install_property(
       gobject_class, PROP_DOT_DIAMETER_MM,

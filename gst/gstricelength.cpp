@@ -168,19 +168,13 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_DEFINITION,
       g_param_spec_enum("definition", "Length definition",
-                        "Which of the seven length definitions of thesis §2.4 gives length-mm (pixels turned into "
-                        "mm); default ROTATINGCALIPERS (the Feret length: within 0.03 mm on simulated head and broken "
-                        "kernels on the sub-pixel boundary); thesis §3.4 recommends PARALLELPRINCIPALAXIS (Tables "
-                        "3.10-3.12), which reads fragments with slanted breaks 0.1 mm short; "
-                        "docs/length.md compares them on simulated kernels",
+                        "Length definition that gives length-mm (thesis §2.4)",
                         GST_TYPE_RICE_LENGTH_DEFINITION, (gint)d.definition,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   g_object_class_install_property(
       gobject_class, PROP_BOUNDARY,
       g_param_spec_enum("boundary", "Boundary model",
-                        "What a kernel's boundary is: subpixel finds the grey-level edge between the boundary "
-                        "pixels and their background neighbours (default: measured closest to the true lengths, "
-                        "docs/length.md); pixel-squares measures the union of the object's pixels",
+                        "Kernel boundary: the sub-pixel grey-level edge, or the union of pixel squares",
                         GST_TYPE_RICE_LENGTH_BOUNDARY, (gint)d.boundary,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_LENGTH_DEFINITION, (GstPluginAPIFlags)0);

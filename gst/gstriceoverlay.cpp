@@ -278,8 +278,7 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_LEGEND,
       g_param_spec_boolean("legend", "Legend",
-                           "Draw the top-left legend: the last batch's broken % by count with its 95 % half-width "
-                           "(thesis §4.1), the kernels of the batch in progress, and the colour key",
+                           "Draw the legend: the last batch's broken % and 95 % interval, the batch in progress, the colour key",
                            d.legend, flags));
   g_object_class_install_property(
       gobject_class, PROP_GRAY16_SIGNIFICANT_BITS,
@@ -290,8 +289,7 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_COLOUR_LENGTH_LINE,
       g_param_spec_uint("colour-length-line", "Length line colour",
-                        "0xRRGGBB of the measured length drawn along each single kernel (thesis Fig. 6.1 draws it "
-                        "green; default 0xFFFF00, yellow, to stand out from the green heads)",
+                        "Colour of the length line on single kernels, 0xRRGGBB",
                         0, 0xFFFFFF, colour_to_uint(d.length_line), flags));
   for (guint i = 0; i < G_N_ELEMENTS(kColourProperties); ++i) {
     const ColourProperty& p = kColourProperties[i];

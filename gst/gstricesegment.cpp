@@ -233,10 +233,7 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_PEAK_ETA,
       g_param_spec_double("peak-eta", "Peak threshold (%)",
-                          "Minimum height of a histogram peak, in percent of a tile's pixels; a tile without two "
-                          "peaks is empty (smoothhybridhist: borrows its neighbours' threshold; hybridhist: "
-                          "background), a frame without a two-peak tile yields no object, whatever the method "
-                          "(thesis §3.3.1: 0.2 %)",
+                          "Minimum histogram peak, in % of a tile's pixels; a tile without two peaks is empty",
                           0.0, 100.0, t.peak_eta * 100.0, flags));
   g_object_class_install_property(
       gobject_class, PROP_SMOOTH_KERNEL,
@@ -246,33 +243,28 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_SMOOTH_SIGMA,
       g_param_spec_double("smooth-sigma", "Smoothing sigma (tiles)",
-                          "Standard deviation of the Gaussian over the tile thresholds, in tiles. The thesis's "
-                          "sigma = 2 (§3.3.3) over the grid spreads a few tiles' thresholds across half the frame; "
-                          "0.5 keeps each tile's own with a little of its neighbours' (docs/segmentation.md)",
+                          "Gaussian over smoothhybridhist's tile thresholds, in tiles",
                           0.01, 1000.0, t.smooth_sigma, flags));
   g_object_class_install_property(
       gobject_class, PROP_DUST_AREA_MM2,
       g_param_spec_double("dust-area-mm2", "Dust area (mm²)",
-                          "Smaller objects are dust, in mm² at the frame's scale (thesis §3.3.2: 100 px at 12 px/mm)",
+                          "Smaller objects are dust, in mm² at the frame's scale",
                           0.0, 1e6, f.dust_area_mm2, flags));
   g_object_class_install_property(
       gobject_class, PROP_CLUMP_AREA_MM2,
       g_param_spec_double("clump-area-mm2", "Clump area (mm²)",
-                          "Larger objects are clumps, in mm² at the frame's scale (thesis §3.3.2: 17.4; one Ipsala kernel is up to 28)",
+                          "Larger objects are clumps, in mm² at the frame's scale",
                           0.0, 1e6, f.clump_area_mm2, flags));
 
   g_object_class_install_property(
       gobject_class, PROP_METHOD,
       g_param_spec_enum("method", "Segmentation method",
-                        "Contour-extraction method of thesis §2.3 / §3.3; default smoothhybridhist, the thesis's best "
-                        "of the nine in Exp. 3.6 and 3.7 (Tables 3.7, 3.8), none better in ours "
-                        "(docs/segmentation.md)",
+                        "Contour-extraction method (thesis §2.3, §3.3)",
                         GST_TYPE_RICE_SEGMENT_METHOD, (gint)defaults.method, flags));
   g_object_class_install_property(
       gobject_class, PROP_WINDOW,
       g_param_spec_int("window", "Local window (px)",
-                       "Side of the square window of localvar and localvarratio, odd, in pixels (thesis: no value; "
-                       "51 px, about two kernel widths at 12 px/mm)",
+                       "Window side of localvar and localvarratio, odd, in px",
                        1, 4095, l.window_px, flags));
   g_object_class_install_property(
       gobject_class, PROP_NIBLACK_K,
@@ -282,44 +274,37 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_SAUVOLA_K,
       g_param_spec_double("sauvola-k", "Sauvola k",
-                          "k of localvarratio, t = mu (1 + k (sigma / R - 1)) on the negative image (thesis gives "
-                          "none; 0.5, Sauvola and Pietikainen's)",
+                          "k of localvarratio (Sauvola's threshold)",
                           -10.0, 10.0, l.sauvola_k, flags));
   g_object_class_install_property(
       gobject_class, PROP_SAUVOLA_RANGE,
       g_param_spec_double("sauvola-range", "Sauvola R (grey levels)",
-                          "Dynamic range R of the standard deviation for localvarratio, in grey levels (thesis eq. "
-                          "2.18: 128)",
+                          "Dynamic range R of the standard deviation for localvarratio, in grey levels",
                           0.001, 1e6, l.sauvola_range, flags));
   g_object_class_install_property(
       gobject_class, PROP_LOG_SIGMA,
       g_param_spec_double("log-sigma", "LoG sigma (px)",
-                          "Standard deviation of the Gaussian of the log method, in pixels (thesis §2.3: tunable, "
-                          "no value; 2 px)",
+                          "Gaussian of the log method, in px",
                           0.01, 100.0, e.log_sigma, flags));
   g_object_class_install_property(
       gobject_class, PROP_LOG_THRESHOLD,
       g_param_spec_double("log-threshold", "LoG threshold (grey levels/px^2)",
-                          "The log method's foreground is where the Laplacian of Gaussian is below minus this, in "
-                          "grey levels per px^2 (no thesis value; 0.25: a 4 grey-level step at sigma 2)",
+                          "log foreground: Laplacian of Gaussian below minus this, in grey levels per px²",
                           0.0, 1e6, e.log_threshold, flags));
   g_object_class_install_property(
       gobject_class, PROP_CANNY_SIGMA,
       g_param_spec_double("canny-sigma", "Canny sigma (px)",
-                          "Standard deviation of the Gaussian before Canny, in pixels, 0 for none (thesis §2.3: "
-                          "tunable, no value; 1 px)",
+                          "Gaussian before canny, in px (0: none)",
                           0.0, 100.0, e.canny_sigma, flags));
   g_object_class_install_property(
       gobject_class, PROP_CANNY_LOW,
       g_param_spec_double("canny-low", "Canny low threshold",
-                          "Lower hysteresis threshold of canny on the L2 3x3 Sobel gradient magnitude (4x the step "
-                          "height at a sharp edge); at most canny-high (no thesis value; 50)",
+                          "Lower hysteresis threshold of canny on the Sobel gradient magnitude (at most canny-high)",
                           0.0, 1e6, e.canny_low, flags));
   g_object_class_install_property(
       gobject_class, PROP_CANNY_HIGH,
       g_param_spec_double("canny-high", "Canny high threshold",
-                          "Upper hysteresis threshold of canny on the L2 3x3 Sobel gradient magnitude; at least "
-                          "canny-low (no thesis value; 100, a 25 grey-level step)",
+                          "Upper hysteresis threshold of canny on the Sobel gradient magnitude (at least canny-low)",
                           0.0, 1e6, e.canny_high, flags));
 
   gst_element_class_set_static_metadata(element_class, "Rice segmentation", "Filter/Analyzer/Video",

@@ -254,8 +254,7 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CORNER_THRESHOLD,
       g_param_spec_double("corner-threshold", "Corner threshold (%)",
-                          "A perimeter pixel whose window is more than this percentage foreground is a corner, and "
-                          "an object with a corner is touching kernels (thesis Exp. 4.3: 75 %)",
+                          "Foreground share of a perimeter pixel's window above which it is a corner, in %",
                           1.0, 100.0, d.corner_threshold * 100.0, flags));
   g_object_class_install_property(
       gobject_class, PROP_CORNER_WINDOW,
@@ -265,8 +264,7 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_LIMITS,
       g_param_spec_enum("limits", "Length and width limits",
-                        "learned: from the flow's whole kernels (1.24 x length, 1.35 x width); fixed: max-length-mm "
-                        "and max-width-mm",
+                        "Length and width limits: learned from the flow, or fixed (max-length-mm, max-width-mm)",
                         GST_TYPE_RICE_SINGLES_LIMITS, RICE_SINGLES_LIMITS_LEARNED,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SINGLES_LIMITS, (GstPluginAPIFlags)0);
@@ -277,8 +275,7 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_THUMBNAILS_LOCATION,
       g_param_spec_string("thumbnails-location", "Thumbnails folder",
-                          "Folder into which every object is written as a binary PNG, DIR/<status>/f<frame>_o<id>.png, "
-                          "for labelling by moving files (thesis Exp. 4.8, 5.4); created at start; default none",
+                          "Folder for one binary PNG per object, DIR/<status>/f<frame>_o<id>.png (default none)",
                           nullptr,
                           (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
   gobject_class->finalize = gst_rice_singles_finalize;

@@ -32,6 +32,11 @@ test('test_stats_tools', find_program('test_stats_tools.sh'),
   env : stats_env, suite : 'e2e', timeout : 600,
   depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe, rice_eval_exe])
 
+labels_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'labels.registry'})
+test('test_rice_labels', find_program('test_rice_labels.sh'),
+  args : [meson.project_build_root()], env : labels_env, suite : 'e2e', timeout : 300,
+  depends : [gstrice, rice_labels_exe])
+
 test('test_calib_tool', find_program('test_calib_tool.sh'),
   args : [meson.project_build_root()], suite : 'e2e', timeout : 300,
   depends : [rice_sim_exe, rice_calib_exe])
