@@ -16,8 +16,8 @@
  * uniform scale (ricecalib pixels-per-mm) or a fitted one (calibration-file).
  * Without ricecalib upstream the scale is 12 px/mm, with one warning.
  * docs/length.md compares the definitions on simulated kernels.
- * Each measured kernel also becomes a GstVideoRegionOfInterestMeta of type
- * "rice-grain".
+ * (riceclassify, the last stage to change a kernel, turns each measured
+ * kernel into a GstVideoRegionOfInterestMeta.)
  *
  * ## Example launch line
  * |[
@@ -25,6 +25,7 @@
  * ]|
  */
 #include "gstricelength.h"
+#include "common/rice-enum.h"
 #include "common/rice-frame-view.h"
 
 #include <limits>
@@ -51,24 +52,8 @@ enum { PROP_0, PROP_DEFINITION, PROP_BOUNDARY };
 static GType gst_rice_length_definition_get_type(void) {
   static GType type = 0;
   if (g_once_init_enter(&type)) {
-    static const GEnumValue values[] = {
-        {(gint)rice::LengthDefinition::principal_axis,
-         "PRINCIPALAXIS: major axis of the ellipse of inertia (thesis §2.4)", "principal-axis"},
-        {(gint)rice::LengthDefinition::parallel_principal_axis,
-         "PARALLELPRINCIPALAXIS: boundary projected on the principal axis (thesis eq. 2.21-2.22)",
-         "parallel-principal-axis"},
-        {(gint)rice::LengthDefinition::longest_chord, "LONGESTCHORD: longest chord between boundary pixels",
-         "longest-chord"},
-        {(gint)rice::LengthDefinition::longest_centroid_chord,
-         "LONGESTCENTROIDCHORD: longest boundary chord through the centroid", "longest-centroid-chord"},
-        {(gint)rice::LengthDefinition::rotating_calipers, "ROTATINGCALIPERS: Feret diameter", "rotating-calipers"},
-        {(gint)rice::LengthDefinition::bounding_box, "BOUNDINGBOX: longer side of the axis-aligned box",
-         "bounding-box"},
-        {(gint)rice::LengthDefinition::minimum_bounding_box,
-         "MINIMUMBOUNDINGBOX: longer side of the minimum-area rectangle", "minimum-bounding-box"},
-        {0, nullptr, nullptr},
-    };
-    g_once_init_leave(&type, g_enum_register_static("GstRiceLengthDefinition", values));
+    g_once_init_leave(&type, rice_enum_register("GstRiceLengthDefinition", rice::all_length_definitions(),
+                                                rice::to_string, rice::thesis_name, rice::summary));
   }
   return type;
 }
@@ -172,7 +157,6 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   frame->pixels_per_mm = calibration.pixels_per_mm_at(cv::Point2d((frame->width - 1) / 2.0, (frame->height - 1) / 2.0));
   frame->calibration_method = (guint32)calibration.method();
   frame->stages |= RICE_STAGE_LENGTH;
-  rice_buffer_sync_roi_metas(buffer, frame);
   return GST_FLOW_OK;
 }
 
@@ -184,19 +168,13 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_DEFINITION,
       g_param_spec_enum("definition", "Length definition",
-                        "Which of the seven length definitions of thesis §2.4 gives length-mm (pixels turned into "
-                        "mm); default ROTATINGCALIPERS (the Feret length: within 0.03 mm on simulated head and broken "
-                        "kernels on the sub-pixel boundary); thesis §3.4 recommends PARALLELPRINCIPALAXIS (Tables "
-                        "3.10-3.12), which reads fragments with slanted breaks 0.1 mm short; "
-                        "docs/length.md compares them on simulated kernels",
+                        "Length definition that gives length-mm (thesis §2.4)",
                         GST_TYPE_RICE_LENGTH_DEFINITION, (gint)d.definition,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   g_object_class_install_property(
       gobject_class, PROP_BOUNDARY,
       g_param_spec_enum("boundary", "Boundary model",
-                        "What a kernel's boundary is: subpixel finds the grey-level edge between the boundary "
-                        "pixels and their background neighbours (default: measured closest to the true lengths, "
-                        "docs/length.md); pixel-squares measures the union of the object's pixels",
+                        "Kernel boundary: the sub-pixel grey-level edge, or the union of pixel squares",
                         GST_TYPE_RICE_LENGTH_BOUNDARY, (gint)d.boundary,
                         (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_LENGTH_DEFINITION, (GstPluginAPIFlags)0);
