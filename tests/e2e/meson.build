@@ -80,7 +80,7 @@ dashboard_browser_env = environment(gst_isolated_env + {
 })
 test_dashboard_browser_exe = executable('test_dashboard_browser',
   'test_dashboard_browser.cpp', 'headless_chromium.cpp', 'dashboard_test_support.cpp',
-  dependencies : [mqtt_test_support_dep, rice_dep, json_glib_dep, soup_dep, gtest_dep])
+  dependencies : [mqtt_test_support_dep, rice_eval_dep, json_glib_dep, soup_dep, gtest_dep])
 test('test_dashboard_browser', test_dashboard_browser_exe, env : dashboard_browser_env, suite : 'e2e',
   timeout : 600, depends : [gstrice, rice_dashboard_exe])
 

@@ -30,7 +30,7 @@
 
 #include "dashboard_test_support.h"
 #include "headless_chromium.h"
-#include "io/json_line_reader.h"
+#include "eval/json_line_reader.h"
 #include "io/json_writer.h"
 #include "mqtt_test_broker.h"
 
