@@ -307,8 +307,9 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
   // than a frame over 300 frames.) On loopback a frame is lost only when the
   // receiving thread misses a whole frame's packets (the fake device does not
   // resend), which a 2-core machine under 5x its load does about once in a
-  // few hundred frames; a chain too slow for the frame rate loses one in
-  // every few (aravissrc runs out of buffers), which the 1 % bound catches.
+  // few hundred frames, and under 15x (six parallel builds) 4 Mono16 frames in
+  // 204; a chain too slow for the frame rate loses one in every few
+  // (aravissrc runs out of buffers), which the 5 % bound still catches.
   ASSERT_EQ(r.source_pts.size(), frames);
   ASSERT_EQ(r.source_hashes.size(), frames);
   const std::vector<long> positions = cycle_positions(cycle, r.source_hashes);
@@ -319,7 +320,7 @@ void check_batch_against_truth(const std::vector<std::string>& camera_args, cons
     if (i > 0) dropped += ((positions[i] - positions[i - 1] - 1) % n + n) % n;
   }
   ::testing::Test::RecordProperty("frames_dropped", (int)dropped);
-  EXPECT_LE(dropped, (long)frames / 100) << dropped << " of " << frames + dropped << " camera frames were dropped";
+  EXPECT_LE(dropped, (long)frames / 20) << dropped << " of " << frames + dropped << " camera frames were dropped";
   // The truth of exactly the frames received.
   double truth_singles = 0.0, truth_broken = 0.0;
   for (long p : positions) {
