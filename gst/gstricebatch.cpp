@@ -20,7 +20,9 @@
  * is posted once its line is on disk, and the batch in progress at end of
  * stream is written before EOS passes on. A write that fails (a full disk) is
  * an element error naming the file. Every buffer leaves with the latest batch
- * figures attached (RICE_BATCH_FIGURES_META_NAME, for riceoverlay).
+ * figures attached (RICE_BATCH_FIGURES_META_NAME, for riceoverlay), and each
+ * batch line also goes downstream, as it is written, in a "rice-batch-line"
+ * event (common/rice-batch-line-event.h, for ricepublish).
  *
  * ## Example launch line
  * |[
@@ -42,6 +44,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/rice-batch-line-event.h"
 #include "common/rice-report-structure.h"
 #include "common/rice-element.h"
 #include "io/report_csv.h"
@@ -458,8 +461,15 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   rice_structure_set_report_fields(s, fields);
   set_times(self, s, st->last_pts);
   // The message goes out once the report line is on disk.
-  write_lines(st, st->report, st->report_location, {rice::to_json_line(fields)}, "batch report line",
+  const std::string line = rice::to_json_line(fields);
+  write_lines(st, st->report, st->report_location, {line}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
+  // The same line downstream, for ricepublish (common/rice-batch-line-event.h).
+  RiceBatchLine batch_line;
+  batch_line.batch = report.batch;
+  batch_line.partial = partial;
+  batch_line.json = line;
+  gst_pad_push_event(GST_BASE_TRANSFORM_SRC_PAD(self), rice_batch_line_event_new(batch_line));
   post_warning_changes(self, st->warnings.update(report.checks.warnings), report.batch);
   GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
                   report.batch, report.measured, report.broken_pct_count);
@@ -535,21 +545,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
       if (g.grain_class != rice::GrainClass::unknown && std::isfinite(g.length_mm) && g.length_mm >= 0)
         st->kernels_in_progress++;
     }
-    if (st->grains) {
-      rice::ObjectRecord r;
-      r.frame = frame->frame_index;
-      r.pts_ns = pts_ns;
-      r.id = o->id;
-      r.x = o->centroid_x;
-      r.y = o->centroid_y;
-      r.status = rice_object_status(o);
-      r.length_mm = o->length_mm;
-      r.width_mm = o->width_mm;
-      r.area_mm2 = o->area_mm2;
-      r.grain_class = rice_object_class(o);
-      r.p_broken = o->p_broken;
-      object_lines.push_back(rice::object_record_to_json(r));
-    }
+    if (st->grains) object_lines.push_back(rice::object_record_to_json(rice_object_record(frame, o, pts_ns)));
   }
   st->accumulator->add_counts(counts);
   if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));

@@ -6,6 +6,7 @@ rice_gst_sources = files(
   'common/rice-element.cpp',
   'common/rice-stage.cpp',
   'common/rice-report-structure.cpp',
+  'common/rice-batch-line-event.cpp',
   'meta/rice-frame-meta.cpp',
   'meta/rice-calibration-meta.cpp',
   'gstricecalib.cpp',
@@ -16,6 +17,7 @@ rice_gst_sources = files(
   'gstricebatch.cpp',
   'gstricesimsrc.cpp',
   'gstriceoverlay.cpp',
+  'gstricepublish.cpp',
 )
 
 rice_gst_inc = include_directories('.')
@@ -23,7 +25,7 @@ rice_gst_inc = include_directories('.')
 gstrice = shared_module('gstrice',
   rice_gst_sources,
   include_directories : rice_gst_inc,
-  dependencies : [rice_dep, gst_dep, gst_base_dep, gst_video_dep],
+  dependencies : [rice_dep, rice_mqtt_dep, gst_dep, gst_base_dep, gst_video_dep],
   cpp_args : ['-DPACKAGE="rice-broken"'],
   link_args : ['-Wl,--no-undefined'],
   install : true,

@@ -6,6 +6,7 @@
 #include "gstricebatch.h"
 #include "gstricelength.h"
 #include "gstriceoverlay.h"
+#include "gstricepublish.h"
 #include "gstricesegment.h"
 #include "gstricesimsrc.h"
 #include "gstricesingles.h"
@@ -30,6 +31,7 @@ static gboolean plugin_init(GstPlugin* plugin) {
   ok |= GST_ELEMENT_REGISTER(ricebatch, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesimsrc, plugin);
   ok |= GST_ELEMENT_REGISTER(riceoverlay, plugin);
+  ok |= GST_ELEMENT_REGISTER(ricepublish, plugin);
   return ok;
 }
 

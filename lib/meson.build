@@ -45,6 +45,10 @@ rice_lib_sources = files(
   'io/json_line_reader.cpp',
   'io/broker_address.cpp',
   'io/credentials_file.cpp',
+  'io/line_spool.cpp',
+  'io/json_object_fields.cpp',
+  'io/stream_id.cpp',
+  'io/snapshot_jpeg.cpp',
   'sim/kernel_outline.cpp',
   'sim/chute_sim.cpp',
   'sim/chute_frame.cpp',
@@ -97,7 +101,7 @@ rice_lib_headers = {
   'classify' : files('classify/length_rule.h', 'classify/cascade_rule.h', 'classify/shape_model.h',
     'classify/shape_model_file.h'),
   'stats' : files('stats/batch_stats.h', 'stats/singles_error_model.h', 'stats/batch_estimates.h', 'stats/mass_model.h', 'stats/visibility_model.h', 'stats/band_edges.h', 'stats/head_length_estimator.h', 'stats/wilson_interval.h', 'stats/bimodality.h', 'stats/batch_warnings.h', 'stats/warning_tracker.h', 'stats/median.h', 'stats/robust_mode.h'),
-  'io' : files('io/json_writer.h', 'io/thumbnail_folder.h', 'io/report_fields.h', 'io/report_json.h', 'io/report_csv.h', 'io/json_line_reader.h', 'io/broker_address.h', 'io/credentials_file.h'),
+  'io' : files('io/json_writer.h', 'io/thumbnail_folder.h', 'io/report_fields.h', 'io/report_json.h', 'io/report_csv.h', 'io/json_line_reader.h', 'io/broker_address.h', 'io/credentials_file.h', 'io/line_spool.h', 'io/json_object_fields.h', 'io/stream_id.h', 'io/snapshot_jpeg.h'),
   'sim' : files('sim/kernel_outline.h', 'sim/chute_sim.h', 'sim/chute_frame.h', 'sim/sim_random.h',
     'sim/iso_contour.h', 'sim/kernel_photos.h', 'sim/kernel_cut.h', 'sim/real_kernel_scene.h', 'sim/raster.h', 'sim/lens_model.h', 'sim/target_render.h'),
   'shape' : files('shape/signature_start.h', 'shape/contour_signature.h', 'shape/curvature_histogram.h',
@@ -123,6 +127,17 @@ rice_dep = declare_dependency(
   link_with : rice_lib,
   include_directories : include_directories('.'),
   dependencies : [opencv_dep, eigen_dep])
+
+# The MQTT publisher over the spool (libmosquitto): its own small library, so
+# that librice stays OpenCV + Eigen only. Used by ricepublish.
+mosquitto_dep = dependency('libmosquitto')
+rice_mqtt_lib = static_library('rice-mqtt', 'mqtt/spool_publisher.cpp',
+  dependencies : [rice_dep, mosquitto_dep, threads_dep],
+  cpp_args : ['-Wshadow'],
+  pic : true)
+rice_mqtt_dep = declare_dependency(link_with : rice_mqtt_lib,
+  include_directories : include_directories('.'),
+  dependencies : [rice_dep, mosquitto_dep, threads_dep])
 
 pkgconfig = import('pkgconfig')
 pkgconfig.generate(rice_lib,

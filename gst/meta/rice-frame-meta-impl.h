@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/object.h"
+#include "io/report_fields.h"
 #include "rice-frame-meta.h"
 #include "segment/post_filters.h"
 
@@ -37,6 +38,10 @@ rice::ContourView rice_frame_object_contour(const RiceFrame* f, const RiceObject
 
 rice::ObjectStatus rice_object_status(const RiceObject* o);
 rice::GrainClass rice_object_class(const RiceObject* o);
+
+/* What the object line (grains-location of ricebatch, the kernels topic of
+ * ricepublish) says about object o of frame f; pts_ns -1 for no timestamp. */
+rice::ObjectRecord rice_object_record(const RiceFrame* f, const RiceObject* o, int64_t pts_ns);
 
 /* Replaces the buffer's "rice-grain" region-of-interest metas with one per
  * measured kernel of frame, each with a "rice-grain" and a "detection"

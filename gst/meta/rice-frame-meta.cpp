@@ -216,6 +216,22 @@ rice::GrainClass rice_object_class(const RiceObject* o) {
   }
 }
 
+rice::ObjectRecord rice_object_record(const RiceFrame* f, const RiceObject* o, int64_t pts_ns) {
+  rice::ObjectRecord r;
+  r.frame = f->frame_index;
+  r.pts_ns = pts_ns;
+  r.id = o->id;
+  r.x = o->centroid_x;
+  r.y = o->centroid_y;
+  r.status = rice_object_status(o);
+  r.length_mm = o->length_mm;
+  r.width_mm = o->width_mm;
+  r.area_mm2 = o->area_mm2;
+  r.grain_class = rice_object_class(o);
+  r.p_broken = o->p_broken;
+  return r;
+}
+
 void rice_buffer_sync_roi_metas(GstBuffer* buffer, const RiceFrame* f) {
   static GQuark rice_grain_quark = g_quark_from_static_string("rice-grain");
   gpointer state = nullptr;

@@ -43,3 +43,13 @@ foreach t : ['test_ricecalib']
   env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
   test(t, exe, env : env, suite : 'gst', timeout : 300, depends : gstrice)
 endforeach
+
+# ricepublish against a broker each test starts itself (tests/mqtt).
+test_ricepublish_exe = executable('test_ricepublish', 'test_ricepublish.cpp',
+  files('../../gst/common/rice-batch-line-event.cpp'),
+  include_directories : rice_gst_inc,
+  link_with : gst_test_support,
+  dependencies : [rice_dep, mqtt_test_support_dep, gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_ricepublish', test_ricepublish_exe,
+  env : environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'test_ricepublish.registry'}),
+  suite : 'gst', timeout : 300, depends : gstrice)

@@ -1,7 +1,6 @@
 # A broker each test starts itself (loopback, free port, own configuration),
 # a test CA for TLS and a collecting subscriber: shared by the MQTT tests
 # (ricepublish, rice-dashboard).
-mosquitto_dep = dependency('libmosquitto')
 mqtt_test_support = static_library('mqtt_test_support',
   'mqtt_test_broker.cpp', 'mqtt_test_subscriber.cpp', 'test_ca.cpp',
   dependencies : [mosquitto_dep, dependency('threads')])

@@ -128,9 +128,16 @@ void MqttTestBroker::write_configuration(const BrokerOptions& options) {
   config_file_ = folder_ + "/mosquitto.conf";
   log_file_ = folder_ + "/mosquitto.log";
   std::ofstream conf(config_file_);
-  conf << "# Test broker: loopback only, no persistence, its own log.\n"
-       << "per_listener_settings false\n"
-       << "persistence false\n"
+  conf << "# Test broker: loopback only, its own log.\n"
+       << "per_listener_settings false\n";
+  if (options.persistence)
+    conf << "persistence true\n"
+         << "persistence_location " << folder_ << "/\n"
+         << "autosave_interval 1\n"
+         << "max_queued_messages 0\n";
+  else
+    conf << "persistence false\n";
+  conf
        // Started as root, mosquitto would switch to user "mosquitto", who
        // cannot read this test's private folder: stay the test's own user.
        << "user " << current_user_name() << "\n"

@@ -17,6 +17,10 @@ struct BrokerOptions {
   std::string ca_file;
   std::string cert_file;
   std::string key_file;
+  // Keep sessions on disk (saved every second and at a clean stop), so that
+  // a subscriber with a persistent session (SubscriberOptions::client_id)
+  // gets, after a restart, what was published while it reconnected.
+  bool persistence = false;
 };
 
 // A free TCP port on 127.0.0.1 (bound to port 0, read back, released).

@@ -17,7 +17,8 @@ MqttTestSubscriber::MqttTestSubscriber(int port, const std::string& topic_filter
                                        const SubscriberOptions& options)
     : topic_filter_(topic_filter), qos_(options.qos) {
   static LibraryInit init;
-  client_ = mosquitto_new(nullptr, true, this);
+  client_ = options.client_id.empty() ? mosquitto_new(nullptr, true, this)
+                                      : mosquitto_new(options.client_id.c_str(), false, this);
   if (!client_) throw std::runtime_error("mosquitto_new failed");
   mosquitto_connect_callback_set(client_, &MqttTestSubscriber::on_connect);
   mosquitto_subscribe_callback_set(client_, &MqttTestSubscriber::on_subscribe);

@@ -26,6 +26,10 @@ struct SubscriberOptions {
   std::string password;
   std::string ca_file;  // TLS when set
   int qos = 1;
+  // Set: a persistent session under this client id (clean session off), so
+  // that a broker with persistence keeps QoS 1 messages for it while it
+  // reconnects; empty: a clean session with a random id.
+  std::string client_id;
 };
 
 class MqttTestSubscriber {

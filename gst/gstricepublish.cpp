@@ -1,0 +1,522 @@
+/**
+ * SECTION:element-ricepublish
+ * @title: ricepublish
+ *
+ * Publishes the batch lines of ricebatch upstream to an MQTT broker, so that
+ * a control-room screen (rice-dashboard) and plant systems see every line of
+ * a mill. Pass-through: buffers leave as they came. Topics, under
+ * topic-prefix and line (docs/mill.md, "Topics"):
+ *
+ * - `<prefix>/<line>/batch`: each batch line of docs/reports.md with
+ *   "stream_id" (this run's id) and "line" put first; QoS 1. A consumer drops
+ *   a batch it already has by (stream_id, batch).
+ * - `<prefix>/<line>/health`: the batch line's "health" object, with
+ *   stream_id, line and batch first; only when the batch line has one; QoS 1.
+ * - `<prefix>/<line>/status`: "online" / "offline", retained; "offline" is
+ *   also the last will the broker sends when the connection dies.
+ * - `<prefix>/<line>/image`: a JPEG of the frame every snapshot-seconds,
+ *   retained (after riceoverlay: the annotated view); QoS 0.
+ * - `<prefix>/<line>/kernels`: with kernels=true, one object line per object
+ *   of every frame (as ricebatch's grains-location); QoS 0, not spooled.
+ *
+ * Nothing is lost: batch and health lines go to a spool on disk
+ * (spool-location) before they are sent, and leave it only when the broker
+ * acknowledged them, in order. While the broker is away the pipeline runs on
+ * (it never waits for the network) and the spool grows, up to spool-max-mb,
+ * past which the oldest lines are dropped with a warning that says how many.
+ * The spool survives a restart of the pipeline: the next run sends what is
+ * left first. The client reconnects with a backoff doubling from 0.5 s to
+ * 30 s. A broker that refuses the credentials, or a certificate not signed
+ * by ca-file, is an element error naming the broker.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 ricesimsrc ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch ! ricepublish broker=mqtt://127.0.0.1:1883 line=line-1 ! fakesink
+ * ]|
+ */
+#include "gstricepublish.h"
+
+#include <gst/video/video.h>
+
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "common/rice-batch-line-event.h"
+#include "common/rice-element.h"
+#include "io/broker_address.h"
+#include "io/credentials_file.h"
+#include "io/json_object_fields.h"
+#include "io/json_writer.h"
+#include "io/line_spool.h"
+#include "io/report_json.h"
+#include "io/snapshot_jpeg.h"
+#include "io/stream_id.h"
+#include "meta/rice-frame-meta-impl.h"
+#include "mqtt/spool_publisher.h"
+
+GST_DEBUG_CATEGORY_STATIC(rice_publish_debug);
+#define GST_CAT_DEFAULT rice_publish_debug
+
+enum {
+  PROP_0, PROP_BROKER, PROP_TOPIC_PREFIX, PROP_LINE, PROP_CREDENTIALS_FILE, PROP_CA_FILE, PROP_CERT_FILE,
+  PROP_KEY_FILE, PROP_SPOOL_LOCATION, PROP_SPOOL_MAX_MB, PROP_SNAPSHOT_SECONDS, PROP_KERNELS
+};
+
+#define DEFAULT_BROKER "mqtt://127.0.0.1:1883"
+#define DEFAULT_TOPIC_PREFIX "rice"
+constexpr double kDefaultSpoolMaxMb = 64.0;       // about 30,000 batch lines of 2 kB: weeks of a mill's batches
+constexpr double kDefaultSnapshotSeconds = 5.0;   // a screen's picture, not a video
+constexpr int kStopDrainMs = 5000;                // at stop, how long the spool may take to empty
+
+struct PublishState {
+  std::string stream_id, line, batch_topic, health_topic, image_topic, kernels_topic;
+  std::mutex spool_mutex;
+  std::unique_ptr<rice::LineSpool> spool;
+  std::unique_ptr<rice::SpoolPublisher> publisher;
+  double spool_max_mb = 0;
+  double snapshot_seconds = 0;
+  bool kernels = false;
+  gint64 last_snapshot_us = -1;
+  bool snapshot_format_warned = false;
+};
+
+struct _GstRicePublish {
+  GstBaseTransform parent;
+  // Settings, under GST_OBJECT_LOCK.
+  gchar* broker;
+  gchar* topic_prefix;
+  gchar* line;
+  gchar* credentials_file;
+  gchar* ca_file;
+  gchar* cert_file;
+  gchar* key_file;
+  gchar* spool_location;
+  gdouble spool_max_mb;
+  gdouble snapshot_seconds;
+  gboolean kernels;
+  // Streaming state.
+  GstVideoInfo info;
+  gboolean have_info;
+  PublishState* state;
+};
+
+G_DEFINE_TYPE(GstRicePublish, gst_rice_publish, GST_TYPE_BASE_TRANSFORM);
+GST_ELEMENT_REGISTER_DEFINE(ricepublish, "ricepublish", GST_RANK_NONE, GST_TYPE_RICE_PUBLISH);
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
+                                                                    GST_STATIC_CAPS_ANY);
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
+                                                                   GST_STATIC_CAPS_ANY);
+
+// A topic level the layout can hold: not empty, no MQTT wildcard, no control
+// characters, and (for the line's name, one level) no '/'.
+static const char* topic_part_problem(const gchar* value, bool one_level) {
+  if (!value || !*value) return "it is empty";
+  for (const gchar* p = value; *p; ++p) {
+    if (*p == '+' || *p == '#') return "MQTT wildcards '+' and '#' cannot be in a topic";
+    if ((unsigned char)*p < 0x20) return "control characters cannot be in a topic";
+    if (one_level && *p == '/') return "the line's name is one topic level: no '/'";
+  }
+  return nullptr;
+}
+
+static void replace_string(gchar** field, const GValue* value) {
+  g_free(*field);
+  *field = g_value_dup_string(value);
+}
+
+static void gst_rice_publish_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
+  GstRicePublish* self = GST_RICE_PUBLISH(object);
+  if (prop_id == PROP_TOPIC_PREFIX || prop_id == PROP_LINE) {
+    const char* problem = topic_part_problem(g_value_get_string(value), prop_id == PROP_LINE);
+    if (problem) {
+      RICE_WARN_REFUSED(self, prop_id == PROP_LINE ? "line" : "topic-prefix", "%s", problem);
+      return;
+    }
+  }
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_BROKER: replace_string(&self->broker, value); break;
+    case PROP_TOPIC_PREFIX: replace_string(&self->topic_prefix, value); break;
+    case PROP_LINE: replace_string(&self->line, value); break;
+    case PROP_CREDENTIALS_FILE: replace_string(&self->credentials_file, value); break;
+    case PROP_CA_FILE: replace_string(&self->ca_file, value); break;
+    case PROP_CERT_FILE: replace_string(&self->cert_file, value); break;
+    case PROP_KEY_FILE: replace_string(&self->key_file, value); break;
+    case PROP_SPOOL_LOCATION: replace_string(&self->spool_location, value); break;
+    case PROP_SPOOL_MAX_MB: self->spool_max_mb = g_value_get_double(value); break;
+    case PROP_SNAPSHOT_SECONDS: self->snapshot_seconds = g_value_get_double(value); break;
+    case PROP_KERNELS: self->kernels = g_value_get_boolean(value); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static void gst_rice_publish_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
+  GstRicePublish* self = GST_RICE_PUBLISH(object);
+  GST_OBJECT_LOCK(self);
+  switch (prop_id) {
+    case PROP_BROKER: g_value_set_string(value, self->broker); break;
+    case PROP_TOPIC_PREFIX: g_value_set_string(value, self->topic_prefix); break;
+    case PROP_LINE: g_value_set_string(value, self->line); break;
+    case PROP_CREDENTIALS_FILE: g_value_set_string(value, self->credentials_file); break;
+    case PROP_CA_FILE: g_value_set_string(value, self->ca_file); break;
+    case PROP_CERT_FILE: g_value_set_string(value, self->cert_file); break;
+    case PROP_KEY_FILE: g_value_set_string(value, self->key_file); break;
+    case PROP_SPOOL_LOCATION: g_value_set_string(value, self->spool_location); break;
+    case PROP_SPOOL_MAX_MB: g_value_set_double(value, self->spool_max_mb); break;
+    case PROP_SNAPSHOT_SECONDS: g_value_set_double(value, self->snapshot_seconds); break;
+    case PROP_KERNELS: g_value_set_boolean(value, self->kernels); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+  }
+  GST_OBJECT_UNLOCK(self);
+}
+
+static std::string str_or_empty(const gchar* s) { return s ? s : ""; }
+
+// The default spool folder: one per line, in the user's state folder.
+static std::string default_spool_location(const std::string& line) {
+  gchar* path = g_build_filename(g_get_user_state_dir(), "rice", "spool", line.c_str(), nullptr);
+  std::string out = path;
+  g_free(path);
+  return out;
+}
+
+// The publisher's news as messages: refusals are errors, outages warnings.
+static void post_notice(GstRicePublish* self, const rice::PublisherNotice& n) {
+  using Kind = rice::PublisherNotice::Kind;
+  switch (n.kind) {
+    case Kind::refused:
+      GST_ELEMENT_ERROR(self, RESOURCE, NOT_AUTHORIZED, ("%s", n.message.c_str()), (nullptr));
+      break;
+    case Kind::tls_failed:
+      GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ_WRITE, ("%s", n.message.c_str()), (nullptr));
+      break;
+    case Kind::unreachable:
+    case Kind::lost:
+      GST_ELEMENT_WARNING(self, RESOURCE, OPEN_READ_WRITE, ("%s", n.message.c_str()),
+                          ("batch lines wait in the spool until the broker is back"));
+      break;
+    case Kind::connected: GST_INFO_OBJECT(self, "%s", n.message.c_str()); break;
+  }
+}
+
+static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
+  GstRicePublish* self = GST_RICE_PUBLISH(trans);
+  GST_OBJECT_LOCK(self);
+  const std::string broker = str_or_empty(self->broker), prefix = str_or_empty(self->topic_prefix);
+  const std::string line = self->line ? self->line : g_get_host_name();
+  const std::string credentials_file = str_or_empty(self->credentials_file);
+  rice::PublisherSettings settings;
+  settings.ca_file = str_or_empty(self->ca_file);
+  settings.cert_file = str_or_empty(self->cert_file);
+  settings.key_file = str_or_empty(self->key_file);
+  const std::string spool_location =
+      self->spool_location && *self->spool_location ? self->spool_location : default_spool_location(line);
+  auto st = std::make_unique<PublishState>();
+  st->spool_max_mb = self->spool_max_mb;
+  st->snapshot_seconds = self->snapshot_seconds;
+  st->kernels = self->kernels;
+  GST_OBJECT_UNLOCK(self);
+
+  try {
+    settings.broker = rice::parse_broker_address(broker);
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, SETTINGS, ("Invalid broker: %s", e.what()), (nullptr));
+    return FALSE;
+  }
+  if (settings.cert_file.empty() != settings.key_file.empty()) {
+    GST_ELEMENT_ERROR(self, RESOURCE, SETTINGS, ("cert-file and key-file go together: set both or neither"),
+                      (nullptr));
+    return FALSE;
+  }
+  if (!settings.broker.tls && !(settings.ca_file.empty() && settings.cert_file.empty()))
+    GST_ELEMENT_WARNING(self, RESOURCE, SETTINGS,
+                        ("ca-file, cert-file and key-file are for TLS, but the broker %s is mqtt://",
+                         rice::to_string(settings.broker).c_str()),
+                        ("use mqtts://host:port to connect with TLS"));
+  if (!credentials_file.empty()) {
+    try {
+      const rice::Credentials c = rice::read_credentials_file(credentials_file);
+      settings.user = c.user;
+      settings.password = c.password;
+      if (c.readable_by_others)
+        GST_ELEMENT_WARNING(self, RESOURCE, SETTINGS,
+                            ("The credentials file %s can be read by other users", credentials_file.c_str()),
+                            ("chmod 600 it"));
+    } catch (const std::exception& e) {
+      GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ, ("%s", e.what()), (nullptr));
+      return FALSE;
+    }
+  }
+  try {
+    st->spool = std::make_unique<rice::LineSpool>(spool_location, (uint64_t)(st->spool_max_mb * 1024 * 1024));
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ_WRITE, ("Cannot open the spool (spool-location): %s", e.what()),
+                      (nullptr));
+    return FALSE;
+  }
+  if (st->spool->torn_lines_dropped() + st->spool->unreadable_lines_dropped() > 0)
+    GST_ELEMENT_WARNING(self, RESOURCE, READ,
+                        ("The spool %s held %zu torn and %zu unreadable lines (a crash while writing); dropped them",
+                         spool_location.c_str(), st->spool->torn_lines_dropped(),
+                         st->spool->unreadable_lines_dropped()),
+                        (nullptr));
+  GST_INFO_OBJECT(self, "spool %s: %zu lines waiting from an earlier run", spool_location.c_str(),
+                  st->spool->undelivered_lines());
+
+  st->stream_id = rice::make_stream_id();
+  st->line = line;
+  const std::string base = prefix + "/" + line + "/";
+  st->batch_topic = base + "batch";
+  st->health_topic = base + "health";
+  st->image_topic = base + "image";
+  st->kernels_topic = base + "kernels";
+  settings.status_topic = base + "status";
+  settings.client_id = "ricepublish-" + line + "-" + st->stream_id.substr(0, 8);
+  st->publisher = std::make_unique<rice::SpoolPublisher>(
+      settings, *st->spool, st->spool_mutex, [self](const rice::PublisherNotice& n) { post_notice(self, n); });
+  st->publisher->start();
+  self->state = st.release();
+  return TRUE;
+}
+
+static gboolean gst_rice_publish_stop(GstBaseTransform* trans) {
+  GstRicePublish* self = GST_RICE_PUBLISH(trans);
+  if (self->state) {
+    self->state->publisher->stop(std::chrono::milliseconds(kStopDrainMs));
+    GST_INFO_OBJECT(self, "stopped; %zu lines left in the spool for the next run",
+                    self->state->spool->undelivered_lines());
+    delete self->state;
+    self->state = nullptr;
+  }
+  self->have_info = FALSE;
+  return TRUE;
+}
+
+// The identifying fields a consumer deduplicates by.
+static std::string identity_fields(const PublishState* st) {
+  return rice::JsonLineWriter().field("stream_id", st->stream_id).field("line", st->line).str();
+}
+
+// Spools the batch line and its health object; FALSE after an element error.
+static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batch_line) {
+  PublishState* st = self->state;
+  try {
+    const std::string identity = identity_fields(st);
+    const std::string payload = rice::json_prepend_fields(batch_line.json, identity);
+    const std::optional<std::string> health = rice::json_top_level_value(batch_line.json, "health");
+    size_t dropped = 0;
+    {
+      std::lock_guard<std::mutex> lock(st->spool_mutex);
+      dropped += st->spool->append(rice::spool_entry(st->batch_topic, payload));
+      if (health && *health != "null") {
+        const std::string with_batch = rice::JsonLineWriter()
+                                           .field("stream_id", st->stream_id)
+                                           .field("line", st->line)
+                                           .field("batch", (uint64_t)batch_line.batch)
+                                           .str();
+        dropped += st->spool->append(rice::spool_entry(st->health_topic, rice::json_prepend_fields(*health, with_batch)));
+      }
+    }
+    if (dropped > 0)
+      GST_ELEMENT_WARNING(self, RESOURCE, NO_SPACE_LEFT,
+                          ("The spool is over spool-max-mb=%g: dropped the %zu oldest lines not yet delivered",
+                           st->spool_max_mb, dropped),
+                          ("broker %s unreachable for long; raise spool-max-mb to keep more",
+                           self->broker ? self->broker : ""));
+  } catch (const std::invalid_argument& e) {
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("Batch %" G_GUINT64_FORMAT " is not a JSON object line: %s",
+                                             batch_line.batch, e.what()),
+                      (nullptr));
+    return FALSE;
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, WRITE, ("Cannot spool batch %" G_GUINT64_FORMAT ": %s", batch_line.batch,
+                                              e.what()),
+                      (nullptr));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean gst_rice_publish_sink_event(GstBaseTransform* trans, GstEvent* event) {
+  GstRicePublish* self = GST_RICE_PUBLISH(trans);
+  RiceBatchLine batch_line;
+  if (self->state && rice_batch_line_event_parse(event, &batch_line) && !spool_batch_line(self, batch_line)) {
+    gst_event_unref(event);
+    return FALSE;
+  }
+  return GST_BASE_TRANSFORM_CLASS(gst_rice_publish_parent_class)->sink_event(trans, event);
+}
+
+static gboolean gst_rice_publish_set_caps(GstBaseTransform* trans, GstCaps* incaps, GstCaps*) {
+  GstRicePublish* self = GST_RICE_PUBLISH(trans);
+  self->have_info = gst_video_info_from_caps(&self->info, incaps);
+  return TRUE;
+}
+
+// The frame as a cv::Mat view for the snapshot, or an empty Mat for a format it cannot show.
+static cv::Mat snapshot_view(GstVideoFrame* frame, rice::ChannelOrder* order) {
+  int type = -1;
+  *order = rice::ChannelOrder::bgr;
+  switch (GST_VIDEO_FRAME_FORMAT(frame)) {
+    case GST_VIDEO_FORMAT_GRAY8: type = CV_8UC1; break;
+    case GST_VIDEO_FORMAT_GRAY16_LE: type = CV_16UC1; break;
+    case GST_VIDEO_FORMAT_BGR: type = CV_8UC3; break;
+    case GST_VIDEO_FORMAT_RGB: type = CV_8UC3; *order = rice::ChannelOrder::rgb; break;
+    case GST_VIDEO_FORMAT_BGRx:
+    case GST_VIDEO_FORMAT_BGRA: type = CV_8UC4; break;
+    case GST_VIDEO_FORMAT_RGBx:
+    case GST_VIDEO_FORMAT_RGBA: type = CV_8UC4; *order = rice::ChannelOrder::rgb; break;
+    default: return cv::Mat();
+  }
+  return cv::Mat(GST_VIDEO_FRAME_HEIGHT(frame), GST_VIDEO_FRAME_WIDTH(frame), type,
+                 GST_VIDEO_FRAME_PLANE_DATA(frame, 0), (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0));
+}
+
+static void publish_snapshot(GstRicePublish* self, GstBuffer* buffer) {
+  PublishState* st = self->state;
+  const gint64 now_us = g_get_monotonic_time();
+  if (st->snapshot_seconds <= 0 || !self->have_info) return;
+  if (st->last_snapshot_us >= 0 && now_us - st->last_snapshot_us < (gint64)(st->snapshot_seconds * 1e6)) return;
+  st->last_snapshot_us = now_us;
+  GstVideoFrame frame;
+  if (!gst_video_frame_map(&frame, &self->info, buffer, GST_MAP_READ)) return;
+  rice::ChannelOrder order;
+  const cv::Mat view = snapshot_view(&frame, &order);
+  if (view.empty()) {
+    if (!st->snapshot_format_warned)
+      GST_ELEMENT_WARNING(self, STREAM, FORMAT,
+                          ("No snapshots of %s frames", gst_video_format_to_string(GST_VIDEO_FRAME_FORMAT(&frame))),
+                          ("snapshots take GRAY8, GRAY16_LE, BGR, RGB, BGRx, RGBx, BGRA or RGBA"));
+    st->snapshot_format_warned = true;
+  } else {
+    try {
+      const std::vector<uint8_t> jpeg = rice::encode_snapshot_jpeg(view, order);
+      st->publisher->publish_latest(st->image_topic, std::string(jpeg.begin(), jpeg.end()));
+    } catch (const std::exception& e) {
+      GST_WARNING_OBJECT(self, "snapshot: %s", e.what());
+    }
+  }
+  gst_video_frame_unmap(&frame);
+}
+
+static void publish_kernels(GstRicePublish* self, GstBuffer* buffer) {
+  PublishState* st = self->state;
+  RiceFrameMeta* meta = gst_buffer_get_rice_frame_meta(buffer);
+  if (!meta || !meta->frame) return;
+  const GstClockTime pts = GST_BUFFER_PTS(buffer);
+  const int64_t pts_ns = GST_CLOCK_TIME_IS_VALID(pts) ? (int64_t)pts : -1;
+  const std::string identity = identity_fields(st);
+  for (guint i = 0; i < meta->frame->n_objects; ++i) {
+    const std::string object_line =
+        rice::object_record_to_json(rice_object_record(meta->frame, &meta->frame->objects[i], pts_ns));
+    st->publisher->publish_best_effort(st->kernels_topic, rice::json_prepend_fields(object_line, identity));
+  }
+}
+
+static GstFlowReturn gst_rice_publish_transform_ip(GstBaseTransform* trans, GstBuffer* buffer) {
+  GstRicePublish* self = GST_RICE_PUBLISH(trans);
+  if (!self->state) return GST_FLOW_OK;
+  publish_snapshot(self, buffer);
+  if (self->state->kernels) publish_kernels(self, buffer);
+  return GST_FLOW_OK;
+}
+
+static void gst_rice_publish_finalize(GObject* object) {
+  GstRicePublish* self = GST_RICE_PUBLISH(object);
+  for (gchar* s : {self->broker, self->topic_prefix, self->line, self->credentials_file, self->ca_file,
+                   self->cert_file, self->key_file, self->spool_location})
+    g_free(s);
+  G_OBJECT_CLASS(gst_rice_publish_parent_class)->finalize(object);
+}
+
+static void install_string(GObjectClass* klass, guint id, const char* name, const char* nick, const char* blurb,
+                           const char* default_value, GParamFlags flags) {
+  g_object_class_install_property(klass, id, g_param_spec_string(name, nick, blurb, default_value, flags));
+}
+
+static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
+  GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
+  GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
+  GstBaseTransformClass* trans_class = GST_BASE_TRANSFORM_CLASS(klass);
+  gobject_class->set_property = gst_rice_publish_set_property;
+  gobject_class->get_property = gst_rice_publish_get_property;
+  gobject_class->finalize = gst_rice_publish_finalize;
+  const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
+  install_string(gobject_class, PROP_BROKER, "broker", "Broker",
+                 "MQTT broker as mqtt://host:port, or mqtts://host:port for TLS (ports default to 1883 and 8883)",
+                 DEFAULT_BROKER, flags);
+  install_string(gobject_class, PROP_TOPIC_PREFIX, "topic-prefix", "Topic prefix",
+                 "First topic levels: topics are <topic-prefix>/<line>/batch, .../health, .../status, .../image, "
+                 ".../kernels",
+                 DEFAULT_TOPIC_PREFIX, flags);
+  install_string(gobject_class, PROP_LINE, "line", "Production line",
+                 "The production line's name, one topic level (no '/', '+' or '#'); unset: the host name", nullptr,
+                 flags);
+  install_string(gobject_class, PROP_CREDENTIALS_FILE, "credentials-file", "Credentials file",
+                 "File with user=NAME and password=SECRET lines for the broker (kept off the command line and logs; "
+                 "chmod 600); unset: anonymous",
+                 nullptr, flags);
+  install_string(gobject_class, PROP_CA_FILE, "ca-file", "CA certificate file",
+                 "PEM file of the CA that signed the broker's certificate, for mqtts://; unset: the system's CAs",
+                 nullptr, flags);
+  install_string(gobject_class, PROP_CERT_FILE, "cert-file", "Client certificate file",
+                 "PEM client certificate for brokers that require one (with key-file); unset: none", nullptr, flags);
+  install_string(gobject_class, PROP_KEY_FILE, "key-file", "Client key file",
+                 "PEM private key of cert-file; unset: none", nullptr, flags);
+  install_string(gobject_class, PROP_SPOOL_LOCATION, "spool-location", "Spool folder",
+                 "Folder of the on-disk spool that keeps batch and health lines until the broker acknowledges them, "
+                 "across restarts; unset: $XDG_STATE_HOME/rice/spool/<line>",
+                 nullptr, flags);
+  g_object_class_install_property(
+      gobject_class, PROP_SPOOL_MAX_MB,
+      g_param_spec_double("spool-max-mb", "Spool limit (MB)",
+                          "Largest size of the undelivered lines; past it the oldest are dropped with a warning",
+                          0.001, 1e6, kDefaultSpoolMaxMb, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_SNAPSHOT_SECONDS,
+      g_param_spec_double("snapshot-seconds", "Snapshot interval (s)",
+                          "Publish a retained JPEG of the frame every this many seconds (wall clock) on .../image; "
+                          "0: never",
+                          0.0, 86400.0, kDefaultSnapshotSeconds, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KERNELS,
+      g_param_spec_boolean("kernels", "Per-kernel lines",
+                           "Also publish one line per object of every frame on .../kernels (QoS 0, not spooled)",
+                           FALSE, flags));
+  gst_element_class_add_static_pad_template(element_class, &sink_template);
+  gst_element_class_add_static_pad_template(element_class, &src_template);
+  gst_element_class_set_static_metadata(element_class, "Rice MQTT publisher", "Filter/Network",
+                                        "Publishes ricebatch's batch lines, health, status and a snapshot to an "
+                                        "MQTT broker, spooling on disk while the broker is away",
+                                        "rice-broken project");
+  trans_class->start = gst_rice_publish_start;
+  trans_class->stop = gst_rice_publish_stop;
+  trans_class->sink_event = gst_rice_publish_sink_event;
+  trans_class->set_caps = gst_rice_publish_set_caps;
+  trans_class->transform_ip = gst_rice_publish_transform_ip;
+  trans_class->passthrough_on_same_caps = TRUE;
+  trans_class->transform_ip_on_passthrough = TRUE;
+  GST_DEBUG_CATEGORY_INIT(rice_publish_debug, "ricepublish", 0, "rice MQTT publisher");
+}
+
+static void gst_rice_publish_init(GstRicePublish* self) {
+  self->broker = g_strdup(DEFAULT_BROKER);
+  self->topic_prefix = g_strdup(DEFAULT_TOPIC_PREFIX);
+  self->line = nullptr;
+  self->credentials_file = nullptr;
+  self->ca_file = nullptr;
+  self->cert_file = nullptr;
+  self->key_file = nullptr;
+  self->spool_location = nullptr;
+  self->spool_max_mb = kDefaultSpoolMaxMb;
+  self->snapshot_seconds = kDefaultSnapshotSeconds;
+  self->kernels = FALSE;
+  self->have_info = FALSE;
+  self->state = nullptr;
+  gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
+  gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), TRUE);
+}

@@ -1,0 +1,94 @@
+// An append-only spool of text lines on disk: lines are appended as they are
+// made, read back in order from the first one not yet delivered, and marked
+// delivered ("committed") once the receiver acknowledged them. What is not
+// committed survives a restart of the process; a line torn by a crash in the
+// middle of an append is detected and dropped when the spool is opened. A
+// spool over its size limit drops its oldest undelivered lines and says how
+// many. ricepublish keeps its batch and health lines here while the broker
+// cannot be reached (docs/mill.md, "Nothing lost").
+//
+// On disk, in the spool's folder:
+//   lines      one record per line: "<sequence number> <line>\n"
+//   committed  the sequence number of the first undelivered line, as text
+// The committed file is replaced atomically (write, rename). Delivered records
+// at the head of "lines" are removed by rewriting the file once they outweigh
+// the undelivered ones; the sequence numbers make either order of a crash
+// during that rewrite safe. Not thread-safe: callers hold their own lock.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace rice {
+
+struct SpoolLine {
+  uint64_t sequence = 0;  // increasing by one per appended line, kept across restarts
+  std::string text;
+};
+
+enum class SpoolSync {
+  every_line,  // fdatasync after each append: a line appended is on disk (power loss included)
+  none,        // the page cache decides: survives a killed process, not a power loss
+};
+
+class LineSpool {
+ public:
+  // Opens the spool in folder (created if missing, one level). max_bytes
+  // bounds the undelivered records (sequence number, text and newline).
+  // Throws std::runtime_error naming the folder or file and the system's
+  // reason when it cannot be opened or created.
+  LineSpool(const std::string& folder, uint64_t max_bytes, SpoolSync sync = SpoolSync::every_line);
+  ~LineSpool();
+  LineSpool(const LineSpool&) = delete;
+  LineSpool& operator=(const LineSpool&) = delete;
+
+  // Appends text (which must not hold '\n' or '\r': std::invalid_argument).
+  // Returns how many of the oldest undelivered lines were dropped to keep the
+  // spool within max_bytes (a line longer than max_bytes alone is kept, with
+  // every older line dropped). Throws std::runtime_error when the write fails.
+  size_t append(const std::string& text);
+
+  // Up to max_count undelivered lines, oldest first, starting at sequence
+  // number from (or at the oldest undelivered line if from is older).
+  std::vector<SpoolLine> read(uint64_t from, size_t max_count) const;
+
+  // Every line with a sequence number below next_undelivered is delivered.
+  // Persists the position (a restart resumes there) and compacts the file
+  // when the delivered head outweighs what is left. Older positions are
+  // ignored; a position past the last line stops at it.
+  void commit(uint64_t next_undelivered);
+
+  uint64_t first_undelivered() const { return first_undelivered_; }
+  uint64_t next_sequence() const { return next_sequence_; }
+  size_t undelivered_lines() const { return index_.size(); }
+  uint64_t undelivered_bytes() const { return undelivered_bytes_; }
+  // Found when the spool was opened: a torn last record (no newline) and
+  // records that could not be read, both dropped.
+  size_t torn_lines_dropped() const { return torn_lines_dropped_; }
+  size_t unreadable_lines_dropped() const { return unreadable_lines_dropped_; }
+  const std::string& folder() const { return folder_; }
+
+ private:
+  struct Record {
+    uint64_t sequence;
+    uint64_t offset;  // of the record in the lines file
+    uint64_t size;    // of the record, newline included
+  };
+  void recover();
+  void write_committed();
+  void compact();
+  void drop_oldest_until_fits(uint64_t incoming_bytes, size_t& dropped);
+
+  std::string folder_, lines_path_, committed_path_;
+  uint64_t max_bytes_;
+  SpoolSync sync_;
+  int fd_ = -1;
+  uint64_t file_size_ = 0;
+  std::deque<Record> index_;  // the undelivered records, oldest first
+  uint64_t first_undelivered_ = 0, next_sequence_ = 0, undelivered_bytes_ = 0;
+  size_t torn_lines_dropped_ = 0, unreadable_lines_dropped_ = 0;
+};
+
+}  // namespace rice
