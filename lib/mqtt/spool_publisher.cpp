@@ -200,23 +200,28 @@ bool SpoolPublisher::open_connection() {
   const int rc = mosquitto_connect(client_, settings_.broker.host.c_str(), settings_.broker.port,
                                    settings_.keepalive_seconds);
   if (rc != MOSQ_ERR_SUCCESS) {
-    if (rc == MOSQ_ERR_TLS && last_tls_error_.find("certificate verify failed") != std::string::npos) {
-      given_up_ = true;
-      notify(PublisherNotice::Kind::tls_failed,
-             "TLS with " + broker_name_ + " failed: the broker's certificate is not trusted (" + last_tls_error_ +
-                 "); set ca-file to the CA that signed it");
-    } else if (!outage_reported_) {
-      notify(PublisherNotice::Kind::unreachable,
-             "Cannot connect to the broker " + broker_name_ + ": " +
-                 (rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc)) +
-                 (last_tls_error_.empty() ? "" : " (" + last_tls_error_ + ")"));
-      outage_reported_ = true;
-    }
+    report_failed_attempt(rc);
     close_connection();
     return false;
   }
   connect_started_ = Clock::now();
   return true;
+}
+
+void SpoolPublisher::report_failed_attempt(int rc) {
+  // OpenSSL's reason comes through libmosquitto's log.
+  if (last_tls_error_.find("certificate verify failed") != std::string::npos) {
+    given_up_ = true;
+    notify(PublisherNotice::Kind::tls_failed,
+           "TLS with " + broker_name_ + " failed: the broker's certificate is not trusted (" + last_tls_error_ +
+               "); set ca-file to the CA that signed it");
+  } else if (!outage_reported_) {
+    notify(PublisherNotice::Kind::unreachable,
+           "Cannot connect to the broker " + broker_name_ + ": " +
+               (rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc)) +
+               (last_tls_error_.empty() ? "" : " (" + last_tls_error_ + ")"));
+    outage_reported_ = true;
+  }
 }
 
 void SpoolPublisher::close_connection() {
@@ -316,13 +321,15 @@ void SpoolPublisher::run() {
     if (rc != MOSQ_ERR_SUCCESS || dropped_ ||
         (!connack_ && Clock::now() - connect_started_ > std::chrono::milliseconds(settings_.connect_timeout_ms))) {
       const bool was_connected = connack_;
-      close_connection();
-      if (was_connected && !outage_reported_) {
+      if (!was_connected) {
+        report_failed_attempt(rc);
+      } else if (!outage_reported_) {
         notify(PublisherNotice::Kind::lost, "Lost the connection to the broker " + broker_name_ +
                                                 "; spooling and reconnecting");
         outage_reported_ = true;
       }
-      if (stopping) break;
+      close_connection();
+      if (stopping || given_up_) break;
       wait_backoff();
       continue;
     }

@@ -87,6 +87,7 @@ class SpoolPublisher {
   void run();
   bool open_connection();
   void close_connection();
+  void report_failed_attempt(int rc);
   void pump();
   void wait_backoff();
   bool drained();

@@ -314,6 +314,7 @@ TEST(RicePublish, AWrongPasswordIsAnElementErrorNamingTheBrokerNotAHang) {
                                          folder.path + "/spool ! fakesink",
                                      nullptr, 30 * GST_SECOND);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::cout << "[ message ] " << run.error << "\n";
   EXPECT_NE(run.error.find("refused"), std::string::npos) << run.error;
   EXPECT_NE(run.error.find(broker.url()), std::string::npos) << run.error;
   EXPECT_EQ(run.error.find("wrong-one"), std::string::npos) << "the password must not be in the message";
@@ -351,6 +352,7 @@ TEST(RicePublish, SpeaksTlsWithTheTestCaAndRefusesABrokerSignedByAnother) {
     errors = untrusted.errors();
   }
   ASSERT_EQ(errors.size(), 1u);
+  std::cout << "[ message ] " << errors[0] << "\n";
   EXPECT_NE(errors[0].find(broker.url()), std::string::npos) << errors[0];
   EXPECT_NE(errors[0].find("not trusted"), std::string::npos) << errors[0];
   EXPECT_TRUE(on_topic(subscriber.messages(), "rice/l5/batch").empty());
