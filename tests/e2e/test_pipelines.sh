@@ -52,4 +52,24 @@ if CALIBRATION_FILE="$tmp/none.yaml" "$root/pipelines/measure-png.sh" "$tmp/png"
   fail "missing calibration file accepted"
 fi
 grep -q "CALIBRATION_FILE" "$tmp/err" || fail "missing calibration message: $(cat "$tmp/err")"
+# publish.sh against a broker of this test's own (free loopback port, own
+# configuration, never a system broker): the batch lines and the status arrive.
+"$root/pipelines/publish.sh" -h | grep -q usage || fail "publish.sh -h"
+port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+printf 'listener %s 127.0.0.1\nallow_anonymous true\npersistence false\n' "$port" > "$tmp/mosquitto.conf"
+/usr/sbin/mosquitto -c "$tmp/mosquitto.conf" > "$tmp/mosquitto.log" 2>&1 &
+broker_pid=$!
+trap 'kill $broker_pid 2>/dev/null; rm -rf "$tmp"' EXIT
+for _ in $(seq 50); do mosquitto_sub -p "$port" -t x -W 1 -C 1 2>&1 | grep -q refused || break; sleep 0.1; done
+timeout 60 mosquitto_sub -p "$port" -t 'rice/+/batch' -t 'rice/+/status' -v > "$tmp/published.txt" &
+sub_pid=$!
+sleep 0.5
+"$root/pipelines/publish.sh" -B "mqtt://127.0.0.1:$port" -l line-9 -n 30 -g 300 -S "$tmp/spool" -o "$tmp/pub.jsonl" \
+  > "$tmp/publish.out" 2>&1 || fail "publish.sh: $(cat "$tmp/publish.out")"
+sleep 1
+kill $sub_pid 2>/dev/null || true
+check_report "$tmp/pub.jsonl" 2
+[ "$(grep -c '^rice/line-9/batch {"stream_id":' "$tmp/published.txt")" -eq "$(wc -l < "$tmp/pub.jsonl")" ] ||
+  fail "published batches differ from the report: $(cut -c1-80 "$tmp/published.txt")"
+grep -q '^rice/line-9/status offline$' "$tmp/published.txt" || fail "no offline status: $(cut -c1-80 "$tmp/published.txt")"
 echo "pipelines OK"

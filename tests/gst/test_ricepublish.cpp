@@ -171,6 +171,12 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   // The last batch line is the partial one closed at end of stream.
   EXPECT_NE(lines.back().find("\"partial\":true"), std::string::npos);
   // Status: online while running, offline retained once it stopped.
+  EXPECT_TRUE(subscriber.wait_for(
+      [](const auto& m) {
+        const auto s = on_topic(m, "rice/line-1/status");
+        return s.size() >= 2 && s.back().payload == "offline";
+      },
+      5s));
   const auto status = on_topic(subscriber.messages(), "rice/line-1/status");
   ASSERT_GE(status.size(), 2u);
   EXPECT_EQ(status.front().payload, "online");
