@@ -287,8 +287,9 @@ static gboolean gst_rice_publish_stop(GstBaseTransform* trans) {
   GstRicePublish* self = GST_RICE_PUBLISH(trans);
   if (self->state) {
     self->state->publisher->stop(std::chrono::milliseconds(kStopDrainMs));
-    GST_INFO_OBJECT(self, "stopped; %zu lines left in the spool for the next run",
-                    self->state->spool->undelivered_lines());
+    GST_INFO_OBJECT(self, "stopped; %zu lines left in the spool for the next run; %" G_GUINT64_FORMAT
+                    " kernel lines dropped while not connected",
+                    self->state->spool->undelivered_lines(), (guint64)self->state->publisher->best_effort_dropped());
     delete self->state;
     self->state = nullptr;
   }
