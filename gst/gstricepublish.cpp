@@ -4,7 +4,8 @@
  *
  * Publishes the batch lines of ricebatch upstream to an MQTT broker, so that
  * a control-room screen (rice-dashboard) and plant systems see every line of
- * a mill. Pass-through: buffers leave as they came. Topics, under
+ * a mill. Pass-through: buffers leave as they came; grey frames of the
+ * measuring chain or riceoverlay's colour ones. Topics, under
  * topic-prefix and line (docs/mill.md, "Topics"):
  *
  * - `<prefix>/<line>/batch`: each batch line of docs/reports.md with
@@ -105,10 +106,12 @@ struct _GstRicePublish {
 G_DEFINE_TYPE(GstRicePublish, gst_rice_publish, GST_TYPE_BASE_TRANSFORM);
 GST_ELEMENT_REGISTER_DEFINE(ricepublish, "ricepublish", GST_RANK_NONE, GST_TYPE_RICE_PUBLISH);
 
+// The measuring chain's grey formats, and riceoverlay's colour ones: what a snapshot can be made of.
+#define RICE_PUBLISH_CAPS GST_VIDEO_CAPS_MAKE("{ GRAY8, GRAY16_LE, BGRx, RGBx, BGRA, RGBA, BGR, RGB }")
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
-                                                                    GST_STATIC_CAPS_ANY);
+                                                                    GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
 static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
-                                                                   GST_STATIC_CAPS_ANY);
+                                                                   GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
 
 // A topic level the layout can hold: not empty, no MQTT wildcard, no control
 // characters, and (for the line's name, one level) no '/'.
@@ -194,6 +197,9 @@ static void post_notice(GstRicePublish* self, const rice::PublisherNotice& n) {
     case Kind::tls_failed:
       GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ_WRITE, ("%s", n.message.c_str()), (nullptr));
       break;
+    case Kind::spool_failed:
+      GST_ELEMENT_ERROR(self, RESOURCE, READ, ("%s", n.message.c_str()), ("spool-location"));
+      break;
     case Kind::unreachable:
     case Kind::lost:
       GST_ELEMENT_WARNING(self, RESOURCE, OPEN_READ_WRITE, ("%s", n.message.c_str()),
@@ -251,6 +257,7 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
       return FALSE;
     }
   }
+  g_mkdir_with_parents(spool_location.c_str(), 0700);  // the default's parents may not exist yet; errors below
   try {
     st->spool = std::make_unique<rice::LineSpool>(spool_location, (uint64_t)(st->spool_max_mb * 1024 * 1024));
   } catch (const std::exception& e) {

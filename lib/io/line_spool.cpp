@@ -1,6 +1,7 @@
 #include "io/line_spool.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -61,18 +62,32 @@ LineSpool::LineSpool(const std::string& folder, uint64_t max_bytes, SpoolSync sy
   struct stat st {};
   if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw std::runtime_error("The spool location \"" + folder + "\" is not a folder");
+  // One spool, one writer: a second element or process on the same folder would interleave lines.
+  const std::string lock_path = folder + "/lock";
+  lock_fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (lock_fd_ < 0) throw system_error("Could not open the spool's lock file", lock_path);
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    throw std::runtime_error("The spool \"" + folder + "\" is in use by another publisher (give each its own "
+                             "spool-location)");
+  }
   fd_ = ::open(lines_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
-  if (fd_ < 0) throw system_error("Could not open the spool file", lines_path_);
+  if (fd_ < 0) {
+    ::close(lock_fd_);
+    throw system_error("Could not open the spool file", lines_path_);
+  }
   try {
     recover();
   } catch (...) {
     ::close(fd_);
+    ::close(lock_fd_);
     throw;
   }
 }
 
 LineSpool::~LineSpool() {
   if (fd_ >= 0) ::close(fd_);
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
 }
 
 void LineSpool::recover() {

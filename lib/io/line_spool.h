@@ -13,7 +13,9 @@
 // The committed file is replaced atomically (write, rename). Delivered records
 // at the head of "lines" are removed by rewriting the file once they outweigh
 // the undelivered ones; the sequence numbers make either order of a crash
-// during that rewrite safe. Not thread-safe: callers hold their own lock.
+// during that rewrite safe. One LineSpool per folder at a time (a lock file
+// refuses a second, in this process or another). Not thread-safe: callers
+// hold their own lock.
 #pragma once
 
 #include <cstdint>
@@ -38,7 +40,8 @@ class LineSpool {
   // Opens the spool in folder (created if missing, one level). max_bytes
   // bounds the undelivered records (sequence number, text and newline).
   // Throws std::runtime_error naming the folder or file and the system's
-  // reason when it cannot be opened or created.
+  // reason when it cannot be opened or created, or when another LineSpool
+  // has the folder open.
   LineSpool(const std::string& folder, uint64_t max_bytes, SpoolSync sync = SpoolSync::every_line);
   ~LineSpool();
   LineSpool(const LineSpool&) = delete;
@@ -85,6 +88,7 @@ class LineSpool {
   uint64_t max_bytes_;
   SpoolSync sync_;
   int fd_ = -1;
+  int lock_fd_ = -1;  // holds an exclusive flock on <folder>/lock while open
   uint64_t file_size_ = 0;
   std::deque<Record> index_;  // the undelivered records, oldest first
   uint64_t first_undelivered_ = 0, next_sequence_ = 0, undelivered_bytes_ = 0;

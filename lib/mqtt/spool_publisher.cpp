@@ -142,15 +142,26 @@ void SpoolPublisher::on_publish(struct mosquitto*, void* self_ptr, int mid) {
   if (mid == self->offline_mid_) self->offline_acked_ = true;
   for (InFlight& f : self->in_flight_)
     if (f.mid == mid) f.acked = true;
+  self->advance();
+}
+
+void SpoolPublisher::advance() {
   // The spool advances over the acknowledged lines at its head only, so that
   // a line is never marked delivered before an older one.
   size_t done = 0;
-  while (done < self->in_flight_.size() && self->in_flight_[done].acked) ++done;
+  while (done < in_flight_.size() && in_flight_[done].acked) ++done;
   if (done == 0) return;
-  const uint64_t next = self->in_flight_[done - 1].sequence + 1;
-  self->in_flight_.erase(self->in_flight_.begin(), self->in_flight_.begin() + static_cast<long>(done));
-  std::lock_guard<std::mutex> lock(self->spool_mutex_);
-  self->spool_.commit(next);
+  const uint64_t next = in_flight_[done - 1].sequence + 1;
+  in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<long>(done));
+  try {
+    std::lock_guard<std::mutex> lock(spool_mutex_);
+    spool_.commit(next);
+  } catch (const std::exception& e) {
+    // The lines were delivered; they may be sent again after a restart.
+    if (!spool_error_reported_)
+      notify(PublisherNotice::Kind::spool_failed, std::string("Cannot record delivered lines: ") + e.what());
+    spool_error_reported_ = true;
+  }
 }
 
 void SpoolPublisher::on_log(struct mosquitto*, void* self_ptr, int, const char* text) {
@@ -250,10 +261,14 @@ void SpoolPublisher::pump() {
   // Spool lines, in order, up to the in-flight limit.
   if (in_flight_.size() < settings_.in_flight_max) {
     std::vector<SpoolLine> lines;
-    {
+    try {
       std::lock_guard<std::mutex> lock(spool_mutex_);
       next_to_send_ = std::max(next_to_send_, spool_.first_undelivered());
       lines = spool_.read(next_to_send_, settings_.in_flight_max - in_flight_.size());
+    } catch (const std::exception& e) {
+      if (!spool_error_reported_)
+        notify(PublisherNotice::Kind::spool_failed, std::string("Cannot read the spool: ") + e.what());
+      spool_error_reported_ = true;
     }
     for (const SpoolLine& line : lines) {
       const size_t tab = line.text.find('\t');
@@ -272,6 +287,7 @@ void SpoolPublisher::pump() {
       }
       in_flight_.push_back({line.sequence, mid, false});
     }
+    advance();  // lines that were not ours
   }
   std::string latest_topic, latest_payload;
   std::vector<std::pair<std::string, std::string>> best_effort;

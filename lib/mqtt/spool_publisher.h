@@ -44,9 +44,10 @@ struct PublisherSettings {
 };
 
 // What the caller hears about: a refusal (wrong credentials) and an untrusted
-// certificate are final, the publisher stops trying; the rest are states.
+// certificate are final, the publisher stops trying; a spool that cannot be
+// read or updated is reported once; the rest are states.
 struct PublisherNotice {
-  enum class Kind { connected, unreachable, lost, refused, tls_failed } kind;
+  enum class Kind { connected, unreachable, lost, refused, tls_failed, spool_failed } kind;
   std::string message;  // names the broker, never the password
 };
 
@@ -89,6 +90,7 @@ class SpoolPublisher {
   void close_connection();
   void report_failed_attempt(int rc);
   void pump();
+  void advance();
   void wait_backoff();
   bool drained();
   void notify(PublisherNotice::Kind kind, const std::string& message);
@@ -113,6 +115,7 @@ class SpoolPublisher {
   uint64_t next_to_send_ = 0;
   int backoff_ms_ = 0;
   bool outage_reported_ = false;
+  bool spool_error_reported_ = false;
   int offline_mid_ = -1;
   bool offline_acked_ = false;
 

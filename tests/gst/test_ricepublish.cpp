@@ -23,6 +23,8 @@
 #include "mqtt_test_subscriber.h"
 #include "test_ca.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 using namespace rice_test;
 using namespace std::chrono_literals;
 
@@ -147,7 +149,7 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   const RunResult run = run_pipeline(
       "ricesimsrc num-buffers=40 width=480 height=360 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! "
       "ricelength ! riceclassify ! ricebatch batch-grains=15 report-location=" + report +
-      " ! ricepublish broker=" + broker.url() + " line=line-1 snapshot-seconds=0.05 kernels=true spool-location=" +
+      " ! riceoverlay ! ricepublish broker=" + broker.url() + " line=line-1 snapshot-seconds=0.05 kernels=true spool-location=" +
       folder.path + "/spool ! fakesink");
   ASSERT_EQ(run.error, "");
   std::vector<std::string> lines;
@@ -186,6 +188,12 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   ASSERT_FALSE(images.empty());
   EXPECT_EQ((unsigned char)images[0].payload[0], 0xFF);
   EXPECT_EQ((unsigned char)images[0].payload[1], 0xD8);
+  // After riceoverlay: the annotated colour view, at the frame's size.
+  const cv::Mat picture = cv::imdecode(std::vector<uint8_t>(images.back().payload.begin(), images.back().payload.end()),
+                                       cv::IMREAD_UNCHANGED);
+  EXPECT_EQ(picture.type(), CV_8UC3);
+  EXPECT_EQ(picture.cols, 480);
+  EXPECT_EQ(picture.rows, 360);
   // Per-kernel lines, with the run's identity, QoS 0.
   const auto kernels = on_topic(subscriber.messages(), "rice/line-1/kernels");
   ASSERT_FALSE(kernels.empty());

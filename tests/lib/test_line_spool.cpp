@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 using rice::LineSpool;
@@ -88,11 +89,13 @@ TEST_F(LineSpoolTest, ATornLastLineFromACrashIsDroppedAndCounted) {
     std::ofstream f(folder_ + "/lines", std::ios::app | std::ios::binary);
     f << "2 {\"batch\":2,\"bro";
   }
-  LineSpool spool(folder_, 1 << 20);
-  EXPECT_EQ(spool.torn_lines_dropped(), 1u);
-  EXPECT_EQ(texts(spool.read(0, 10)), (std::vector<std::string>{"whole 0", "whole 1"}));
-  EXPECT_EQ(spool.next_sequence(), 2u);
-  spool.append("after");  // appended after the last whole line, not glued to the torn one
+  {
+    LineSpool spool(folder_, 1 << 20);
+    EXPECT_EQ(spool.torn_lines_dropped(), 1u);
+    EXPECT_EQ(texts(spool.read(0, 10)), (std::vector<std::string>{"whole 0", "whole 1"}));
+    EXPECT_EQ(spool.next_sequence(), 2u);
+    spool.append("after");  // appended after the last whole line, not glued to the torn one
+  }
   LineSpool again(folder_, 1 << 20);
   EXPECT_EQ(again.torn_lines_dropped(), 0u);
   EXPECT_EQ(texts(again.read(0, 10)), (std::vector<std::string>{"whole 0", "whole 1", "after"}));
@@ -100,7 +103,8 @@ TEST_F(LineSpoolTest, ATornLastLineFromACrashIsDroppedAndCounted) {
 
 TEST_F(LineSpoolTest, OverItsLimitTheOldestLinesAreDroppedAndCounted) {
   // Each record "N aaaaaaaa\n" is 11 bytes for N < 10: a 50-byte limit holds 4.
-  LineSpool spool(folder_, 50, SpoolSync::none);
+  auto owner = std::make_unique<LineSpool>(folder_, 50, SpoolSync::none);
+  LineSpool& spool = *owner;
   size_t dropped = 0;
   for (int i = 0; i < 4; ++i) dropped += spool.append("aaaaaaaa");
   EXPECT_EQ(dropped, 0u);
@@ -115,13 +119,15 @@ TEST_F(LineSpoolTest, OverItsLimitTheOldestLinesAreDroppedAndCounted) {
   EXPECT_EQ(lines[0].sequence, 4u);
   EXPECT_EQ(lines[2].text, std::string(20, 'b'));
   // The drop is persisted: a reopened spool does not bring them back.
+  owner.reset();
   LineSpool reopened(folder_, 50);
   EXPECT_EQ(reopened.first_undelivered(), 4u);
   EXPECT_EQ(reopened.undelivered_lines(), 3u);
 }
 
 TEST_F(LineSpoolTest, CompactionKeepsTheUndeliveredLinesAndTheFileStaysSmall) {
-  LineSpool spool(folder_, 1 << 20, SpoolSync::none);
+  auto owner = std::make_unique<LineSpool>(folder_, 1 << 20, SpoolSync::none);
+  LineSpool& spool = *owner;
   const std::string text(1000, 'k');
   for (int i = 0; i < 300; ++i) {
     spool.append(text + std::to_string(i));
@@ -134,6 +140,7 @@ TEST_F(LineSpoolTest, CompactionKeepsTheUndeliveredLinesAndTheFileStaysSmall) {
   ASSERT_EQ(lines.size(), 10u);
   EXPECT_EQ(lines.front().text, text + "290");
   EXPECT_EQ(lines.back().text, text + "299");
+  owner.reset();
   LineSpool reopened(folder_, 1 << 20);
   EXPECT_EQ(texts(reopened.read(0, 100)), texts(lines));
 }
@@ -151,4 +158,18 @@ TEST_F(LineSpoolTest, AFolderThatCannotBeMadeIsAnErrorNamingIt) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/proc/no-such-spool/x"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(LineSpoolTest, ASecondSpoolOnTheSameFolderIsRefusedUntilTheFirstCloses) {
+  auto first = std::make_unique<LineSpool>(folder_, 1 << 20);
+  first->append("one");
+  try {
+    LineSpool second(folder_, 1 << 20);
+    FAIL() << "two spools on one folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("in use"), std::string::npos) << e.what();
+  }
+  first.reset();
+  LineSpool again(folder_, 1 << 20);
+  EXPECT_EQ(again.undelivered_lines(), 1u);
 }
