@@ -12,3 +12,8 @@ test('test_mqtt_test_broker',
   executable('test_mqtt_test_broker', 'test_mqtt_test_broker.cpp',
     dependencies : [mqtt_test_support_dep, gtest_dep]),
   suite : 'mqtt', timeout : 120)
+
+test('test_spool_publisher',
+  executable('test_spool_publisher', 'test_spool_publisher.cpp',
+    dependencies : [rice_mqtt_dep, mqtt_test_support_dep, gtest_dep]),
+  suite : 'mqtt', timeout : 120)
