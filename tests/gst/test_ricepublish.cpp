@@ -222,7 +222,7 @@ TEST(RicePublish, FiveHundredBatchesThroughTwoBrokerKillsAndAPipelineRestartAllA
   SubscriberOptions session;
   session.client_id = "test-collector";
   MqttTestSubscriber subscriber(broker.port(), "rice/+/batch", session);
-  std::this_thread::sleep_for(1500ms);  // the broker saves the subscription (autosave every second)
+  ASSERT_TRUE(broker.wait_for_save());  // the subscriber's session is on disk before the first kill
   Folder folder;
   const std::string properties = "broker=" + broker.url() + " line=l1 snapshot-seconds=0 spool-location=" +
                                  folder.path + "/spool";

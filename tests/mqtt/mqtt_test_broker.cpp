@@ -211,3 +211,22 @@ std::string MqttTestBroker::log() const {
 }
 
 }  // namespace rice_test
+
+namespace rice_test {
+
+bool MqttTestBroker::wait_for_save(std::chrono::milliseconds timeout) const {
+  const std::filesystem::path db = std::filesystem::path(folder_) / "mosquitto.db";
+  std::error_code ec;
+  const auto before = std::filesystem::last_write_time(db, ec);
+  const bool had_one = !ec;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    std::error_code now_ec;
+    const auto now = std::filesystem::last_write_time(db, now_ec);
+    if (!now_ec && (!had_one || now != before)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
+}  // namespace rice_test

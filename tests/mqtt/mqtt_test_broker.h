@@ -3,6 +3,7 @@
 // Optional password file and TLS (a test CA made with openssl, test_ca.h).
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <sys/types.h>
 
@@ -45,6 +46,10 @@ class MqttTestBroker {
   void kill();     // SIGKILL: the broker dies without a clean shutdown
   void start();    // (re)starts on the same port with the same configuration
   std::string log() const;  // the broker's log file so far
+  // With persistence: waits (at most timeout) until the broker has saved its
+  // database after this call, so that what it holds now (a subscriber's
+  // session) survives a kill. False if no save came.
+  bool wait_for_save(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) const;
 
  private:
   void write_configuration(const BrokerOptions& options);

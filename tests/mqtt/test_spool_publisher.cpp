@@ -91,7 +91,7 @@ TEST(SpoolPublisher, LinesSpooledWhileTheBrokerIsDownGoOutWhenItIsBack) {
   SubscriberOptions session;
   session.client_id = "test-spool-collector";
   MqttTestSubscriber subscriber(broker.port(), "t/batch", session);
-  std::this_thread::sleep_for(1500ms);  // saved by the broker's autosave (every second)
+  ASSERT_TRUE(broker.wait_for_save());  // the subscriber's session is on disk before the first kill
   Spool spool;
   std::vector<rice::PublisherNotice::Kind> notices;
   std::mutex notices_mutex;
@@ -106,7 +106,9 @@ TEST(SpoolPublisher, LinesSpooledWhileTheBrokerIsDownGoOutWhenItIsBack) {
   for (int i = 0; i < 20; ++i) spool.append("t/batch", "while down " + std::to_string(i));
   EXPECT_EQ(spool.undelivered(), 20u);  // nothing acknowledged them
   broker.start();
-  ASSERT_TRUE(subscriber.wait_for([](const auto& m) { return payloads(m, "t/batch").size() >= 20; }, 20s));
+  ASSERT_TRUE(subscriber.wait_for([](const auto& m) { return payloads(m, "t/batch").size() >= 20; }, 20s))
+      << payloads(subscriber.messages(), "t/batch").size() << " arrived, " << spool.undelivered()
+      << " undelivered, connections " << publisher.connections();
   EXPECT_EQ(payloads(subscriber.messages(), "t/batch").front(), "while down 0");
   EXPECT_TRUE(eventually([&] { return spool.undelivered() == 0; }, 5s));
   EXPECT_EQ(publisher.connections(), 2u);
