@@ -127,7 +127,9 @@ void SpoolPublisher::on_connect(struct mosquitto*, void* self_ptr, int rc) {
   auto* self = static_cast<SpoolPublisher*>(self_ptr);
   if (rc == 0) {
     self->connack_ = true;
-  } else {
+  } else if (rc == 3) {  // "server unavailable": the broker is not ready yet, try again later
+    self->dropped_ = true;
+  } else {  // a wrong protocol, client id, user name or password, or no right to connect: final
     self->refused_ = true;
     self->refusal_code_ = rc;
   }
