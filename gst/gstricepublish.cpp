@@ -32,7 +32,8 @@
  *
  * ## Example launch line
  * |[
- * gst-launch-1.0 ricesimsrc ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch ! ricepublish broker=mqtt://127.0.0.1:1883 line=line-1 ! fakesink
+ * gst-launch-1.0 ricesimsrc ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify !
+ * ricebatch ! ricepublish broker=mqtt://127.0.0.1:1883 line=line-1 ! fakesink
  * ]|
  */
 #include "gstricepublish.h"
@@ -61,15 +62,25 @@ GST_DEBUG_CATEGORY_STATIC(rice_publish_debug);
 #define GST_CAT_DEFAULT rice_publish_debug
 
 enum {
-  PROP_0, PROP_BROKER, PROP_TOPIC_PREFIX, PROP_LINE, PROP_CREDENTIALS_FILE, PROP_CA_FILE, PROP_CERT_FILE,
-  PROP_KEY_FILE, PROP_SPOOL_LOCATION, PROP_SPOOL_MAX_MB, PROP_SNAPSHOT_SECONDS, PROP_KERNELS
+  PROP_0,
+  PROP_BROKER,
+  PROP_TOPIC_PREFIX,
+  PROP_LINE,
+  PROP_CREDENTIALS_FILE,
+  PROP_CA_FILE,
+  PROP_CERT_FILE,
+  PROP_KEY_FILE,
+  PROP_SPOOL_LOCATION,
+  PROP_SPOOL_MAX_MB,
+  PROP_SNAPSHOT_SECONDS,
+  PROP_KERNELS
 };
 
 #define DEFAULT_BROKER "mqtt://127.0.0.1:1883"
 #define DEFAULT_TOPIC_PREFIX "rice"
-constexpr double kDefaultSpoolMaxMb = 64.0;       // about 30,000 batch lines of 2 kB: weeks of a mill's batches
-constexpr double kDefaultSnapshotSeconds = 5.0;   // a screen's picture, not a video
-constexpr int kStopDrainMs = 5000;                // at stop, how long the spool may take to empty
+constexpr double kDefaultSpoolMaxMb = 64.0;      // about 30,000 batch lines of 2 kB: weeks of a mill's batches
+constexpr double kDefaultSnapshotSeconds = 5.0;  // a screen's picture, not a video
+constexpr int kStopDrainMs = 5000;               // at stop, how long the spool may take to empty
 
 struct PublishState {
   std::string stream_id, line, batch_topic, health_topic, image_topic, kernels_topic;
@@ -108,10 +119,10 @@ GST_ELEMENT_REGISTER_DEFINE(ricepublish, "ricepublish", GST_RANK_NONE, GST_TYPE_
 
 // The measuring chain's grey formats, and riceoverlay's colour ones: what a snapshot can be made of.
 #define RICE_PUBLISH_CAPS GST_VIDEO_CAPS_MAKE("{ GRAY8, GRAY16_LE, BGRx, RGBx, BGRA, RGBA, BGR, RGB }")
-static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
-                                                                    GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
-static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS,
-                                                                   GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
+static GstStaticPadTemplate sink_template =
+    GST_STATIC_PAD_TEMPLATE("sink", GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
+static GstStaticPadTemplate src_template =
+    GST_STATIC_PAD_TEMPLATE("src", GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS(RICE_PUBLISH_CAPS));
 
 // A topic level the layout can hold: not empty, no MQTT wildcard, no control
 // characters, and (for the line's name, one level) no '/'.
@@ -141,18 +152,42 @@ static void gst_rice_publish_set_property(GObject* object, guint prop_id, const 
   }
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_BROKER: replace_string(&self->broker, value); break;
-    case PROP_TOPIC_PREFIX: replace_string(&self->topic_prefix, value); break;
-    case PROP_LINE: replace_string(&self->line, value); break;
-    case PROP_CREDENTIALS_FILE: replace_string(&self->credentials_file, value); break;
-    case PROP_CA_FILE: replace_string(&self->ca_file, value); break;
-    case PROP_CERT_FILE: replace_string(&self->cert_file, value); break;
-    case PROP_KEY_FILE: replace_string(&self->key_file, value); break;
-    case PROP_SPOOL_LOCATION: replace_string(&self->spool_location, value); break;
-    case PROP_SPOOL_MAX_MB: self->spool_max_mb = g_value_get_double(value); break;
-    case PROP_SNAPSHOT_SECONDS: self->snapshot_seconds = g_value_get_double(value); break;
-    case PROP_KERNELS: self->kernels = g_value_get_boolean(value); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_BROKER:
+      replace_string(&self->broker, value);
+      break;
+    case PROP_TOPIC_PREFIX:
+      replace_string(&self->topic_prefix, value);
+      break;
+    case PROP_LINE:
+      replace_string(&self->line, value);
+      break;
+    case PROP_CREDENTIALS_FILE:
+      replace_string(&self->credentials_file, value);
+      break;
+    case PROP_CA_FILE:
+      replace_string(&self->ca_file, value);
+      break;
+    case PROP_CERT_FILE:
+      replace_string(&self->cert_file, value);
+      break;
+    case PROP_KEY_FILE:
+      replace_string(&self->key_file, value);
+      break;
+    case PROP_SPOOL_LOCATION:
+      replace_string(&self->spool_location, value);
+      break;
+    case PROP_SPOOL_MAX_MB:
+      self->spool_max_mb = g_value_get_double(value);
+      break;
+    case PROP_SNAPSHOT_SECONDS:
+      self->snapshot_seconds = g_value_get_double(value);
+      break;
+    case PROP_KERNELS:
+      self->kernels = g_value_get_boolean(value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -161,18 +196,42 @@ static void gst_rice_publish_get_property(GObject* object, guint prop_id, GValue
   GstRicePublish* self = GST_RICE_PUBLISH(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_BROKER: g_value_set_string(value, self->broker); break;
-    case PROP_TOPIC_PREFIX: g_value_set_string(value, self->topic_prefix); break;
-    case PROP_LINE: g_value_set_string(value, self->line); break;
-    case PROP_CREDENTIALS_FILE: g_value_set_string(value, self->credentials_file); break;
-    case PROP_CA_FILE: g_value_set_string(value, self->ca_file); break;
-    case PROP_CERT_FILE: g_value_set_string(value, self->cert_file); break;
-    case PROP_KEY_FILE: g_value_set_string(value, self->key_file); break;
-    case PROP_SPOOL_LOCATION: g_value_set_string(value, self->spool_location); break;
-    case PROP_SPOOL_MAX_MB: g_value_set_double(value, self->spool_max_mb); break;
-    case PROP_SNAPSHOT_SECONDS: g_value_set_double(value, self->snapshot_seconds); break;
-    case PROP_KERNELS: g_value_set_boolean(value, self->kernels); break;
-    default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
+    case PROP_BROKER:
+      g_value_set_string(value, self->broker);
+      break;
+    case PROP_TOPIC_PREFIX:
+      g_value_set_string(value, self->topic_prefix);
+      break;
+    case PROP_LINE:
+      g_value_set_string(value, self->line);
+      break;
+    case PROP_CREDENTIALS_FILE:
+      g_value_set_string(value, self->credentials_file);
+      break;
+    case PROP_CA_FILE:
+      g_value_set_string(value, self->ca_file);
+      break;
+    case PROP_CERT_FILE:
+      g_value_set_string(value, self->cert_file);
+      break;
+    case PROP_KEY_FILE:
+      g_value_set_string(value, self->key_file);
+      break;
+    case PROP_SPOOL_LOCATION:
+      g_value_set_string(value, self->spool_location);
+      break;
+    case PROP_SPOOL_MAX_MB:
+      g_value_set_double(value, self->spool_max_mb);
+      break;
+    case PROP_SNAPSHOT_SECONDS:
+      g_value_set_double(value, self->snapshot_seconds);
+      break;
+    case PROP_KERNELS:
+      g_value_set_boolean(value, self->kernels);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
+      break;
   }
   GST_OBJECT_UNLOCK(self);
 }
@@ -205,7 +264,9 @@ static void post_notice(GstRicePublish* self, const rice::PublisherNotice& n) {
       GST_ELEMENT_WARNING(self, RESOURCE, OPEN_READ_WRITE, ("%s", n.message.c_str()),
                           ("batch lines wait in the spool until the broker is back"));
       break;
-    case Kind::connected: GST_INFO_OBJECT(self, "%s", n.message.c_str()); break;
+    case Kind::connected:
+      GST_INFO_OBJECT(self, "%s", n.message.c_str());
+      break;
   }
 }
 
@@ -234,8 +295,7 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
     return FALSE;
   }
   if (settings.cert_file.empty() != settings.key_file.empty()) {
-    GST_ELEMENT_ERROR(self, RESOURCE, SETTINGS, ("cert-file and key-file go together: set both or neither"),
-                      (nullptr));
+    GST_ELEMENT_ERROR(self, RESOURCE, SETTINGS, ("cert-file and key-file go together: set both or neither"), (nullptr));
     return FALSE;
   }
   if (!settings.broker.tls && !(settings.ca_file.empty() && settings.cert_file.empty()))
@@ -266,11 +326,11 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
     return FALSE;
   }
   if (st->spool->torn_lines_dropped() + st->spool->unreadable_lines_dropped() > 0)
-    GST_ELEMENT_WARNING(self, RESOURCE, READ,
-                        ("The spool %s held %zu torn and %zu unreadable lines (a crash while writing); dropped them",
-                         spool_location.c_str(), st->spool->torn_lines_dropped(),
-                         st->spool->unreadable_lines_dropped()),
-                        (nullptr));
+    GST_ELEMENT_WARNING(
+        self, RESOURCE, READ,
+        ("The spool %s held %zu torn and %zu unreadable lines (a crash while writing); dropped them",
+         spool_location.c_str(), st->spool->torn_lines_dropped(), st->spool->unreadable_lines_dropped()),
+        (nullptr));
   GST_INFO_OBJECT(self, "spool %s: %zu lines waiting from an earlier run", spool_location.c_str(),
                   st->spool->undelivered_lines());
 
@@ -294,7 +354,8 @@ static gboolean gst_rice_publish_stop(GstBaseTransform* trans) {
   GstRicePublish* self = GST_RICE_PUBLISH(trans);
   if (self->state) {
     self->state->publisher->stop(std::chrono::milliseconds(kStopDrainMs));
-    GST_INFO_OBJECT(self, "stopped; %zu lines left in the spool for the next run; %" G_GUINT64_FORMAT
+    GST_INFO_OBJECT(self,
+                    "stopped; %zu lines left in the spool for the next run; %" G_GUINT64_FORMAT
                     " kernel lines dropped while not connected",
                     self->state->spool->undelivered_lines(), (guint64)self->state->publisher->best_effort_dropped());
     delete self->state;
@@ -326,24 +387,24 @@ static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batc
                                            .field("line", st->line)
                                            .field("batch", (uint64_t)batch_line.batch)
                                            .str();
-        dropped += st->spool->append(rice::spool_entry(st->health_topic, rice::json_prepend_fields(*health, with_batch)));
+        dropped +=
+            st->spool->append(rice::spool_entry(st->health_topic, rice::json_prepend_fields(*health, with_batch)));
       }
     }
     if (dropped > 0)
-      GST_ELEMENT_WARNING(self, RESOURCE, NO_SPACE_LEFT,
-                          ("The spool is over spool-max-mb=%g: dropped the %zu oldest lines not yet delivered",
-                           st->spool_max_mb, dropped),
-                          ("broker %s unreachable for long; raise spool-max-mb to keep more",
-                           self->broker ? self->broker : ""));
+      GST_ELEMENT_WARNING(
+          self, RESOURCE, NO_SPACE_LEFT,
+          ("The spool is over spool-max-mb=%g: dropped the %zu oldest lines not yet delivered", st->spool_max_mb,
+           dropped),
+          ("broker %s unreachable for long; raise spool-max-mb to keep more", self->broker ? self->broker : ""));
   } catch (const std::invalid_argument& e) {
-    GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("Batch %" G_GUINT64_FORMAT " is not a JSON object line: %s",
-                                             batch_line.batch, e.what()),
+    GST_ELEMENT_ERROR(self, STREAM, FORMAT,
+                      ("Batch %" G_GUINT64_FORMAT " is not a JSON object line: %s", batch_line.batch, e.what()),
                       (nullptr));
     return FALSE;
   } catch (const std::exception& e) {
-    GST_ELEMENT_ERROR(self, RESOURCE, WRITE, ("Cannot spool batch %" G_GUINT64_FORMAT ": %s", batch_line.batch,
-                                              e.what()),
-                      (nullptr));
+    GST_ELEMENT_ERROR(self, RESOURCE, WRITE,
+                      ("Cannot spool batch %" G_GUINT64_FORMAT ": %s", batch_line.batch, e.what()), (nullptr));
     return FALSE;
   }
   return TRUE;
@@ -370,15 +431,30 @@ static cv::Mat snapshot_view(GstVideoFrame* frame, rice::ChannelOrder* order) {
   int type = -1;
   *order = rice::ChannelOrder::bgr;
   switch (GST_VIDEO_FRAME_FORMAT(frame)) {
-    case GST_VIDEO_FORMAT_GRAY8: type = CV_8UC1; break;
-    case GST_VIDEO_FORMAT_GRAY16_LE: type = CV_16UC1; break;
-    case GST_VIDEO_FORMAT_BGR: type = CV_8UC3; break;
-    case GST_VIDEO_FORMAT_RGB: type = CV_8UC3; *order = rice::ChannelOrder::rgb; break;
+    case GST_VIDEO_FORMAT_GRAY8:
+      type = CV_8UC1;
+      break;
+    case GST_VIDEO_FORMAT_GRAY16_LE:
+      type = CV_16UC1;
+      break;
+    case GST_VIDEO_FORMAT_BGR:
+      type = CV_8UC3;
+      break;
+    case GST_VIDEO_FORMAT_RGB:
+      type = CV_8UC3;
+      *order = rice::ChannelOrder::rgb;
+      break;
     case GST_VIDEO_FORMAT_BGRx:
-    case GST_VIDEO_FORMAT_BGRA: type = CV_8UC4; break;
+    case GST_VIDEO_FORMAT_BGRA:
+      type = CV_8UC4;
+      break;
     case GST_VIDEO_FORMAT_RGBx:
-    case GST_VIDEO_FORMAT_RGBA: type = CV_8UC4; *order = rice::ChannelOrder::rgb; break;
-    default: return cv::Mat();
+    case GST_VIDEO_FORMAT_RGBA:
+      type = CV_8UC4;
+      *order = rice::ChannelOrder::rgb;
+      break;
+    default:
+      return cv::Mat();
   }
   return cv::Mat(GST_VIDEO_FRAME_HEIGHT(frame), GST_VIDEO_FRAME_WIDTH(frame), type,
                  GST_VIDEO_FRAME_PLANE_DATA(frame, 0), (size_t)GST_VIDEO_FRAME_PLANE_STRIDE(frame, 0));
@@ -435,8 +511,8 @@ static GstFlowReturn gst_rice_publish_transform_ip(GstBaseTransform* trans, GstB
 
 static void gst_rice_publish_finalize(GObject* object) {
   GstRicePublish* self = GST_RICE_PUBLISH(object);
-  for (gchar* s : {self->broker, self->topic_prefix, self->line, self->credentials_file, self->ca_file,
-                   self->cert_file, self->key_file, self->spool_location})
+  for (gchar* s : {self->broker, self->topic_prefix, self->line, self->credentials_file, self->ca_file, self->cert_file,
+                   self->key_file, self->spool_location})
     g_free(s);
   G_OBJECT_CLASS(gst_rice_publish_parent_class)->finalize(object);
 }
@@ -482,8 +558,8 @@ static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_SPOOL_MAX_MB,
       g_param_spec_double("spool-max-mb", "Spool limit (MB)",
-                          "Largest size of the undelivered lines; past it the oldest are dropped with a warning",
-                          0.001, 1e6, kDefaultSpoolMaxMb, flags));
+                          "Largest size of the undelivered lines; past it the oldest are dropped with a warning", 0.001,
+                          1e6, kDefaultSpoolMaxMb, flags));
   g_object_class_install_property(
       gobject_class, PROP_SNAPSHOT_SECONDS,
       g_param_spec_double("snapshot-seconds", "Snapshot interval (s)",
@@ -493,8 +569,8 @@ static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_KERNELS,
       g_param_spec_boolean("kernels", "Per-kernel lines",
-                           "Also publish one line per object of every frame on .../kernels (QoS 0, not spooled)",
-                           FALSE, flags));
+                           "Also publish one line per object of every frame on .../kernels (QoS 0, not spooled)", FALSE,
+                           flags));
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);
   gst_element_class_set_static_metadata(element_class, "Rice MQTT publisher", "Filter/Network",

@@ -1,9 +1,9 @@
 #include "common/rice-batch-line-event.h"
 
 GstEvent* rice_batch_line_event_new(const RiceBatchLine& line) {
-  GstStructure* s = gst_structure_new(RICE_BATCH_LINE_EVENT_NAME, "batch", G_TYPE_UINT64, line.batch, "partial",
-                                      G_TYPE_BOOLEAN, (gboolean)line.partial, "json", G_TYPE_STRING,
-                                      line.json.c_str(), nullptr);
+  GstStructure* s =
+      gst_structure_new(RICE_BATCH_LINE_EVENT_NAME, "batch", G_TYPE_UINT64, line.batch, "partial", G_TYPE_BOOLEAN,
+                        (gboolean)line.partial, "json", G_TYPE_STRING, line.json.c_str(), nullptr);
   return gst_event_new_custom(GST_EVENT_CUSTOM_DOWNSTREAM, s);
 }
 

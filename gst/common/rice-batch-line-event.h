@@ -15,9 +15,9 @@
 #define RICE_BATCH_LINE_EVENT_NAME "rice-batch-line"
 
 struct RiceBatchLine {
-  guint64 batch = 0;     /* the batch's 0-based index ("batch" in the line) */
-  bool partial = false;  /* the batch in progress at end of stream */
-  std::string json;      /* the batch line, one JSON object without a newline */
+  guint64 batch = 0;    /* the batch's 0-based index ("batch" in the line) */
+  bool partial = false; /* the batch in progress at end of stream */
+  std::string json;     /* the batch line, one JSON object without a newline */
 };
 
 /* A new custom downstream event carrying line. */

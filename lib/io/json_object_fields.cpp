@@ -18,8 +18,10 @@ std::invalid_argument bad(const std::string& what, size_t at) {
 // The end (one past) of the string starting with the quote at i.
 size_t string_end(const std::string& s, size_t i) {
   for (size_t j = i + 1; j < s.size(); ++j) {
-    if (s[j] == '\\') ++j;
-    else if (s[j] == '"') return j + 1;
+    if (s[j] == '\\')
+      ++j;
+    else if (s[j] == '"')
+      return j + 1;
   }
   throw bad("an unterminated string", i);
 }

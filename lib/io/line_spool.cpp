@@ -54,8 +54,11 @@ bool parse_sequence(const std::string& record, uint64_t& sequence, size_t& text_
 }  // namespace
 
 LineSpool::LineSpool(const std::string& folder, uint64_t max_bytes, SpoolSync sync)
-    : folder_(folder), lines_path_(folder + "/lines"), committed_path_(folder + "/committed"),
-      max_bytes_(max_bytes), sync_(sync) {
+    : folder_(folder),
+      lines_path_(folder + "/lines"),
+      committed_path_(folder + "/committed"),
+      max_bytes_(max_bytes),
+      sync_(sync) {
   if (folder.empty()) throw std::runtime_error("The spool folder is not set");
   if (::mkdir(folder.c_str(), 0700) != 0 && errno != EEXIST)
     throw system_error("Could not create the spool folder", folder);
@@ -68,7 +71,8 @@ LineSpool::LineSpool(const std::string& folder, uint64_t max_bytes, SpoolSync sy
   if (lock_fd_ < 0) throw system_error("Could not open the spool's lock file", lock_path);
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(lock_fd_);
-    throw std::runtime_error("The spool \"" + folder + "\" is in use by another publisher (give each its own "
+    throw std::runtime_error("The spool \"" + folder +
+                             "\" is in use by another publisher (give each its own "
                              "spool-location)");
   }
   fd_ = ::open(lines_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
@@ -138,8 +142,10 @@ void LineSpool::recover() {
   file_size_ = start;
   if (file_size_ < content.size() && ::ftruncate(fd_, static_cast<off_t>(file_size_)) != 0)
     throw system_error("Could not drop the torn last line of the spool file", lines_path_);
-  if (!index_.empty()) first_undelivered_ = index_.front().sequence;
-  else first_undelivered_ = next_sequence_;
+  if (!index_.empty())
+    first_undelivered_ = index_.front().sequence;
+  else
+    first_undelivered_ = next_sequence_;
 }
 
 size_t LineSpool::append(const std::string& text) {

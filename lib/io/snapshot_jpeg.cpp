@@ -10,7 +10,9 @@ std::vector<uint8_t> encode_snapshot_jpeg(const cv::Mat& image, ChannelOrder ord
   if (image.empty()) throw std::invalid_argument("An empty frame cannot be a snapshot");
   cv::Mat eight_bit;
   switch (image.type()) {
-    case CV_8UC1: eight_bit = image; break;
+    case CV_8UC1:
+      eight_bit = image;
+      break;
     case CV_16UC1: {
       double max_value = 0.0;
       cv::minMaxLoc(image, nullptr, &max_value);
@@ -18,8 +20,10 @@ std::vector<uint8_t> encode_snapshot_jpeg(const cv::Mat& image, ChannelOrder ord
       break;
     }
     case CV_8UC3:
-      if (order == ChannelOrder::rgb) cv::cvtColor(image, eight_bit, cv::COLOR_RGB2BGR);
-      else eight_bit = image;
+      if (order == ChannelOrder::rgb)
+        cv::cvtColor(image, eight_bit, cv::COLOR_RGB2BGR);
+      else
+        eight_bit = image;
       break;
     case CV_8UC4:
       cv::cvtColor(image, eight_bit, order == ChannelOrder::rgb ? cv::COLOR_RGBA2BGR : cv::COLOR_BGRA2BGR);

@@ -44,8 +44,10 @@ std::string tcp_probe(const std::string& host, int port, int timeout_ms) {
         pollfd p{fd, POLLOUT, 0};
         const int n = poll(&p, 1, timeout_ms);
         socklen_t len = sizeof err;
-        if (n == 1) getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len);
-        else err = ETIMEDOUT;
+        if (n == 1)
+          getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len);
+        else
+          err = ETIMEDOUT;
       }
     }
     close(fd);
@@ -63,10 +65,12 @@ std::string tcp_probe(const std::string& host, int port, int timeout_ms) {
 
 std::string spool_entry(const std::string& topic, const std::string& payload) { return topic + "\t" + payload; }
 
-SpoolPublisher::SpoolPublisher(PublisherSettings settings, LineSpool& spool, std::mutex& spool_mutex,
-                               Listener listener)
-    : settings_(std::move(settings)), broker_name_(to_string(settings_.broker)), spool_(spool),
-      spool_mutex_(spool_mutex), listener_(std::move(listener)) {
+SpoolPublisher::SpoolPublisher(PublisherSettings settings, LineSpool& spool, std::mutex& spool_mutex, Listener listener)
+    : settings_(std::move(settings)),
+      broker_name_(to_string(settings_.broker)),
+      spool_(spool),
+      spool_mutex_(spool_mutex),
+      listener_(std::move(listener)) {
   init_library_once();
   backoff_ms_ = settings_.reconnect_min_ms;
 }
@@ -171,8 +175,7 @@ void SpoolPublisher::on_log(struct mosquitto*, void* self_ptr, int, const char* 
 }
 
 bool SpoolPublisher::open_connection() {
-  const std::string unreachable =
-      tcp_probe(settings_.broker.host, settings_.broker.port, settings_.connect_timeout_ms);
+  const std::string unreachable = tcp_probe(settings_.broker.host, settings_.broker.port, settings_.connect_timeout_ms);
   if (!unreachable.empty()) {
     if (!outage_reported_)
       notify(PublisherNotice::Kind::unreachable, "Cannot reach the broker " + broker_name_ + ": " + unreachable);
@@ -191,8 +194,7 @@ bool SpoolPublisher::open_connection() {
   mosquitto_max_inflight_messages_set(client_, static_cast<unsigned>(settings_.in_flight_max + 2));
   const char offline[] = "offline";
   mosquitto_will_set(client_, settings_.status_topic.c_str(), sizeof offline - 1, offline, 1, true);
-  if (!settings_.user.empty())
-    mosquitto_username_pw_set(client_, settings_.user.c_str(), settings_.password.c_str());
+  if (!settings_.user.empty()) mosquitto_username_pw_set(client_, settings_.user.c_str(), settings_.password.c_str());
   if (settings_.broker.tls) {
     const char* ca = settings_.ca_file.empty() ? nullptr : settings_.ca_file.c_str();
     if (!ca) mosquitto_int_option(client_, MOSQ_OPT_TLS_USE_OS_CERTS, 1);
@@ -201,8 +203,8 @@ bool SpoolPublisher::open_connection() {
                                      settings_.key_file.empty() ? nullptr : settings_.key_file.c_str(), nullptr);
     if (rc != MOSQ_ERR_SUCCESS) {
       given_up_ = true;
-      notify(PublisherNotice::Kind::tls_failed, "TLS settings for " + broker_name_ + " refused: " +
-                                                    mosquitto_strerror(rc) +
+      notify(PublisherNotice::Kind::tls_failed, "TLS settings for " + broker_name_ +
+                                                    " refused: " + mosquitto_strerror(rc) +
                                                     " (check ca-file, cert-file and key-file)");
       close_connection();
       return false;
@@ -210,8 +212,8 @@ bool SpoolPublisher::open_connection() {
   }
   connack_ = refused_ = dropped_ = false;
   last_tls_error_.clear();
-  const int rc = mosquitto_connect(client_, settings_.broker.host.c_str(), settings_.broker.port,
-                                   settings_.keepalive_seconds);
+  const int rc =
+      mosquitto_connect(client_, settings_.broker.host.c_str(), settings_.broker.port, settings_.keepalive_seconds);
   if (rc != MOSQ_ERR_SUCCESS) {
     report_failed_attempt(rc);
     close_connection();
@@ -225,9 +227,9 @@ void SpoolPublisher::report_failed_attempt(int rc) {
   // OpenSSL's reason comes through libmosquitto's log.
   if (last_tls_error_.find("certificate verify failed") != std::string::npos) {
     given_up_ = true;
-    notify(PublisherNotice::Kind::tls_failed,
-           "TLS with " + broker_name_ + " failed: the broker's certificate is not trusted (" + last_tls_error_ +
-               "); set ca-file to the CA that signed it");
+    notify(PublisherNotice::Kind::tls_failed, "TLS with " + broker_name_ +
+                                                  " failed: the broker's certificate is not trusted (" +
+                                                  last_tls_error_ + "); set ca-file to the CA that signed it");
   } else if (!outage_reported_) {
     notify(PublisherNotice::Kind::unreachable,
            "Cannot connect to the broker " + broker_name_ + ": " +
@@ -329,10 +331,9 @@ void SpoolPublisher::run() {
     int rc = mosquitto_loop(client_, 50, 1);
     if (refused_) {
       given_up_ = true;
-      notify(PublisherNotice::Kind::refused, "The broker " + broker_name_ + " refused the connection: " +
-                                                 mosquitto_connack_string(refusal_code_) +
-                                                 (settings_.user.empty() ? " (no credentials-file set)"
-                                                                         : " (check credentials-file)"));
+      notify(PublisherNotice::Kind::refused,
+             "The broker " + broker_name_ + " refused the connection: " + mosquitto_connack_string(refusal_code_) +
+                 (settings_.user.empty() ? " (no credentials-file set)" : " (check credentials-file)"));
       close_connection();
       break;
     }
@@ -342,8 +343,8 @@ void SpoolPublisher::run() {
       if (!was_connected) {
         report_failed_attempt(rc);
       } else if (!outage_reported_) {
-        notify(PublisherNotice::Kind::lost, "Lost the connection to the broker " + broker_name_ +
-                                                "; spooling and reconnecting");
+        notify(PublisherNotice::Kind::lost,
+               "Lost the connection to the broker " + broker_name_ + "; spooling and reconnecting");
         outage_reported_ = true;
       }
       close_connection();
@@ -371,8 +372,7 @@ void SpoolPublisher::run() {
     }
     if (stopping && offline_mid_ < 0 && (drained() || Clock::now() >= deadline)) {
       const char offline[] = "offline";
-      mosquitto_publish(client_, &offline_mid_, settings_.status_topic.c_str(), sizeof offline - 1, offline, 1,
-                        true);
+      mosquitto_publish(client_, &offline_mid_, settings_.status_topic.c_str(), sizeof offline - 1, offline, 1, true);
       // Bounded wait for its acknowledgement, then a clean disconnect (no last will).
       const auto until = Clock::now() + std::chrono::seconds(2);
       while (!offline_acked_ && !dropped_ && Clock::now() < until && mosquitto_loop(client_, 50, 1) == 0) {

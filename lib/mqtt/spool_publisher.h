@@ -30,16 +30,16 @@ namespace rice {
 
 struct PublisherSettings {
   BrokerAddress broker;
-  std::string client_id;           // unique per publisher (the broker drops a second client of the same id)
-  std::string user, password;      // empty user: anonymous
-  std::string ca_file;             // TLS: the CA that signed the broker's certificate (empty: the system's CAs)
-  std::string cert_file, key_file; // TLS client certificate, both or neither
-  std::string status_topic;        // retained "online" / "offline"
+  std::string client_id;            // unique per publisher (the broker drops a second client of the same id)
+  std::string user, password;       // empty user: anonymous
+  std::string ca_file;              // TLS: the CA that signed the broker's certificate (empty: the system's CAs)
+  std::string cert_file, key_file;  // TLS client certificate, both or neither
+  std::string status_topic;         // retained "online" / "offline"
   int keepalive_seconds = 30;
-  int connect_timeout_ms = 5000;   // TCP connect, then again for the broker's CONNACK
-  int reconnect_min_ms = 500;      // backoff after a failed or lost connection, doubling up to
+  int connect_timeout_ms = 5000;  // TCP connect, then again for the broker's CONNACK
+  int reconnect_min_ms = 500;     // backoff after a failed or lost connection, doubling up to
   int reconnect_max_ms = 30000;
-  size_t in_flight_max = 32;       // spool lines sent and not yet acknowledged
+  size_t in_flight_max = 32;  // spool lines sent and not yet acknowledged
   size_t best_effort_queue_max = 20000;
 };
 

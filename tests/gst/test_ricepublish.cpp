@@ -4,13 +4,13 @@
 // and a pipeline restart; the spool limit drops the oldest lines and says how
 // many; TLS with a test CA; a wrong password is an error naming the broker.
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
 #include <thread>
@@ -22,8 +22,6 @@
 #include "mqtt_test_broker.h"
 #include "mqtt_test_subscriber.h"
 #include "test_ca.h"
-
-#include <opencv2/imgcodecs.hpp>
 
 using namespace rice_test;
 using namespace std::chrono_literals;
@@ -75,8 +73,7 @@ class PublishHarness {
     push_frame();
   }
   void push_frame() {
-    ASSERT_EQ(gst_harness_push(harness_, buffer_from_mat(cv::Mat(24, 32, CV_8UC1, cv::Scalar(90)), pts_)),
-              GST_FLOW_OK);
+    ASSERT_EQ(gst_harness_push(harness_, buffer_from_mat(cv::Mat(24, 32, CV_8UC1, cv::Scalar(90)), pts_)), GST_FLOW_OK);
     pts_ += GST_SECOND / 20;
     gst_buffer_unref(gst_harness_pull(harness_));
   }
@@ -148,16 +145,16 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   const std::string report = folder.path + "/batches.jsonl";
   const RunResult run = run_pipeline(
       "ricesimsrc num-buffers=40 width=480 height=360 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! "
-      "ricelength ! riceclassify ! ricebatch batch-grains=15 report-location=" + report +
-      " ! riceoverlay ! ricepublish broker=" + broker.url() + " line=line-1 snapshot-seconds=0.05 kernels=true spool-location=" +
-      folder.path + "/spool ! fakesink");
+      "ricelength ! riceclassify ! ricebatch batch-grains=15 report-location=" +
+      report + " ! riceoverlay ! ricepublish broker=" + broker.url() +
+      " line=line-1 snapshot-seconds=0.05 kernels=true spool-location=" + folder.path + "/spool ! fakesink");
   ASSERT_EQ(run.error, "");
   std::vector<std::string> lines;
   std::ifstream in(report);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   ASSERT_GE(lines.size(), 3u) << "the run should close several batches";
-  ASSERT_TRUE(subscriber.wait_for(
-      [&](const auto& m) { return on_topic(m, "rice/line-1/batch").size() >= lines.size(); }, 10s));
+  ASSERT_TRUE(
+      subscriber.wait_for([&](const auto& m) { return on_topic(m, "rice/line-1/batch").size() >= lines.size(); }, 10s));
   const auto batches = on_topic(subscriber.messages(), "rice/line-1/batch");
   ASSERT_EQ(batches.size(), lines.size());  // no duplicates on a clean run
   const rice::JsonObject first = rice::parse_json_line(batches[0].payload);
@@ -165,8 +162,7 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   EXPECT_EQ(stream_id.size(), 36u);
   for (size_t i = 0; i < lines.size(); ++i) {
     // The line of the report file, with the two fields put first.
-    EXPECT_EQ(batches[i].payload,
-              "{\"stream_id\":\"" + stream_id + "\",\"line\":\"line-1\"," + lines[i].substr(1))
+    EXPECT_EQ(batches[i].payload, "{\"stream_id\":\"" + stream_id + "\",\"line\":\"line-1\"," + lines[i].substr(1))
         << "batch " << i;
     EXPECT_EQ(batches[i].qos, 1);
   }
@@ -224,8 +220,8 @@ TEST(RicePublish, FiveHundredBatchesThroughTwoBrokerKillsAndAPipelineRestartAllA
   MqttTestSubscriber subscriber(broker.port(), "rice/+/batch", session);
   ASSERT_TRUE(broker.wait_for_save());  // the subscriber's session is on disk before the first kill
   Folder folder;
-  const std::string properties = "broker=" + broker.url() + " line=l1 snapshot-seconds=0 spool-location=" +
-                                 folder.path + "/spool";
+  const std::string properties =
+      "broker=" + broker.url() + " line=l1 snapshot-seconds=0 spool-location=" + folder.path + "/spool";
   const std::string topic = "rice/l1/batch";
   int k = 0;
   {
@@ -233,7 +229,7 @@ TEST(RicePublish, FiveHundredBatchesThroughTwoBrokerKillsAndAPipelineRestartAllA
     for (uint64_t batch = 0; batch < 420; ++batch, ++k) {
       if (batch == 150 || batch == 300) broker.kill();  // SIGKILL: in-flight messages die with it
       if (batch == 190 || batch == 340) broker.start();
-      if (batch == 400) broker.kill();                   // down when the pipeline stops
+      if (batch == 400) broker.kill();  // down when the pipeline stops
       run1.push_batch(batch, synthetic_batch_line(batch, k));
       std::this_thread::sleep_for(10ms);  // 40 batches = 0.4 s of outage each time, plus the restart
     }
@@ -273,8 +269,8 @@ TEST(RicePublish, ASpoolOverItsLimitDropsTheOldestLinesAndTheWarningsSayHowMany)
   const double limit_mb = 0.01;  // 10,485 bytes
   size_t dropped_in_warnings = 0;
   {
-    PublishHarness run(
-        "broker=" + url + " line=l2 snapshot-seconds=0 spool-max-mb=0.01 spool-location=" + folder.path + "/spool");
+    PublishHarness run("broker=" + url + " line=l2 snapshot-seconds=0 spool-max-mb=0.01 spool-location=" + folder.path +
+                       "/spool");
     for (int k = 0; k < 200; ++k) run.push_batch(k, synthetic_batch_line(k, k));
     for (const std::string& w : run.warnings()) {
       size_t n = 0;
@@ -289,8 +285,8 @@ TEST(RicePublish, ASpoolOverItsLimitDropsTheOldestLinesAndTheWarningsSayHowMany)
   const size_t payload_extra = std::string("{\"stream_id\":\"\",\"line\":\"l2\",").size() + 36 - 1;
   size_t kept = 0, bytes = 0;
   for (int k = 199; k >= 0; --k) {
-    const size_t record = std::to_string(k).size() + 1 + topic.size() + 1 +
-                          synthetic_batch_line(k, k).size() + payload_extra + 1;
+    const size_t record =
+        std::to_string(k).size() + 1 + topic.size() + 1 + synthetic_batch_line(k, k).size() + payload_extra + 1;
     if (bytes + record > (size_t)(limit_mb * 1024 * 1024)) break;
     bytes += record;
     ++kept;
@@ -322,11 +318,12 @@ TEST(RicePublish, AWrongPasswordIsAnElementErrorNamingTheBrokerNotAHang) {
   }
   chmod(credentials.c_str(), 0600);
   const auto started = std::chrono::steady_clock::now();
-  const RunResult run = run_pipeline("videotestsrc is-live=true num-buffers=600 ! video/x-raw,format=GRAY8,"
-                                     "width=64,height=48 ! ricepublish broker=" + broker.url() +
-                                         " line=l3 credentials-file=" + credentials + " spool-location=" +
-                                         folder.path + "/spool ! fakesink",
-                                     nullptr, 30 * GST_SECOND);
+  const RunResult run = run_pipeline(
+      "videotestsrc is-live=true num-buffers=600 ! video/x-raw,format=GRAY8,"
+      "width=64,height=48 ! ricepublish broker=" +
+          broker.url() + " line=l3 credentials-file=" + credentials + " spool-location=" + folder.path +
+          "/spool ! fakesink",
+      nullptr, 30 * GST_SECOND);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << "[ message ] " << run.error << "\n";
   EXPECT_NE(run.error.find("refused"), std::string::npos) << run.error;
@@ -352,8 +349,7 @@ TEST(RicePublish, SpeaksTlsWithTheTestCaAndRefusesABrokerSignedByAnother) {
     PublishHarness run("broker=" + broker.url() + " line=l4 snapshot-seconds=0 ca-file=" + ca.ca_file +
                        " spool-location=" + folder.path + "/spool");
     for (int k = 0; k < 5; ++k) run.push_batch(k, synthetic_batch_line(k, k));
-    EXPECT_TRUE(subscriber.wait_for(
-        [](const auto& m) { return on_topic(m, "rice/l4/batch").size() >= 5; }, 10s));
+    EXPECT_TRUE(subscriber.wait_for([](const auto& m) { return on_topic(m, "rice/l4/batch").size() >= 5; }, 10s));
     EXPECT_TRUE(run.errors().empty());
   }
   // Trusting another CA: an error that names the broker and the certificate, nothing published.
@@ -383,9 +379,8 @@ TEST(RicePublish, TheHealthObjectOfABatchLineGoesToItsOwnTopic) {
   ASSERT_TRUE(subscriber.wait_for([](const auto& m) { return !on_topic(m, "rice/l6/health").empty(); }, 5s));
   const auto health = on_topic(subscriber.messages(), "rice/l6/health");
   ASSERT_EQ(health.size(), 1u);  // batch 0 had none
-  const std::string stream_id = rice::parse_json_line(on_topic(subscriber.messages(), "rice/l6/batch")[0].payload)
-                                    .at("stream_id")
-                                    .string;
+  const std::string stream_id =
+      rice::parse_json_line(on_topic(subscriber.messages(), "rice/l6/batch")[0].payload).at("stream_id").string;
   EXPECT_EQ(health[0].payload, "{\"stream_id\":\"" + stream_id +
                                    "\",\"line\":\"l6\",\"batch\":1,\"background\":{\"level\":31.5},\"codes\":["
                                    "\"light_drift\"]}");

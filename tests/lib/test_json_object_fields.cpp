@@ -1,8 +1,8 @@
 // Taking a batch line's "health" object as written and adding fields in
 // front of a line, without a JSON library.
-#include "io/json_object_fields.h"
-
 #include <gtest/gtest.h>
+
+#include "io/json_object_fields.h"
 
 using rice::json_prepend_fields;
 using rice::json_top_level_value;

@@ -1,8 +1,6 @@
 // The spool ricepublish keeps while the broker is away: lines come back in
 // order from the first undelivered one, survive reopening, a torn last line
 // is dropped, and a spool over its limit drops exactly the oldest lines.
-#include "io/line_spool.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +8,8 @@
 #include <fstream>
 #include <memory>
 #include <string>
+
+#include "io/line_spool.h"
 
 using rice::LineSpool;
 using rice::SpoolSync;

@@ -1,10 +1,10 @@
 // The snapshot is a JPEG a screen can show: decoded back, it has the frame's
 // size and, within JPEG's loss, its brightness and colours.
-#include "io/snapshot_jpeg.h"
-
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+
+#include "io/snapshot_jpeg.h"
 
 using rice::ChannelOrder;
 using rice::encode_snapshot_jpeg;

@@ -1,10 +1,10 @@
 // A run's stream id: the UUID version 4 layout, and different every time.
-#include "io/stream_id.h"
-
 #include <gtest/gtest.h>
 
 #include <regex>
 #include <set>
+
+#include "io/stream_id.h"
 
 TEST(StreamId, HasTheLayoutOfARandomUuid) {
   const std::regex uuid4("[0-9a-f]{8}-[0-9a-f]{4}-4[0-9a-f]{3}-[89ab][0-9a-f]{3}-[0-9a-f]{12}");

@@ -2,13 +2,12 @@
 // and leave the spool only once acknowledged; lines spooled while the broker
 // is down go out when it is back; a publisher stopped while the broker is
 // away leaves its lines in the spool; the status topic says online/offline.
-#include "mqtt/spool_publisher.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <thread>
 
+#include "mqtt/spool_publisher.h"
 #include "mqtt_test_broker.h"
 #include "mqtt_test_subscriber.h"
 
@@ -95,11 +94,10 @@ TEST(SpoolPublisher, LinesSpooledWhileTheBrokerIsDownGoOutWhenItIsBack) {
   Spool spool;
   std::vector<rice::PublisherNotice::Kind> notices;
   std::mutex notices_mutex;
-  rice::SpoolPublisher publisher(settings_for(broker), *spool.spool, spool.mutex,
-                                 [&](const rice::PublisherNotice& n) {
-                                   std::lock_guard<std::mutex> lock(notices_mutex);
-                                   notices.push_back(n.kind);
-                                 });
+  rice::SpoolPublisher publisher(settings_for(broker), *spool.spool, spool.mutex, [&](const rice::PublisherNotice& n) {
+    std::lock_guard<std::mutex> lock(notices_mutex);
+    notices.push_back(n.kind);
+  });
   publisher.start();
   ASSERT_TRUE(eventually([&] { return publisher.connected(); }, 5s));
   broker.kill();
