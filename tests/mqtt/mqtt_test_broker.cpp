@@ -128,9 +128,16 @@ void MqttTestBroker::write_configuration(const BrokerOptions& options) {
   config_file_ = folder_ + "/mosquitto.conf";
   log_file_ = folder_ + "/mosquitto.log";
   std::ofstream conf(config_file_);
-  conf << "# Test broker: loopback only, no persistence, its own log.\n"
-       << "per_listener_settings false\n"
-       << "persistence false\n"
+  conf << "# Test broker: loopback only, its own log.\n"
+       << "per_listener_settings false\n";
+  if (options.persistence)
+    conf << "persistence true\n"
+         << "persistence_location " << folder_ << "/\n"
+         << "autosave_interval 1\n"
+         << "max_queued_messages 0\n";
+  else
+    conf << "persistence false\n";
+  conf
        // Started as root, mosquitto would switch to user "mosquitto", who
        // cannot read this test's private folder: stay the test's own user.
        << "user " << current_user_name() << "\n"
@@ -201,6 +208,25 @@ std::string MqttTestBroker::log() const {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+}  // namespace rice_test
+
+namespace rice_test {
+
+bool MqttTestBroker::wait_for_save(std::chrono::milliseconds timeout) const {
+  const std::filesystem::path db = std::filesystem::path(folder_) / "mosquitto.db";
+  std::error_code ec;
+  const auto before = std::filesystem::last_write_time(db, ec);
+  const bool had_one = !ec;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    std::error_code now_ec;
+    const auto now = std::filesystem::last_write_time(db, now_ec);
+    if (!now_ec && (!had_one || now != before)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
 }
 
 }  // namespace rice_test
