@@ -51,6 +51,7 @@ rice_lib_sources = files(
   'sim/kernel_photos.cpp',
   'sim/kernel_cut.cpp',
   'sim/real_kernel_scene.cpp',
+  'sim/scene_singles.cpp',
   'sim/raster.cpp',
   'sim/lens_model.cpp',
   'sim/target_render.cpp',

@@ -78,6 +78,7 @@ lib_tests = [
   'test_kernel_photos',
   'test_kernel_cut',
   'test_real_kernel_scene',
+  'test_scene_singles',
 ]
 
 foreach t : lib_tests

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,8 @@
 
 #include "classify/shape_model_file.h"
 #include "io/thumbnail_folder.h"
+#include "sim/real_kernel_scene.h"
+#include "sim/scene_singles.h"
 #include "knn/feature_csv.h"
 #include "shape/shape_features.h"
 #include "shape/signature_start.h"
@@ -18,7 +21,8 @@
 namespace {
 
 const char* kHelp =
-    "Usage: rice-train --output MODEL.yml[.gz] (--thumbnails DIR | --feature-csv NAME=FILE ...) [OPTION...]\n"
+    "Usage: rice-train --output MODEL.yml[.gz] (--thumbnails DIR | --kernels DIR | --feature-csv NAME=FILE ...)\n"
+    "       [OPTION...]\n"
     "Trains the K-NN shape model of thesis chapter 5 that `riceclassify method=shape`\n"
     "or `method=cascade` reads: the training vectors of each shape feature, their\n"
     "labels, the feature definition, the WPROP weights and the tabulated statistics\n"
@@ -28,15 +32,30 @@ const char* kHelp =
     "                         masks (ricesingles writes them; a person sorts singles into\n"
     "                         label folders); the features are computed from each\n"
     "                         thumbnail's contour in mm\n"
+    "  --kernels DIR          single-kernel photos, one sub-folder per variety (the Koklu\n"
+    "                         set): each variety's real-kernel scene (lib/sim, some kernels\n"
+    "                         cut into pieces) is run through the default chain at\n"
+    "                         --pixels-per-mm (segmentation, LWC with learned limits), and\n"
+    "                         its singles are labelled by the scene's truth: broken (shorter\n"
+    "                         than 3/4 of the variety's median whole kernel) or head\n"
     "  --feature-csv NAME=FILE  precomputed feature vectors, rows `label,v1,...,vn`; NAME\n"
     "                         is the shape feature (ccdc, vel or ch) and n its size;\n"
     "                         repeat per feature, same rows in the same order\n\n"
     "Options:\n"
     "  --output FILE          the model file (.yml, .yml.gz or .json)\n"
-    "  --pixels-per-mm X      scale of the thumbnails (required with --thumbnails)\n"
-    "  --features LIST        with --thumbnails: features, comma separated (default\n"
+    "  --pixels-per-mm X      scale of the thumbnails, or of the --kernels frames (the\n"
+    "                         chain's scale; required with either)\n"
+    "  --kernels-pixels-per-mm X  with --kernels: scale of the photos (default 26, the\n"
+    "                         Koklu set's, docs/real-kernels.md)\n"
+    "  --varieties LIST       with --kernels: varieties to train on, comma separated\n"
+    "                         (default every sub-folder)\n"
+    "  --frames N             with --kernels: frames per variety (default 60)\n"
+    "  --broken-fraction X    with --kernels: share of kernels cut into pieces (default\n"
+    "                         0.5: about as many pieces as whole kernels)\n"
+    "  --seed S               with --kernels: the scenes' seed (default 1)\n"
+    "  --features LIST        with --thumbnails or --kernels: features, comma separated (default\n"
     "                         ccdc,ch,vel: Exp. 5.5)\n"
-    "  --size N               with --thumbnails: elements per feature (default 16, Exp. 5.5)\n"
+    "  --size N               with --thumbnails or --kernels: elements per feature (default 16, Exp. 5.5)\n"
     "  --labels LIST          with --thumbnails: label folders to train on, comma\n"
     "                         separated (default broken,head); other folders are ignored\n"
     "  --broken-label NAME    the class riceclassify reports as broken (default broken)\n"
@@ -72,7 +91,10 @@ double number(const std::string& option, const std::string& v, double min, doubl
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string output, thumbnails, write_csv, broken_label = "broken";
+  std::string output, thumbnails, kernels, varieties_text, write_csv, broken_label = "broken";
+  double kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm, broken_fraction = 0.5;
+  int frames = 60;
+  uint64_t seed = 1;
   std::vector<std::pair<std::string, std::string>> csvs;
   std::vector<std::string> labels = {"broken", "head"}, feature_names = {"ccdc", "ch", "vel"};
   double pixels_per_mm = 0.0;
@@ -92,6 +114,18 @@ int main(int argc, char** argv) {
         output = value();
       } else if (a == "--thumbnails") {
         thumbnails = value();
+      } else if (a == "--kernels") {
+        kernels = value();
+      } else if (a == "--kernels-pixels-per-mm") {
+        kernels_pixels_per_mm = number(a, value(), 1e-3, 1e5);
+      } else if (a == "--varieties") {
+        varieties_text = value();
+      } else if (a == "--frames") {
+        frames = static_cast<int>(number(a, value(), 1, 1e6));
+      } else if (a == "--broken-fraction") {
+        broken_fraction = number(a, value(), 0, 1);
+      } else if (a == "--seed") {
+        seed = static_cast<uint64_t>(number(a, value(), 0, 1e15));
       } else if (a == "--feature-csv") {
         const std::string v = value();
         const size_t eq = v.find('=');
@@ -118,8 +152,11 @@ int main(int argc, char** argv) {
       }
     }
     if (output.empty()) throw std::invalid_argument("--output is required");
-    if (thumbnails.empty() == csvs.empty()) throw std::invalid_argument("give either --thumbnails or --feature-csv");
+    if (!thumbnails.empty() + !kernels.empty() + !csvs.empty() != 1)
+      throw std::invalid_argument("give one of --thumbnails, --kernels or --feature-csv");
     if (!thumbnails.empty() && !(pixels_per_mm > 0)) throw std::invalid_argument("--thumbnails needs --pixels-per-mm");
+    if (!kernels.empty() && !(pixels_per_mm > 0))
+      throw std::invalid_argument("--kernels needs --pixels-per-mm (the scale the chain will run at)");
     if (labels.empty() || feature_names.empty()) throw std::invalid_argument("--labels and --features need names");
   } catch (const std::invalid_argument& e) {
     return usage_error(e.what());
@@ -158,6 +195,37 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "rice-train: %zu kernels labelled %s\n", n, labels[j].c_str());
       }
       std::fprintf(stderr, "rice-train: %zu kernels in all\n", used);
+    } else if (!kernels.empty()) {
+      for (const auto& n : feature_names) features.push_back({rice::shape_feature_from_string(n), size});
+      class_names = {"broken", "head"};
+      broken_label = "broken";
+      auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(kernels));
+      const std::vector<std::string> varieties = varieties_text.empty() ? photos->varieties : split(varieties_text, ',');
+      std::vector<std::vector<cv::Point2d>> contours;
+      std::vector<int> labels_of_rows;
+      for (const std::string& v : varieties) {
+        rice::sim::RealSceneParams params;
+        params.frame.pixels_per_mm = pixels_per_mm;
+        params.frame.broken_fraction = broken_fraction;
+        params.kernels_pixels_per_mm = kernels_pixels_per_mm;
+        params.blend = v + ":1";  // each variety alone, so that ricesingles' limits are learned for it
+        rice::sim::RealKernelScene scene(photos, params, seed);
+        rice::sim::SceneSinglesCollector collector(pixels_per_mm);
+        long cut = 0, whole = 0;
+        for (int f = 0; f < frames; ++f)
+          for (const rice::sim::SceneSingle& k : collector.collect(scene.next_frame())) {
+            contours.push_back(k.contour_mm);
+            labels_of_rows.push_back(k.truth_broken ? 0 : 1);
+            row_labels.push_back(k.truth_broken ? "broken" : "head");
+            (k.truth_broken ? cut : whole) += 1;
+          }
+        std::fprintf(stderr, "rice-train: %s: %ld head, %ld broken singles from %d frames\n", v.c_str(), whole, cut,
+                     frames);
+        if (whole == 0 || cut == 0)
+          throw std::runtime_error("variety " + v + " gave no " + (whole == 0 ? "head" : "broken") +
+                                   " single: more --frames, or --broken-fraction in (0, 1)");
+      }
+      spaces = rice::shape_feature_spaces(contours, labels_of_rows, features, 2);
     } else {
       std::vector<rice::FeatureCsv> files;
       for (const auto& [name, path] : csvs) {

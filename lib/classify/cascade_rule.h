@@ -3,8 +3,6 @@
 // marginal grains are classed ... by the shape" (§5.2).
 #pragma once
 
-#include <cmath>
-
 #include "../core/object.h"
 #include "length_rule.h"
 
@@ -23,14 +21,31 @@ struct CascadeParams {
   // PARALLELPRINCIPALAXIS it reports (0.163 mm on broken kernels, Exp. 3.9),
   // so a kernel whose length alone is not conclusive goes to shape.
   double margin_mm = 0.5;
+  // How far below tau shape still decides, when wider than margin_mm. The
+  // thesis's cascade is symmetric (0 here: margin_mm on both sides). In a
+  // blend, tau follows the longest variety and every whole kernel of a
+  // shorter one lies below it: on the real-kernel scene a Basmati + Karacadag
+  // blend reads 52 % broken against 9-11 % by length, Karacadag's whole
+  // kernels (4.45 mm) 1.1-1.2 mm under Basmati's tau (5.58-5.66 mm).
+  // 2.0 mm: measured on real kernels (docs/real-kernels.md, "Shape where the
+  // length rule cannot decide"), far enough below tau to reach a short
+  // variety's whole kernels. 
+  double margin_below_mm = 2.0;
+
+  // The lengths where shape decides: [tau - max(margin_mm, margin_below_mm), tau + margin_mm].
+  double shape_from_mm() const {
+    return length.threshold_mm() - (margin_below_mm > margin_mm ? margin_below_mm : margin_mm);
+  }
+  double shape_to_mm() const { return length.threshold_mm() + margin_mm; }
 };
 
 // True when the method needs the shape posterior for a kernel of this length
-// (shape: always; cascade: |length - tau| <= margin, or length not measured).
+// (shape: always; cascade: shape_from_mm() <= length <= shape_to_mm(), or
+// length not measured).
 inline bool needs_shape(ClassifyMethod method, double length_mm, const CascadeParams& params) {
   if (method == ClassifyMethod::shape) return true;
   if (method == ClassifyMethod::length) return false;
-  return !(std::abs(length_mm - params.length.threshold_mm()) > params.margin_mm);
+  return !(length_mm < params.shape_from_mm() || length_mm > params.shape_to_mm());
 }
 
 // Head or broken from the shape posterior of the broken class: broken when

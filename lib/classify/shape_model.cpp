@@ -56,6 +56,30 @@ ShapeModel train_shape_model(const std::vector<std::string>& class_names, const 
   return m;
 }
 
+std::vector<LabelledVectors> shape_feature_spaces(const std::vector<std::vector<cv::Point2d>>& contours_mm,
+                                                  const std::vector<int>& labels,
+                                                  const std::vector<ShapeFeatureSpec>& features, int num_classes) {
+  if (contours_mm.size() != labels.size())
+    throw std::invalid_argument("shape feature spaces: " + std::to_string(contours_mm.size()) + " contours but " +
+                                std::to_string(labels.size()) + " labels");
+  if (features.empty() || num_classes < 1)
+    throw std::invalid_argument("shape feature spaces: no feature, or no class");
+  std::vector<LabelledVectors> spaces(features.size());
+  for (size_t r = 0; r < contours_mm.size(); ++r) {
+    if (labels[r] < 0 || labels[r] >= num_classes)
+      throw std::invalid_argument("shape feature spaces: row " + std::to_string(r) + " has label " +
+                                  std::to_string(labels[r]) + ", not a class below " + std::to_string(num_classes));
+    try {
+      for (size_t f = 0; f < features.size(); ++f)
+        spaces[f].add(compute_shape_feature(contours_mm[r], features[f]), labels[r]);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("shape feature spaces: row " + std::to_string(r) + ": " + e.what());
+    }
+  }
+  for (auto& s : spaces) s.num_classes = num_classes;
+  return spaces;
+}
+
 Posterior shape_posterior(const ShapeModel& model, const std::vector<cv::Point2d>& contour_mm, KnnEstimator estimator,
                           int k) {
   std::vector<Posterior> parts;

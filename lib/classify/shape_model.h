@@ -36,6 +36,15 @@ ShapeModel train_shape_model(const std::vector<std::string>& class_names, const 
                              const std::vector<ShapeFeatureSpec>& features, const std::vector<LabelledVectors>& spaces,
                              const KnnModelParams& params);
 
+// The vectors train_shape_model takes from labelled kernel contours (mm): one
+// LabelledVectors per feature, row i from contours_mm[i] with label labels[i]
+// (a class index below num_classes). Throws std::invalid_argument when the
+// sizes disagree, a label is out of range, or a contour the features cannot
+// use (naming its row).
+std::vector<LabelledVectors> shape_feature_spaces(const std::vector<std::vector<cv::Point2d>>& contours_mm,
+                                                  const std::vector<int>& labels,
+                                                  const std::vector<ShapeFeatureSpec>& features, int num_classes);
+
 // The class posterior of a kernel whose contour (in mm) is given: each
 // feature's posterior by `estimator`, combined by eq. 2.37. k = 0 uses the
 // model's K. Throws std::invalid_argument for a contour the features cannot

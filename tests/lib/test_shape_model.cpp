@@ -113,7 +113,7 @@ TEST(ShapeModel, OnSimulatedSharpFragmentsTheCascadeBeatsTheLengthRuleAtAShoulde
       spaces[f].add(compute_shape_feature(s.contour_mm, kFeatures[f]), s.broken ? 0 : 1);
   for (auto& s : spaces) s.num_classes = 2;
   const ShapeModel m = train_shape_model({"broken", "head"}, "broken", kFeatures, spaces, KnnModelParams{});
-  CascadeParams c;  // tau 4.95 mm, margin 0.5 mm
+  CascadeParams c;  // tau 4.95 mm, shape from 2.0 mm below to 0.5 mm above it
   int truth = 0, by_length = 0, by_cascade = 0, n = 0, above_tau = 0;
   for (const Single& s : simulated_singles(12, 12)) {
     const bool length_broken = classify_by_length(s.length_mm, c.length) == GrainClass::broken;
@@ -131,4 +131,42 @@ TEST(ShapeModel, OnSimulatedSharpFragmentsTheCascadeBeatsTheLengthRuleAtAShoulde
   ASSERT_GT(above_tau, 20);  // the shoulder is there
   EXPECT_LT(std::abs(by_cascade - truth), std::abs(by_length - truth))
       << "truth " << truth << ", length " << by_length << ", cascade " << by_cascade << " of " << n;
+}
+
+// Row r of every space is contours[r]'s feature vector with labels[r], as compute_shape_feature gives it.
+TEST(ShapeModel, FeatureSpacesHoldOneRowPerContour) {
+  const std::vector<std::vector<cv::Point2d>> contours = {kernel_outline(3.0, 1.0, 2.0, 0.2),
+                                                          kernel_outline(3.0, 1.0, 0.3, 1.1),
+                                                          kernel_outline(2.0, 1.4, 2.0, 2.5)};
+  const std::vector<LabelledVectors> spaces = shape_feature_spaces(contours, {1, 0, 1}, kFeatures, 2);
+  ASSERT_EQ(spaces.size(), kFeatures.size());
+  for (size_t f = 0; f < kFeatures.size(); ++f) {
+    ASSERT_EQ(spaces[f].size(), 3u);
+    EXPECT_EQ(spaces[f].dim, 16);
+    EXPECT_EQ(spaces[f].num_classes, 2);
+    EXPECT_EQ(spaces[f].labels, (std::vector<int>{1, 0, 1}));
+    for (size_t r = 0; r < contours.size(); ++r) {
+      const std::vector<double> expected = compute_shape_feature(contours[r], kFeatures[f]);
+      for (int d = 0; d < 16; ++d) EXPECT_FLOAT_EQ(spaces[f].row(r)[d], static_cast<float>(expected[d]));
+    }
+  }
+  // The spaces train a model that tells the cut one (row 1) from the whole ones.
+  KnnModelParams one;
+  one.k = 1;
+  const ShapeModel m = train_shape_model({"broken", "head"}, "broken", kFeatures, spaces, one);
+  EXPECT_GT(shape_posterior(m, kernel_outline(3.0, 1.0, 0.3, 1.1), KnnEstimator::prop)[0], 0.5);
+}
+
+TEST(ShapeModel, FeatureSpacesRefuseMismatchedLabelsAndNameTheBadRow) {
+  const std::vector<std::vector<cv::Point2d>> contours = {kernel_outline(3.0, 1.0, 2.0, 0.2),
+                                                          {{0.0, 0.0}, {1.0, 0.0}}};
+  EXPECT_THROW(shape_feature_spaces(contours, {1}, kFeatures, 2), std::invalid_argument);
+  EXPECT_THROW(shape_feature_spaces({contours[0]}, {2}, kFeatures, 2), std::invalid_argument);
+  EXPECT_THROW(shape_feature_spaces({contours[0]}, {0}, {}, 2), std::invalid_argument);
+  try {
+    shape_feature_spaces(contours, {1, 0}, kFeatures, 2);
+    FAIL() << "a two-point contour was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("row 1"), std::string::npos) << e.what();
+  }
 }

@@ -21,6 +21,10 @@ const rice_eval::Subcommand kSubcommands[] = {
      rice_eval::run_calibration},
     {"real", "default chain on the real-kernel scene per variety: singles, length, broken % (docs/real-kernels.md)",
      rice_eval::run_real},
+    {"real-shape",
+     "shape model on real kernels, leave one variety out; length vs shape vs cascade near tau and on a blend "
+     "(docs/real-kernels.md)",
+     rice_eval::run_real_shape},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 
