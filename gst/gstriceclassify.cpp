@@ -11,8 +11,10 @@
  *   features of the calibrated contour, one K-NN estimator per feature,
  *   combined by eq. 2.37) from model-file; p_broken is the posterior of the
  *   broken class and the kernel is broken when it exceeds 1/2.
- * - method=cascade: as the thesis recommends (chapter 5, Fig. 5.1), kernels
- *   further than margin-mm from tau go by length, the marginal ones by shape.
+ * - method=cascade: as the thesis recommends (chapter 5, Fig. 5.1), the
+ *   clear cases go by length, the marginal ones by shape: shape decides from
+ *   margin-below-mm under tau (2 mm, where a blend's shorter variety has its
+ *   whole kernels) to margin-mm over it.
  *
  * Model files are written by rice-train (from labelled kernel thumbnails or a
  * feature CSV). A missing, corrupt or wrong-version model is an element error
@@ -50,6 +52,7 @@ enum {
   PROP_ESTIMATOR,
   PROP_K,
   PROP_MARGIN_MM,
+  PROP_MARGIN_BELOW_MM,
   PROP_HEAD_LENGTH_AUTO
 };
 
@@ -130,6 +133,7 @@ static void gst_rice_classify_set_property(GObject* object, guint prop_id, const
     case PROP_ESTIMATOR: s.estimator = (rice::KnnEstimator)g_value_get_enum(value); break;
     case PROP_K: s.k = (int)g_value_get_uint(value); break;
     case PROP_MARGIN_MM: s.cascade.margin_mm = g_value_get_double(value); break;
+    case PROP_MARGIN_BELOW_MM: s.cascade.margin_below_mm = g_value_get_double(value); break;
     case PROP_HEAD_LENGTH_AUTO: s.head_length_auto = g_value_get_boolean(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
@@ -148,6 +152,7 @@ static void gst_rice_classify_get_property(GObject* object, guint prop_id, GValu
     case PROP_ESTIMATOR: g_value_set_enum(value, (gint)s.estimator); break;
     case PROP_K: g_value_set_uint(value, (guint)s.k); break;
     case PROP_MARGIN_MM: g_value_set_double(value, s.cascade.margin_mm); break;
+    case PROP_MARGIN_BELOW_MM: g_value_set_double(value, s.cascade.margin_below_mm); break;
     case PROP_HEAD_LENGTH_AUTO: g_value_set_boolean(value, s.head_length_auto); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
@@ -329,10 +334,18 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MARGIN_MM,
       g_param_spec_double("margin-mm", "Cascade margin (mm)",
-                          "method=cascade: kernels within this many mm of tau are classified by shape, the others "
-                          "by length. No thesis value; 0.5 mm is three times the largest mean length error of "
-                          "PARALLELPRINCIPALAXIS (Exp. 3.9)",
+                          "method=cascade: kernels up to this many mm above tau (and below it, if margin-below-mm "
+                          "is smaller) are classified by shape, the others by length. No thesis value; 0.5 mm is "
+                          "three times the largest mean length error of PARALLELPRINCIPALAXIS (Exp. 3.9)",
                           0.0, 100.0, d.margin_mm, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_MARGIN_BELOW_MM,
+      g_param_spec_double("margin-below-mm", "Cascade margin below tau (mm)",
+                          "method=cascade: kernels down to this many mm below tau are classified by shape, so that "
+                          "the whole kernels of a blend's shorter variety are not called broken by the longer "
+                          "one's tau; 0 keeps margin-mm on both sides (the thesis's cascade). Default measured on "
+                          "real kernels (docs/real-kernels.md)",
+                          0.0, 100.0, d.margin_below_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_HEAD_LENGTH_AUTO,
       g_param_spec_boolean("head-length-auto", "Whole-kernel length from the stream",

@@ -172,6 +172,32 @@ TEST(RiceClassifyShape, CascadeUsesLengthOutsideTheMargin) {
   gst_buffer_unref(out);
 }
 
+// A blend's tau follows its longest variety: head-length-mm=8.6 puts tau at 6.45 mm, 1.25 mm above both 5.2 mm
+// kernels. By default (margin-below-mm 2) shape reaches them: the whole one is head, the cut one broken, each with
+// a posterior. With margin-below-mm=0 (the thesis's symmetric cascade) the length rule calls both broken, certain.
+TEST(RiceClassifyShape, CascadeReachesShortWholeKernelsFarBelowTau) {
+  TempDir dir;
+  const std::string model = train_model(dir);
+  const std::string chain = "ricesegment ! ricesingles ! ricelength ! riceclassify method=cascade head-length-mm=8.6 "
+                            "model-file=" + model;
+  GstBuffer* wide = run_chain(chain, marginal_frame());
+  const RiceFrame* f = frame_of(wide);
+  EXPECT_NEAR(f->threshold_mm, 6.45, 1e-9);
+  ASSERT_NE(object_at_x(f, 300), nullptr);
+  EXPECT_NEAR(object_at_x(f, 300)->length_mm, 5.2, 0.2);
+  EXPECT_EQ(object_at_x(f, 300)->grain_class, RICE_GRAIN_CLASS_HEAD);
+  EXPECT_GT(object_at_x(f, 300)->p_broken, 0.0);
+  EXPECT_EQ(object_at_x(f, 100)->grain_class, RICE_GRAIN_CLASS_BROKEN);
+  EXPECT_LT(object_at_x(f, 100)->p_broken, 1.0);
+  gst_buffer_unref(wide);
+  GstBuffer* symmetric = run_chain(chain + " margin-below-mm=0", marginal_frame());
+  f = frame_of(symmetric);
+  EXPECT_EQ(object_at_x(f, 300)->grain_class, RICE_GRAIN_CLASS_BROKEN);
+  EXPECT_EQ(object_at_x(f, 300)->p_broken, 1.0);
+  EXPECT_EQ(object_at_x(f, 100)->p_broken, 1.0);
+  gst_buffer_unref(symmetric);
+}
+
 namespace {
 std::string start_error(const std::string& classify) {
   return run_pipeline("videotestsrc num-buffers=1 ! video/x-raw,format=GRAY8,width=64,height=48 ! ricesegment ! "
@@ -212,6 +238,9 @@ TEST(RiceClassifyShape, PropertiesAreRegisteredEnums) {
   g_object_get(e, "k", &kk, nullptr);
   EXPECT_EQ(kk, 0u);
   g_free(k);
+  gdouble below = 0;
+  g_object_get(e, "margin-below-mm", &below, nullptr);
+  EXPECT_DOUBLE_EQ(below, 2.0);
   gst_object_unref(e);
 }
 

@@ -49,7 +49,8 @@ const char* kCascadeHelp =
     "  --seed S           base seed (default 1)\n"
     "  --k N              neighbours (default 3, Exp. 5.1)\n"
     "  --estimator NAME   K-NN posterior estimator (default PROP, best in Exp. 5.5)\n"
-    "  --margin-mm X      cascade margin around tau (default 0.5)\n"
+    "  --margin-mm X      cascade margin above tau (and below, if wider; default 0.5)\n"
+    "  --margin-below-mm X  how far below tau shape decides (default 2.0, riceclassify's)\n"
     "  --size N           elements per shape feature (default 16, Exp. 5.5)\n"
     "  --json             one JSON line per flow and run\n"
     "  -h, --help         this help\n";
@@ -161,6 +162,8 @@ int run_cascade(int argc, char** argv) {
         estimator = rice::knn_estimator_from_string(value());
       } else if (a == "--margin-mm") {
         cascade.margin_mm = number(0, 100);
+      } else if (a == "--margin-below-mm") {
+        cascade.margin_below_mm = number(0, 100);
       } else if (a == "--size") {
         size = static_cast<int>(number(2, 1024));
       } else if (a == "--json") {
@@ -180,11 +183,11 @@ int run_cascade(int argc, char** argv) {
         {rice::ShapeFeature::ccdc, size}, {rice::ShapeFeature::ch, size}, {rice::ShapeFeature::vel, size}};
     const double tau = cascade.length.threshold_mm();
     if (!json)
-      std::printf("# tau = %.2f mm, margin %.2f mm, %s, K = %d, CCDC+CH+VEL (%d each); %d runs x (%d training + %d "
+      std::printf("# tau = %.2f mm, shape from %.2f to %.2f mm, %s, K = %d, CCDC+CH+VEL (%d each); %d runs x (%d training + %d "
                   "test frames) per flow\n"
                   "# broken %% by count of the matched singles; error = measured - truth (points)\n"
                   "%-9s %3s %7s %7s %8s %7s %7s %8s %8s %8s %8s\n",
-                  tau, cascade.margin_mm, rice::to_string(estimator), knn.k, size, runs, train_frames, frames, "flow",
+                  tau, cascade.shape_from_mm(), cascade.shape_to_mm(), rice::to_string(estimator), knn.k, size, runs, train_frames, frames, "flow",
                   "run", "singles", "margin", "truth%", "length", "cascade", "shape", "err_len", "err_cas",
                   "err_shp");
     for (const FlowSpec* flow : flows) {
