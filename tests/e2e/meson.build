@@ -32,6 +32,12 @@ test('test_stats_tools', find_program('test_stats_tools.sh'),
   env : stats_env, suite : 'e2e', timeout : 600,
   depends : [gstrice, rice_mass_fit_exe, rice_visibility_exe, rice_plot_exe, rice_eval_exe])
 
+real_shape_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'real-shape.registry'})
+test('test_real_shape', find_program('test_real_shape.sh'),
+  args : [meson.project_build_root(), meson.project_source_root()],
+  env : real_shape_env, suite : 'e2e', timeout : 900,
+  depends : [gstrice, rice_eval_exe, rice_train_exe])
+
 test('test_calib_tool', find_program('test_calib_tool.sh'),
   args : [meson.project_build_root()], suite : 'e2e', timeout : 300,
   depends : [rice_sim_exe, rice_calib_exe])
