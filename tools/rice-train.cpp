@@ -12,11 +12,11 @@
 
 #include "classify/shape_model_file.h"
 #include "io/thumbnail_folder.h"
-#include "sim/real_kernel_scene.h"
-#include "sim/scene_singles.h"
 #include "knn/feature_csv.h"
 #include "shape/shape_features.h"
 #include "shape/signature_start.h"
+#include "sim/real_kernel_scene.h"
+#include "sim/scene_singles.h"
 
 namespace {
 
@@ -200,7 +200,8 @@ int main(int argc, char** argv) {
       class_names = {"broken", "head"};
       broken_label = "broken";
       auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(kernels));
-      const std::vector<std::string> varieties = varieties_text.empty() ? photos->varieties : split(varieties_text, ',');
+      const std::vector<std::string> varieties =
+          varieties_text.empty() ? photos->varieties : split(varieties_text, ',');
       std::vector<std::vector<cv::Point2d>> contours;
       std::vector<int> labels_of_rows;
       for (const std::string& v : varieties) {

@@ -21,15 +21,15 @@ struct CascadeParams {
   // PARALLELPRINCIPALAXIS it reports (0.163 mm on broken kernels, Exp. 3.9),
   // so a kernel whose length alone is not conclusive goes to shape.
   double margin_mm = 0.5;
-  // How far below tau shape still decides, when wider than margin_mm. The
-  // thesis's cascade is symmetric (0 here: margin_mm on both sides). In a
-  // blend, tau follows the longest variety and every whole kernel of a
-  // shorter one lies below it: on the real-kernel scene a Basmati + Karacadag
-  // blend reads 52 % broken against 9-11 % by length, Karacadag's whole
-  // kernels (4.45 mm) 1.1-1.2 mm under Basmati's tau (5.58-5.66 mm).
-  // 2.0 mm: measured on real kernels (docs/real-kernels.md, "Shape where the
-  // length rule cannot decide"), far enough below tau to reach a short
-  // variety's whole kernels. 
+  // How far below tau shape still decides, when wider than margin_mm (0:
+  // margin_mm on both sides, the thesis's symmetric cascade). In a blend tau
+  // follows the longest variety and every whole kernel of a shorter one lies
+  // under it: on the real-kernel scene a Basmati + Karacadag blend reads 56 %
+  // broken against 10 % by length, Karacadag's whole kernels (4.45 mm) 1.2 mm
+  // under tau (5.63 mm). Measured there (docs/real-kernels.md, "Shape where
+  // the length rule cannot decide"): 1.5 mm leaves +3.2 points, 2.0 mm
+  // -0.5 points (further changes nothing); on one variety it costs up to
+  // 1.3 points against the length rule (Basmati).
   double margin_below_mm = 2.0;
 
   // The lengths where shape decides: [tau - max(margin_mm, margin_below_mm), tau + margin_mm].

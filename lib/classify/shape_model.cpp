@@ -62,8 +62,7 @@ std::vector<LabelledVectors> shape_feature_spaces(const std::vector<std::vector<
   if (contours_mm.size() != labels.size())
     throw std::invalid_argument("shape feature spaces: " + std::to_string(contours_mm.size()) + " contours but " +
                                 std::to_string(labels.size()) + " labels");
-  if (features.empty() || num_classes < 1)
-    throw std::invalid_argument("shape feature spaces: no feature, or no class");
+  if (features.empty() || num_classes < 1) throw std::invalid_argument("shape feature spaces: no feature, or no class");
   std::vector<LabelledVectors> spaces(features.size());
   for (size_t r = 0; r < contours_mm.size(); ++r) {
     if (labels[r] < 0 || labels[r] >= num_classes)

@@ -1,8 +1,7 @@
 #include "scene_singles.h"
 
-#include <stdexcept>
-
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "../length/kernel_measure.h"
 #include "../segment/post_filters.h"

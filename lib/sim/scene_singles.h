@@ -6,9 +6,8 @@
 // own scale (rice-train --kernels, rice-eval real-shape).
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "../singles/singles_limits.h"
 #include "chute_sim.h"

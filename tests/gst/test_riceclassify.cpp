@@ -178,8 +178,10 @@ TEST(RiceClassifyShape, CascadeUsesLengthOutsideTheMargin) {
 TEST(RiceClassifyShape, CascadeReachesShortWholeKernelsFarBelowTau) {
   TempDir dir;
   const std::string model = train_model(dir);
-  const std::string chain = "ricesegment ! ricesingles ! ricelength ! riceclassify method=cascade head-length-mm=8.6 "
-                            "model-file=" + model;
+  const std::string chain =
+      "ricesegment ! ricesingles ! ricelength ! riceclassify method=cascade head-length-mm=8.6 "
+      "model-file=" +
+      model;
   GstBuffer* wide = run_chain(chain, marginal_frame());
   const RiceFrame* f = frame_of(wide);
   EXPECT_NEAR(f->threshold_mm, 6.45, 1e-9);

@@ -1,5 +1,3 @@
-#include "sim/scene_singles.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +7,7 @@
 
 #include "koklu_test_photos.h"
 #include "sim/real_kernel_scene.h"
+#include "sim/scene_singles.h"
 
 namespace {
 
@@ -56,7 +55,7 @@ TEST(SceneSingles, EachSingleCarriesItsOwnTruthKernel) {
       for (const cv::Point2d& a : s.contour_mm)
         for (const cv::Point2d& b : s.contour_mm) extent = std::max(extent, cv::norm(a - b));
       EXPECT_NEAR(extent, s.length_mm, 0.25);  // pixel-centre contour vs sub-pixel length: within 3 px
-      EXPECT_GT(s.width_mm, 1.2);  // Basmati: 1.84 mm median, its pieces as wide
+      EXPECT_GT(s.width_mm, 1.2);              // Basmati: 1.84 mm median, its pieces as wide
       EXPECT_LT(s.width_mm, 2.6);
     }
   // About 2,000 mm² x 0.05 / 11.2 mm² (a Basmati kernel) = 9 kernels a frame, 72 in 8 frames; touching pairs and

@@ -135,9 +135,8 @@ TEST(ShapeModel, OnSimulatedSharpFragmentsTheCascadeBeatsTheLengthRuleAtAShoulde
 
 // Row r of every space is contours[r]'s feature vector with labels[r], as compute_shape_feature gives it.
 TEST(ShapeModel, FeatureSpacesHoldOneRowPerContour) {
-  const std::vector<std::vector<cv::Point2d>> contours = {kernel_outline(3.0, 1.0, 2.0, 0.2),
-                                                          kernel_outline(3.0, 1.0, 0.3, 1.1),
-                                                          kernel_outline(2.0, 1.4, 2.0, 2.5)};
+  const std::vector<std::vector<cv::Point2d>> contours = {
+      kernel_outline(3.0, 1.0, 2.0, 0.2), kernel_outline(3.0, 1.0, 0.3, 1.1), kernel_outline(2.0, 1.4, 2.0, 2.5)};
   const std::vector<LabelledVectors> spaces = shape_feature_spaces(contours, {1, 0, 1}, kFeatures, 2);
   ASSERT_EQ(spaces.size(), kFeatures.size());
   for (size_t f = 0; f < kFeatures.size(); ++f) {
@@ -158,8 +157,7 @@ TEST(ShapeModel, FeatureSpacesHoldOneRowPerContour) {
 }
 
 TEST(ShapeModel, FeatureSpacesRefuseMismatchedLabelsAndNameTheBadRow) {
-  const std::vector<std::vector<cv::Point2d>> contours = {kernel_outline(3.0, 1.0, 2.0, 0.2),
-                                                          {{0.0, 0.0}, {1.0, 0.0}}};
+  const std::vector<std::vector<cv::Point2d>> contours = {kernel_outline(3.0, 1.0, 2.0, 0.2), {{0.0, 0.0}, {1.0, 0.0}}};
   EXPECT_THROW(shape_feature_spaces(contours, {1}, kFeatures, 2), std::invalid_argument);
   EXPECT_THROW(shape_feature_spaces({contours[0]}, {2}, kFeatures, 2), std::invalid_argument);
   EXPECT_THROW(shape_feature_spaces({contours[0]}, {0}, {}, 2), std::invalid_argument);

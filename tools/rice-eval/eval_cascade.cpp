@@ -32,7 +32,8 @@ const char* kCascadeHelp =
     "(lib/sim cuts fragments with straight tilted lines). Each run simulates a training\n"
     "flow (its singles, labelled by the simulator's truth, train the shape model) and a\n"
     "test flow with other seeds; frames are segmented (SMOOTHHYBRIDHIST, post filters),\n"
-    "singles found by LWC, measured as ricelength does (ROTATINGCALIPERS, sub-pixel boundary) and matched to truth kernels\n"
+    "singles found by LWC, measured as ricelength does (ROTATINGCALIPERS, sub-pixel boundary) and matched to truth "
+    "kernels\n"
     "by centroid. Prints the by-count broken % of the matched singles by truth, by the\n"
     "length rule, by the cascade and by shape alone, and the errors.\n\n"
     "Flows (tau = 0.75 x 6.6 mm = 4.95 mm):\n"
@@ -183,13 +184,14 @@ int run_cascade(int argc, char** argv) {
         {rice::ShapeFeature::ccdc, size}, {rice::ShapeFeature::ch, size}, {rice::ShapeFeature::vel, size}};
     const double tau = cascade.length.threshold_mm();
     if (!json)
-      std::printf("# tau = %.2f mm, shape from %.2f to %.2f mm, %s, K = %d, CCDC+CH+VEL (%d each); %d runs x (%d training + %d "
-                  "test frames) per flow\n"
-                  "# broken %% by count of the matched singles; error = measured - truth (points)\n"
-                  "%-9s %3s %7s %7s %8s %7s %7s %8s %8s %8s %8s\n",
-                  tau, cascade.shape_from_mm(), cascade.shape_to_mm(), rice::to_string(estimator), knn.k, size, runs, train_frames, frames, "flow",
-                  "run", "singles", "margin", "truth%", "length", "cascade", "shape", "err_len", "err_cas",
-                  "err_shp");
+      std::printf(
+          "# tau = %.2f mm, shape from %.2f to %.2f mm, %s, K = %d, CCDC+CH+VEL (%d each); %d runs x (%d training + %d "
+          "test frames) per flow\n"
+          "# broken %% by count of the matched singles; error = measured - truth (points)\n"
+          "%-9s %3s %7s %7s %8s %7s %7s %8s %8s %8s %8s\n",
+          tau, cascade.shape_from_mm(), cascade.shape_to_mm(), rice::to_string(estimator), knn.k, size, runs,
+          train_frames, frames, "flow", "run", "singles", "margin", "truth%", "length", "cascade", "shape", "err_len",
+          "err_cas", "err_shp");
     for (const FlowSpec* flow : flows) {
       rice::sim::SimParams p;
       p.broken_fraction = flow->broken_fraction;

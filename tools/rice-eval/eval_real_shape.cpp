@@ -27,18 +27,18 @@ namespace {
 struct RealShapeSettings {
   std::string kernels;
   double kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
-  double pixels_per_mm = 12.0;           // §4.2: the thesis's frame scale
-  double coverage = 0.042;               // §4.4 Exp. 4.8: 250 kg/h
-  double broken_fraction = 0.10;         // test lots: the simulator's default share of broken kernels
-  double train_broken_fraction = 0.5;    // training flows: as many pieces as whole kernels (equal priors)
+  double pixels_per_mm = 12.0;         // §4.2: the thesis's frame scale
+  double coverage = 0.042;             // §4.4 Exp. 4.8: 250 kg/h
+  double broken_fraction = 0.10;       // test lots: the simulator's default share of broken kernels
+  double train_broken_fraction = 0.5;  // training flows: as many pieces as whole kernels (equal priors)
   long long train_frames = 60;
   long long frames = 150;
   long long seed = 1;
-  long long k = 3;                       // Exp. 5.1
-  long long size = 16;                   // Exp. 5.5
-  std::string estimator = "prop";        // Exp. 5.5: PROP did best
+  long long k = 3;                 // Exp. 5.1
+  long long size = 16;             // Exp. 5.5
+  std::string estimator = "prop";  // Exp. 5.5: PROP did best
   double margin_mm = rice::CascadeParams().margin_mm;
-  double band = 0.15;                    // the issue's +-15 % of tau
+  double band = 0.15;  // the issue's +-15 % of tau
   // Cascade variants: shape from tau - X up to tau + margin; the thesis's symmetric one and riceclassify's default.
   std::vector<std::string> margins_below_mm;
   std::string blend = "Basmati:0.5,Karacadag:0.5";
@@ -118,8 +118,8 @@ Decisions decide(const rice::sim::SceneSingle& x, const rice::ShapeModel& model,
   cascade.margin_mm = margin_mm;
   Decisions d;
   d.length = rice::classify_by_length(x.length_mm, cascade.length) == rice::GrainClass::broken;
-  d.shape = rice::classify_by_posterior(rice::shape_posterior(model, x.contour_mm, estimator)[0]) ==
-            rice::GrainClass::broken;
+  d.shape =
+      rice::classify_by_posterior(rice::shape_posterior(model, x.contour_mm, estimator)[0]) == rice::GrainClass::broken;
   for (double below : margins_below) {
     cascade.margin_below_mm = below;
     d.cascade.push_back(rice::needs_shape(rice::ClassifyMethod::cascade, x.length_mm, cascade) ? d.shape : d.length);
@@ -182,7 +182,8 @@ int run_real_shape(int argc, char** argv) {
   for (const std::string& b : s.margins_below_mm) {
     char* end = nullptr;
     const double x = std::strtod(b.c_str(), &end);
-    if (b.empty() || *end || !(x >= 0.0)) return options.error("--margin-below-mm needs a number >= 0, not '" + b + "'");
+    if (b.empty() || *end || !(x >= 0.0))
+      return options.error("--margin-below-mm needs a number >= 0, not '" + b + "'");
     below.push_back(x);
   }
   try {
@@ -205,22 +206,23 @@ int run_real_shape(int argc, char** argv) {
         "## Shape on real kernels: %s (%zu photos), %g px/mm frames, photos at %g px/mm, coverage %g; training: "
         "%lld frames per variety, broken fraction %g; tests: %lld frames, broken fraction %g; %s, K = %lld, "
         "CCDC+CH+VEL (%d each), margin %.2f mm, seed %lld\n\n",
-        s.kernels.c_str(), photos->kernels.size(), s.pixels_per_mm, s.kernels_pixels_per_mm, s.coverage,
-        s.train_frames, s.train_broken_fraction, s.frames, s.broken_fraction, rice::to_string(estimator), s.k, size,
-        s.margin_mm, s.seed);
+        s.kernels.c_str(), photos->kernels.size(), s.pixels_per_mm, s.kernels_pixels_per_mm, s.coverage, s.train_frames,
+        s.train_broken_fraction, s.frames, s.broken_fraction, rice::to_string(estimator), s.k, size, s.margin_mm,
+        s.seed);
     std::printf("Training singles per variety (whole / cut):");
     for (size_t v = 0; v < varieties.size(); ++v) {
       long cut = 0;
       for (const auto& x : training[v].singles) cut += x.truth_broken;
       std::printf(" %s %ld / %ld;", varieties[v].c_str(), static_cast<long>(training[v].singles.size()) - cut, cut);
     }
-    std::printf("\n\n### Leave one variety out\n\n"
-                "Model trained on the other varieties' training flows. tau = 0.75 x the held-out variety's median "
-                "whole length (the scene's truth). Band: measured length within +-%.0f %% of tau. Accuracy: the "
-                "share of kernels whose broken / whole call matches the truth.\n\n"
-                "| held out | tau (mm) | band n | band broken | band: length | band: shape%s | all n | all: truth "
-                "broken %% | all: length %% | all: shape %%",
-                100.0 * s.band, below_text.c_str());
+    std::printf(
+        "\n\n### Leave one variety out\n\n"
+        "Model trained on the other varieties' training flows. tau = 0.75 x the held-out variety's median "
+        "whole length (the scene's truth). Band: measured length within +-%.0f %% of tau. Accuracy: the "
+        "share of kernels whose broken / whole call matches the truth.\n\n"
+        "| held out | tau (mm) | band n | band broken | band: length | band: shape%s | all n | all: truth "
+        "broken %% | all: length %% | all: shape %%",
+        100.0 * s.band, below_text.c_str());
     for (double b : below) std::printf(" | all: %s %%", cascade_name(s.margin_mm, b).c_str());
     std::printf(" |\n|---|---|---|---|---|---|");
     for (size_t i = 0; i < 2 * below.size(); ++i) std::printf("---|");
@@ -249,15 +251,17 @@ int run_real_shape(int argc, char** argv) {
       const std::vector<double> shares = rice::sim::parse_blend(s.blend, varieties);
       const Lot blend = run_scene(s, photos, s.blend, s.broken_fraction, s.frames, seed + 2);
       const double tau = 0.75 * blend.head_length_auto_mm;  // riceclassify head-length-auto=true
-      std::printf("\n### Blend %s\n\n"
-                  "%zu singles; tau = 0.75 x %.3f mm = %.3f mm (riceclassify head-length-auto's estimate over the "
-                  "lot's measured singles); per variety tau would be",
-                  s.blend.c_str(), blend.singles.size(), blend.head_length_auto_mm, tau);
+      std::printf(
+          "\n### Blend %s\n\n"
+          "%zu singles; tau = 0.75 x %.3f mm = %.3f mm (riceclassify head-length-auto's estimate over the "
+          "lot's measured singles); per variety tau would be",
+          s.blend.c_str(), blend.singles.size(), blend.head_length_auto_mm, tau);
       for (size_t v = 0; v < varieties.size(); ++v)
         if (shares[v] > 0) std::printf(" %s %.3f mm", varieties[v].c_str(), 0.75 * blend.head_length_mm[v]);
-      std::printf(". Broken %% by count of the singles; error = measured - truth (points); right: kernels whose call "
-                  "matches the truth.\n\n| model trained on | method | broken %% | truth %% | error | |error| / "
-                  "length's | right %% |\n|---|---|---|---|---|---|---|\n");
+      std::printf(
+          ". Broken %% by count of the singles; error = measured - truth (points); right: kernels whose call "
+          "matches the truth.\n\n| model trained on | method | broken %% | truth %% | error | |error| / "
+          "length's | right %% |\n|---|---|---|---|---|---|---|\n");
       for (const bool outside_only : {true, false}) {
         std::vector<bool> use(varieties.size(), true);
         std::string trained;
