@@ -44,6 +44,7 @@
 
 #include "common/rice-report-structure.h"
 #include "common/rice-element.h"
+#include "io/line_file.h"
 #include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
@@ -97,9 +98,8 @@ constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's la
 class ReportWriter {
  public:
   struct Job {
-    FILE* file = nullptr;
-    const char* what = "";      // "batch report line", ... for the error message
-    const char* location = "";  // the file's name, for the error message
+    rice::LineFile* file = nullptr;
+    const char* what = "";  // "batch report line", ... for the error message
     std::vector<std::string> lines;
     GstMessage* message = nullptr;  // posted after the lines are written
   };
@@ -146,21 +146,18 @@ class ReportWriter {
     idle_.notify_all();
   }
   void write(Job& job) {
+    // One write of whole lines (rice::LineFile): a killed process leaves whole lines only.
     if (job.file && !failed_.load()) {
-      bool ok = true;
-      for (const std::string& line : job.lines)
-        ok = ok && std::fputs(line.c_str(), job.file) >= 0 && std::fputc('\n', job.file) != EOF;
-      ok = ok && std::fflush(job.file) == 0;
-      if (!ok) {
-        const int err = errno;
+      if (const int err = job.file->append(job.lines)) {
         failed_ = true;
+        const char* location = job.file->path().c_str();
         if (err == ENOSPC)
           GST_ELEMENT_ERROR(element_, RESOURCE, NO_SPACE_LEFT,
-                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
                             (nullptr));
         else
           GST_ELEMENT_ERROR(element_, RESOURCE, WRITE,
-                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
                             (nullptr));
       }
     }
@@ -188,10 +185,7 @@ struct LatestFigures {
 
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
-  FILE* report = nullptr;
-  FILE* grains = nullptr;
-  FILE* csv = nullptr;
-  std::string report_location, grains_location, csv_location;
+  std::unique_ptr<rice::LineFile> report, grains, csv;  // closed after the writer is drained
   bool csv_header_written = false;
   guint64 frames_seen = 0;
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
@@ -305,22 +299,15 @@ static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* 
   GST_OBJECT_UNLOCK(self);
 }
 
-static FILE* open_for_writing(GstRiceBatch* self, const gchar* location, const char* property) {
+static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const gchar* location,
+                                                        const char* property) {
   if (!location || !*location) return nullptr;
-  FILE* f = std::fopen(location, "w");
-  if (!f)
-    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
-                      ("Could not open \"%s\" (property %s) for writing: %s", location, property,
-                       std::strerror(errno)),
-                      (nullptr));
-  return f;
-}
-
-static void close_files(BatchState* st) {
-  if (st->report && st->report != stdout) std::fclose(st->report);
-  if (st->grains && st->grains != stdout) std::fclose(st->grains);
-  if (st->csv && st->csv != stdout) std::fclose(st->csv);
-  st->report = st->grains = st->csv = nullptr;
+  try {
+    return std::make_unique<rice::LineFile>(location);
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE, ("%s (property %s)", e.what(), property), (nullptr));
+    return nullptr;
+  }
 }
 
 static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
@@ -369,14 +356,10 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     st->csv = open_for_writing(self, csv_location, "csv-location");
     ok = st->csv != nullptr;
   }
-  st->report_location = report_location ? report_location : "";
-  st->grains_location = grains_location ? grains_location : "";
-  st->csv_location = csv_location ? csv_location : "";
   g_free(report_location);
   g_free(grains_location);
   g_free(csv_location);
   if (!ok) {
-    close_files(st);
     delete st;
     return FALSE;
   }
@@ -386,12 +369,11 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
 }
 
 // Queues lines for the writer thread; message (may be NULL) is posted once they are written.
-static void write_lines(BatchState* st, FILE* f, const std::string& location, std::vector<std::string> lines,
-                        const char* what, GstMessage* message = nullptr) {
+static void write_lines(BatchState* st, rice::LineFile* f, std::vector<std::string> lines, const char* what,
+                        GstMessage* message = nullptr) {
   ReportWriter::Job job;
   job.file = f;
   job.what = what;
-  job.location = location.c_str();
   job.lines = std::move(lines);
   job.message = message;
   st->writer->push(std::move(job));
@@ -422,13 +404,13 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
       GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
       gchar* debug = g_strdup_printf("code=%s batch=%" G_GUINT64_FORMAT " (docs/reports.md, \"Warnings\")",
                                      c.code.c_str(), batch);
-      write_lines(st, nullptr, "", {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
+      write_lines(st, nullptr, {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
       g_error_free(error);
       g_free(debug);
     } else {
       GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s ended", batch, c.code.c_str());
     }
-    write_lines(st, nullptr, "", {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
+    write_lines(st, nullptr, {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
   }
 }
 
@@ -451,14 +433,14 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
     st->csv_header_written = true;
     csv_lines.push_back(rice::csv_row(fields));
-    write_lines(st, st->csv, st->csv_location, std::move(csv_lines), "CSV line");
+    write_lines(st, st->csv.get(), std::move(csv_lines), "CSV line");
   }
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
   set_times(self, s, st->last_pts);
   // The message goes out once the report line is on disk.
-  write_lines(st, st->report, st->report_location, {rice::to_json_line(fields)}, "batch report line",
+  write_lines(st, st->report.get(), {rice::to_json_line(fields)}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
   post_warning_changes(self, st->warnings.update(report.checks.warnings), report.batch);
   GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %" G_GUINT64_FORMAT " kernels, %.2f %% broken",
@@ -553,7 +535,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   }
   st->accumulator->add_counts(counts);
   if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));
-  if (st->grains) write_lines(st, st->grains, st->grains_location, std::move(object_lines), "object lines");
+  if (st->grains) write_lines(st, st->grains.get(), std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
   if (GstStructure* figures = rice_buffer_add_batch_figures(buffer)) {
@@ -584,8 +566,7 @@ static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (self->state) {
     self->state->writer.reset();  // writes what is still queued
-    close_files(self->state);
-    delete self->state;
+    delete self->state;  // closes the files
     self->state = nullptr;
   }
   return TRUE;

@@ -31,6 +31,7 @@ lib_tests = [
   'test_batch_stats',
   'test_report_json',
   'test_report_csv',
+  'test_line_file',
   'test_json_line_reader',
   'test_band_edges',
   'test_head_length_estimator',
@@ -105,6 +106,7 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
 test('test_segment_fuzz', segment_fuzz_exe, suite : 'lib', timeout : 300)
 
 subdir('gst')
+subdir('soak')
 subdir('e2e')
 if get_option('benchmarks').allowed()
   subdir('bench')

@@ -64,3 +64,8 @@ test_recording_exe = executable('test_recording', 'test_recording.cpp',
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_recording', test_recording_exe, env : recording_env, suite : 'e2e', timeout : 300,
   depends : [gstrice])
+
+# Faults (docs/robustness.md): SIGKILL, a full disk, SIGINT with gst-launch-1.0 -e.
+faults_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'faults.registry'})
+test('test_faults', find_program('test_faults.sh'), args : [rice_soak_exe.full_path()],
+  env : faults_env, suite : 'e2e', timeout : 300, depends : [gstrice, rice_soak_exe])
