@@ -1,8 +1,13 @@
 # The two commands of the README: `make demo` and `make test`.
 # Both install any missing Debian packages first (scripts/install-deps.sh).
+# `make test` also runs each fuzz target for a few seconds (FUZZ_CI_SECONDS).
 BUILD ?= build
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_CI_SECONDS ?= 5
+FRAMES ?= 1000000
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench soak fuzz clean
 
 all: build
 
@@ -17,6 +22,7 @@ build: configure
 
 test: build
 	meson test -C $(BUILD) --print-errorlogs --num-processes 2
+	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
 
 demo: build
 	./scripts/demo.sh $(BUILD)
@@ -24,5 +30,13 @@ demo: build
 bench: build
 	./scripts/bench.sh $(BUILD)
 
+# The endurance run: make soak FRAMES=20000 (docs/endurance.md).
+soak: build
+	./scripts/soak.sh $(BUILD) $(FRAMES)
+
+# The libFuzzer targets, FUZZ_SECONDS each, in a clang build of their own (docs/robustness.md).
+fuzz: deps
+	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)

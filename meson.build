@@ -10,7 +10,21 @@ opencv_dep = dependency('opencv4', version : '>= 4.5')
 eigen_dep = dependency('eigen3', version : '>= 3.3')
 threads_dep = dependency('threads')
 
+# The fuzz build (make fuzz, docs/robustness.md): the library with libFuzzer's
+# coverage and the fuzz targets only, in a build directory of its own.
+if get_option('fuzz')
+  if cxx.get_id() != 'clang'
+    error('-Dfuzz=true needs clang with libFuzzer: CC=clang-14 CXX=clang++-14 meson setup build-fuzz -Dfuzz=true ' +
+          '-Db_sanitize=address,undefined -Db_lundef=false (scripts/fuzz.sh does this)')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'cpp')
+endif
+
 subdir('lib')
+if get_option('fuzz')
+  subdir('tests/fuzz')
+  subdir_done()
+endif
 
 gst_dep = dependency('gstreamer-1.0', version : '>= 1.20')
 gst_base_dep = dependency('gstreamer-base-1.0', version : '>= 1.20')

@@ -19,7 +19,10 @@ BrownModel::BrownModel(cv::Matx33d camera, std::array<double, 5> distortion, cv:
   for (double d : distortion_)
     if (!std::isfinite(d)) throw std::invalid_argument("BDM: distortion coefficients must be finite");
   if (!(camera_(0, 0) > 0) || !(camera_(1, 1) > 0)) throw std::invalid_argument("BDM: focal lengths must be > 0");
-  if (iterations_ < 1) throw std::invalid_argument("BDM: inverse_iterations must be >= 1");
+  // Each point's inverse runs this many iterations: a file asking for 2^31 would stall the stream.
+  if (iterations_ < 1 || iterations_ > kMaxInverseIterations)
+    throw std::invalid_argument("BDM: inverse_iterations must be in [1, " + std::to_string(kMaxInverseIterations) +
+                                "]");
 }
 
 BrownModel BrownModel::fit(const TargetDetection& detection, const BrownFitParams& params, double* rms) {

@@ -24,6 +24,10 @@
 
 namespace rice {
 
+// More inverse iterations than any lens needs (the thesis: four suffice); a
+// calibration file asking for more is refused.
+constexpr int kMaxInverseIterations = 1000;
+
 struct BrownFitParams {
   double focal_px = 0.0;  // fixed focal length; 0 = the larger image side
   bool fix_principal_point = false;
@@ -35,7 +39,7 @@ class BrownModel final : public PlaneModel {
   // camera: [fx 0 cx; 0 fy cy; 0 0 1]; distortion (k1, k2, p1, p2, k3),
   // OpenCV's order; plane_from_normalised: H^-1, undistorted normalised (x, y,
   // 1) to plane (X, Y, 1) up to scale. Throws std::invalid_argument on
-  // non-finite values or fx, fy <= 0 or iterations < 1.
+  // non-finite values or fx, fy <= 0 or iterations outside [1, kMaxInverseIterations].
   BrownModel(cv::Matx33d camera, std::array<double, 5> distortion, cv::Matx33d plane_from_normalised,
              int inverse_iterations = 20);
   // Throws std::invalid_argument with fewer than 20 control points or when

@@ -1,5 +1,6 @@
 #include "calibration_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core/persistence.hpp>
@@ -13,6 +14,7 @@ namespace rice {
 namespace {
 
 constexpr const char* kFormat = "rice-calibration";
+constexpr int kMaxLatticeIndex = 100000;  // dots of a target: a few hundred along each side
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw CalibrationFileError("calibration file '" + path + "': " + what);
@@ -97,6 +99,10 @@ Calibration read(cv::FileStorage& fs, const std::string& path) {
         std::vector<LatticeNode> nodes;
         for (int r = 0; r < m.rows; ++r) {
           const double* v = m.ptr<double>(r);
+          for (int c = 0; c < 2; ++c)
+            if (!(std::fabs(v[c]) <= kMaxLatticeIndex) || v[c] != std::floor(v[c]))
+              fail(path, "'nodes' row " + std::to_string(r) + ": lattice column and row must be whole numbers within " +
+                             "+-" + std::to_string(kMaxLatticeIndex));
           nodes.push_back({cv::Point2i(static_cast<int>(v[0]), static_cast<int>(v[1])),
                            {v[2], v[3]},
                            {v[4], v[5]},

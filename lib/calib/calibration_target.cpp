@@ -54,13 +54,11 @@ class DotGrid {
 
  private:
   int cell_of(double v) const { return static_cast<int>(std::floor(v / cell_)); }
-  static long long key(int x, int y) { return (static_cast<long long>(x) << 32) ^ static_cast<unsigned int>(y); }
+  static long long key(int x, int y) { return lattice_key({x, y}); }
   const std::vector<Dot>& dots_;
   double cell_;
   std::unordered_map<long long, std::vector<int>> cells_;
 };
-
-long long lattice_key(cv::Point2i l) { return (static_cast<long long>(l.x) << 32) ^ static_cast<unsigned int>(l.y); }
 
 struct Node {
   cv::Point2i lattice;
@@ -384,6 +382,12 @@ TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params) {
                              found + result.summary(),
                          result);
   return result;
+}
+
+// Shifted as unsigned: shifting a negative column as a signed number is undefined behaviour in C++17.
+long long lattice_key(cv::Point2i l) {
+  return static_cast<long long>((static_cast<unsigned long long>(static_cast<unsigned int>(l.x)) << 32) |
+                                static_cast<unsigned int>(l.y));
 }
 
 }  // namespace rice

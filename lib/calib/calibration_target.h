@@ -97,4 +97,7 @@ class TargetNotFound : public std::runtime_error {
 // on invalid params, TargetNotFound when no complete target is in view.
 TargetDetection detect_target(const cv::Mat& gray, const TargetParams& params = {});
 
+// A lattice position as one hashable number (column in the high 32 bits).
+long long lattice_key(cv::Point2i lattice);
+
 }  // namespace rice

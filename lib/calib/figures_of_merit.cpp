@@ -8,7 +8,7 @@ namespace rice {
 
 namespace {
 
-long long key(cv::Point2i l) { return (static_cast<long long>(l.x) << 32) ^ static_cast<unsigned int>(l.y); }
+long long key(cv::Point2i l) { return lattice_key(l); }
 
 DirectionMerit merit(const std::vector<PairMeasure>& pairs, bool (*keep)(PairDirection)) {
   DirectionMerit m;

@@ -10,10 +10,12 @@ namespace rice {
 
 namespace {
 
-long long key(int x, int y) { return (static_cast<long long>(x) << 32) ^ static_cast<unsigned int>(y); }
-long long key(cv::Point2i l) { return key(l.x, l.y); }
+long long key(int x, int y) { return lattice_key({x, y}); }
+long long key(cv::Point2i l) { return lattice_key(l); }
 
 }  // namespace
+
+constexpr double kMaxNodeOffsetPx = 1e6;
 
 LatticeScaleModel::LatticeScaleModel(std::vector<LatticeNode> nodes, double pitch_mm, const LatticeScaleParams& params)
     : nodes_(std::move(nodes)), pitch_mm_(pitch_mm), params_(params) {
@@ -31,6 +33,9 @@ LatticeScaleModel::LatticeScaleModel(std::vector<LatticeNode> nodes, double pitc
     const double det = cv::determinant(px_per_step);
     if (!std::isfinite(det) || std::abs(det) < 1e-9 || !std::isfinite(n.image_px.x) || !std::isfinite(n.image_px.y))
       throw std::invalid_argument("LSE/SLSE: degenerate steps at a lattice node");
+    // Nodes are dots of a frame (at most 32767 px a side): far beyond, the cell index below overflows.
+    if (std::abs(n.image_px.x) > kMaxNodeOffsetPx || std::abs(n.image_px.y) > kMaxNodeOffsetPx)
+      throw std::invalid_argument("LSE/SLSE: a lattice node lies more than 1e6 px outside the frame");
     mm_per_px_.push_back(px_per_step.inv() * pitch_mm);
     step_sum += std::hypot(n.col_step_px.x, n.col_step_px.y);
   }

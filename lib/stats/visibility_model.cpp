@@ -12,6 +12,7 @@ namespace rice {
 
 namespace {
 constexpr int kVisibilityModelVersion = 1;
+constexpr size_t kMaxVisibilityBins = 10000;  // 0.01 mm bins over 100 mm: far more than any fit makes
 }
 
 namespace {
@@ -22,8 +23,9 @@ double unclamped_p_visible(const VisibilityModel& m, double length_mm,
                            std::vector<std::pair<size_t, double>>* gradient) {
   if (m.bin_mm > 0.0 && !m.bin_shares.empty()) {
     const double x = (length_mm - m.first_bin_centre_mm) / m.bin_mm;  // position in bin-centre units
-    const long i = static_cast<long>(std::floor(x));
     const long n = static_cast<long>(m.bin_shares.size());
+    // Outside the bins (or a length that is no number): the line, below.
+    const long i = x > -2.0 && x < static_cast<double>(n) + 1.0 ? static_cast<long>(std::floor(x)) : -2;
     auto share = [&](long k) { return k >= 0 && k < n ? m.bin_shares[static_cast<size_t>(k)] : NAN; };
     const double a = share(i), b = share(i + 1), t = x - static_cast<double>(i);
     if (std::isfinite(a) && std::isfinite(b)) {
@@ -275,6 +277,24 @@ VisibilityModel load_visibility_model(const std::string& path) {
   if (!std::isfinite(m.intercept) || !std::isfinite(m.slope) || !(m.min_probability > 0.0 && m.min_probability <= 1.0))
     throw std::runtime_error("visibility model file '" + path + "': intercept, slope must be finite and "
                              "min_probability in (0, 1]");
+  const auto bad = [&](const std::string& what) {
+    return std::runtime_error("visibility model file '" + path + "': " + what);
+  };
+  for (double v : {m.var_intercept, m.var_slope, m.cov_intercept_slope})
+    if (!std::isfinite(v)) throw bad("var_intercept, var_slope and cov_intercept_slope must be finite");
+  if (!m.bin_shares.empty() || !root["bin_mm"].empty()) {
+    if (!(m.bin_mm >= 1e-3 && m.bin_mm <= 100.0) || !std::isfinite(m.first_bin_centre_mm))
+      throw bad("bin_mm must be a width in mm in [0.001, 100] and first_bin_centre_mm a number");
+    if (m.bin_shares.size() > kMaxVisibilityBins)
+      throw bad(std::to_string(m.bin_shares.size()) + " bins, more than " + std::to_string(kMaxVisibilityBins));
+    for (double share : m.bin_shares)
+      if (!std::isnan(share) && !(share >= 0.0 && share <= 1.0))
+        throw bad("bin_shares must be shares in [0, 1] (-1 for a bin without one)");
+    for (double n : m.bin_kernels)
+      if (!(n >= 0.0 && std::isfinite(n))) throw bad("bin_kernels must be counts >= 0");
+    for (double c : m.bin_share_covariance)
+      if (!std::isfinite(c)) throw bad("bin_share_covariance must hold numbers only");
+  }
   return m;
 }
 

@@ -100,3 +100,41 @@ TEST(CalibrationFile, UnwritablePathIsNamed) {
 }
 
 }  // namespace
+
+// Hostile files (docs/robustness.md): values that would stall the stream or
+// overflow an integer are refused, naming the file and the value.
+TEST(CalibrationFile, BdmWithMoreInverseIterationsThanAnyLensNeedsIsRefused) {
+  const std::string path = temp_path("iterations.yaml");
+  write_text(path,
+             "%YAML:1.0\n---\nformat: rice-calibration\nversion: 1\nmethod: bdm\nimage_width: 640\n"
+             "image_height: 480\nbdm: { camera_matrix: !!opencv-matrix { rows: 3, cols: 3, dt: d, data: [ 640., 0., "
+             "320., 0., 640., 240., 0., 0., 1. ] }, distortion: [ 0., 0., 0., 0., 0. ], plane_from_normalised: "
+             "!!opencv-matrix { rows: 3, cols: 3, dt: d, data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ] }, "
+             "inverse_iterations: 2000000000 }\n");
+  const std::string m = error_of(path);
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("inverse_iterations must be in [1, 1000]"), std::string::npos) << m;
+  std::remove(path.c_str());
+}
+
+TEST(CalibrationFile, LatticeNodesBeyondAnyTargetAreRefused) {
+  const std::string path = temp_path("nodes.yaml");
+  const std::string head =
+      "%YAML:1.0\n---\nformat: rice-calibration\nversion: 1\nmethod: lse\nimage_width: 640\nimage_height: 480\n"
+      "lse: { pitch_mm: 2., kernel_size: 7, sigma: 2., interpolate: 1, nodes: !!opencv-matrix { rows: 4, cols: 10, "
+      "dt: d, data: [ ";
+  const std::string rest =
+      ", 0., 24., 0., 0., 24., 1., 0., 349., 235., 2., 0., 24., 0., 0., 24., 0., 1., 325., 259., 0., 2., 24., 0., "
+      "0., 24., 1., 1., 349., 259., 2., 2., 24., 0., 0., 24. ] } }\n";
+  write_text(path, head + "1.0e300, 0., 325., 235., 0." + rest);
+  std::string m = error_of(path);
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("lattice column and row must be whole numbers"), std::string::npos) << m;
+  write_text(path, head + "0., 0., 1.0e300, 235., 0." + rest);
+  m = error_of(path);
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("outside the frame"), std::string::npos) << m;
+  write_text(path, head + "0., 0., 325., 235., 0." + rest);
+  EXPECT_EQ(error_of(path), "(no error)") << "the same nodes within the frame";
+  std::remove(path.c_str());
+}

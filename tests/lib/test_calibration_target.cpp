@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include "calib/calibration_target.h"
 #include "calib_test_targets.h"
@@ -168,3 +169,14 @@ TEST(CalibrationTarget, RejectsOtherImageTypes) {
 }
 
 }  // namespace
+
+// Negative lattice positions (left of and above the centre dot) get keys of
+// their own: the key was a signed shift, undefined for a negative column.
+TEST(CalibrationTarget, LatticeKeysAreDistinctForNegativePositions) {
+  std::set<long long> keys;
+  for (int x = -3; x <= 3; ++x)
+    for (int y = -3; y <= 3; ++y) keys.insert(rice::lattice_key({x, y}));
+  EXPECT_EQ(keys.size(), 49u);
+  EXPECT_EQ(rice::lattice_key({-1, 0}), static_cast<long long>(0xFFFFFFFF00000000ull));
+  EXPECT_EQ(rice::lattice_key({0, -1}), static_cast<long long>(0x00000000FFFFFFFFull));
+}

@@ -195,3 +195,37 @@ TEST(VisibilityModel, KernelsOfOneFrameAreOneDraw) {
   first[2] = 1.0;
   EXPECT_NEAR(t.parameter_variance(first), 2 * 0.75 * 0.25 / 40, 1e-12);
 }
+
+// Found by fuzz_visibility_model (docs/robustness.md): bins of no width or at
+// no position made p_visible cast an infinite bin index to an integer.
+TEST(VisibilityModel, AFileWithBinsOfNoSizeIsRefusedNamingTheFile) {
+  const std::string path = testing::TempDir() + "visibility_bad_bins.yaml";
+  for (const char* bins : {"bin_mm: 1.0e-300\nfirst_bin_centre_mm: 1.\n", "bin_mm: 0.25\nfirst_bin_centre_mm: .nan\n",
+                           "bin_mm: -1.\nfirst_bin_centre_mm: 1.\n"}) {
+    {
+      FILE* f = std::fopen(path.c_str(), "w");
+      ASSERT_NE(f, nullptr);
+      std::fprintf(f, "%%YAML:1.0\n---\nversion: 1\nintercept: 0.9\nslope: -0.05\n%sbin_shares: [ 0.9, 0.8 ]\n", bins);
+      std::fclose(f);
+    }
+    try {
+      load_visibility_model(path);
+      ADD_FAILURE() << "accepted: " << bins;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find("bin_mm"), std::string::npos) << what;
+    }
+  }
+  std::remove(path.c_str());
+}
+
+TEST(VisibilityModel, ALengthFarOutsideTheBinsTakesTheLine) {
+  VisibilityModel m;
+  m.intercept = 0.9;
+  m.slope = -0.05;
+  m.bin_mm = 0.001;
+  m.first_bin_centre_mm = -1e300;
+  m.bin_shares = {0.5, 0.5};
+  EXPECT_DOUBLE_EQ(m.p_visible(2.0), 0.8);  // 0.9 - 0.05 * 2: the bins are 1e303 bins away
+}
