@@ -77,6 +77,20 @@ timeout 120 gst-launch-1.0 -q $source seed=5 num-buffers=400 ! $chain ! ricebatc
 set -e
 check report "$tmp/before-full.jsonl"
 
+# A disk that fills in the middle of a write (here the file size limit, 64 kB,
+# with SIGXFSZ ignored so that the write fails with EFBIG): the error names
+# the file, and the file is cut back to its last whole line. (The writer
+# before rice::LineFile left the part of a line stdio had written.)
+set +e
+(trap '' XFSZ; ulimit -f 64; exec timeout 120 gst-launch-1.0 $source seed=7 num-buffers=2000 ! $chain \
+  ! ricebatch batch-grains=100 grains-location="$tmp/limited.jsonl" ! fakesink sync=false) > "$tmp/limit.txt" 2>&1
+rc=$?
+set -e
+[ "$rc" -ne 0 ] && [ "$rc" -lt 124 ] || fail "file size limit: exit status $rc: $(cat "$tmp/limit.txt")"
+grep -q "\"$tmp/limited.jsonl\": File too large" "$tmp/limit.txt" || fail "file size limit: $(cat "$tmp/limit.txt")"
+check grains "$tmp/limited.jsonl"
+echo "file size limit: $(lines "$tmp/limited.jsonl") whole object lines kept, $(stat -c %s "$tmp/limited.jsonl") bytes"
+
 # 3. gst-launch-1.0 -e and SIGINT (Ctrl-C) on a live source: the batch in
 #    progress is written, marked partial, after the complete ones.
 d="$tmp/sigint"

@@ -146,7 +146,7 @@ int check_only(const std::string& kind, const std::string& path) {
   std::printf("%s: %" PRIu64 " lines, %" PRIu64 " batches%s, %" PRIu64 " objects, %s\n", path.c_str(), c.lines,
               c.batches, c.last_partial ? " (the last partial)" : "", c.objects,
               c.problems.empty() ? "sound" : "PROBLEMS");
-  return report_problems(c, path.c_str());
+  return report_problems(c, "problem");
 }
 
 bool parse_options(int argc, char** argv, Options& o, int& exit_code) {
