@@ -7,7 +7,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_CI_SECONDS ?= 5
 FRAMES ?= 1000000
 
-.PHONY: all deps configure build test demo bench soak fuzz clean
+.PHONY: all deps configure build test demo bench soak fuzz sanitize clean
 
 all: build
 
@@ -37,6 +37,11 @@ soak: build
 # The libFuzzer targets, FUZZ_SECONDS each, in a clang build of their own (docs/robustness.md).
 fuzz: deps
 	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The library's test suite under AddressSanitizer and UBSan (clang, the fuzz build's library).
+sanitize: deps
+	./scripts/sanitizer-build.sh $(FUZZ_BUILD)
+	meson test -C $(FUZZ_BUILD) --suite lib --print-errorlogs --num-processes 2
 
 clean:
 	rm -rf $(BUILD) $(FUZZ_BUILD)

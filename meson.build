@@ -10,8 +10,9 @@ opencv_dep = dependency('opencv4', version : '>= 4.5')
 eigen_dep = dependency('eigen3', version : '>= 3.3')
 threads_dep = dependency('threads')
 
-# The fuzz build (make fuzz, docs/robustness.md): the library with libFuzzer's
-# coverage and the fuzz targets only, in a build directory of its own.
+# The sanitizer build (make fuzz, docs/robustness.md): the library with
+# libFuzzer's coverage, the fuzz targets and the library's tests only, in a
+# build directory of its own.
 if get_option('fuzz')
   if cxx.get_id() != 'clang'
     error('-Dfuzz=true needs clang with libFuzzer: CC=clang-14 CXX=clang++-14 meson setup build-fuzz -Dfuzz=true ' +
@@ -23,6 +24,9 @@ endif
 subdir('lib')
 if get_option('fuzz')
   subdir('tests/fuzz')
+  # The library's test suite under the same sanitizers: meson test -C build-fuzz --suite lib.
+  gtest_dep = dependency('gtest', main : true)
+  subdir('tests/lib')
   subdir_done()
 endif
 

@@ -11,15 +11,17 @@
  * Each batch is one JSON line in report-location and an element message
  * "rice-batch" on the bus with the same fields (null fields left out) plus
  * timestamp, stream-time and running-time of the batch's last frame. Every
- * object of every frame is one JSON line in grains-location. Lines are
- * flushed as they are written: a killed pipeline loses at most the batch in
- * progress. Field names: docs/reports.md.
+ * object of every frame is one JSON line in grains-location. Each frame's
+ * object lines and each batch line go to disk in one write of whole lines
+ * (lib/io/line_file.h): a killed pipeline loses at most the batch in progress
+ * and leaves no half line. Field names: docs/reports.md; faults:
+ * docs/robustness.md.
  *
  * The files are written by a thread of ricebatch's own, so that a slow disk
  * never holds up the streaming thread of a live camera; a batch's bus message
  * is posted once its line is on disk, and the batch in progress at end of
  * stream is written before EOS passes on. A write that fails (a full disk) is
- * an element error naming the file. Every buffer leaves with the latest batch
+ * an element error naming the file, the file cut back to its last whole line. Every buffer leaves with the latest batch
  * figures attached (RICE_BATCH_FIGURES_META_NAME, for riceoverlay).
  *
  * ## Example launch line

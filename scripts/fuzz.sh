@@ -10,14 +10,10 @@ cd "$(dirname "$0")/.."
 build="${1:-build-fuzz}"
 seconds="${2:-60}"
 shift 2 2>/dev/null || shift $#
-if [ ! -f "$build/build.ninja" ]; then
-  CC=clang-14 CXX=clang++-14 meson setup "$build" -Dfuzz=true -Db_sanitize=address,undefined -Db_lundef=false \
-    -Dbuildtype=debugoptimized -Db_ndebug=false > "$build.setup.log" 2>&1 ||
-    { cat "$build.setup.log" >&2; exit 1; }
-fi
-ninja -C "$build" > /dev/null
+./scripts/sanitizer-build.sh "$build"
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=($(sed -n "s/^  '\(fuzz_[a-z_]*\)',$/\1/p" tests/fuzz/meson.build))
+ninja -C "$build" "${targets[@]/#/tests/fuzz/}" > /dev/null
 mkdir -p "$build/artifacts"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"

@@ -39,8 +39,9 @@ const char* kUsage =
     "  --frames N              frames to run (default 1000000)\n"
     "  --width W, --height H   frame size (default 320 x 240; docs/endurance.md)\n"
     "  --batch-grains N        kernels per batch (default 2000)\n"
-    "  --warmup-frames N       frames before the baseline is taken (default 10 % of the\n"
-    "                          frames, at most 20000)\n"
+    "  --warmup-frames N       frames before the baseline is taken (default half the\n"
+    "                          frames, at most 20000: the heap grows to its working size\n"
+    "                          over the first 10000 frames, docs/endurance.md)\n"
     "  --sample-every N        frames between samples (default frames / 500, at least 20)\n"
     "  --max-rss-growth-kb K   allowed growth after warm-up (default 2048)\n"
     "  --seed S                ricesimsrc seed (default 1)\n"
@@ -224,7 +225,7 @@ int main(int argc, char** argv) {
   if (!parse_options(argc, argv, o, exit_code)) return exit_code;
   gst_init(nullptr, nullptr);
   const uint64_t warmup =
-      o.warmup_frames >= 0 ? static_cast<uint64_t>(o.warmup_frames) : std::min<uint64_t>(o.frames / 10, 20000);
+      o.warmup_frames >= 0 ? static_cast<uint64_t>(o.warmup_frames) : std::min<uint64_t>(o.frames / 2, 20000);
   Sampler sampler;
   sampler.every = o.sample_every > 0 ? static_cast<uint64_t>(o.sample_every) : std::max<uint64_t>(o.frames / 500, 20);
 
