@@ -25,8 +25,7 @@ subdir('lib')
 if get_option('fuzz')
   subdir('tests/fuzz')
   # The library's test suite under the same sanitizers: meson test -C build-fuzz --suite lib.
-  gtest_dep = dependency('gtest', main : true)
-  subdir('tests/lib')
+  subdir('tests')
   subdir_done()
 endif
 

@@ -1,5 +1,6 @@
 #include "shape_model_file.h"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -44,6 +45,8 @@ KnnTables read_tables(const cv::FileNode& n) {
   t.rank_count = doubles(n, "rank_count");
   t.rank_by_vote = doubles(n, "rank_by_vote");
   t.distance_edges = doubles(n, "distance_edges");
+  for (double e : t.distance_edges)
+    if (!std::isfinite(e)) throw std::runtime_error("'distance_edges' must be finite numbers");
   t.same_by_distance = doubles(n, "same_by_distance");
   t.other_by_distance = doubles(n, "other_by_distance");
   t.same_by_vote_distance = doubles(n, "same_by_vote_distance");
@@ -121,6 +124,8 @@ ShapeModel load_shape_model(const std::string& path) {
       if (vectors.empty() || vectors.type() != CV_32F || labels.type() != CV_32S || labels.cols != 1 ||
           labels.rows != vectors.rows)
         throw fail("a feature space's vectors or labels are missing or malformed");
+      // A NaN would break the ordering the neighbour search sorts by.
+      if (!cv::checkRange(vectors)) throw fail("a feature space's vectors hold a value that is not a finite number");
       LabelledVectors t;
       t.dim = vectors.cols;
       t.num_classes = static_cast<int>(m.class_names.size());

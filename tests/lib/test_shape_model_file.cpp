@@ -99,3 +99,24 @@ TEST(ShapeModelFile, CorruptOrForeignFilesAreRefused) {
   EXPECT_NE(load_error(cut), "");
   for (const auto& p : {garbage, foreign, cut}) std::remove(p.c_str());
 }
+
+// Hostile files (docs/robustness.md): a NaN among the training vectors would
+// break the ordering the neighbour search sorts by (std::sort with an order
+// that is not one may read outside the array).
+TEST(ShapeModelFile, ANonFiniteTrainingValueIsRefused) {
+  const std::string path = temp_path("nan.yml");
+  save_shape_model(path, small_model());
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t vectors = text.find("vectors:");
+  ASSERT_NE(vectors, std::string::npos);
+  const size_t data = text.find("data: [ ", vectors);
+  ASSERT_NE(data, std::string::npos);
+  const size_t first = data + 8, comma = text.find(',', first);
+  text.replace(first, comma - first, ".Nan");  // as OpenCV writes a NaN
+  write(path, text);
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("not a finite number"), std::string::npos) << e;
+  std::remove(path.c_str());
+}

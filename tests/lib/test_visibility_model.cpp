@@ -200,7 +200,7 @@ TEST(VisibilityModel, KernelsOfOneFrameAreOneDraw) {
 // no position made p_visible cast an infinite bin index to an integer.
 TEST(VisibilityModel, AFileWithBinsOfNoSizeIsRefusedNamingTheFile) {
   const std::string path = testing::TempDir() + "visibility_bad_bins.yaml";
-  for (const char* bins : {"bin_mm: 1.0e-300\nfirst_bin_centre_mm: 1.\n", "bin_mm: 0.25\nfirst_bin_centre_mm: .nan\n",
+  for (const char* bins : {"bin_mm: 1.0e-300\nfirst_bin_centre_mm: 1.\n", "bin_mm: 0.25\nfirst_bin_centre_mm: .Nan\n",
                            "bin_mm: -1.\nfirst_bin_centre_mm: 1.\n"}) {
     {
       FILE* f = std::fopen(path.c_str(), "w");

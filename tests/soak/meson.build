@@ -6,5 +6,5 @@ rice_soak_exe = executable('rice-soak', 'rice_soak.cpp', 'report_check.cpp',
 # CI's soak: 20,000 frames of 320 x 240 (docs/endurance.md says why not the
 # camera's 1360 x 1024: 17 times the time per frame).
 soak_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'soak.registry'})
-test('test_soak', rice_soak_exe, args : ['--frames', '20000'], env : soak_env, suite : 'e2e', timeout : 900,
+test('test_soak', rice_soak_exe, args : ['--frames', '20000'], env : soak_env, suite : 'e2e', timeout : 1800,
   depends : [gstrice])

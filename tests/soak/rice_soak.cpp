@@ -5,6 +5,7 @@
 // allowance after warm-up, when descriptors grew at all, or when a report
 // line does not parse or a batch number is skipped. docs/endurance.md.
 #include <fcntl.h>
+#include <malloc.h>
 #include <gst/gst.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -69,6 +70,7 @@ struct Sample {
   uint64_t frame;
   double seconds;
   long rss_kb;
+  long heap_kb;  // bytes malloc has handed out and not had back: tells a leak from a heap that fragments
   int fds;
 };
 
@@ -79,6 +81,12 @@ long resident_kb() {
   const int n = std::fscanf(f, "%ld %ld", &size, &resident);
   std::fclose(f);
   return n == 2 ? resident * (sysconf(_SC_PAGESIZE) / 1024) : -1;
+}
+
+// Every arena's chunks in use plus the blocks malloc mapped on their own (frames).
+long heap_in_use_kb() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<long>((m.uordblks + m.hblkhd) / 1024);
 }
 
 int open_fds() {
@@ -101,10 +109,10 @@ struct Sampler {
     const uint64_t n = ++frames;
     if (n % every != 0) return;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    samples.push_back({n, s, resident_kb(), open_fds()});
+    samples.push_back({n, s, resident_kb(), heap_in_use_kb(), open_fds()});
     if (log) {
       const Sample& x = samples.back();
-      std::fprintf(log, "%" PRIu64 ",%.3f,%ld,%d\n", x.frame, x.seconds, x.rss_kb, x.fds);
+      std::fprintf(log, "%" PRIu64 ",%.3f,%ld,%ld,%d\n", x.frame, x.seconds, x.rss_kb, x.heap_kb, x.fds);
       std::fflush(log);
     }
   }
@@ -254,7 +262,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rice-soak: cannot write %s\n", samples_path.c_str());
     return 2;
   }
-  std::fprintf(sampler.log, "frame,seconds,rss_kb,fds\n");
+  std::fprintf(sampler.log, "frame,seconds,rss_kb,heap_kb,fds\n");
   rice_soak::ObjectLineChecker objects;
   std::thread reader(read_object_lines, fifo, &objects);
 
@@ -315,17 +323,19 @@ int main(int argc, char** argv) {
   // Memory and descriptors after warm-up.
   const std::vector<Sample>& s = sampler.samples;
   const auto first_after = std::find_if(s.begin(), s.end(), [&](const Sample& x) { return x.frame >= warmup; });
-  long base_rss = -1, max_rss = -1;
+  long base_rss = -1, max_rss = -1, base_heap = -1, max_heap = -1;
   int base_fds = -1, max_fds = -1;
   double slope_kb_per_100k = 0.0;
   if (first_after == s.end() || first_after + 1 == s.end()) {
     fail("too few samples after warm-up (" + std::to_string(warmup) + " frames) to judge growth");
   } else {
     base_rss = first_after->rss_kb;
+    base_heap = first_after->heap_kb;
     base_fds = first_after->fds;
     double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
     for (auto it = first_after; it != s.end(); ++it) {
       max_rss = std::max(max_rss, it->rss_kb);
+      max_heap = std::max(max_heap, it->heap_kb);
       max_fds = std::max(max_fds, it->fds);
       const double x = static_cast<double>(it->frame), y = static_cast<double>(it->rss_kb);
       sx += x, sy += y, sxx += x * x, sxy += x * y, n += 1;
@@ -362,10 +372,12 @@ int main(int argc, char** argv) {
       " object lines\n"
       "rice-soak: RSS after warm-up (%" PRIu64 " frames) %ld kB, highest after %ld kB: growth %ld kB (allowed %ld); "
       "trend %+.1f kB per 100,000 frames; final %ld kB\n"
+      "rice-soak: malloc'd and not freed after warm-up %ld kB, highest after %ld kB\n"
       "rice-soak: open descriptors after warm-up %d, highest after %d\n",
       frames, o.width, o.height, seconds, seconds > 0 ? frames / seconds : 0.0, batches.batches,
       batches.last_partial ? "yes" : "no", lines.objects, warmup, base_rss, max_rss, max_rss - base_rss,
-      o.max_rss_growth_kb, slope_kb_per_100k, s.empty() ? -1L : s.back().rss_kb, base_fds, max_fds);
+      o.max_rss_growth_kb, slope_kb_per_100k, s.empty() ? -1L : s.back().rss_kb, base_heap, max_heap, base_fds,
+      max_fds);
   unlink(fifo.c_str());
   if (temporary && !o.keep && failures == 0) {
     for (const std::string& p : {report, csv, samples_path}) unlink(p.c_str());
