@@ -32,6 +32,7 @@ lib_tests = [
   'test_report_json',
   'test_report_csv',
   'test_line_file',
+  'test_checked_file_node',
   'test_json_line_reader',
   'test_band_edges',
   'test_head_length_estimator',

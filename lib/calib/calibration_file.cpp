@@ -5,6 +5,7 @@
 #include <memory>
 #include <opencv2/core/persistence.hpp>
 
+#include "../io/checked_file_node.h"
 #include "brown_model.h"
 #include "lattice_scale_model.h"
 #include "prm_model.h"
@@ -45,8 +46,7 @@ std::vector<double> read_doubles(const cv::FileNode& n, const std::string& path,
 }
 
 cv::Matx33d read_matx33(const cv::FileNode& n, const std::string& path, const char* name) {
-  cv::Mat m;
-  n >> m;
+  cv::Mat m = read_checked_matrix(n, name);
   if (m.rows != 3 || m.cols != 3) fail(path, std::string("'") + name + "' must be a 3x3 matrix");
   m.convertTo(m, CV_64F);
   return cv::Matx33d(m.ptr<double>());
@@ -92,8 +92,7 @@ Calibration read(cv::FileStorage& fs, const std::string& path) {
         p.kernel_size = static_cast<int>(block["kernel_size"]);
         p.sigma = static_cast<double>(block["sigma"]);
         p.interpolate = static_cast<int>(block["interpolate"]) != 0;
-        cv::Mat m;
-        block["nodes"] >> m;
+        cv::Mat m = read_checked_matrix(block["nodes"], "nodes");
         if (m.cols != 10 || m.rows < 4) fail(path, "'nodes' must be a matrix of at least 4 rows of 10 values");
         m.convertTo(m, CV_64F);
         std::vector<LatticeNode> nodes;
@@ -201,6 +200,10 @@ Calibration read_calibration_file(const std::string& path) {
     return read(fs, path);
   } catch (const cv::Exception& e) {
     fail(path, std::string("corrupt: ") + e.err);
+  } catch (const CalibrationFileError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // read_checked_matrix
+    fail(path, e.what());
   }
 }
 

@@ -6,6 +6,8 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#include "../io/checked_file_node.h"
+
 namespace rice {
 
 namespace {
@@ -118,9 +120,8 @@ ShapeModel load_shape_model(const std::string& path) {
       m.features.push_back(spec);
     }
     for (const cv::FileNode& s : root["spaces"]) {
-      cv::Mat vectors, labels;
-      s["vectors"] >> vectors;
-      s["labels"] >> labels;
+      const cv::Mat vectors = read_checked_matrix(s["vectors"], "vectors");
+      const cv::Mat labels = read_checked_matrix(s["labels"], "labels");
       if (vectors.empty() || vectors.type() != CV_32F || labels.type() != CV_32S || labels.cols != 1 ||
           labels.rows != vectors.rows)
         throw fail("a feature space's vectors or labels are missing or malformed");

@@ -68,16 +68,9 @@ MassFit fit_mass_line(const std::vector<double>& x, const std::vector<double>& y
   return f;
 }
 
-MassModel load_mass_model(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ)) throw std::runtime_error("cannot be opened");
-  } catch (const cv::Exception&) {
-    throw std::runtime_error("mass model file '" + path + "' is not a readable YAML/JSON file");
-  } catch (const std::runtime_error&) {
-    throw std::runtime_error("mass model file '" + path + "' cannot be opened");
-  }
-  const cv::FileNode root = fs.root();
+namespace {
+
+MassModel read_mass_model(const cv::FileNode& root, const std::string& path) {
   if (root["version"].empty() || static_cast<int>(root["version"]) != kMassModelVersion)
     throw std::runtime_error("mass model file '" + path + "': expected version: " + std::to_string(kMassModelVersion));
   MassModel m;
@@ -102,6 +95,24 @@ MassModel load_mass_model(const std::string& path) {
   read_line("broken", m.broken);
   read_line("head", m.head);
   return m;
+}
+
+}  // namespace
+
+MassModel load_mass_model(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ)) throw std::runtime_error("cannot be opened");
+  } catch (const cv::Exception&) {
+    throw std::runtime_error("mass model file '" + path + "' is not a readable YAML/JSON file");
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("mass model file '" + path + "' cannot be opened");
+  }
+  try {
+    return read_mass_model(fs.root(), path);
+  } catch (const cv::Exception& e) {  // a node read as what it is not (the top level not a map, ...)
+    throw std::runtime_error("mass model file '" + path + "' is not a mass model: " + e.err);
+  }
 }
 
 void save_mass_model(const std::string& path, const MassModel& model) {

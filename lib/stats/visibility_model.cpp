@@ -8,6 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "../io/checked_file_node.h"
+
 namespace rice {
 
 namespace {
@@ -226,16 +228,9 @@ VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& sample
   return m;
 }
 
-VisibilityModel load_visibility_model(const std::string& path) {
-  cv::FileStorage fs;
-  bool opened = false;
-  try {
-    opened = fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-    throw std::runtime_error("visibility model file '" + path + "' is not a readable YAML/JSON file");
-  }
-  if (!opened) throw std::runtime_error("visibility model file '" + path + "' cannot be opened");
-  const cv::FileNode root = fs.root();
+namespace {
+
+VisibilityModel read_visibility_model(const cv::FileNode& root, const std::string& path) {
   if (root["version"].empty() || static_cast<int>(root["version"]) != kVisibilityModelVersion)
     throw std::runtime_error("visibility model file '" + path +
                              "': expected version: " + std::to_string(kVisibilityModelVersion));
@@ -261,8 +256,7 @@ VisibilityModel load_visibility_model(const std::string& path) {
     if (!m.bin_kernels.empty() && m.bin_kernels.size() != m.bin_shares.size())
       throw std::runtime_error("visibility model file '" + path + "': bin_kernels and bin_shares differ in length");
     if (!root["bin_share_covariance"].empty()) {
-      cv::Mat c;
-      root["bin_share_covariance"] >> c;
+      cv::Mat c = read_checked_matrix(root["bin_share_covariance"], "bin_share_covariance");
       const int nb = static_cast<int>(m.bin_shares.size());
       if (c.rows != nb || c.cols != nb || c.channels() != 1)
         throw std::runtime_error("visibility model file '" + path +
@@ -296,6 +290,28 @@ VisibilityModel load_visibility_model(const std::string& path) {
       if (!std::isfinite(c)) throw bad("bin_share_covariance must hold numbers only");
   }
   return m;
+}
+
+}  // namespace
+
+VisibilityModel load_visibility_model(const std::string& path) {
+  cv::FileStorage fs;
+  bool opened = false;
+  try {
+    opened = fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception&) {
+    throw std::runtime_error("visibility model file '" + path + "' is not a readable YAML/JSON file");
+  }
+  if (!opened) throw std::runtime_error("visibility model file '" + path + "' cannot be opened");
+  try {
+    return read_visibility_model(fs.root(), path);
+  } catch (const cv::Exception& e) {  // a node read as what it is not (the top level not a map, ...)
+    throw std::runtime_error("visibility model file '" + path + "' is not a visibility model: " + e.err);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.rfind("visibility model file '", 0) == 0) throw;
+    throw std::runtime_error("visibility model file '" + path + "': " + what);  // read_checked_matrix
+  }
 }
 
 void save_visibility_model(const std::string& path, const VisibilityModel& m) {

@@ -75,3 +75,24 @@ TEST(MassModelFile, RoundTripAndErrors) {
   }
   std::remove(path.c_str());
 }
+
+// Found by fuzz_mass_model (docs/robustness.md): a file whose top level is not
+// a map made OpenCV's node lookup throw an assertion that named no file.
+TEST(MassModel, AFileThatIsNotAMapIsRefusedNamingTheFile) {
+  const std::string path = testing::TempDir() + "mass_not_a_map.yaml";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("%YAML:1.0\n---\n- version: 1\n- both: { a: 1.8, b: -2.2 }\n", f);
+    std::fclose(f);
+  }
+  try {
+    load_mass_model(path);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("is not a mass model"), std::string::npos) << what;
+  }
+  std::remove(path.c_str());
+}

@@ -120,3 +120,20 @@ TEST(ShapeModelFile, ANonFiniteTrainingValueIsRefused) {
   EXPECT_NE(e.find("not a finite number"), std::string::npos) << e;
   std::remove(path.c_str());
 }
+
+// Found by fuzz_shape_model_file: a vectors header of 2147483647 rows made
+// OpenCV allocate 32 GB before it found the values missing.
+TEST(ShapeModelFile, AMatrixHeaderLargerThanItsValuesIsRefused) {
+  const std::string path = temp_path("huge.yml");
+  save_shape_model(path, small_model());
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t rows = text.find("rows: 12");
+  ASSERT_NE(rows, std::string::npos);
+  text.replace(rows, 8, "rows: 2147483647");
+  write(path, text);
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("'vectors' declares 2147483647 x 8 x 1 values but holds 96"), std::string::npos) << e;
+  std::remove(path.c_str());
+}

@@ -229,3 +229,32 @@ TEST(VisibilityModel, ALengthFarOutsideTheBinsTakesTheLine) {
   m.bin_shares = {0.5, 0.5};
   EXPECT_DOUBLE_EQ(m.p_visible(2.0), 0.8);  // 0.9 - 0.05 * 2: the bins are 1e303 bins away
 }
+
+// Like the mass model's (found by fuzz_mass_model): a top level that is not a
+// map, and a covariance matrix whose header declares more values than it has.
+TEST(VisibilityModel, AFileThatIsNotAMapOrDeclaresAHugeMatrixIsRefusedNamingTheFile) {
+  const std::string path = testing::TempDir() + "visibility_hostile.yaml";
+  const char* texts[] = {
+      "%YAML:1.0\n---\n- version: 1\n",
+      "%YAML:1.0\n---\nversion: 1\nintercept: 0.9\nslope: -0.05\nbin_mm: 1.\nfirst_bin_centre_mm: 1.\n"
+      "bin_shares: [ 0.9, 0.8 ]\nbin_share_covariance: !!opencv-matrix\n  rows: 2147483647\n  cols: 2\n  dt: d\n"
+      "  data: [ 1., 0., 0., 1. ]\n"};
+  const char* expected[] = {"is not a visibility model", "'bin_share_covariance' declares 2147483647 x 2 x 1"};
+  for (int i = 0; i < 2; ++i) {
+    {
+      FILE* f = std::fopen(path.c_str(), "w");
+      ASSERT_NE(f, nullptr);
+      std::fputs(texts[i], f);
+      std::fclose(f);
+    }
+    try {
+      load_visibility_model(path);
+      ADD_FAILURE() << "accepted: " << texts[i];
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(expected[i]), std::string::npos) << what;
+    }
+  }
+  std::remove(path.c_str());
+}

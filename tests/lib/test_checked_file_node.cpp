@@ -1,0 +1,47 @@
+#include "io/checked_file_node.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+using namespace rice;
+
+namespace {
+
+cv::Mat read(const std::string& yaml) {
+  cv::FileStorage fs("%YAML:1.0\n---\n" + yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  return read_checked_matrix(fs["m"], "m");
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    read(yaml);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(CheckedFileNode, ReadsAMatrixWhoseHeaderMatchesItsValues) {
+  const cv::Mat m = read("m: !!opencv-matrix\n  rows: 2\n  cols: 3\n  dt: d\n  data: [ 1., 2., 3., 4., 5., 6. ]\n");
+  ASSERT_EQ(m.rows, 2);
+  ASSERT_EQ(m.cols, 3);
+  EXPECT_EQ(m.type(), CV_64F);
+  EXPECT_DOUBLE_EQ(m.at<double>(1, 2), 6.0);
+  const cv::Mat c = read("m: !!opencv-matrix\n  rows: 1\n  cols: 2\n  dt: \"3f\"\n  data: [ 1, 2, 3, 4, 5, 6 ]\n");
+  EXPECT_EQ(c.type(), CV_32FC3);
+  EXPECT_TRUE(read("other: 1\n").empty()) << "an absent node is an empty matrix";
+}
+
+// Found by fuzz_shape_model_file: OpenCV allocated rows x cols from the
+// header before reading the values (32 GB for rows: 2147483647).
+TEST(CheckedFileNode, AHeaderThatDeclaresMoreValuesThanItHoldsIsRefused) {
+  const std::string e = error_of("m: !!opencv-matrix\n  rows: 2147483647\n  cols: 4\n  dt: f\n  data: [ 1, 2, 3, 4 ]\n");
+  EXPECT_NE(e.find("'m' declares 2147483647 x 4 x 1 values but holds 4"), std::string::npos) << e;
+  EXPECT_NE(error_of("m: !!opencv-matrix\n  rows: -1\n  cols: 4\n  dt: f\n  data: [ 1 ]\n").find("negative"),
+            std::string::npos);
+  EXPECT_NE(error_of("m: [ 1, 2 ]\n").find("'m' is not a matrix"), std::string::npos);
+}
