@@ -136,6 +136,10 @@ cv::FileStorage open_for_reading(const std::string& path) {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) fail(path, "cannot be opened");
   } catch (const cv::Exception& e) {
     fail(path, std::string("corrupt (not valid YAML): ") + e.err);
+  } catch (const CalibrationFileError&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error out on some broken keys
+    fail(path, std::string("corrupt (not valid YAML; the parser said: ") + e.what() + ")");
   }
   return fs;
 }

@@ -146,6 +146,8 @@ ShapeModel load_shape_model(const std::string& path) {
     const std::string what = e.what();
     if (what.rfind("shape model file '", 0) == 0) throw;
     throw fail("is corrupt: " + what);
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error out on some broken keys
+    throw fail(std::string("is corrupt (the parser said: ") + e.what() + ")");
   }
 }
 

@@ -37,8 +37,12 @@ bool parse_band_edges(const std::string& text, std::vector<double>& edges, std::
 std::string format_band_edges(const std::vector<double>& edges) {
   std::string out;
   for (size_t i = 0; i < edges.size(); ++i) {
+    // The fewest digits that read back as the same number (%g's six made 5.00000001 into 5).
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", edges[i]);
+    for (int digits = 6; digits <= 17; ++digits) {
+      std::snprintf(buf, sizeof buf, "%.*g", digits, edges[i]);
+      if (std::strtod(buf, nullptr) == edges[i]) break;
+    }
     out += (i ? "," : "") + std::string(buf);
   }
   return out;

@@ -107,6 +107,9 @@ MassModel load_mass_model(const std::string& path) {
     throw std::runtime_error("mass model file '" + path + "' is not a readable YAML/JSON file");
   } catch (const std::runtime_error&) {
     throw std::runtime_error("mass model file '" + path + "' cannot be opened");
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error out on some broken keys
+    throw std::runtime_error("mass model file '" + path + "' is not a readable YAML/JSON file (the parser said: " +
+                             e.what() + ")");
   }
   try {
     return read_mass_model(fs.root(), path);

@@ -243,7 +243,12 @@ VisibilityModel read_visibility_model(const cv::FileNode& root, const std::strin
   if (!root["fitted_max_mm"].empty()) m.fitted_max_mm = static_cast<double>(root["fitted_max_mm"]);
   if (!root["min_probability"].empty()) m.min_probability = static_cast<double>(root["min_probability"]);
   if (!root["coverage"].empty()) m.coverage = static_cast<double>(root["coverage"]);
-  if (!root["kernels"].empty()) m.kernels = static_cast<size_t>(static_cast<double>(root["kernels"]));
+  if (!root["kernels"].empty()) {
+    const double kernels = static_cast<double>(root["kernels"]);
+    if (!(kernels >= 0.0 && kernels <= 1e15))  // a count; a larger double does not fit size_t
+      throw std::runtime_error("visibility model file '" + path + "': 'kernels' must be a count >= 0");
+    m.kernels = static_cast<size_t>(kernels);
+  }
   if (!root["source"].empty()) m.source = static_cast<std::string>(root["source"]);
   if (!root["bin_mm"].empty()) {
     m.bin_mm = static_cast<double>(root["bin_mm"]);
@@ -299,7 +304,7 @@ VisibilityModel load_visibility_model(const std::string& path) {
   bool opened = false;
   try {
     opened = fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {  // cv::Exception, and std::length_error from some broken keys
     throw std::runtime_error("visibility model file '" + path + "' is not a readable YAML/JSON file");
   }
   if (!opened) throw std::runtime_error("visibility model file '" + path + "' cannot be opened");

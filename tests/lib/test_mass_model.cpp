@@ -96,3 +96,26 @@ TEST(MassModel, AFileThatIsNotAMapIsRefusedNamingTheFile) {
   }
   std::remove(path.c_str());
 }
+
+// Found by fuzz_mass_model: a key that is only a colon makes OpenCV's YAML
+// parser throw std::length_error ("basic_string::_M_create"), which escaped
+// with no file named.
+TEST(MassModel, AKeyOpenCVCannotParseIsAnErrorNamingTheFile) {
+  const std::string path = testing::TempDir() + "mass_broken_key.yaml";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("%YAML:1.0\n---\nversion: 1\nkind: by_class\nboth:\n   a: 1.8065\n   b: -2.2819\nbroken:\n"
+               "   a: 1.8804\n   : 2.1805\n   b: -6.4688\n", f);
+    std::fclose(f);
+  }
+  try {
+    load_mass_model(path);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("is not a readable YAML/JSON file"), std::string::npos) << what;
+  }
+  std::remove(path.c_str());
+}

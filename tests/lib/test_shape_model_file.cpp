@@ -137,3 +137,14 @@ TEST(ShapeModelFile, AMatrixHeaderLargerThanItsValuesIsRefused) {
   EXPECT_NE(e.find("'vectors' declares 2147483647 x 8 x 1 values but holds 96"), std::string::npos) << e;
   std::remove(path.c_str());
 }
+
+// Found by fuzz_shape_model_file: as for the mass model, a key that is only a
+// colon made OpenCV's parser throw std::length_error, which named no file.
+TEST(ShapeModelFile, AKeyOpenCVCannotParseIsAnErrorNamingTheFile) {
+  const std::string path = temp_path("broken_key.yml");
+  write(path, "%YAML:1.0\n---\nformat: rice-shape-model\nversion: 1\nfeatures:\n   a: 1\n   : 2\n   b: 3\n");
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("is corrupt"), std::string::npos) << e;
+  std::remove(path.c_str());
+}

@@ -258,3 +258,24 @@ TEST(VisibilityModel, AFileThatIsNotAMapOrDeclaresAHugeMatrixIsRefusedNamingTheF
   }
   std::remove(path.c_str());
 }
+
+// Found by fuzz_visibility_model: kernels: 1.8e308 was cast to size_t
+// (undefined behaviour, UBSan's float-cast-overflow).
+TEST(VisibilityModel, AKernelCountBeyondAnyCountIsRefused) {
+  const std::string path = testing::TempDir() + "visibility_kernels.yaml";
+  {
+    FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("%YAML:1.0\n---\nversion: 1\nintercept: 0.9\nslope: -0.05\nkernels: 1.79769e+308\n", f);
+    std::fclose(f);
+  }
+  try {
+    load_visibility_model(path);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("'kernels' must be a count"), std::string::npos) << what;
+  }
+  std::remove(path.c_str());
+}
