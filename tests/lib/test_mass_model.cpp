@@ -76,46 +76,47 @@ TEST(MassModelFile, RoundTripAndErrors) {
   std::remove(path.c_str());
 }
 
+namespace {
+
+// Writes text as a mass model file and returns the error loading it ("" if none).
+std::string load_error_of(const std::string& name, const char* text, std::string& path) {
+  path = testing::TempDir() + name;
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return "cannot write " + path;
+  std::fputs(text, f);
+  std::fclose(f);
+  std::string what;
+  try {
+    load_mass_model(path);
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+
+}  // namespace
+
 // Found by fuzz_mass_model (docs/robustness.md): a file whose top level is not
 // a map made OpenCV's node lookup throw an assertion that named no file.
 TEST(MassModel, AFileThatIsNotAMapIsRefusedNamingTheFile) {
-  const std::string path = testing::TempDir() + "mass_not_a_map.yaml";
-  {
-    FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("%YAML:1.0\n---\n- version: 1\n- both: { a: 1.8, b: -2.2 }\n", f);
-    std::fclose(f);
-  }
-  try {
-    load_mass_model(path);
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("is not a mass model"), std::string::npos) << what;
-  }
-  std::remove(path.c_str());
+  std::string path;
+  const std::string what =
+      load_error_of("mass_not_a_map.yaml", "%YAML:1.0\n---\n- version: 1\n- both: { a: 1.8, b: -2.2 }\n", path);
+  EXPECT_NE(what.find(path), std::string::npos) << what;
+  EXPECT_NE(what.find("is not a mass model"), std::string::npos) << what;
 }
 
 // Found by fuzz_mass_model: a key that is only a colon makes OpenCV's YAML
 // parser throw std::length_error ("basic_string::_M_create"), which escaped
 // with no file named.
 TEST(MassModel, AKeyOpenCVCannotParseIsAnErrorNamingTheFile) {
-  const std::string path = testing::TempDir() + "mass_broken_key.yaml";
-  {
-    FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fputs("%YAML:1.0\n---\nversion: 1\nkind: by_class\nboth:\n   a: 1.8065\n   b: -2.2819\nbroken:\n"
-               "   a: 1.8804\n   : 2.1805\n   b: -6.4688\n", f);
-    std::fclose(f);
-  }
-  try {
-    load_mass_model(path);
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("is not a readable YAML/JSON file"), std::string::npos) << what;
-  }
-  std::remove(path.c_str());
+  std::string path;
+  const std::string what = load_error_of(
+      "mass_broken_key.yaml",
+      "%YAML:1.0\n---\nversion: 1\nkind: by_class\nboth:\n   a: 1.8065\n   b: -2.2819\nbroken:\n"
+      "   a: 1.8804\n   : 2.1805\n   b: -6.4688\n",
+      path);
+  EXPECT_NE(what.find(path), std::string::npos) << what;
+  EXPECT_NE(what.find("is not a readable YAML/JSON file"), std::string::npos) << what;
 }
