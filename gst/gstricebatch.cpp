@@ -11,18 +11,21 @@
  * Each batch is one JSON line in report-location and an element message
  * "rice-batch" on the bus with the same fields (null fields left out) plus
  * timestamp, stream-time and running-time of the batch's last frame. Every
- * object of every frame is one JSON line in grains-location. Lines are
- * flushed as they are written: a killed pipeline loses at most the batch in
- * progress. Field names: docs/reports.md.
+ * object of every frame is one JSON line in grains-location. Each frame's
+ * object lines and each batch line go to disk in one write of whole lines
+ * (lib/io/line_file.h): a killed pipeline loses at most the batch in progress
+ * and leaves no half line. Field names: docs/reports.md; faults:
+ * docs/robustness.md.
  *
  * The files are written by a thread of ricebatch's own, so that a slow disk
  * never holds up the streaming thread of a live camera; a batch's bus message
  * is posted once its line is on disk, and the batch in progress at end of
  * stream is written before EOS passes on. A write that fails (a full disk) is
- * an element error naming the file. Every buffer leaves with the latest batch
- * figures attached (RICE_BATCH_FIGURES_META_NAME, for riceoverlay), and each
- * batch line also goes downstream, as it is written, in a "rice-batch-line"
- * event (common/rice-batch-line-event.h, for ricepublish).
+ * an element error naming the file, the file cut back to its last whole
+ * line. Every buffer leaves with the latest batch figures attached
+ * (RICE_BATCH_FIGURES_META_NAME, for riceoverlay), and each batch line also
+ * goes downstream, as it is written, in a "rice-batch-line" event
+ * (common/rice-batch-line-event.h, for ricepublish).
  *
  * ## Example launch line
  * |[
@@ -49,6 +52,7 @@
 #include "common/rice-report-structure.h"
 #include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
+#include "io/line_file.h"
 #include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
@@ -103,9 +107,8 @@ constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's la
 class ReportWriter {
  public:
   struct Job {
-    FILE* file = nullptr;
-    const char* what = "";      // "batch report line", ... for the error message
-    const char* location = "";  // the file's name, for the error message
+    rice::LineFile* file = nullptr;
+    const char* what = "";  // "batch report line", ... for the error message
     std::vector<std::string> lines;
     GstMessage* message = nullptr;  // posted after the lines are written
   };
@@ -152,21 +155,18 @@ class ReportWriter {
     idle_.notify_all();
   }
   void write(Job& job) {
+    // One write of whole lines (rice::LineFile): a killed process leaves whole lines only.
     if (job.file && !failed_.load()) {
-      bool ok = true;
-      for (const std::string& line : job.lines)
-        ok = ok && std::fputs(line.c_str(), job.file) >= 0 && std::fputc('\n', job.file) != EOF;
-      ok = ok && std::fflush(job.file) == 0;
-      if (!ok) {
-        const int err = errno;
+      if (const int err = job.file->append(job.lines)) {
         failed_ = true;
+        const char* location = job.file->path().c_str();
         if (err == ENOSPC)
           GST_ELEMENT_ERROR(element_, RESOURCE, NO_SPACE_LEFT,
-                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
                             (nullptr));
         else
           GST_ELEMENT_ERROR(element_, RESOURCE, WRITE,
-                            ("Could not write the %s to \"%s\": %s", job.what, job.location, std::strerror(err)),
+                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
                             (nullptr));
       }
     }
@@ -187,10 +187,7 @@ class ReportWriter {
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
   rice::sim::BatchTruthAccumulator truth;  // the simulator's truth over the same frames, when the stream has it
-  FILE* report = nullptr;
-  FILE* grains = nullptr;
-  FILE* csv = nullptr;
-  std::string report_location, grains_location, csv_location;
+  std::unique_ptr<rice::LineFile> report, grains, csv;  // closed after the writer is drained
   bool csv_header_written = false;
   guint64 frames_seen = 0;
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
@@ -303,22 +300,15 @@ static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* 
   GST_OBJECT_UNLOCK(self);
 }
 
-static FILE* open_for_writing(GstRiceBatch* self, const gchar* location, const char* property) {
+static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const gchar* location,
+                                                        const char* property) {
   if (!location || !*location) return nullptr;
-  FILE* f = std::fopen(location, "w");
-  if (!f)
-    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE,
-                      ("Could not open \"%s\" (property %s) for writing: %s", location, property,
-                       std::strerror(errno)),
-                      (nullptr));
-  return f;
-}
-
-static void close_files(BatchState* st) {
-  if (st->report && st->report != stdout) std::fclose(st->report);
-  if (st->grains && st->grains != stdout) std::fclose(st->grains);
-  if (st->csv && st->csv != stdout) std::fclose(st->csv);
-  st->report = st->grains = st->csv = nullptr;
+  try {
+    return std::make_unique<rice::LineFile>(location);
+  } catch (const std::exception& e) {
+    GST_ELEMENT_ERROR(self, RESOURCE, OPEN_WRITE, ("%s (property %s)", e.what(), property), (nullptr));
+    return nullptr;
+  }
 }
 
 static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
@@ -367,14 +357,10 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     st->csv = open_for_writing(self, csv_location, "csv-location");
     ok = st->csv != nullptr;
   }
-  st->report_location = report_location ? report_location : "";
-  st->grains_location = grains_location ? grains_location : "";
-  st->csv_location = csv_location ? csv_location : "";
   g_free(report_location);
   g_free(grains_location);
   g_free(csv_location);
   if (!ok) {
-    close_files(st);
     delete st;
     return FALSE;
   }
@@ -384,12 +370,11 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
 }
 
 // Queues lines for the writer thread; message (may be NULL) is posted once they are written.
-static void write_lines(BatchState* st, FILE* f, const std::string& location, std::vector<std::string> lines,
-                        const char* what, GstMessage* message = nullptr) {
+static void write_lines(BatchState* st, rice::LineFile* f, std::vector<std::string> lines, const char* what,
+                        GstMessage* message = nullptr) {
   ReportWriter::Job job;
   job.file = f;
   job.what = what;
-  job.location = location.c_str();
   job.lines = std::move(lines);
   job.message = message;
   st->writer->push(std::move(job));
@@ -420,13 +405,13 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
       GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
       gchar* debug = g_strdup_printf("code=%s batch=%" G_GUINT64_FORMAT " (docs/reports.md, \"Warnings\")",
                                      c.code.c_str(), batch);
-      write_lines(st, nullptr, "", {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
+      write_lines(st, nullptr, {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
       g_error_free(error);
       g_free(debug);
     } else {
       GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s ended", batch, c.code.c_str());
     }
-    write_lines(st, nullptr, "", {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
+    write_lines(st, nullptr, {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
   }
 }
 
@@ -449,7 +434,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
     st->csv_header_written = true;
     csv_lines.push_back(rice::csv_row(fields));
-    write_lines(st, st->csv, st->csv_location, std::move(csv_lines), "CSV line");
+    write_lines(st, st->csv.get(), std::move(csv_lines), "CSV line");
   }
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
@@ -457,7 +442,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   set_times(self, s, st->last_pts);
   // The message goes out once the report line is on disk.
   const std::string line = rice::to_json_line(fields);
-  write_lines(st, st->report, st->report_location, {line}, "batch report line",
+  write_lines(st, st->report.get(), {line}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
   // The same line downstream, for ricepublish (common/rice-batch-line-event.h).
   RiceBatchLine batch_line;
@@ -524,7 +509,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   st->accumulator->add_counts(counts);
   rice::sim::FrameTruth truth;
   if (rice_sim_truth_get(buffer, &truth)) st->truth.add(truth.counts);
-  if (st->grains) write_lines(st, st->grains, st->grains_location, std::move(object_lines), "object lines");
+  if (st->grains) write_lines(st, st->grains.get(), std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
   st->latest.kernels_in_progress = st->accumulator->grains_in_batch();
@@ -549,8 +534,7 @@ static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (self->state) {
     self->state->writer.reset();  // writes what is still queued
-    close_files(self->state);
-    delete self->state;
+    delete self->state;  // closes the files
     self->state = nullptr;
   }
   return TRUE;

@@ -1,4 +1,4 @@
-gtest_dep = dependency('gtest', main : true, required : get_option('tests'))
+gtest_dep = dependency('gtest', main : true, required : get_option('tests').enabled() or get_option('fuzz'))
 
 # One GoogleTest file per library file.
 lib_tests = [
@@ -31,6 +31,8 @@ lib_tests = [
   'test_batch_stats',
   'test_report_json',
   'test_report_csv',
+  'test_line_file',
+  'test_checked_file_node',
   'test_json_line_reader',
   'test_broker_address',
   'test_credentials_file',
@@ -113,9 +115,15 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
   link_args : segment_fuzz_sanitize)
 test('test_segment_fuzz', segment_fuzz_exe, suite : 'lib', timeout : 300)
 
+# The sanitizer build (-Dfuzz=true) runs the library's tests only.
+if get_option('fuzz')
+  subdir_done()
+endif
+
 subdir('mqtt')
 subdir('dashboard')
 subdir('gst')
+subdir('soak')
 subdir('e2e')
 if get_option('benchmarks').allowed()
   subdir('bench')

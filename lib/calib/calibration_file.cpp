@@ -1,9 +1,11 @@
 #include "calibration_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <opencv2/core/persistence.hpp>
 
+#include "../io/checked_file_node.h"
 #include "brown_model.h"
 #include "lattice_scale_model.h"
 #include "prm_model.h"
@@ -13,6 +15,7 @@ namespace rice {
 namespace {
 
 constexpr const char* kFormat = "rice-calibration";
+constexpr int kMaxLatticeIndex = 100000;  // dots of a target: a few hundred along each side
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw CalibrationFileError("calibration file '" + path + "': " + what);
@@ -43,8 +46,7 @@ std::vector<double> read_doubles(const cv::FileNode& n, const std::string& path,
 }
 
 cv::Matx33d read_matx33(const cv::FileNode& n, const std::string& path, const char* name) {
-  cv::Mat m;
-  n >> m;
+  cv::Mat m = read_checked_matrix(n, name);
   if (m.rows != 3 || m.cols != 3) fail(path, std::string("'") + name + "' must be a 3x3 matrix");
   m.convertTo(m, CV_64F);
   return cv::Matx33d(m.ptr<double>());
@@ -90,13 +92,16 @@ Calibration read(cv::FileStorage& fs, const std::string& path) {
         p.kernel_size = static_cast<int>(block["kernel_size"]);
         p.sigma = static_cast<double>(block["sigma"]);
         p.interpolate = static_cast<int>(block["interpolate"]) != 0;
-        cv::Mat m;
-        block["nodes"] >> m;
+        cv::Mat m = read_checked_matrix(block["nodes"], "nodes");
         if (m.cols != 10 || m.rows < 4) fail(path, "'nodes' must be a matrix of at least 4 rows of 10 values");
         m.convertTo(m, CV_64F);
         std::vector<LatticeNode> nodes;
         for (int r = 0; r < m.rows; ++r) {
           const double* v = m.ptr<double>(r);
+          for (int c = 0; c < 2; ++c)
+            if (!(std::fabs(v[c]) <= kMaxLatticeIndex) || v[c] != std::floor(v[c]))
+              fail(path, "'nodes' row " + std::to_string(r) + ": lattice column and row must be whole numbers within " +
+                             "+-" + std::to_string(kMaxLatticeIndex));
           nodes.push_back({cv::Point2i(static_cast<int>(v[0]), static_cast<int>(v[1])),
                            {v[2], v[3]},
                            {v[4], v[5]},
@@ -131,6 +136,10 @@ cv::FileStorage open_for_reading(const std::string& path) {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) fail(path, "cannot be opened");
   } catch (const cv::Exception& e) {
     fail(path, std::string("corrupt (not valid YAML): ") + e.err);
+  } catch (const CalibrationFileError&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error out on some broken keys
+    fail(path, std::string("corrupt (not valid YAML; the parser said: ") + e.what() + ")");
   }
   return fs;
 }
@@ -195,6 +204,10 @@ Calibration read_calibration_file(const std::string& path) {
     return read(fs, path);
   } catch (const cv::Exception& e) {
     fail(path, std::string("corrupt: ") + e.err);
+  } catch (const CalibrationFileError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // read_checked_matrix
+    fail(path, e.what());
   }
 }
 

@@ -1,9 +1,12 @@
 #include "shape_model_file.h"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
 #include <opencv2/core/persistence.hpp>
+
+#include "../io/checked_file_node.h"
 
 namespace rice {
 
@@ -44,6 +47,8 @@ KnnTables read_tables(const cv::FileNode& n) {
   t.rank_count = doubles(n, "rank_count");
   t.rank_by_vote = doubles(n, "rank_by_vote");
   t.distance_edges = doubles(n, "distance_edges");
+  for (double e : t.distance_edges)
+    if (!std::isfinite(e)) throw std::runtime_error("'distance_edges' must be finite numbers");
   t.same_by_distance = doubles(n, "same_by_distance");
   t.other_by_distance = doubles(n, "other_by_distance");
   t.same_by_vote_distance = doubles(n, "same_by_vote_distance");
@@ -115,12 +120,13 @@ ShapeModel load_shape_model(const std::string& path) {
       m.features.push_back(spec);
     }
     for (const cv::FileNode& s : root["spaces"]) {
-      cv::Mat vectors, labels;
-      s["vectors"] >> vectors;
-      s["labels"] >> labels;
+      const cv::Mat vectors = read_checked_matrix(s["vectors"], "vectors");
+      const cv::Mat labels = read_checked_matrix(s["labels"], "labels");
       if (vectors.empty() || vectors.type() != CV_32F || labels.type() != CV_32S || labels.cols != 1 ||
           labels.rows != vectors.rows)
         throw fail("a feature space's vectors or labels are missing or malformed");
+      // A NaN would break the ordering the neighbour search sorts by.
+      if (!cv::checkRange(vectors)) throw fail("a feature space's vectors hold a value that is not a finite number");
       LabelledVectors t;
       t.dim = vectors.cols;
       t.num_classes = static_cast<int>(m.class_names.size());
@@ -140,6 +146,8 @@ ShapeModel load_shape_model(const std::string& path) {
     const std::string what = e.what();
     if (what.rfind("shape model file '", 0) == 0) throw;
     throw fail("is corrupt: " + what);
+  } catch (const std::exception& e) {  // OpenCV's parser lets std::length_error out on some broken keys
+    throw fail(std::string("is corrupt (the parser said: ") + e.what() + ")");
   }
 }
 

@@ -8,10 +8,13 @@
 
 #include <opencv2/core.hpp>
 
+#include "../io/checked_file_node.h"
+
 namespace rice {
 
 namespace {
 constexpr int kVisibilityModelVersion = 1;
+constexpr size_t kMaxVisibilityBins = 10000;  // 0.01 mm bins over 100 mm: far more than any fit makes
 }
 
 namespace {
@@ -22,8 +25,9 @@ double unclamped_p_visible(const VisibilityModel& m, double length_mm,
                            std::vector<std::pair<size_t, double>>* gradient) {
   if (m.bin_mm > 0.0 && !m.bin_shares.empty()) {
     const double x = (length_mm - m.first_bin_centre_mm) / m.bin_mm;  // position in bin-centre units
-    const long i = static_cast<long>(std::floor(x));
     const long n = static_cast<long>(m.bin_shares.size());
+    // Outside the bins (or a length that is no number): the line, below.
+    const long i = x > -2.0 && x < static_cast<double>(n) + 1.0 ? static_cast<long>(std::floor(x)) : -2;
     auto share = [&](long k) { return k >= 0 && k < n ? m.bin_shares[static_cast<size_t>(k)] : NAN; };
     const double a = share(i), b = share(i + 1), t = x - static_cast<double>(i);
     if (std::isfinite(a) && std::isfinite(b)) {
@@ -224,16 +228,9 @@ VisibilityModel fit_visibility_model(const std::vector<VisibilitySample>& sample
   return m;
 }
 
-VisibilityModel load_visibility_model(const std::string& path) {
-  cv::FileStorage fs;
-  bool opened = false;
-  try {
-    opened = fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
-    throw std::runtime_error("visibility model file '" + path + "' is not a readable YAML/JSON file");
-  }
-  if (!opened) throw std::runtime_error("visibility model file '" + path + "' cannot be opened");
-  const cv::FileNode root = fs.root();
+namespace {
+
+VisibilityModel read_visibility_model(const cv::FileNode& root, const std::string& path) {
   if (root["version"].empty() || static_cast<int>(root["version"]) != kVisibilityModelVersion)
     throw std::runtime_error("visibility model file '" + path +
                              "': expected version: " + std::to_string(kVisibilityModelVersion));
@@ -246,7 +243,12 @@ VisibilityModel load_visibility_model(const std::string& path) {
   if (!root["fitted_max_mm"].empty()) m.fitted_max_mm = static_cast<double>(root["fitted_max_mm"]);
   if (!root["min_probability"].empty()) m.min_probability = static_cast<double>(root["min_probability"]);
   if (!root["coverage"].empty()) m.coverage = static_cast<double>(root["coverage"]);
-  if (!root["kernels"].empty()) m.kernels = static_cast<size_t>(static_cast<double>(root["kernels"]));
+  if (!root["kernels"].empty()) {
+    const double kernels = static_cast<double>(root["kernels"]);
+    if (!(kernels >= 0.0 && kernels <= 1e15))  // a count; a larger double does not fit size_t
+      throw std::runtime_error("visibility model file '" + path + "': 'kernels' must be a count >= 0");
+    m.kernels = static_cast<size_t>(kernels);
+  }
   if (!root["source"].empty()) m.source = static_cast<std::string>(root["source"]);
   if (!root["bin_mm"].empty()) {
     m.bin_mm = static_cast<double>(root["bin_mm"]);
@@ -259,8 +261,7 @@ VisibilityModel load_visibility_model(const std::string& path) {
     if (!m.bin_kernels.empty() && m.bin_kernels.size() != m.bin_shares.size())
       throw std::runtime_error("visibility model file '" + path + "': bin_kernels and bin_shares differ in length");
     if (!root["bin_share_covariance"].empty()) {
-      cv::Mat c;
-      root["bin_share_covariance"] >> c;
+      cv::Mat c = read_checked_matrix(root["bin_share_covariance"], "bin_share_covariance");
       const int nb = static_cast<int>(m.bin_shares.size());
       if (c.rows != nb || c.cols != nb || c.channels() != 1)
         throw std::runtime_error("visibility model file '" + path +
@@ -275,7 +276,47 @@ VisibilityModel load_visibility_model(const std::string& path) {
   if (!std::isfinite(m.intercept) || !std::isfinite(m.slope) || !(m.min_probability > 0.0 && m.min_probability <= 1.0))
     throw std::runtime_error("visibility model file '" + path + "': intercept, slope must be finite and "
                              "min_probability in (0, 1]");
+  const auto bad = [&](const std::string& what) {
+    return std::runtime_error("visibility model file '" + path + "': " + what);
+  };
+  for (double v : {m.var_intercept, m.var_slope, m.cov_intercept_slope})
+    if (!std::isfinite(v)) throw bad("var_intercept, var_slope and cov_intercept_slope must be finite");
+  if (!m.bin_shares.empty() || !root["bin_mm"].empty()) {
+    if (!(m.bin_mm >= 1e-3 && m.bin_mm <= 100.0) || !std::isfinite(m.first_bin_centre_mm))
+      throw bad("bin_mm must be a width in mm in [0.001, 100] and first_bin_centre_mm a number");
+    if (m.bin_shares.size() > kMaxVisibilityBins)
+      throw bad(std::to_string(m.bin_shares.size()) + " bins, more than " + std::to_string(kMaxVisibilityBins));
+    for (double share : m.bin_shares)
+      if (!std::isnan(share) && !(share >= 0.0 && share <= 1.0))
+        throw bad("bin_shares must be shares in [0, 1] (-1 for a bin without one)");
+    for (double n : m.bin_kernels)
+      if (!(n >= 0.0 && std::isfinite(n))) throw bad("bin_kernels must be counts >= 0");
+    for (double c : m.bin_share_covariance)
+      if (!std::isfinite(c)) throw bad("bin_share_covariance must hold numbers only");
+  }
   return m;
+}
+
+}  // namespace
+
+VisibilityModel load_visibility_model(const std::string& path) {
+  cv::FileStorage fs;
+  bool opened = false;
+  try {
+    opened = fs.open(path, cv::FileStorage::READ);
+  } catch (const std::exception&) {  // cv::Exception, and std::length_error from some broken keys
+    throw std::runtime_error("visibility model file '" + path + "' is not a readable YAML/JSON file");
+  }
+  if (!opened) throw std::runtime_error("visibility model file '" + path + "' cannot be opened");
+  try {
+    return read_visibility_model(fs.root(), path);
+  } catch (const cv::Exception& e) {  // a node read as what it is not (the top level not a map, ...)
+    throw std::runtime_error("visibility model file '" + path + "' is not a visibility model: " + e.err);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.rfind("visibility model file '", 0) == 0) throw;
+    throw std::runtime_error("visibility model file '" + path + "': " + what);  // read_checked_matrix
+  }
 }
 
 void save_visibility_model(const std::string& path, const VisibilityModel& m) {

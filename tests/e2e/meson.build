@@ -103,3 +103,8 @@ test('test_dashboard_broker', test_dashboard_broker_exe,
 # installed header includes one that is not installed.
 test('test_installed_headers', find_program('test_installed_headers.py'),
   args : [meson.project_build_root()], suite : 'e2e', timeout : 60)
+
+# Faults (docs/robustness.md): SIGKILL, a full disk, SIGINT with gst-launch-1.0 -e.
+faults_env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'faults.registry'})
+test('test_faults', find_program('test_faults.sh'), args : [rice_soak_exe.full_path()],
+  env : faults_env, suite : 'e2e', timeout : 300, depends : [gstrice, rice_soak_exe])

@@ -99,3 +99,52 @@ TEST(ShapeModelFile, CorruptOrForeignFilesAreRefused) {
   EXPECT_NE(load_error(cut), "");
   for (const auto& p : {garbage, foreign, cut}) std::remove(p.c_str());
 }
+
+// Hostile files (docs/robustness.md): a NaN among the training vectors would
+// break the ordering the neighbour search sorts by (std::sort with an order
+// that is not one may read outside the array).
+TEST(ShapeModelFile, ANonFiniteTrainingValueIsRefused) {
+  const std::string path = temp_path("nan.yml");
+  save_shape_model(path, small_model());
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t vectors = text.find("vectors:");
+  ASSERT_NE(vectors, std::string::npos);
+  const size_t data = text.find("data: [ ", vectors);
+  ASSERT_NE(data, std::string::npos);
+  const size_t first = data + 8, comma = text.find(',', first);
+  text.replace(first, comma - first, ".Nan");  // as OpenCV writes a NaN
+  write(path, text);
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("not a finite number"), std::string::npos) << e;
+  std::remove(path.c_str());
+}
+
+// Found by fuzz_shape_model_file: a vectors header of 2147483647 rows made
+// OpenCV allocate 32 GB before it found the values missing.
+TEST(ShapeModelFile, AMatrixHeaderLargerThanItsValuesIsRefused) {
+  const std::string path = temp_path("huge.yml");
+  save_shape_model(path, small_model());
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t rows = text.find("rows: 12");
+  ASSERT_NE(rows, std::string::npos);
+  text.replace(rows, 8, "rows: 2147483647");
+  write(path, text);
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("'vectors' declares 2147483647 x 8 x 1 values but holds 96"), std::string::npos) << e;
+  std::remove(path.c_str());
+}
+
+// Found by fuzz_shape_model_file: as for the mass model, a key that is only a
+// colon made OpenCV's parser throw std::length_error, which named no file.
+TEST(ShapeModelFile, AKeyOpenCVCannotParseIsAnErrorNamingTheFile) {
+  const std::string path = temp_path("broken_key.yml");
+  write(path, "%YAML:1.0\n---\nformat: rice-shape-model\nversion: 1\nfeatures:\n   a: 1\n   : 2\n   b: 3\n");
+  const std::string e = load_error(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("is corrupt"), std::string::npos) << e;
+  std::remove(path.c_str());
+}
