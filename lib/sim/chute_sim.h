@@ -67,6 +67,7 @@ struct KernelTruth {
                               // area_mm2 and angle_rad stay those of the kernel lying flat.
   int variety = -1;           // real-kernel scene (real_kernel_scene.h): index of the photo's variety; -1 here
   double parent_length_mm = 0.0;  // real-kernel scene: a broken piece's parent length; 0 when not broken
+  int break_type = -1;  // real-kernel scene: a cut piece's break, static_cast<int>(BreakType) of kernel_cut.h; -1 uncut
 };
 
 struct SimFrame {

@@ -222,6 +222,7 @@ SimFrame RealKernelScene::next_frame() {
     // The standards' definition: under 3/4 of the variety's whole kernel.
     truth.broken = truth.length_mm < 0.75 * head_length_mm_[variety];
     truth.parent_length_mm = broken ? cut.parent_length_px / kppm : 0.0;
+    truth.break_type = broken ? static_cast<int>(cut.spec.type) : -1;
     truth.variety = static_cast<int>(variety);
     truth.centroid_px = placement.centre;
     const cv::Point2d axis = placement.map(measure.end1) - placement.map(measure.end0);

@@ -52,7 +52,8 @@ struct ReachingObject {
   bool limits_learned = false;      // the learned limits were in use (not the warm-up ones) in this frame
   double truth_length_mm = NAN;     // truth singles only
   double truth_width_mm = NAN;      // truth singles only
-  bool truth_broken = false;        // truth singles only: a cut piece
+  bool truth_broken = false;        // truth singles only: broken by the standards' definition
+  int break_type = -1;              // truth singles only: the cut's BreakType (kernel_cut.h), -1 uncut
   double measured_length_mm = NAN;  // ricelength's default measure; only for objects detected single by either
 };
 
@@ -185,6 +186,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
         o.truth_length_mm = k.length_mm;
         o.truth_width_mm = k.width_mm;
         o.truth_broken = k.broken;
+        o.break_type = k.break_type;
         ++r.fate.reaching;
       }
       if (o.learned.single || o.fixed.single)
@@ -294,20 +296,29 @@ void print_length(const std::vector<LotResult>& results) {
   std::printf(
       "### Length on real outlines\n\n"
       "Measured length (ROTATINGCALIPERS on the sub-pixel boundary, ricelength's default) minus the truth length "
-      "(Feret length of the smooth outline through the photo mask, docs/real-kernels.md), in mm, over the objects "
-      "detected single with the learned limits that are truth singles; whole kernels and cut pieces (truth broken) "
-      "separately. The truth does not record the break type (straight, slanted, jagged), so there is no split by "
-      "it.\n\n"
-      "| variety | whole n | whole mean (mm) | whole sd (mm) | cut n | cut mean (mm) | cut sd (mm) |\n"
-      "|---|---|---|---|---|---|---|\n");
+      "(definition A: the Feret length of the half-level iso-contour of the photo mask blurred by a Gaussian of "
+      "sigma 0.7 photo px, docs/real-kernels.md), in mm, over the objects detected single with the learned limits "
+      "that are truth singles; uncut photo kernels (whole) and cut pieces separately, and the cut pieces by break "
+      "type. Mean / sd.\n\n"
+      "| variety | whole n | whole mean (mm) | whole sd (mm) | cut n | cut mean (mm) | cut sd (mm) | straight n | "
+      "straight mean / sd | slanted n | slanted mean / sd | jagged n | jagged mean / sd |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const LotResult& r : results) {
-    std::vector<double> whole, cut;
-    for (const ReachingObject& o : r.objects)
-      if (o.learned.single && o.truth_single)
-        (o.truth_broken ? cut : whole).push_back(o.measured_length_mm - o.truth_length_mm);
+    std::vector<double> whole, cut, by_type[3];
+    for (const ReachingObject& o : r.objects) {
+      if (!(o.learned.single && o.truth_single)) continue;
+      const double error = o.measured_length_mm - o.truth_length_mm;
+      (o.break_type >= 0 ? cut : whole).push_back(error);
+      if (o.break_type >= 0 && o.break_type < 3) by_type[o.break_type].push_back(error);
+    }
     const SampleMoments w = sample_moments(whole), c = sample_moments(cut);
-    std::printf("| %s | %zu | %+.4f | %.4f | %zu | %+.4f | %.4f |\n", r.lot.name.c_str(), w.n, w.mean, w.sd, c.n,
+    std::printf("| %s | %zu | %+.4f | %.4f | %zu | %+.4f | %.4f |", r.lot.name.c_str(), w.n, w.mean, w.sd, c.n,
                 c.mean, c.sd);
+    for (const std::vector<double>& errors : by_type) {
+      const SampleMoments t = sample_moments(errors);
+      std::printf(" %zu | %+.4f / %.4f |", t.n, t.mean, t.sd);
+    }
+    std::printf("\n");
   }
   std::printf("\n");
 }
