@@ -111,6 +111,7 @@ TEST(RealKernelScene, TruthComesFromThePhotosAtPhotoResolution) {
     // Whole photos: broken only if shorter than 3/4 of the variety's median (a chipped photo).
     EXPECT_EQ(k.broken, k.length_mm < 0.75 * scene.variety_head_length_mm()[static_cast<size_t>(k.variety)]) << k.id;
     EXPECT_EQ(k.parent_length_mm, 0.0);
+    EXPECT_EQ(k.break_type, -1) << k.id;  // uncut
   }
 }
 
@@ -119,10 +120,15 @@ TEST(RealKernelScene, BrokenKernelsAreShorterThanThreeQuartersOfTheirParent) {
   p.frame.broken_fraction = 1.0;
   RealKernelScene scene(test_photos(), p, 6);
   int n = 0;
+  int of_type[3] = {0, 0, 0};
   for (int f = 0; f < 3; ++f) {
     for (const auto& k : scene.next_frame().kernels) {
       ++n;
       EXPECT_TRUE(k.broken);
+      // The break type is recorded; the three are drawn with equal probability (each ~1/3 of n > 30).
+      ASSERT_GE(k.break_type, 0) << k.id;
+      ASSERT_LE(k.break_type, 2) << k.id;
+      ++of_type[k.break_type];
       EXPECT_LT(k.length_mm, 0.75 * k.parent_length_mm);
       // and below 3/4 of its variety's median whole kernel: broken by the standards' definition too
       EXPECT_LT(k.length_mm, 0.75 * scene.variety_head_length_mm()[static_cast<size_t>(k.variety)]);
@@ -130,6 +136,7 @@ TEST(RealKernelScene, BrokenKernelsAreShorterThanThreeQuartersOfTheirParent) {
     }
   }
   EXPECT_GT(n, 30);
+  for (int t = 0; t < 3; ++t) EXPECT_GT(of_type[t], n / 10) << rice::sim::to_string(static_cast<rice::sim::BreakType>(t));
 }
 
 TEST(RealKernelScene, BlendSharesAreRespected) {
