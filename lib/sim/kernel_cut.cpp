@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "iso_contour.h"
 #include "raster.h"
 #include "sim_random.h"
 
@@ -61,7 +62,7 @@ void validate(const CutParams& p) {
   if (p.max_attempts < 1) throw std::invalid_argument("CutParams.max_attempts must be >= 1");
 }
 
-cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpec& spec) {
+std::vector<cv::Point2d> kept_side(const OutlineMeasure& parent, const CutSpec& spec) {
   const double length = parent.length_px;
   const cv::Point2d kept_end = spec.keep_end0 ? parent.end0 : parent.end1;
   const cv::Point2d other_end = spec.keep_end0 ? parent.end1 : parent.end0;
@@ -80,6 +81,35 @@ cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpe
   for (const cv::Point2d& sd : vertices) keep.push_back(crossing + v * (sd.x * length) + u * (sd.y * length));
   keep.push_back(crossing + v * far);
   keep.push_back(crossing + v * far - u * far);
+  return keep;
+}
+
+std::vector<cv::Point2d> cut_outline(const cv::Mat& parent_mask, const std::vector<cv::Point2d>& kept,
+                                     double blur_sigma_px) {
+  const int pad = blur_pad_px(blur_sigma_px);
+  const double up = kCutOutlineUpsample;
+  cv::Mat fine;
+  cv::resize(blurred_mask(parent_mask, blur_sigma_px), fine, cv::Size(), up, up, cv::INTER_LINEAR);
+  // Fine sample (X, Y) is at patch point ((X + 0.5) / up - pad, ...) (cv::resize's pixel-centre convention).
+  std::vector<cv::Point2f> side;
+  for (const cv::Point2d& p : kept) side.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  for (int y = 0; y < fine.rows; ++y) {
+    float* row = fine.ptr<float>(y);
+    for (int x = 0; x < fine.cols; ++x) {
+      if (row[x] < 0.5f) continue;  // outside the parent: the minimum stays below the level
+      const cv::Point2f at(static_cast<float>((x + 0.5) / up - pad), static_cast<float>((y + 0.5) / up - pad));
+      const double inside_by = cv::pointPolygonTest(side, at, true);  // > 0 inside the kept side
+      row[x] = std::min(row[x], static_cast<float>(0.5 + inside_by));
+    }
+  }
+  std::vector<cv::Point2d> outline = largest_iso_contour(fine, 0.5);
+  // The iso-contour's coordinates put fine sample X at X + 0.5.
+  for (cv::Point2d& p : outline) p = p * (1.0 / up) - cv::Point2d(pad, pad);
+  return outline;
+}
+
+cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpec& spec) {
+  const std::vector<cv::Point2d> keep = kept_side(parent, spec);
   cv::Mat keep_mask = cv::Mat::zeros(mask.size(), CV_8UC1);
   fill_polygon(keep_mask, keep);
   cv::Mat piece;
@@ -113,7 +143,8 @@ CutKernel cut_kernel(const PhotoKernel& parent, const CutParams& params, std::mt
       cut.spec.fraction = params.min_fraction;
     }
     cut.mask = cut_mask(parent.mask, parent.truth, cut.spec);
-    cut.truth = measure_mask(cut.mask, measure_params);
+    cut.truth = measure_outline(cut_outline(parent.mask, kept_side(parent.truth, cut.spec),
+                                            measure_params.outline_blur_sigma_px));
     if (cut.truth.length_px < params.broken_limit_share * limit_length_px) break;
   }
   return cut;

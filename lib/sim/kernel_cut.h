@@ -44,13 +44,29 @@ struct CutSpec {
 
 struct CutKernel {
   cv::Mat mask;           // CV_8U, the parent's patch size: the kept piece (one connected part)
-  OutlineMeasure truth;   // of the kept piece, as measure_mask
+  OutlineMeasure truth;   // of the kept piece: measure_outline(cut_outline(...))
   CutSpec spec;
   double parent_length_px = 0.0;
 };
 
+// The kept side of the break under spec: a polygon (patch pixels, pixel
+// (u, v) covering [u, u+1) x [v, v+1)) reaching far beyond the parent.
+std::vector<cv::Point2d> kept_side(const OutlineMeasure& parent, const CutSpec& spec);
+
 // The kept piece of parent.mask under spec (its largest 8-connected part).
 cv::Mat cut_mask(const cv::Mat& mask, const OutlineMeasure& parent, const CutSpec& spec);
+
+// The kept piece's truth outline: the parent's smooth outline (mask_outline,
+// the same as the whole kernel's) where it is kept, and the break exactly,
+// corners included. It is the half-level iso-contour of min(the blurred
+// parent mask, 0.5 + the signed distance to the kept side in photo pixels),
+// sampled at kCutOutlineUpsample x the photo's resolution (the blurred mask
+// bilinearly interpolated): the break is not rounded by the blur, which cuts
+// every sharp corner of a cut mask (by about 0.3 photo px on the bisector of
+// a right angle). The largest outline; empty for an empty mask.
+constexpr int kCutOutlineUpsample = 2;
+std::vector<cv::Point2d> cut_outline(const cv::Mat& parent_mask, const std::vector<cv::Point2d>& kept,
+                                     double blur_sigma_px);
 
 // A random cut (type, fraction, slant, jag, end each uniform) of parent whose
 // piece is shorter than broken_limit_share of the shorter of parent's length

@@ -86,15 +86,22 @@ OutlineMeasure measure_outline(const std::vector<cv::Point2d>& outline) {
   return m;
 }
 
-std::vector<cv::Point2d> mask_outline(const cv::Mat& mask, double blur_sigma_px) {
+int blur_pad_px(double blur_sigma_px) { return static_cast<int>(std::ceil(4.0 * blur_sigma_px)) + 1; }
+
+cv::Mat blurred_mask(const cv::Mat& mask, double blur_sigma_px) {
   // Padded so that the blur sees background beyond the mask's border.
-  const int pad = static_cast<int>(std::ceil(4.0 * blur_sigma_px)) + 1;
+  const int pad = blur_pad_px(blur_sigma_px);
   cv::Mat share = cv::Mat::zeros(mask.rows + 2 * pad, mask.cols + 2 * pad, CV_32F);
   cv::Mat inner = share(cv::Rect(pad, pad, mask.cols, mask.rows));
   inner.setTo(1.0f, mask != 0);
   cv::Mat blurred;
   cv::GaussianBlur(share, blurred, cv::Size(0, 0), blur_sigma_px, blur_sigma_px, cv::BORDER_CONSTANT);
-  std::vector<cv::Point2d> outline = largest_iso_contour(blurred, 0.5);
+  return blurred;
+}
+
+std::vector<cv::Point2d> mask_outline(const cv::Mat& mask, double blur_sigma_px) {
+  const int pad = blur_pad_px(blur_sigma_px);
+  std::vector<cv::Point2d> outline = largest_iso_contour(blurred_mask(mask, blur_sigma_px), 0.5);
   for (cv::Point2d& p : outline) p -= cv::Point2d(pad, pad);
   return outline;
 }

@@ -58,6 +58,13 @@ OutlineMeasure measure_outline(const std::vector<cv::Point2d>& outline);
 // mask has several pieces; empty for an empty mask.
 std::vector<cv::Point2d> mask_outline(const cv::Mat& mask, double blur_sigma_px);
 
+// The field mask_outline takes its iso-contour of: the 0/1 mask (CV_32F)
+// blurred by a Gaussian of blur_sigma_px, padded by blur_pad_px(blur_sigma_px)
+// samples of background on every side (patch pixel (u, v) is sample
+// (u + pad, v + pad)).
+int blur_pad_px(double blur_sigma_px);
+cv::Mat blurred_mask(const cv::Mat& mask, double blur_sigma_px);
+
 // measure_outline(mask_outline(mask, params.outline_blur_sigma_px)).
 OutlineMeasure measure_mask(const cv::Mat& mask, const KernelPhotoParams& params = {});
 

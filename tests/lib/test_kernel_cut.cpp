@@ -31,6 +31,25 @@ TEST(KernelCut, StraightCutThroughTheMiddleLeavesHalfTheEllipse) {
   EXPECT_NEAR(truth.length_px, 84.22, 0.6);
 }
 
+TEST(KernelCut, TheTruthOutlineKeepsTheBreaksCorners) {
+  // The same half ellipse: the cut meets the rim at right angles in (0, +-b),
+  // the Feret ends of 84.22 px (above). The blurred piece mask's outline
+  // rounds those corners; the cut outline keeps them.
+  const auto parent = ellipse_kernel();
+  CutSpec spec;
+  spec.fraction = 0.5;
+  const auto kept = rice::sim::kept_side(parent.truth, spec);
+  const auto outline = rice::sim::cut_outline(parent.mask, kept, rice::sim::KernelPhotoParams{}.outline_blur_sigma_px);
+  const auto truth = rice::sim::measure_outline(outline);
+  EXPECT_NEAR(truth.length_px, 84.22, 0.15);
+  EXPECT_NEAR(truth.area_px, 0.5 * kPi * 80.0 * 25.0, 0.005 * kPi * 80.0 * 25.0);
+  const auto rounded = rice::sim::measure_mask(rice::sim::cut_mask(parent.mask, parent.truth, spec));
+  EXPECT_LT(rounded.length_px, truth.length_px);  // the blur cuts the corners
+  // Every outline point lies on the kept side or on it within the sampling (1/2 photo px).
+  std::vector<cv::Point2f> side(kept.begin(), kept.end());
+  for (const auto& p : outline) EXPECT_GT(cv::pointPolygonTest(side, cv::Point2f(p), true), -0.5);
+}
+
 TEST(KernelCut, RandomCutsStayBetweenAQuarterAndThreeQuartersOfTheParent) {
   std::mt19937_64 rng(5);
   const auto photos = rice::sim::load_kernel_photos(koklu_test_dir());
