@@ -21,6 +21,7 @@ rice_eval_sources = files(
   'rice-eval/eval_tumbling.cpp',
   'rice-eval/eval_calibration.cpp',
   'rice-eval/eval_real.cpp',
+  'rice-eval/eval_corners.cpp',
 )
 rice_train_exe = executable('rice-train', 'rice-train.cpp',
   dependencies : [rice_dep, opencv_dep],

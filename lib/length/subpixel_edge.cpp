@@ -137,6 +137,20 @@ double angle_between(cv::Point2d u, cv::Point2d v) {
   return std::atan2(std::abs(u.x * v.y - u.y * v.x), u.x * v.x + u.y * v.y);
 }
 
+// Distance from x to the boundary polygon near point i (its segments from i - 2 to i + 2).
+double beyond_boundary(const std::vector<cv::Point2d>& pts, size_t i, const cv::Point2d& x) {
+  const size_t n = pts.size();
+  double nearest = cv::norm(x - pts[i]);
+  for (size_t k = 0; k < 4; ++k) {
+    const cv::Point2d a = pts[(i + n - 2 + k) % n], b = pts[(i + n - 1 + k) % n];
+    const cv::Point2d ab = b - a;
+    const double length2 = ab.dot(ab);
+    const double t = length2 > 0.0 ? std::clamp((x - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, cv::norm(x - (a + t * ab)));
+  }
+  return nearest;
+}
+
 }  // namespace
 
 void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& params) {
@@ -149,6 +163,7 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
   const std::vector<cv::Point2d> points = edge;
   // Turn between the two side lines at each point, and the corner they meet in.
   std::vector<double> turn(n, 0.0);
+  std::vector<double> shift(n, 0.0);
   std::vector<cv::Point2d> corner(n);
   for (size_t i = 0; i < n; ++i) {
     const size_t back_first = (i + n - gap - side + 1) % n;  // back side: i - gap - side + 1 .. i - gap
@@ -177,14 +192,20 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
     const double x_side = chord.x * from_chord.y - chord.y * from_chord.x;
     const double p_side = chord.x * to_point.y - chord.y * to_point.x;
     if (x_side * p_side <= 0.0 || std::abs(x_side) < std::abs(p_side)) continue;
-    if (cv::norm(x - points[i]) > params.corner_max_shift_px) continue;
+    const double moved = cv::norm(x - points[i]);
+    if (moved > params.corner_max_shift_px) continue;
+    // A sharp corner: no further beyond the boundary than the edge's own
+    // rounding of one (interior angle pi - between).
+    if (beyond_boundary(points, i, x) > params.corner_max_rounding_px / std::sin(0.5 * (CV_PI - between))) continue;
     turn[i] = between;
+    shift[i] = moved;
     corner[i] = x;
   }
-  // One corner per run of candidates: the point where the turn is largest.
+  // One corner per run of candidates: the point nearest to where its lines meet.
   for (size_t i = 0; i < n; ++i) {
     if (turn[i] == 0.0) continue;
-    if (turn[(i + n - 1) % n] > turn[i] || turn[(i + 1) % n] >= turn[i]) continue;
+    const size_t before = (i + n - 1) % n, after = (i + 1) % n;
+    if ((turn[before] != 0.0 && shift[before] < shift[i]) || (turn[after] != 0.0 && shift[after] <= shift[i])) continue;
     edge[i] = corner[i];
   }
 }
@@ -197,11 +218,11 @@ std::vector<cv::Point2d> refine_boundary_to_edge(const cv::Mat& gray, ContourVie
   if (!(params.inside_px > 0.0) || !(params.outside_px > 0.0) || !(params.sample_step_px > 0.0) ||
       params.tangent_half_window < 1 || params.sample_step_px > params.inside_px + params.outside_px ||
       !(params.min_relative_contrast >= 0.0 && params.min_relative_contrast < 1.0) || params.corner_gap_points < 1 ||
-      params.corner_side_points < 4)
+      params.corner_side_points < 4 || !(params.corner_max_rounding_px > 0.0))
     throw std::invalid_argument(
         "refine_boundary_to_edge: inside_px, outside_px and sample_step_px must be > 0 (the step no longer than the "
-        "profile), tangent_half_window >= 1, min_relative_contrast in [0, 1), corner_gap_points >= 1 and "
-        "corner_side_points >= 4");
+        "profile), tangent_half_window >= 1, min_relative_contrast in [0, 1), corner_gap_points >= 1, "
+        "corner_side_points >= 4 and corner_max_rounding_px > 0");
   std::vector<cv::Point2d> edge =
       gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
   if (params.restore_corners) restore_corners(edge, params);

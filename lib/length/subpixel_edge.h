@@ -39,11 +39,16 @@ struct SubpixelEdgeParams {
   // corner (by 0.29 px on the bisector of a right angle for an area-sampled
   // edge), which shortens a broken kernel's corner-to-corner caliper.
   bool restore_corners = false;  // off: on simulated broken kernels it overshoots (docs/length.md)
-  int corner_gap_points = 3;            // points on either side of a corner left out of the side lines (its rounding)
+  int corner_gap_points = 2;            // points on either side of a corner left out of the side lines (its rounding)
   int corner_side_points = 6;           // points in each side line
-  double corner_min_turn_deg = 45.0;    // the side lines turn at least this much at a corner (a cut: 70-110)
-  double corner_max_side_turn_share = 0.2;  // each side's halves turn at most this share of it (a round tip: 1/3)
+  double corner_min_turn_deg = 40.0;    // the side lines turn at least this much at a corner (a cut: 55-125)
+  double corner_max_side_turn_share = 0.25;  // each side's halves turn at most this share of it (a round tip: 0.3)
   double corner_max_shift_px = 1.5;     // the corner lies at most this far from the boundary point it replaces
+  // A sharp corner only: the lines meet at most this / sin(half the corner's
+  // interior angle) beyond the boundary (its segments next to the point). The area-sampled edge cuts a
+  // sharp corner by about 0.2 px / sin(half angle); a tip rounded with a radius
+  // above about 1 px reaches further and is left as it is (docs/length.md).
+  double corner_max_rounding_px = 0.5;
 };
 
 // The boundary of contour (an 8-connected outer trace, pixel centres, either
@@ -69,8 +74,10 @@ std::vector<cv::Point2d> refine_boundary_to_edge(const cv::Mat& gray, ContourVie
 // corner_gap_points out next to it) turn by at least corner_min_turn_deg, each
 // side is straight (its near and far halves turn by at most
 // corner_max_side_turn_share of that), and the lines meet
-// outside the boundary within corner_max_shift_px of the point, the point of
-// the largest turn in that run is moved to where the lines meet. A round end
+// outside the boundary within corner_max_shift_px of the point and within
+// corner_max_rounding_px / sin(half the interior angle) beyond the boundary (a
+// sharp corner, not a round tip), the point of that run nearest to where its lines meet is moved
+// there. A round end
 // (any radius) fails the straightness test: its sides turn a third as much as
 // the lines between them.
 void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& params);

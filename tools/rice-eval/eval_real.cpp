@@ -34,6 +34,7 @@ struct RealSettings {
   long long seed = 1;
   std::string varieties;  // comma-separated; empty: every variety of the folder; "none": no single variety
   std::string blend;      // a mixed lot, as RealSceneParams::blend
+  std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -142,6 +143,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   rice::SinglesLimitsEstimator estimator;
   rice::KernelMeasureParams measure;  // ricelength's default: ROTATINGCALIPERS on the sub-pixel boundary
   measure.pixels_per_mm = s.pixels_per_mm;
+  if (!s.restore_corners.empty()) measure.edge.restore_corners = s.restore_corners == "yes";
 
   LotResult r;
   r.lot = lot;
@@ -369,13 +371,17 @@ int run_real(int argc, char** argv) {
       .text("varieties", "LIST", &s.varieties,
             "comma-separated varieties to run one at a time (default: every variety of --kernels; none: no "
             "single-variety lot)")
-      .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5");
+      .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5")
+      .text("restore-corners", "yes|no", &s.restore_corners,
+            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
   if (s.frames < 1) return options.error("--frames must be at least 1");
   if (s.seed < 0) return options.error("--seed must not be negative");
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
+  if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
+    return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
   try {
     auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(s.kernels));
     std::vector<Lot> lots;
@@ -391,9 +397,11 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
-        s.coverage, s.broken_fraction, s.frames, s.seed);
+        s.coverage, s.broken_fraction, s.frames, s.seed,
+        s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
+                                  : s.restore_corners.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
     print_singles(results);

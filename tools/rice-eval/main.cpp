@@ -21,6 +21,8 @@ const rice_eval::Subcommand kSubcommands[] = {
      rice_eval::run_calibration},
     {"real", "default chain on the real-kernel scene per variety: singles, length, broken % (docs/real-kernels.md)",
      rice_eval::run_real},
+    {"corners", "Feret length of sharp corners and round tips on the sub-pixel boundary, exact shapes (docs/length.md)",
+     rice_eval::run_corners},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 

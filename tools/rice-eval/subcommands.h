@@ -21,4 +21,5 @@ int run_knn(int argc, char** argv);  // eval_knn.cpp: thesis §5.1 (Tables 5.1, 
 int run_cascade(int argc, char** argv);  // eval_cascade.cpp: thesis chapter 5 cascade (Fig. 5.1)
 int run_calibration(int argc, char** argv);  // eval_calibration.cpp: thesis §3.1, lengths across a distorted field
 int run_real(int argc, char** argv);  // eval_real.cpp: the default chain on the real-kernel scene, per variety
+int run_corners(int argc, char** argv);  // eval_corners.cpp: the sub-pixel boundary at sharp corners
 }  // namespace rice_eval
