@@ -159,6 +159,83 @@ TEST(SubpixelEdge, RoundEndsAreNotSharpened) {
   }
 }
 
+namespace {
+
+// A broken kernel's outline reduced to straight sides: 54 x 24 px, one end
+// cut square, the other slanted by 35 degrees, which leaves a 55-degree corner.
+std::vector<cv::Point2d> slanted_break_polygon(cv::Point2d c, double angle) {
+  const double run = 24.0 * std::tan(35.0 * kPi / 180.0);
+  const std::vector<cv::Point2d> local = {{-27.0, -12.0}, {27.0 - run, -12.0}, {27.0, 12.0}, {-27.0, 12.0}};
+  std::vector<cv::Point2d> p;
+  for (const cv::Point2d& q : local)
+    p.emplace_back(c.x + std::cos(angle) * q.x - std::sin(angle) * q.y, c.y + std::sin(angle) * q.x + std::cos(angle) * q.y);
+  return p;
+}
+
+// A 50 x 20 px rectangle whose corners are arcs of radius r (a kernel's blunt
+// but not sharp end); its Feret length is the distance between opposite arc
+// centres plus 2 r.
+std::vector<cv::Point2d> rounded_rectangle_polygon(cv::Point2d c, double r, double angle, double& feret_length) {
+  const double hl = 25.0 - r, hw = 10.0 - r;
+  const cv::Point2d centres[4] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
+  std::vector<cv::Point2d> p;
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i <= 24; ++i) {
+      const double t = (k + i / 24.0) * kPi / 2;
+      const cv::Point2d q = centres[k] + r * cv::Point2d(std::cos(t), std::sin(t));
+      p.emplace_back(c.x + std::cos(angle) * q.x - std::sin(angle) * q.y, c.y + std::sin(angle) * q.x + std::cos(angle) * q.y);
+    }
+  }
+  feret_length = 2.0 * std::hypot(hl, hw) + 2.0 * r;
+  return p;
+}
+
+}  // namespace
+
+TEST(SubpixelEdge, ASharpSlantedBreakIsReadToItsCorner) {
+  // The exact Feret length runs from the square end's far corner to the
+  // 55-degree corner. The area-sampled edge cuts both corners (the acute one
+  // by about 0.8 px along the length, rice-eval corners); the restored corners
+  // give the exact length back on average.
+  double plain_sum = 0.0, restored_sum = 0.0;
+  const int placements = 12;
+  for (int k = 0; k < placements; ++k) {
+    const double angle = 2.0 * kPi * (k + 0.37) / placements;
+    const std::vector<cv::Point2d> polygon = slanted_break_polygon(cv::Point2d(45.3 + 0.07 * k, 44.6 + 0.05 * k), angle);
+    const cv::Mat frame = to_8bit(render_polygon(cv::Size(90, 90), polygon, 14, 185));
+    const Contour contour = segmented_contour(frame, 99);
+    SubpixelEdgeParams plain, corners;
+    plain.restore_corners = false;
+    corners.restore_corners = true;
+    const double exact = feret(polygon);
+    plain_sum += feret(refine_boundary_to_edge(frame, contour, plain)) - exact;
+    restored_sum += feret(refine_boundary_to_edge(frame, contour, corners)) - exact;
+  }
+  EXPECT_LT(plain_sum / placements, -0.6);
+  EXPECT_NEAR(restored_sum / placements, 0.0, 0.25);
+}
+
+TEST(SubpixelEdge, CornersRoundedByMoreThanAPixelAreNotSharpened) {
+  // Round tips of radius 3 px meet straight sides: the side lines' crossing
+  // lies 1.2 px beyond the arc of a right angle, more than a sharp corner's
+  // rounding (0.5 px / sin 45 deg), so the boundary is not extended past the
+  // outline: the Feret length stays as read without restoration, which is
+  // the exact one within the locator's error.
+  for (int k = 0; k < 6; ++k) {
+    double exact = 0.0;
+    const std::vector<cv::Point2d> polygon =
+        rounded_rectangle_polygon(cv::Point2d(40.4, 30.3), 3.0, kPi * (k + 0.21) / 6, exact);
+    const cv::Mat frame = to_8bit(render_polygon(cv::Size(80, 60), polygon, 14, 185));
+    const Contour contour = segmented_contour(frame, 99);
+    SubpixelEdgeParams plain, corners;
+    plain.restore_corners = false;
+    corners.restore_corners = true;
+    const double as_read = feret(refine_boundary_to_edge(frame, contour, plain));
+    EXPECT_NEAR(as_read, exact, 0.15) << k;
+    EXPECT_NEAR(feret(refine_boundary_to_edge(frame, contour, corners)), as_read, 1e-9) << k;
+  }
+}
+
 TEST(SubpixelEdge, RejectsBadInput) {
   const cv::Mat frame = cv::Mat::zeros(10, 10, CV_8UC1);
   const Contour c{{2, 2}, {3, 2}, {3, 3}};
@@ -166,5 +243,8 @@ TEST(SubpixelEdge, RejectsBadInput) {
   EXPECT_THROW(refine_boundary_to_edge(cv::Mat::zeros(10, 10, CV_32FC1), c), std::invalid_argument);
   SubpixelEdgeParams p;
   p.sample_step_px = 0.0;
+  EXPECT_THROW(refine_boundary_to_edge(frame, c, p), std::invalid_argument);
+  p = SubpixelEdgeParams{};
+  p.corner_max_rounding_px = 0.0;
   EXPECT_THROW(refine_boundary_to_edge(frame, c, p), std::invalid_argument);
 }
