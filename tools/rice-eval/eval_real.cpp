@@ -298,8 +298,8 @@ void print_length(const std::vector<LotResult>& results) {
   std::printf(
       "### Length on real outlines\n\n"
       "Measured length (ROTATINGCALIPERS on the sub-pixel boundary, ricelength's default) minus the truth length "
-      "(definition A: the Feret length of the half-level iso-contour of the photo mask blurred by a Gaussian of "
-      "sigma 0.7 photo px, docs/real-kernels.md), in mm, over the objects detected single with the learned limits "
+      "(the Feret length of definition A, the half-level iso-contour of the photo mask blurred by a Gaussian of "
+      "sigma 0.7 photo px; for cut pieces that outline cut by the exact break; docs/real-kernels.md), in mm, over the objects detected single with the learned limits "
       "that are truth singles; uncut photo kernels (whole) and cut pieces separately, and the cut pieces by break "
       "type. Mean / sd.\n\n"
       "| variety | whole n | whole mean (mm) | whole sd (mm) | cut n | cut mean (mm) | cut sd (mm) | straight n | "
