@@ -34,6 +34,7 @@ struct RealSettings {
   long long seed = 1;
   std::string varieties;  // comma-separated; empty: every variety of the folder; "none": no single variety
   std::string blend;      // a mixed lot, as RealSceneParams::blend
+  std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -52,7 +53,8 @@ struct ReachingObject {
   bool limits_learned = false;      // the learned limits were in use (not the warm-up ones) in this frame
   double truth_length_mm = NAN;     // truth singles only
   double truth_width_mm = NAN;      // truth singles only
-  bool truth_broken = false;        // truth singles only: a cut piece
+  bool truth_broken = false;        // truth singles only: broken by the standards' definition
+  int break_type = -1;              // truth singles only: the cut's BreakType (kernel_cut.h), -1 uncut
   double measured_length_mm = NAN;  // ricelength's default measure; only for objects detected single by either
 };
 
@@ -141,6 +143,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   rice::SinglesLimitsEstimator estimator;
   rice::KernelMeasureParams measure;  // ricelength's default: ROTATINGCALIPERS on the sub-pixel boundary
   measure.pixels_per_mm = s.pixels_per_mm;
+  if (!s.restore_corners.empty()) measure.edge.restore_corners = s.restore_corners == "yes";
 
   LotResult r;
   r.lot = lot;
@@ -185,6 +188,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
         o.truth_length_mm = k.length_mm;
         o.truth_width_mm = k.width_mm;
         o.truth_broken = k.broken;
+        o.break_type = k.break_type;
         ++r.fate.reaching;
       }
       if (o.learned.single || o.fixed.single)
@@ -294,20 +298,29 @@ void print_length(const std::vector<LotResult>& results) {
   std::printf(
       "### Length on real outlines\n\n"
       "Measured length (ROTATINGCALIPERS on the sub-pixel boundary, ricelength's default) minus the truth length "
-      "(Feret length of the smooth outline through the photo mask, docs/real-kernels.md), in mm, over the objects "
-      "detected single with the learned limits that are truth singles; whole kernels and cut pieces (truth broken) "
-      "separately. The truth does not record the break type (straight, slanted, jagged), so there is no split by "
-      "it.\n\n"
-      "| variety | whole n | whole mean (mm) | whole sd (mm) | cut n | cut mean (mm) | cut sd (mm) |\n"
-      "|---|---|---|---|---|---|---|\n");
+      "(the Feret length of definition A, the half-level iso-contour of the photo mask blurred by a Gaussian of "
+      "sigma 0.7 photo px; for cut pieces that outline cut by the exact break; docs/real-kernels.md), in mm, over the objects detected single with the learned limits "
+      "that are truth singles; uncut photo kernels (whole) and cut pieces separately, and the cut pieces by break "
+      "type. Mean / sd.\n\n"
+      "| variety | whole n | whole mean (mm) | whole sd (mm) | cut n | cut mean (mm) | cut sd (mm) | straight n | "
+      "straight mean / sd | slanted n | slanted mean / sd | jagged n | jagged mean / sd |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const LotResult& r : results) {
-    std::vector<double> whole, cut;
-    for (const ReachingObject& o : r.objects)
-      if (o.learned.single && o.truth_single)
-        (o.truth_broken ? cut : whole).push_back(o.measured_length_mm - o.truth_length_mm);
+    std::vector<double> whole, cut, by_type[3];
+    for (const ReachingObject& o : r.objects) {
+      if (!(o.learned.single && o.truth_single)) continue;
+      const double error = o.measured_length_mm - o.truth_length_mm;
+      (o.break_type >= 0 ? cut : whole).push_back(error);
+      if (o.break_type >= 0 && o.break_type < 3) by_type[o.break_type].push_back(error);
+    }
     const SampleMoments w = sample_moments(whole), c = sample_moments(cut);
-    std::printf("| %s | %zu | %+.4f | %.4f | %zu | %+.4f | %.4f |\n", r.lot.name.c_str(), w.n, w.mean, w.sd, c.n,
+    std::printf("| %s | %zu | %+.4f | %.4f | %zu | %+.4f | %.4f |", r.lot.name.c_str(), w.n, w.mean, w.sd, c.n,
                 c.mean, c.sd);
+    for (const std::vector<double>& errors : by_type) {
+      const SampleMoments t = sample_moments(errors);
+      std::printf(" %zu | %+.4f / %.4f |", t.n, t.mean, t.sd);
+    }
+    std::printf("\n");
   }
   std::printf("\n");
 }
@@ -358,13 +371,17 @@ int run_real(int argc, char** argv) {
       .text("varieties", "LIST", &s.varieties,
             "comma-separated varieties to run one at a time (default: every variety of --kernels; none: no "
             "single-variety lot)")
-      .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5");
+      .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5")
+      .text("restore-corners", "yes|no", &s.restore_corners,
+            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
   if (s.frames < 1) return options.error("--frames must be at least 1");
   if (s.seed < 0) return options.error("--seed must not be negative");
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
+  if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
+    return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
   try {
     auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(s.kernels));
     std::vector<Lot> lots;
@@ -380,9 +397,11 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
-        s.coverage, s.broken_fraction, s.frames, s.seed);
+        s.coverage, s.broken_fraction, s.frames, s.seed,
+        s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
+                                  : s.restore_corners.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
     print_singles(results);

@@ -25,6 +25,8 @@ const rice_eval::Subcommand kSubcommands[] = {
      "shape model on real kernels, leave one variety out; length vs shape vs cascade near tau and on a blend "
      "(docs/real-kernels.md)",
      rice_eval::run_real_shape},
+    {"corners", "Feret length of sharp corners and round tips on the sub-pixel boundary, exact shapes (docs/length.md)",
+     rice_eval::run_corners},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 
