@@ -44,9 +44,11 @@
 
 #include "common/rice-report-structure.h"
 #include "common/rice-element.h"
+#include "health/health_report.h"
 #include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "meta/rice-health-meta.h"
 #include "stats/band_edges.h"
 #include "stats/batch_stats.h"
 #include "stats/warning_tracker.h"
@@ -198,6 +200,7 @@ struct BatchState {
   LatestFigures latest;
   guint64 kernels_in_progress = 0;
   rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
+  rice::HealthBatchSummary health;       // ricehealth's figures over the batch's frames (it posts their changes)
   std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
 };
 
@@ -435,7 +438,8 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
 static void emit_batch(GstRiceBatch* self, bool partial) {
   BatchState* st = self->state;
   const rice::BatchReport report = st->accumulator->close_batch(partial);
-  const rice::ReportFields fields = rice::batch_report_fields(report);
+  rice::ReportFields fields = rice::batch_report_fields(report);
+  rice::append_health_fields(fields, st->health);
   st->latest.has_batch = true;
   st->latest.batch = report.batch;
   st->latest.kernels = report.measured;
@@ -445,6 +449,9 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   st->latest.warnings.clear();
   for (const rice::BatchWarning& w : report.checks.warnings)
     st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
+  for (const rice::BatchWarning& w : st->health.conditions())
+    st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
+  st->health.clear();
   st->kernels_in_progress = 0;
   if (st->csv) {
     std::vector<std::string> csv_lines;
@@ -552,6 +559,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
     }
   }
   st->accumulator->add_counts(counts);
+  if (const rice::FrameHealth* health = rice_buffer_get_health(buffer)) st->health.add(*health);
   if (const GstStructure* truth = rice_buffer_get_sim_truth(buffer)) st->accumulator->add_truth(truth_counts(truth));
   if (st->grains) write_lines(st, st->grains, st->grains_location, std::move(object_lines), "object lines");
   st->frames_seen++;

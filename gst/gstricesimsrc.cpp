@@ -39,6 +39,7 @@
 #include "sim/chute_sim.h"
 #include "sim/kernel_photos.h"
 #include "sim/real_kernel_scene.h"
+#include "sim/rig_fault.h"
 #include "sim/target_render.h"
 #include "stats/mass_model.h"
 
@@ -49,8 +50,29 @@ enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
   PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
   PROP_MASS_SCATTER, PROP_TUMBLING, PROP_SCENE, PROP_LENS, PROP_LENS_OVERRIDES, PROP_TARGET_ROTATION_DEG,
-  PROP_KERNELS, PROP_KERNELS_PIXELS_PER_MM, PROP_BLEND
+  PROP_KERNELS, PROP_KERNELS_PIXELS_PER_MM, PROP_BLEND, PROP_FAULT, PROP_FAULT_START_FRAME, PROP_FAULT_END_FRAME
 };
+
+#define GST_TYPE_RICE_SIM_FAULT (gst_rice_sim_fault_get_type())
+static GType gst_rice_sim_fault_get_type(void) {
+  static GType type = 0;
+  if (g_once_init_enter(&type)) {
+    using rice::sim::RigFault;
+    static const GEnumValue values[] = {
+        {(gint)RigFault::none, "A healthy rig", "none"},
+        {(gint)RigFault::glass_dirt, "Three 0.8 mm spots of dirt stuck on the glass", "glass-dirt"},
+        {(gint)RigFault::defocus, "The lens out of focus: a Gaussian blur of 1.5 px", "defocus"},
+        {(gint)RigFault::dim_light, "The strobe at 70 % of its light", "dim-light"},
+        {(gint)RigFault::dense_feed, "Five times the kernels (5 % coverage becomes about 23 %)", "dense-feed"},
+        {(gint)RigFault::stopped_feed, "No kernels", "stopped-feed"},
+        {(gint)RigFault::dropped_frames, "The camera loses every 4th frame (counter and timestamps skip)",
+         "dropped-frames"},
+        {0, nullptr, nullptr},
+    };
+    g_once_init_leave(&type, g_enum_register_static("GstRiceSimFault", values));
+  }
+  return type;
+}
 
 typedef enum { RICE_SIM_SCENE_RICE = 0, RICE_SIM_SCENE_TARGET = 1 } RiceSimScene;
 
@@ -88,6 +110,7 @@ struct _GstRiceSimSrc {
   gchar* kernels;                  // folder of real kernel photos (lib/sim/kernel_photos.h); null: synthetic kernels
   gdouble kernels_pixels_per_mm;   // their scale
   gchar* blend;                    // variety shares, "Basmati:0.5,Karacadag:0.5"
+  rice::sim::RigFaultParams fault;  // the rig fault played (lib/sim/rig_fault.h)
   // Streaming state.
   cv::Mat* target_image;  // scene=target: the rendered target, sent every frame
   std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
@@ -147,6 +170,9 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
       g_free(self->blend);
       self->blend = g_value_dup_string(value);
       break;
+    case PROP_FAULT: self->fault.fault = (rice::sim::RigFault)g_value_get_enum(value); break;
+    case PROP_FAULT_START_FRAME: self->fault.start_frame = g_value_get_uint64(value); break;
+    case PROP_FAULT_END_FRAME: self->fault.end_frame = g_value_get_uint64(value); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -181,6 +207,9 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_KERNELS: g_value_set_string(value, self->kernels); break;
     case PROP_KERNELS_PIXELS_PER_MM: g_value_set_double(value, self->kernels_pixels_per_mm); break;
     case PROP_BLEND: g_value_set_string(value, self->blend); break;
+    case PROP_FAULT: g_value_set_enum(value, (gint)self->fault.fault); break;
+    case PROP_FAULT_START_FRAME: g_value_set_uint64(value, self->fault.start_frame); break;
+    case PROP_FAULT_END_FRAME: g_value_set_uint64(value, self->fault.end_frame); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -254,8 +283,15 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
   rice::sim::RealSceneParams scene_params;
   scene_params.kernels_pixels_per_mm = self->kernels_pixels_per_mm;
   scene_params.blend = self->blend ? self->blend : "";
+  const rice::sim::RigFaultParams fault = self->fault;
   GST_OBJECT_UNLOCK(self);
   try {
+    if (fault.fault != rice::sim::RigFault::none) {
+      rice::sim::validate(fault);
+      if (scene != RICE_SIM_SCENE_RICE || !kernels.empty())
+        throw std::invalid_argument("fault= is played on the synthetic rice scene only (not with scene=target or "
+                                    "kernels=)");
+    }
     params.lens = lens_from_settings(lens_name.c_str(), overrides, params.pixels_per_mm);
     if (overrides) gst_structure_free(overrides);
     overrides = nullptr;
@@ -378,13 +414,25 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(psrc);
   if (!self->simulator || GST_VIDEO_INFO_FORMAT(&self->info) == GST_VIDEO_FORMAT_UNKNOWN)
     return GST_FLOW_NOT_NEGOTIATED;
+  GST_OBJECT_LOCK(self);
+  const rice::sim::RigFaultParams fault = self->fault;
+  GST_OBJECT_UNLOCK(self);
   rice::sim::SimFrame sim;
-  if (self->target_image)
-    sim.image = *self->target_image;
-  else if (self->real_scene)
-    sim = (*self->real_scene)->next_frame();
-  else
-    sim = (*self->simulator)->next_frame();
+  for (;;) {
+    if (self->target_image) {
+      sim.image = *self->target_image;
+    } else if (self->real_scene) {
+      sim = (*self->real_scene)->next_frame();
+    } else {
+      rice::sim::ChuteSimulator& simulator = **self->simulator;
+      simulator.set_fault_state(rice::sim::rig_fault_state(fault, self->n_frames,
+                                                           cv::Size(simulator.params().width, simulator.params().height),
+                                                           simulator.params().pixels_per_mm));
+      sim = simulator.next_frame();
+    }
+    if (!rice::sim::frame_dropped(fault, self->n_frames)) break;
+    self->n_frames++;  // lost by the camera: its counter and clock move on
+  }
   const int width = GST_VIDEO_INFO_WIDTH(&self->info), height = GST_VIDEO_INFO_HEIGHT(&self->info);
   if (sim.image.cols != width || sim.image.rows != height) {
     GST_ELEMENT_ERROR(self, CORE, NEGOTIATION, ("Simulator frame %dx%d does not match caps %dx%d", sim.image.cols,
@@ -541,6 +589,23 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
                           nullptr, flags));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_SCENE, (GstPluginAPIFlags)0);
   g_object_class_install_property(
+      gobject_class, PROP_FAULT,
+      g_param_spec_enum("fault", "Rig fault",
+                        "A fault of the rig played from fault-start-frame to fault-end-frame, for ricehealth "
+                        "(docs/health.md); synthetic rice scene only",
+                        GST_TYPE_RICE_SIM_FAULT, (gint)rice::sim::RigFault::none, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FAULT_START_FRAME,
+      g_param_spec_uint64("fault-start-frame", "Fault start frame",
+                          "First frame of the fault, in the camera's count (0-based; dropped frames count)", 0,
+                          G_MAXUINT64 - 1, 0, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_FAULT_END_FRAME,
+      g_param_spec_uint64("fault-end-frame", "Fault end frame",
+                          "First frame after the fault (the maximum: the fault lasts to the end)", 1, G_MAXUINT64,
+                          G_MAXUINT64, flags));
+  gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_FAULT, (GstPluginAPIFlags)0);
+  g_object_class_install_property(
       gobject_class, PROP_IS_LIVE,
       g_param_spec_boolean("is-live", "Is live", "Behave like a camera: produce frames in real time", FALSE,
                            (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)));
@@ -561,6 +626,7 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
 
 static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
   new (&self->params) rice::sim::SimParams();
+  new (&self->fault) rice::sim::RigFaultParams();
   self->seed = kDefaultSeed;
   self->fps_n = 20;
   self->fps_d = 1;

@@ -8,6 +8,7 @@ rice_gst_sources = files(
   'common/rice-report-structure.cpp',
   'meta/rice-frame-meta.cpp',
   'meta/rice-calibration-meta.cpp',
+  'meta/rice-health-meta.cpp',
   'gstricecalib.cpp',
   'gstricesegment.cpp',
   'gstricesingles.cpp',
@@ -16,6 +17,7 @@ rice_gst_sources = files(
   'gstricebatch.cpp',
   'gstricesimsrc.cpp',
   'gstriceoverlay.cpp',
+  'gstricehealth.cpp',
 )
 
 rice_gst_inc = include_directories('.')

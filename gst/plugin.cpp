@@ -4,6 +4,7 @@
 #include "gstricecalib.h"
 #include "gstriceclassify.h"
 #include "gstricebatch.h"
+#include "gstricehealth.h"
 #include "gstricelength.h"
 #include "gstriceoverlay.h"
 #include "gstricesegment.h"
@@ -11,6 +12,7 @@
 #include "gstricesingles.h"
 #include "meta/rice-calibration-meta.h"
 #include "meta/rice-frame-meta-impl.h"
+#include "meta/rice-health-meta.h"
 
 #ifndef PACKAGE
 #define PACKAGE "rice-broken"
@@ -21,6 +23,7 @@ static gboolean plugin_init(GstPlugin* plugin) {
   rice_frame_meta_get_info();
   rice_sim_truth_meta_register();
   rice_calibration_meta_get_info();
+  rice_health_meta_get_info();
   gboolean ok = FALSE;
   ok |= GST_ELEMENT_REGISTER(ricecalib, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesegment, plugin);
@@ -30,6 +33,7 @@ static gboolean plugin_init(GstPlugin* plugin) {
   ok |= GST_ELEMENT_REGISTER(ricebatch, plugin);
   ok |= GST_ELEMENT_REGISTER(ricesimsrc, plugin);
   ok |= GST_ELEMENT_REGISTER(riceoverlay, plugin);
+  ok |= GST_ELEMENT_REGISTER(ricehealth, plugin);
   return ok;
 }
 

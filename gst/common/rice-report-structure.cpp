@@ -12,7 +12,8 @@ void rice_structure_set_report_fields(GstStructure* s, const rice::ReportFields&
         gst_structure_set(s, f.name, G_TYPE_UINT64, (guint64)v.unsigned_integer, nullptr);
         break;
       case Kind::real: gst_structure_set(s, f.name, G_TYPE_DOUBLE, v.real, nullptr); break;
-      case Kind::string: gst_structure_set(s, f.name, G_TYPE_STRING, v.string.c_str(), nullptr); break;
+      case Kind::string:
+      case Kind::json: gst_structure_set(s, f.name, G_TYPE_STRING, v.string.c_str(), nullptr); break;
       case Kind::warnings: {
         // A GstValueArray of "warning" structures with code and message.
         GValue array = G_VALUE_INIT;

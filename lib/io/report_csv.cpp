@@ -33,7 +33,8 @@ std::string value_text(const ReportValue& v) {
     case ReportValue::Kind::integer: return std::to_string(v.integer);
     case ReportValue::Kind::unsigned_integer: return std::to_string(v.unsigned_integer);
     case ReportValue::Kind::real: return number(v.real);
-    case ReportValue::Kind::string: return v.string;
+    case ReportValue::Kind::string:
+    case ReportValue::Kind::json: return v.string;
     case ReportValue::Kind::real_array: {
       std::string out;
       for (size_t i = 0; i < v.reals.size(); ++i) out += (i ? ";" : "") + number(v.reals[i]);

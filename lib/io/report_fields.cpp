@@ -52,6 +52,13 @@ ReportValue ReportValue::of(const std::vector<uint64_t>& v) {
   return r;
 }
 
+ReportValue ReportValue::json(const std::string& encoded) {
+  ReportValue r;
+  r.kind = Kind::json;
+  r.string = encoded;
+  return r;
+}
+
 ReportValue ReportValue::of(const std::vector<BatchWarning>& v) {
   ReportValue r;
   r.kind = Kind::warnings;

@@ -13,7 +13,8 @@
 namespace rice {
 
 struct ReportValue {
-  enum class Kind { null, boolean, integer, unsigned_integer, real, string, real_array, unsigned_array, warnings };
+  enum class Kind { null, boolean, integer, unsigned_integer, real, string, real_array, unsigned_array, warnings,
+                    json };
   Kind kind = Kind::null;
   bool boolean = false;
   int64_t integer = 0;
@@ -23,6 +24,8 @@ struct ReportValue {
   std::vector<double> reals;         // real_array; NaN entries are written as null
   std::vector<uint64_t> unsigneds;   // unsigned_array
   std::vector<BatchWarning> warnings;  // warnings: JSON objects {code, message}; in CSV the codes, ';'-separated
+  // json: an encoded JSON value in `string`, written as it is in a JSON line,
+  // as text in a CSV cell and as a string on the bus.
 
   static ReportValue null_value() { return {}; }
   static ReportValue of(bool v);
@@ -35,6 +38,7 @@ struct ReportValue {
   static ReportValue of(const std::vector<uint64_t>& v);
   static ReportValue of(const std::vector<BatchWarning>& v);
   static ReportValue of(const std::string& v) { return of(v.c_str()); }
+  static ReportValue json(const std::string& encoded);
   static ReportValue text_or_null(const std::string& v) { return v.empty() ? null_value() : of(v); }
 };
 

@@ -17,6 +17,7 @@ std::string to_json_line(const ReportFields& fields) {
       case ReportValue::Kind::string: w.field(f.name, v.string); break;
       case ReportValue::Kind::real_array: w.raw_field(f.name, json_array(v.reals)); break;
       case ReportValue::Kind::unsigned_array: w.raw_field(f.name, json_array(v.unsigneds)); break;
+      case ReportValue::Kind::json: w.raw_field(f.name, v.string); break;
       case ReportValue::Kind::warnings: {
         std::string array = "[";
         for (size_t i = 0; i < v.warnings.size(); ++i)

@@ -71,6 +71,29 @@ void draw_dust(cv::Mat& background, const cv::Mat& illumination, const SimParams
   }
 }
 
+// Dirt stuck on the glass (rig_fault.h): discs that scatter the strobe's
+// light like a kernel's body, composited as kernels are (the brighter wins).
+void draw_dirt(const std::vector<DirtSpot>& dirt, double level, int supersample, cv::Mat& coverage_frame,
+               cv::Mat& light_frame, cv::Mat& scratch) {
+  constexpr int kVertices = 48;
+  const cv::Rect frame(0, 0, coverage_frame.cols, coverage_frame.rows);
+  for (const DirtSpot& spot : dirt) {
+    std::vector<cv::Point2d> disc;
+    for (int i = 0; i < kVertices; ++i) {
+      const double a = 2.0 * CV_PI * i / kVertices;
+      disc.emplace_back(spot.centre_px.x + spot.radius_px * std::cos(a), spot.centre_px.y + spot.radius_px * std::sin(a));
+    }
+    const cv::Rect roi = pixel_bounds(disc, 1);
+    const cv::Rect in_frame = roi & frame;
+    if (in_frame.empty()) continue;
+    const cv::Mat coverage = coverage_map(disc, roi, supersample, scratch);
+    const cv::Rect local = in_frame - roi.tl();
+    cv::Mat c = coverage_frame(in_frame), l = light_frame(in_frame);
+    cv::max(c, coverage(local), c);
+    cv::max(l, coverage(local) * level, l);
+  }
+}
+
 }  // namespace
 
 bool place_in_frame(RenderedKernel& kernel, const cv::Size& frame_size) {
@@ -155,7 +178,7 @@ ChuteFrame::ChuteFrame(const SimParams& params) : params_(params) {
 }
 
 void ChuteFrame::compose(const std::vector<RenderedKernel>& rendered, std::mt19937_64& rng,
-                         SimFrame& result) {
+                         SimFrame& result, const RigFaultState* fault) {
   const SimParams& p = params_;
   const int w = p.width;
   const int h = p.height;
@@ -171,6 +194,7 @@ void ChuteFrame::compose(const std::vector<RenderedKernel>& rendered, std::mt199
     cv::max(c, kernel.coverage(local), c);
     cv::max(l, kernel.light(local), l);
   }
+  if (fault) draw_dirt(fault->dirt, fault->dirt_level, p.supersample, coverage_frame_, light_frame_, fine_scratch_);
 
   background_.copyTo(background_frame_);
   cv::Mat& background = background_frame_;
@@ -210,6 +234,24 @@ void ChuteFrame::compose(const std::vector<RenderedKernel>& rendered, std::mt199
     noise_frame_.create(h, w, CV_32F);
     cv::RNG noise_rng(rng());
     noise_rng.fill(noise_frame_, cv::RNG::NORMAL, 0.0, p.noise);
+  }
+  if (fault && fault->blur_sigma_px > 0.0) {
+    // Out of focus: the optics blur the scene, then the sensor adds its noise.
+    optics_frame_.create(h, w, CV_32F);
+    for (int y = 0; y < h; ++y) {
+      const float* b = background.ptr<float>(y);
+      const float* c = coverage_frame_.ptr<float>(y);
+      const float* l = light_frame_.ptr<float>(y);
+      const float* f = kernel_illumination_.ptr<float>(y);
+      float* o = optics_frame_.ptr<float>(y);
+      for (int x = 0; x < w; ++x) o[x] = b[x] * (1.0f - c[x]) + l[x] * f[x];
+    }
+    cv::GaussianBlur(optics_frame_, optics_frame_, cv::Size(0, 0), fault->blur_sigma_px, fault->blur_sigma_px,
+                     cv::BORDER_REPLICATE);
+    if (noisy) optics_frame_ += noise_frame_;
+    optics_frame_.convertTo(result.image, CV_8U);  // rounded and saturated
+    if (p.render_truth_mask) cv::compare(coverage_frame_, 0.5, result.truth_mask, cv::CMP_GE);
+    return;
   }
   result.image.create(h, w, CV_8UC1);
   // The composite's coverage is the max over kernels, so the truth mask is the

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "chute_sim.h"
+#include "rig_fault.h"
 
 namespace rice::sim {
 
@@ -45,8 +46,10 @@ class ChuteFrame {
   explicit ChuteFrame(const SimParams& params);
   // Composites kernels (where they overlap the brighter wins), draws the dust
   // and the noise from rng, and writes frame.image (and frame.truth_mask when
-  // asked for).
-  void compose(const std::vector<RenderedKernel>& kernels, std::mt19937_64& rng, SimFrame& frame);
+  // asked for). fault (optional): dirt spots lit like the kernels on the
+  // glass, and a blur of the optics before the sensor noise (rig_fault.h).
+  void compose(const std::vector<RenderedKernel>& kernels, std::mt19937_64& rng, SimFrame& frame,
+               const RigFaultState* fault = nullptr);
 
  private:
   SimParams params_;
@@ -58,6 +61,7 @@ class ChuteFrame {
   cv::Mat light_frame_;       // CV_32F kernel light of the frame
   cv::Mat background_frame_;  // CV_32F background with dust
   cv::Mat noise_frame_;       // CV_32F sensor noise
+  cv::Mat optics_frame_;      // CV_32F image before the noise, when a fault blurs it
 };
 
 }  // namespace rice::sim

@@ -248,7 +248,7 @@ SimFrame ChuteSimulator::next_frame() {
   const double place_h = h + 2.0 * margin_px;
   const double place_area_px =
       lens_ ? placement_mm_.area() * ppm * ppm : place_w * place_h;
-  const uint64_t candidates = poisson(rng_, kernel_density_px_ * place_area_px);
+  const uint64_t candidates = poisson(rng_, fault_.feed_scale * kernel_density_px_ * place_area_px);
 
   std::vector<RenderedKernel> rendered;
   std::vector<KernelTruth> truths;
@@ -332,7 +332,7 @@ SimFrame ChuteSimulator::next_frame() {
     }
     kernel.roi = pixel_bounds(polygon_px, 1);
     if ((kernel.roi & frame).empty()) continue;
-    render_kernel(kernel, polygon_px, p, gain, fine_scratch_);
+    render_kernel(kernel, polygon_px, p, gain * fault_.light_scale, fine_scratch_);
     if (!place_in_frame(kernel, frame.size())) continue;
 
     KernelTruth truth;
@@ -367,7 +367,7 @@ SimFrame ChuteSimulator::next_frame() {
     }
   }
 
-  frame_->compose(rendered, rng_, result);
+  frame_->compose(rendered, rng_, result, &fault_);
   result.kernels = std::move(truths);
   return result;
 }

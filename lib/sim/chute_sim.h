@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "lens_model.h"
+#include "rig_fault.h"
 
 namespace rice::sim {
 
@@ -83,6 +84,10 @@ class ChuteSimulator {
   ChuteSimulator(const SimParams& params, uint64_t seed);
   SimFrame next_frame();
   const SimParams& params() const { return params_; }
+  // The rig fault to play on the frames that follow (rig_fault.h): feed and
+  // light scales, blur, dirt. The default state leaves the frames, and the
+  // random sequence, those of a simulator without faults.
+  void set_fault_state(const RigFaultState& state) { fault_ = state; }
 
  private:
   SimParams params_;
@@ -94,6 +99,7 @@ class ChuteSimulator {
   std::shared_ptr<ChuteFrame> frame_;  // lighting, background, dust, noise (chute_frame.h)
   double kernel_density_px_ = 0.0;  // kernel centres per pixel of the placement area
   cv::Mat fine_scratch_;  // CV_8U supersampled mask of one kernel, kept between frames
+  RigFaultState fault_;
 };
 
 // Validates params, throwing std::invalid_argument with the field name.
