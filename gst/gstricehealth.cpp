@@ -186,9 +186,10 @@ static GstFlowReturn gst_rice_health_process(GstRiceStage* stage, GstBuffer* buf
   }
   gst_video_frame_unmap(&video);
   GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": brightness %.1f (x%.3f), edge %.2f px (x%.3f), %.1f kernels, "
-                 "touching %.2f, %zu static",
+                 "touching %.2f, %zu static%s",
                  health.frame, health.kernel_brightness, health.kernel_brightness_ratio, health.edge_width_px,
-                 health.edge_width_ratio, health.kernels_per_frame, health.touching_share, health.glass_dirt.size());
+                 health.edge_width_ratio, health.kernels_per_frame, health.touching_share, health.glass_dirt.size(),
+                 health.glass_dirt.empty() ? "" : cv::format(" (first at %.1f, %.1f)", health.glass_dirt[0].x, health.glass_dirt[0].y).c_str());
   rice_buffer_set_health(buffer, health);
   post_condition_changes(self, st->conditions.update(health.warnings), health.frame, GST_BUFFER_PTS(buffer));
   return GST_FLOW_OK;

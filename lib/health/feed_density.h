@@ -29,6 +29,7 @@ class FeedDensityMonitor {
   // Smoothed touching / (singles + touching): the share of whole-kernel
   // objects that could not be measured as singles. NaN before any.
   double touching_share() const;
+  double whole_per_frame() const { return singles_ + touching_; }  // smoothed singles + touching
   uint64_t frames_without_kernels() const { return frames_without_kernels_; }
 
  private:

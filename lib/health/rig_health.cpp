@@ -1,5 +1,6 @@
 #include "rig_health.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -10,6 +11,9 @@
 namespace rice {
 
 namespace {
+
+constexpr const char* kCodeOrder[] = {"light_drift", "focus_drift", "glass_dirt",
+                                     "feed_dense",  "no_kernels",  "frame_drops"};
 
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   char buffer[320];
@@ -26,6 +30,8 @@ void validate(const RigHealthParams& p) {
   if (!(p.max_touching_share > 0.0 && p.max_touching_share < 1.0))
     throw std::invalid_argument("RigHealthParams.max_touching_share must be in (0, 1)");
   if (p.no_kernels_frames < 1) throw std::invalid_argument("RigHealthParams.no_kernels_frames must be >= 1");
+  if (!(p.min_kernel_contrast_share >= 0.0 && p.min_kernel_contrast_share < 1.0))
+    throw std::invalid_argument("RigHealthParams.min_kernel_contrast_share must be in [0, 1)");
   if (p.max_edge_kernels_per_frame < 0)
     throw std::invalid_argument("RigHealthParams.max_edge_kernels_per_frame must be >= 0");
 }
@@ -42,22 +48,32 @@ RigHealth::RigHealth(const RigHealthParams& params)
 FrameHealth RigHealth::update(const HealthFrameInput& in) {
   const RigHealthParams& p = params_;
   FrameHealth h;
-  h.frame = in.frame_index;
+  h.frame = in.counter >= 0 ? static_cast<uint64_t>(in.counter) : in.frame_index;
 
   if (!in.gray.empty()) background_.add(background_level(in.gray));
+  // The contrast a kernel must have, once the start's kernels and background are known.
+  const double min_contrast = brightness_.has_reference() && background_.has_reference()
+                                  ? p.min_kernel_contrast_share * (brightness_.reference() - background_.reference())
+                                  : -1.0;
   FeedCounts counts;
   std::vector<cv::Point2d> centroids;
   centroids.reserve(in.objects.size());
   int edge_kernels = 0;
   for (const HealthObject& o : in.objects) {
-    centroids.push_back(o.centroid_px);
-    if (o.status == ObjectStatus::dust) continue;
+    if (in.gray.empty()) break;
+    const double brightness = kernel_brightness(in.gray, o.bbox, o.area_px);
+    const bool bright = min_contrast < 0.0 || brightness - background_.value() >= min_contrast;
+    // Static objects: anything as bright as a kernel (dirt lit by the strobe
+    // is), once that is known; the dim junk of a segmenter in a dark corner is not.
+    if (min_contrast >= 0.0 && bright) centroids.push_back(o.centroid_px);
+    // Kernels of the flow: singles, touching, clumps. Not edge objects: the
+    // segmenter's junk on an empty frame lies along the border too.
+    if (o.status == ObjectStatus::dust || o.status == ObjectStatus::edge || !bright) continue;
     counts.kernels++;
     if (o.status == ObjectStatus::touching || o.status == ObjectStatus::clump) counts.touching++;
     if (o.status != ObjectStatus::single) continue;
     counts.singles++;
-    if (in.gray.empty()) continue;
-    brightness_.add(kernel_brightness(in.gray, o.bbox, o.area_px));
+    brightness_.add(brightness);
     if (edge_kernels < p.max_edge_kernels_per_frame && !o.contour.empty()) {
       edge_.add(edge_width_px(in.gray, o.contour, p.edge_width));
       ++edge_kernels;
@@ -98,7 +114,10 @@ FrameHealth RigHealth::update(const HealthFrameInput& in) {
                                                "at x = %.0f, y = %.0f px): clean the glass",
                                                static_cast<double>(h.glass_dirt.size()), h.glass_dirt[0].x,
                                                h.glass_dirt[0].y)});
-  if (feed_.frames() >= p.min_feed_frames && std::isfinite(h.touching_share) &&
+  // A stopped feed is no_kernels, not a dense one whose smoothed counts are still falling.
+  if (feed_.frames() >= p.min_feed_frames && feed_.whole_per_frame() >= p.min_whole_per_frame &&
+      h.frames_without_kernels < p.no_kernels_frames &&
+      std::isfinite(h.touching_share) &&
       h.touching_share > p.max_touching_share)
     h.warnings.push_back({"feed_dense", format("%.0f %% of the kernels touch another (%.1f kernels per frame): the "
                                                "feed is too dense to find single kernels; reduce it",
@@ -112,7 +131,29 @@ FrameHealth RigHealth::update(const HealthFrameInput& in) {
                                                 "(packet size, bandwidth) and the host's load",
                                                 static_cast<double>(h.dropped_frames_recent),
                                                 static_cast<double>(p.gaps.window_frames))});
+  hold(h.warnings, h.frame);
   return h;
+}
+
+void RigHealth::hold(std::vector<BatchWarning>& warnings, uint64_t frame) {
+  // Each code seen now is (re)stamped; one seen within hold_frames stays on
+  // with its last sentence, so a measure hovering at its threshold starts
+  // and ends its condition once, not every few frames.
+  for (const BatchWarning& w : warnings) {
+    auto it = std::find_if(held_.begin(), held_.end(), [&](const Held& x) { return x.warning.code == w.code; });
+    if (it == held_.end())
+      held_.push_back({w, frame});
+    else
+      *it = {w, frame};
+  }
+  held_.erase(std::remove_if(held_.begin(), held_.end(),
+                             [&](const Held& x) { return frame >= x.last_frame + params_.hold_frames; }),
+              held_.end());
+  std::vector<BatchWarning> on;
+  for (const char* code : kCodeOrder)
+    for (const Held& x : held_)
+      if (x.warning.code == code) on.push_back(x.warning);
+  warnings = on;
 }
 
 }  // namespace rice

@@ -30,8 +30,8 @@ namespace rice {
 // Thresholds measured on clean and faulty simulations (docs/health.md gives
 // the figures each default rests on).
 struct RigHealthParams {
-  DriftParams brightness{200.0, 300};  // per single kernel
-  DriftParams edge{200.0, 300};        // per single kernel
+  DriftParams brightness{60.0, 300};  // per single kernel
+  DriftParams edge{60.0, 300};        // per single kernel
   DriftParams background{40.0, 20};    // per frame
   EdgeWidthParams edge_width;
   int max_edge_kernels_per_frame = 8;  // edge widths of at most this many singles per frame (cost)
@@ -40,10 +40,23 @@ struct RigHealthParams {
   FrameGapParams gaps;
   double max_light_drift = 0.15;        // light_drift: |brightness / reference - 1| above this
   double max_edge_width_ratio = 1.35;   // focus_drift: edge width / reference above this
-  double max_touching_share = 0.35;     // feed_dense: smoothed touching share above this ...
+  // What counts as a kernel for the feed, light and focus checks: an object
+  // (not dust) at least this share of the reference kernel contrast
+  // (brightness - background, once known) above the background. With no
+  // kernels in view the segmenter's adaptive thresholds pick up background
+  // noise as dim objects (measured: about 37 per 320 x 240 frame), which
+  // must count neither as a flow nor as dim kernels.
+  double min_kernel_contrast_share = 0.3;
+  double max_touching_share = 0.2;      // feed_dense: smoothed touching share above this ...
   uint64_t min_feed_frames = 20;        // ... once this many frames were seen
+  double min_whole_per_frame = 1.0;     // ... and the smoothed singles + touching per frame reach this (a feed
+                                        // coming back after a stop: its first kernels are no share)
   uint64_t no_kernels_frames = 20;      // no_kernels: this many frames in a row without a kernel
   uint64_t max_dropped_frames = 0;      // frame_drops: more than this many lost in the recent window
+  // A condition ends only once its measure has been back for this many frames
+  // (a measure hovering at its threshold would otherwise start and end it
+  // every few frames).
+  uint64_t hold_frames = 10;
 };
 
 // Throws std::invalid_argument naming the offending field.
@@ -68,7 +81,7 @@ struct HealthFrameInput {
 
 // The figures after one frame (NaN: not yet known) and the conditions on.
 struct FrameHealth {
-  uint64_t frame = 0;
+  uint64_t frame = 0;  // the camera's frame counter when the source gives one, else the count of frames received
   double background_level = 0.0, background_reference = 0.0, background_drift = 0.0;  // grey levels
   double kernel_brightness = 0.0, kernel_brightness_reference = 0.0, kernel_brightness_ratio = 0.0;
   double edge_width_px = 0.0, edge_width_reference_px = 0.0, edge_width_ratio = 0.0;
@@ -86,6 +99,12 @@ class RigHealth {
   const RigHealthParams& params() const { return params_; }
 
  private:
+  struct Held {
+    BatchWarning warning;
+    uint64_t last_frame;
+  };
+  void hold(std::vector<BatchWarning>& warnings, uint64_t frame);
+  std::vector<Held> held_;  // conditions seen within hold_frames
   RigHealthParams params_;
   DriftTracker brightness_, edge_, background_;
   StaticObjectDetector static_objects_;

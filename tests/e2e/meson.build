@@ -17,6 +17,12 @@ exe = executable('test_calibrated_chain', 'test_calibrated_chain.cpp',
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_calibrated_chain', exe, env : e2e_env, suite : 'e2e', timeout : 600, depends : [gstrice])
 
+exe = executable('test_health_faults', 'test_health_faults.cpp',
+  include_directories : [rice_gst_inc, include_directories('../gst')],
+  link_with : gst_test_support,
+  dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_health_faults', exe, env : e2e_env, suite : 'e2e', timeout : 900, depends : [gstrice])
+
 pipelines_env = environment()
 pipelines_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
 pipelines_env.set('GST_PLUGIN_PATH_1_0', gst_system_plugins_dir)
