@@ -21,8 +21,14 @@
  * (blend=), at kernels-pixels-per-mm; the truth's kernel structures add
  * variety and parent-length-mm.
  *
+ * fault= plays a fault of the rig from fault-start-frame up to
+ * fault-end-frame (glass-dirt, defocus, dim-light, dense-feed, stopped-feed,
+ * dropped-frames; lib/sim/rig_fault.h), for ricehealth's checks
+ * (docs/health.md).
+ *
  * ## Example launch line
  * |[
+ * gst-launch-1.0 ricesimsrc num-buffers=600 fault=defocus fault-start-frame=300 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricehealth ! fakesink
  * gst-launch-1.0 ricesimsrc num-buffers=200 broken-fraction=0.25 seed=7 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=2000 report-location=/dev/stdout ! fakesink
  * gst-launch-1.0 ricesimsrc kernels=tests/data/koklu blend=Basmati:0.8,Karacadag:0.2 num-buffers=100 ! ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricebatch batch-grains=1000 report-location=/dev/stdout ! fakesink
  * gst-launch-1.0 ricesimsrc scene=target lens=8mm num-buffers=1 ! ricecalib mode=calibrate calibration-file=chute.yaml ! fakesink

@@ -26,9 +26,11 @@ rice_calib() {
   fi
 }
 # The measuring chain after the source; REPORT and GRAINS name the outputs.
+# ricehealth checks the rig (light, focus, dirt, feed, dropped frames) and
+# ricebatch adds its figures to every batch line (docs/health.md).
 rice_chain() {
   local report="$1" grains="$2" batch="$3"
-  local chain="$(rice_calib) ! ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricebatch batch-grains=$batch report-location=$report"
+  local chain="$(rice_calib) ! ricesegment ! ricesingles ! ricelength ! riceclassify head-length-mm=${HEAD_LENGTH_MM:-6.6} ! ricehealth ! ricebatch batch-grains=$batch report-location=$report"
   [ -n "$grains" ] && chain="$chain grains-location=$grains"
   echo "$chain"
 }

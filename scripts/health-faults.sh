@@ -22,7 +22,7 @@ case "${1:-faults}" in
     done ;;
   clean)
     FRAMES=${2:?frames}; SEED=${3:-1}
-    echo "== clean, $FRAMES frames, seed $SEED: conditions started"
-    chain "num-buffers=$FRAMES seed=$SEED" | grep -c started || true ;;
+    echo "== clean, $FRAMES frames, seed $SEED: the conditions raised, then how many started"
+    chain "num-buffers=$FRAMES seed=$SEED" | grep started | tee /dev/stderr | wc -l ;;
   *) echo "usage: $0 faults | clean FRAMES [SEED]" >&2; exit 2 ;;
 esac
