@@ -69,7 +69,7 @@ static GType gst_rice_sim_fault_get_type(void) {
         {(gint)RigFault::glass_dirt, "Three 0.8 mm spots of dirt stuck on the glass", "glass-dirt"},
         {(gint)RigFault::defocus, "The lens out of focus: a Gaussian blur of 1.5 px", "defocus"},
         {(gint)RigFault::dim_light, "The strobe at 70 % of its light", "dim-light"},
-        {(gint)RigFault::dense_feed, "Five times the kernels (5 % coverage becomes about 23 %)", "dense-feed"},
+        {(gint)RigFault::dense_feed, "Eight times the kernels (5 % coverage becomes about 34 %)", "dense-feed"},
         {(gint)RigFault::stopped_feed, "No kernels", "stopped-feed"},
         {(gint)RigFault::dropped_frames, "The camera loses every 4th frame (counter and timestamps skip)",
          "dropped-frames"},

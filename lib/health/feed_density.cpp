@@ -17,6 +17,12 @@ void FeedDensityMonitor::update(const FeedCounts& c) {
   singles_ += weight * (static_cast<double>(c.singles) - singles_);
   touching_ += weight * (static_cast<double>(c.touching) - touching_);
   frames_without_kernels_ = c.kernels ? 0 : frames_without_kernels_ + 1;
+  const uint64_t whole = c.singles + c.touching;
+  if (whole > 0) {
+    ++share_frames_;
+    const double share_weight = std::max(1.0 / params_.window_frames, 1.0 / static_cast<double>(share_frames_));
+    share_ += share_weight * (static_cast<double>(c.touching) / static_cast<double>(whole) - share_);
+  }
 }
 
 double FeedDensityMonitor::kernels_per_frame() const {
@@ -24,8 +30,7 @@ double FeedDensityMonitor::kernels_per_frame() const {
 }
 
 double FeedDensityMonitor::touching_share() const {
-  const double whole = singles_ + touching_;
-  return whole > 0.0 ? touching_ / whole : std::numeric_limits<double>::quiet_NaN();
+  return share_frames_ ? share_ : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace rice

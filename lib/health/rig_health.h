@@ -47,7 +47,7 @@ struct RigHealthParams {
   // noise as dim objects (measured: about 37 per 320 x 240 frame), which
   // must count neither as a flow nor as dim kernels.
   double min_kernel_contrast_share = 0.3;
-  double max_touching_share = 0.2;      // feed_dense: smoothed touching share above this ...
+  double max_touching_share = 0.25;      // feed_dense: smoothed touching share above this ...
   uint64_t min_feed_frames = 20;        // ... once this many frames were seen
   double min_whole_per_frame = 1.0;     // ... and the smoothed singles + touching per frame reach this (a feed
                                         // coming back after a stop: its first kernels are no share)

@@ -33,8 +33,9 @@ struct RigFaultParams {
   double defocus_sigma_px = 1.5;
   // dim_light: the kernels' light scaled by this factor (a strobe losing output).
   double light_scale = 0.7;
-  // dense_feed: the kernel density scaled by this factor (5: 5 % coverage becomes about 23 %).
-  double feed_scale = 5.0;
+  // dense_feed: the kernel density scaled by this factor (8: 5 % coverage becomes about 34 %; the
+  // thesis's 650 kg/h gave 10 %, §4.4).
+  double feed_scale = 8.0;
   // dropped_frames: every drop_every-th frame of the fault is not delivered.
   uint64_t drop_every = 4;
 };

@@ -20,8 +20,10 @@ TEST(FeedDensity, SharesAndRatesOfTheCounts) {
   for (int i = 0; i < 3; ++i) m.update(FeedCounts{0, 0, 0});
   EXPECT_EQ(m.frames_without_kernels(), 3u);
   EXPECT_NEAR(m.kernels_per_frame(), 10.0 * std::pow(0.75, 3), 1e-12);
-  EXPECT_DOUBLE_EQ(m.touching_share(), 0.25);  // both smoothed counts fall alike
-  m.update(FeedCounts{1, 1, 0});
+  EXPECT_DOUBLE_EQ(m.touching_share(), 0.25);  // frames without kernels leave the share alone
+  // A frame's share weighs 1/4 (the window): 0.25 + (1 - 0.25) / 4.
+  m.update(FeedCounts{1, 0, 1});
   EXPECT_EQ(m.frames_without_kernels(), 0u);
+  EXPECT_DOUBLE_EQ(m.touching_share(), 0.25 + 0.75 / 4.0);
   EXPECT_THROW(FeedDensityMonitor(FeedDensityParams{0.0}), std::invalid_argument);
 }
