@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glib/gstdio.h>
+
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -83,6 +85,39 @@ TEST(HealthClean, TwentyThousandFramesRaiseNoCondition) {
   std::string seen;
   for (const Change& c : changes) seen += c.code + " " + c.state + " " + std::to_string(c.frame) + "; ";
   EXPECT_TRUE(changes.empty()) << seen;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HealthInBatchLines, EveryLineCarriesTheHealthObjectAndTheConditionsOfItsFrames) {
+  // 600 frames at 20 fps in batches of 10 s (200 frames); the feed stops at frame 400 (after the references,
+  // 300 singles, are known), so no_kernels is on from about frame 420: in batch 2 only.
+  gchar* dir = g_dir_make_tmp("rice-health-XXXXXX", nullptr);
+  ASSERT_NE(dir, nullptr);
+  const std::string report = std::string(dir) + "/batches.jsonl";
+  const RunResult r = run_pipeline(
+      "ricesimsrc width=320 height=240 num-buffers=600 seed=3 fault=stopped-feed fault-start-frame=400 ! "
+      "ricecalib pixels-per-mm=12 ! ricesegment ! ricesingles ! ricelength ! riceclassify ! ricehealth ! "
+      "ricebatch batch-grains=0 batch-seconds=10 report-location=" +
+      report + " ! fakesink");
+  ASSERT_EQ(r.error, "");
+  gchar* text = nullptr;
+  ASSERT_TRUE(g_file_get_contents(report.c_str(), &text, nullptr, nullptr));
+  std::vector<std::string> lines;
+  for (gchar** l = g_strsplit(text, "\n", -1), **p = l; *p; ++p)
+    if (**p) lines.push_back(*p);
+  g_free(text);
+  ASSERT_EQ(lines.size(), 3u);
+  for (const std::string& line : lines) EXPECT_NE(line.find("\"health\":{\"frame\":"), std::string::npos) << line;
+  EXPECT_EQ(lines[0].find("{\"code\":\"no_kernels\""), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].find("{\"code\":\"no_kernels\""), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find("{\"code\":\"no_kernels\""), std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find("\"conditions\":[\"no_kernels\"]"), std::string::npos) << lines[2];
+  g_unlink(report.c_str());
+  g_rmdir(dir);
+  g_free(dir);
 }
 
 }  // namespace
