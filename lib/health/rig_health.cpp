@@ -65,7 +65,13 @@ FrameHealth RigHealth::update(const HealthFrameInput& in) {
     const bool bright = min_contrast < 0.0 || brightness - background_.value() >= min_contrast;
     // Static objects: anything as bright as a kernel (dirt lit by the strobe
     // is), once that is known; the dim junk of a segmenter in a dark corner is not.
-    if (min_contrast >= 0.0 && bright) centroids.push_back(o.centroid_px);
+    // Not touching objects or clumps (at a dense feed kernels merge into them),
+    // nor edge objects: at a dense feed the segmenter finds bright objects
+    // cut by the border in the same dark corner frame after frame (measured:
+    // x = 9, y = 230 px of a 320 x 240 frame at 34 % coverage).
+    if (min_contrast >= 0.0 && bright && o.status != ObjectStatus::touching && o.status != ObjectStatus::clump &&
+        o.status != ObjectStatus::edge)
+      centroids.push_back(o.centroid_px);
     // Kernels of the flow: singles, touching, clumps. Not edge objects: the
     // segmenter's junk on an empty frame lies along the border too.
     if (o.status == ObjectStatus::dust || o.status == ObjectStatus::edge || !bright) continue;

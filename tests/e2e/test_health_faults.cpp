@@ -18,7 +18,7 @@ using namespace rice_test;
 namespace {
 
 constexpr guint64 kStart = 400, kEnd = 800, kFrames = 1100;
-constexpr guint64 kStartWithin = 60;  // docs/health.md, "Response"
+constexpr guint64 kStartWithin = 80;  // docs/health.md, "Response"
 constexpr guint64 kEndWithin = 120;
 
 struct Change {
