@@ -121,3 +121,20 @@ TEST(HealthInBatchLines, EveryLineCarriesTheHealthObjectAndTheConditionsOfItsFra
 }
 
 }  // namespace
+
+namespace {
+
+TEST(HealthErrors, RicehealthNamesWhatMustRunUpstreamAndFaultsNeedTheSyntheticScene) {
+  const RunResult no_singles =
+      run_pipeline("ricesimsrc num-buffers=2 width=64 height=64 ! ricesegment ! ricehealth ! fakesink");
+  EXPECT_NE(no_singles.error.find("ricesingles"), std::string::npos) << no_singles.error;
+  const RunResult target = run_pipeline(
+      "ricesimsrc num-buffers=2 width=64 height=64 scene=target fault=defocus ! ricesegment ! ricesingles ! "
+      "ricehealth ! fakesink");
+  EXPECT_NE(target.error.find("fault="), std::string::npos) << target.error;
+  const RunResult empty_fault = run_pipeline(
+      "ricesimsrc num-buffers=2 width=64 height=64 fault=defocus fault-start-frame=5 fault-end-frame=5 ! fakesink");
+  EXPECT_NE(empty_fault.error.find("end_frame"), std::string::npos) << empty_fault.error;
+}
+
+}  // namespace
