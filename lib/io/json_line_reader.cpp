@@ -116,10 +116,31 @@ struct Parser {
       return v;
     }
   }
+  // A nested object, kept as its text: its braces matched outside strings.
+  JsonValue nested_object() {
+    JsonValue v;
+    v.kind = JsonValue::Kind::object;
+    const size_t start = i;
+    int depth = 0;
+    while (i < s.size()) {
+      if (s[i] == '"') {
+        string_value();
+        continue;
+      }
+      if (s[i] == '{') ++depth;
+      if (s[i] == '}' && --depth == 0) {
+        v.string = s.substr(start, ++i - start);
+        return v;
+      }
+      ++i;
+    }
+    fail("unterminated object");
+  }
   JsonValue value() {
     skip();
     JsonValue v;
     if (i >= s.size()) fail("expected a value");
+    if (s[i] == '{') return nested_object();
     if (s[i] == '"') {
       v.kind = JsonValue::Kind::string;
       v.string = string_value();

@@ -55,3 +55,13 @@ TEST(JsonLineReader, RejectsBrokenLines) {
   EXPECT_THROW(parse_json_line("[1]"), std::invalid_argument);
   EXPECT_THROW(parse_json_line("{\"a\":1"), std::invalid_argument);
 }
+
+TEST(JsonLineReader, KeepsANestedObjectAsItsText) {
+  // The batch line's health object holds arrays of strings and of objects, and braces inside strings.
+  const std::string health = "{\"frame\":3,\"glass_dirt\":[{\"x\":1,\"y\":2}],\"conditions\":[\"a}\"]}";
+  const rice::JsonObject o = rice::parse_json_line("{\"batch\":0,\"health\":" + health + ",\"broken_pct_count\":10}");
+  ASSERT_EQ(o.at("health").kind, rice::JsonValue::Kind::object);
+  EXPECT_EQ(o.at("health").string, health);
+  EXPECT_DOUBLE_EQ(rice::json_number(o, "broken_pct_count"), 10.0);
+  EXPECT_THROW(rice::parse_json_line("{\"health\":{\"frame\":3}"), std::invalid_argument);
+}
