@@ -52,11 +52,13 @@
 #include "common/rice-report-structure.h"
 #include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
+#include "health/health_report.h"
 #include "io/line_file.h"
 #include "io/report_csv.h"
 #include "io/report_json.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/batch_truth.h"
+#include "meta/rice-health-meta.h"
 #include "stats/band_edges.h"
 #include "stats/batch_stats.h"
 #include "stats/warning_tracker.h"
@@ -193,6 +195,7 @@ struct BatchState {
   GstClockTime last_pts = GST_CLOCK_TIME_NONE;
   RiceBatchFigures latest;  // attached to every buffer passed on (riceoverlay draws them)
   rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
+  rice::HealthBatchSummary health;       // ricehealth's figures over the batch's frames (it posts their changes)
   std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
 };
 
@@ -419,6 +422,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   BatchState* st = self->state;
   const rice::BatchReport report = st->accumulator->close_batch(partial);
   rice::ReportFields fields = rice::batch_report_fields(report);
+  rice::append_health_fields(fields, st->health);
   if (st->truth.has_truth()) rice::sim::append_truth_fields(fields, st->truth.close());
   st->latest.has_batch = true;
   st->latest.batch = report.batch;
@@ -429,6 +433,9 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
   st->latest.warnings.clear();
   for (const rice::BatchWarning& w : report.checks.warnings)
     st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
+  for (const rice::BatchWarning& w : st->health.conditions())
+    st->latest.warnings += (st->latest.warnings.empty() ? "" : ", ") + w.code;
+  st->health.clear();
   if (st->csv) {
     std::vector<std::string> csv_lines;
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
@@ -507,6 +514,7 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
     if (st->grains) object_lines.push_back(rice::object_record_to_json(rice_object_record(frame, o, pts_ns)));
   }
   st->accumulator->add_counts(counts);
+  if (const rice::FrameHealth* health = rice_buffer_get_health(buffer)) st->health.add(*health);
   rice::sim::FrameTruth truth;
   if (rice_sim_truth_get(buffer, &truth)) st->truth.add(truth.counts);
   if (st->grains) write_lines(st, st->grains.get(), std::move(object_lines), "object lines");

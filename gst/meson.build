@@ -11,6 +11,7 @@ rice_gst_sources = files(
   'common/rice-batch-line-event.cpp',
   'meta/rice-frame-meta.cpp',
   'meta/rice-calibration-meta.cpp',
+  'meta/rice-health-meta.cpp',
   'gstricecalib.cpp',
   'gstricesegment.cpp',
   'gstricesingles.cpp',
@@ -20,6 +21,7 @@ rice_gst_sources = files(
   'gstricesimsrc.cpp',
   'gstriceoverlay.cpp',
   'gstricepublish.cpp',
+  'gstricehealth.cpp',
 )
 
 rice_gst_inc = include_directories('.')
