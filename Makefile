@@ -1,10 +1,11 @@
 # The two commands of the README: `make demo` and `make test`.
 # Both install any missing Debian packages first (scripts/install-deps.sh).
-# `make test` also runs each fuzz target for a few seconds (FUZZ_CI_SECONDS).
+# `make test` also runs each fuzz target on FUZZ_CI_RUNS inputs from a fixed seed
+# (the same inputs on every machine).
 BUILD ?= build
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_CI_SECONDS ?= 5
+FUZZ_CI_RUNS ?= 4000
 FRAMES ?= 1000000
 
 .PHONY: all deps configure build test demo bench soak fuzz sanitize clean
@@ -22,7 +23,7 @@ build: configure
 
 test: build
 	meson test -C $(BUILD) --print-errorlogs --num-processes 2
-	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
+	FUZZ_RUNS=$(FUZZ_CI_RUNS) ./scripts/fuzz.sh $(FUZZ_BUILD)
 
 demo: build
 	./scripts/demo.sh $(BUILD)

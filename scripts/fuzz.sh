@@ -5,6 +5,10 @@
 # go to BUILD/corpus/<target>, a crash, hang or sanitizer report to
 # BUILD/artifacts/ (and the exit status is 1). docs/robustness.md.
 # usage: scripts/fuzz.sh [BUILD [SECONDS [TARGET...]]]
+# With FUZZ_RUNS=N each target instead runs N inputs from a fixed seed
+# (FUZZ_SEED, default 1): the same inputs on every machine, as CI needs (a
+# time budget explores further on a faster machine and may find something
+# new there; finding new things is what `make fuzz` is for).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build-fuzz}"
@@ -21,10 +25,12 @@ status=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/corpus/$t"
   log="$build/artifacts/$t.log"
-  if "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  budget=(-max_total_time="$seconds")
+  [ -n "${FUZZ_RUNS:-}" ] && budget=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}")
+  if "$build/tests/fuzz/$t" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
       "$build/corpus/$t" "tests/fuzz/corpus/$t" > "$log" 2>&1; then
-    echo "$t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs in ${seconds} s, no finding"
+    echo "$t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs${FUZZ_RUNS:+ from seed ${FUZZ_SEED:-1}}${FUZZ_RUNS:- in ${seconds} s}, no finding"
   else
     echo "$t: FINDING (log: $log)" >&2
     grep -m 5 -E 'ERROR|SUMMARY|rice fuzz|runtime error|Test unit written' "$log" >&2 || tail -20 "$log" >&2

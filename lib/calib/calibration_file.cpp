@@ -131,6 +131,7 @@ Calibration read(cv::FileStorage& fs, const std::string& path) {
 cv::FileStorage open_for_reading(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(path, "no such file (run ricecalib mode=calibrate or rice-calib first)");
+  if (const std::string problem = yaml_text_problem(path); !problem.empty()) fail(path, problem);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML)) fail(path, "cannot be opened");

@@ -97,6 +97,7 @@ ShapeModel load_shape_model(const std::string& path) {
     return std::runtime_error("shape model file '" + path + "': " + what);
   };
   if (!std::ifstream(path).good()) throw fail("does not exist or cannot be read");
+  if (const std::string problem = yaml_text_problem(path); !problem.empty()) throw fail(problem);
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw fail("is not a readable OpenCV FileStorage document (YAML, JSON or XML)");

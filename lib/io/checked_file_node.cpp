@@ -1,10 +1,23 @@
 #include "checked_file_node.h"
 
 #include <cctype>
+#include <fstream>
 #include <cstdint>
 #include <stdexcept>
 
 namespace rice {
+
+std::string yaml_text_problem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (line.rfind("---", 0) != 0) continue;
+    const size_t rest = line.find_first_not_of(" \t\r", 3);
+    if (rest != std::string::npos && line.compare(rest, 1, "#") != 0)
+      return "line " + std::to_string(number) + ": content after the document marker '---' (put it on the next line)";
+  }
+  return "";
+}
 
 cv::Mat read_checked_matrix(const cv::FileNode& node, const std::string& name) {
   if (node.empty()) return cv::Mat();

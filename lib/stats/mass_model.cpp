@@ -1,5 +1,7 @@
 #include "mass_model.h"
 
+#include "../io/checked_file_node.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -101,6 +103,8 @@ MassModel read_mass_model(const cv::FileNode& root, const std::string& path) {
 }  // namespace
 
 MassModel load_mass_model(const std::string& path) {
+  if (const std::string problem = yaml_text_problem(path); !problem.empty())
+    throw std::runtime_error("mass model file '" + path + "': " + problem);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) throw std::runtime_error("cannot be opened");

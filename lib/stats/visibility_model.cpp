@@ -300,6 +300,8 @@ VisibilityModel read_visibility_model(const cv::FileNode& root, const std::strin
 }  // namespace
 
 VisibilityModel load_visibility_model(const std::string& path) {
+  if (const std::string problem = yaml_text_problem(path); !problem.empty())
+    throw std::runtime_error("visibility model file '" + path + "': " + problem);
   cv::FileStorage fs;
   bool opened = false;
   try {

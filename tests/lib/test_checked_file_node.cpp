@@ -2,8 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "calib/calibration_file.h"
+#include "classify/shape_model_file.h"
+#include "stats/mass_model.h"
+#include "stats/visibility_model.h"
 
 using namespace rice;
 
@@ -44,4 +55,47 @@ TEST(CheckedFileNode, AHeaderThatDeclaresMoreValuesThanItHoldsIsRefused) {
   EXPECT_NE(error_of("m: !!opencv-matrix\n  rows: -1\n  cols: 4\n  dt: f\n  data: [ 1 ]\n").find("negative"),
             std::string::npos);
   EXPECT_NE(error_of("m: [ 1, 2 ]\n").find("'m' is not a matrix"), std::string::npos);
+}
+
+namespace {
+// A file holding text, removed at the end of the test.
+struct TextFile {
+  std::string path;
+  explicit TextFile(const std::string& text) {
+    char tmpl[] = "/tmp/rice-yaml-XXXXXX";
+    const int fd = mkstemp(tmpl);
+    close(fd);
+    path = tmpl;
+    std::ofstream(path) << text;
+  }
+  ~TextFile() { std::remove(path.c_str()); }
+};
+// What fuzz_mass_model found: OpenCV 4.6's parser never returns on it.
+const char* kParserLoop = "%YAML:1.0\n---   a: 1.8065\n   b: -2.2819\n";
+}  // namespace
+
+TEST(YamlTextProblem, ContentAfterTheDocumentMarkerIsNamedWithItsLine) {
+  TextFile loop(kParserLoop);
+  EXPECT_EQ(yaml_text_problem(loop.path),
+            "line 2: content after the document marker '---' (put it on the next line)");
+  TextFile fine("%YAML:1.0\n---\na: 1.8\n--- # another document\n");
+  EXPECT_EQ(yaml_text_problem(fine.path), "");
+  EXPECT_EQ(yaml_text_problem("/nonexistent/file.yaml"), "");  // the caller's open reports it
+}
+
+// Every reader of a file the chain did not write checks it first: without
+// the check these calls never return (the test's timeout fails it).
+TEST(YamlTextProblem, EveryModelReaderRefusesTheParserLoopNamingTheFile) {
+  TextFile loop(kParserLoop);
+  for (const auto& read_file : std::vector<std::function<void()>>{
+           [&] { load_mass_model(loop.path); }, [&] { load_visibility_model(loop.path); },
+           [&] { load_shape_model(loop.path); }, [&] { read_calibration_file(loop.path); }}) {
+    try {
+      read_file();
+      ADD_FAILURE() << "accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(loop.path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("document marker"), std::string::npos) << e.what();
+    }
+  }
 }
