@@ -26,11 +26,15 @@ for t in "${targets[@]}"; do
   mkdir -p "$build/corpus/$t"
   log="$build/artifacts/$t.log"
   budget=(-max_total_time="$seconds")
-  [ -n "${FUZZ_RUNS:-}" ] && budget=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}")
+  spent="in ${seconds} s"
+  if [ -n "${FUZZ_RUNS:-}" ]; then
+    budget=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}")
+    spent="from seed ${FUZZ_SEED:-1}"
+  fi
   if "$build/tests/fuzz/$t" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
       "$build/corpus/$t" "tests/fuzz/corpus/$t" > "$log" 2>&1; then
-    echo "$t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs${FUZZ_RUNS:+ from seed ${FUZZ_SEED:-1}}${FUZZ_RUNS:- in ${seconds} s}, no finding"
+    echo "$t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs $spent, no finding"
   else
     echo "$t: FINDING (log: $log)" >&2
     grep -m 5 -E 'ERROR|SUMMARY|rice fuzz|runtime error|Test unit written' "$log" >&2 || tail -20 "$log" >&2
