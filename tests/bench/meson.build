@@ -11,3 +11,8 @@ if benchmark_dep.found()
     dependencies : [rice_dep, opencv_dep, benchmark_dep, threads_dep])
   benchmark('bench_knn', bench_knn, timeout : 600)
 endif
+
+# Every measurement of the library chain on a folder of frames, to compare two
+# builds of the library (docs/performance.md, "Same measurements").
+chain_fingerprint = executable('chain_fingerprint', 'chain_fingerprint.cpp',
+  dependencies : [rice_dep, opencv_dep])
