@@ -56,19 +56,75 @@ LengthMeasure rotating_calipers(ContourView contour) {
 }
 
 LengthMeasure rotating_calipers(const PlaneOutline& outline) {
-  const std::vector<cv::Point2d> hull = cell_hull(outline);
+  return hull_diameter(cell_hull(outline));
+}
+
+LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
+  if (hull_in.empty()) throw std::invalid_argument("hull_diameter: the hull has no vertex");
   LengthMeasure m;
-  m.end0 = m.end1 = hull[0];
-  for (size_t i = 0; i < hull.size(); ++i) {
-    for (size_t j = i + 1; j < hull.size(); ++j) {
-      const double d = cv::norm(hull[j] - hull[i]);
-      if (d > m.length) {
-        m.length = d;
-        m.end0 = hull[i];
-        m.end1 = hull[j];
+  m.end0 = m.end1 = hull_in[0];
+  const size_t h = hull_in.size();
+  if (h < 4) {  // every pair
+    double best = 0.0;
+    for (size_t i = 0; i < h; ++i)
+      for (size_t j = i + 1; j < h; ++j) {
+        const cv::Point2d d = hull_in[j] - hull_in[i];
+        const double d2 = d.x * d.x + d.y * d.y;
+        if (d2 > best) {
+          best = d2;
+          m.end0 = hull_in[i];
+          m.end1 = hull_in[j];
+        }
       }
-    }
+    m.length = std::sqrt(best);
+    return m;
   }
+  // Counter-clockwise (positive shoelace area) for the sweep.
+  double twice_area = 0.0;
+  for (size_t i = 0; i < h; ++i) {
+    const cv::Point2d& p = hull_in[i];
+    const cv::Point2d& q = hull_in[i + 1 < h ? i + 1 : 0];
+    twice_area += p.x * q.y - q.x * p.y;
+  }
+  std::vector<size_t> order(h);
+  for (size_t i = 0; i < h; ++i) order[i] = twice_area >= 0.0 ? i : h - 1 - i;
+  const auto at = [&](size_t k) -> const cv::Point2d& { return hull_in[order[k % h]]; };
+  // The rotating calipers (Shamos): for each edge (i, i + 1) the vertex j
+  // farthest from its line, found by advancing j while the triangle on the
+  // edge grows; the diameter is between an antipodal pair, and every pair
+  // the sweep meets is compared (both ends of the edge with j and j + 1, so
+  // that parallel edges lose no pair).
+  double best = -1.0;
+  size_t best_a = 0, best_b = 0;
+  const auto consider = [&](size_t a, size_t b) {
+    const cv::Point2d d = at(b) - at(a);
+    const double d2 = d.x * d.x + d.y * d.y;
+    size_t lo = order[a % h], hi = order[b % h];
+    if (lo > hi) std::swap(lo, hi);
+    // The largest distance; among equal ones the first pair (lo, hi) in index
+    // order, as a comparison of every pair would give.
+    if (d2 > best || (d2 == best && std::make_pair(lo, hi) < std::make_pair(best_a, best_b))) {
+      best = d2;
+      best_a = lo;
+      best_b = hi;
+    }
+  };
+  const auto cross = [&](size_t i, size_t j) {  // (edge i -> i + 1) x (edge j -> j + 1)
+    const cv::Point2d e = at(i + 1) - at(i), f = at(j + 1) - at(j);
+    return e.x * f.y - e.y * f.x;
+  };
+  size_t j = 1;
+  for (size_t i = 0; i < h; ++i) {
+    size_t steps = 0;  // at most one full turn, whatever the rounding
+    while (cross(i, j) > 0.0 && steps++ < h) ++j;
+    consider(i, j);
+    consider(i + 1, j);
+    consider(i, j + 1);
+    consider(i + 1, j + 1);
+  }
+  m.length = std::sqrt(best);
+  m.end0 = hull_in[best_a];
+  m.end1 = hull_in[best_b];
   return m;
 }
 

@@ -19,9 +19,8 @@ namespace rice {
 std::vector<cv::Point2d> pixel_square_hull(ContourView contour);
 
 // Feret diameter of the pixel squares: the widest opening of a caliper around
-// the object, the largest distance between two hull vertices (every pair is
-// checked, which gives what the rotating-calipers sweep gives). For a w x h
-// pixel rectangle: sqrt(w^2 + h^2).
+// the object, the largest distance between two hull vertices (hull_diameter
+// below). For a w x h pixel rectangle: sqrt(w^2 + h^2).
 LengthMeasure rotating_calipers(ContourView contour);
 
 // Longer side of the axis-aligned box around the pixel squares: max(w, h) of
@@ -42,6 +41,14 @@ LengthMeasure minimum_bounding_box(ContourView contour);
 // aligned with the plane's axes.
 std::vector<cv::Point2d> cell_hull(const PlaneOutline& outline);
 LengthMeasure rotating_calipers(const PlaneOutline& outline);
+
+// The diameter of a convex polygon (its vertices in either orientation, as
+// cv::convexHull returns them): the largest distance between two vertices,
+// found by the rotating-calipers sweep over antipodal pairs (O(n)); the same
+// length as comparing every pair, and the same ends (the first such pair in
+// vertex order) unless two pairs' lengths differ by less than their rounding.
+// Throws std::invalid_argument for no vertex.
+LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull);
 LengthMeasure bounding_box(const PlaneOutline& outline);
 LengthMeasure minimum_bounding_box(const PlaneOutline& outline);
 

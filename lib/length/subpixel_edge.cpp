@@ -38,6 +38,59 @@ double sample_inside(const cv::Mat& gray, double x, double y) {
   return top + fy * (bottom - top);
 }
 
+// The grey profile across the edge at one boundary point: samples at
+// offsets t_j = -inside_px + j * sample_step_px along the outward normal.
+struct ProfileLayout {
+  int samples = 0;        // number of samples
+  int inner_samples = 0;  // samples with t_j <= sample_step_px: where the inner level is looked for
+  double first_t = 0.0, step = 0.0;
+};
+
+ProfileLayout profile_layout(const SubpixelEdgeParams& params) {
+  ProfileLayout layout;
+  layout.samples = static_cast<int>(std::floor((params.inside_px + params.outside_px) / params.sample_step_px)) + 1;
+  layout.first_t = -params.inside_px;
+  layout.step = params.sample_step_px;
+  for (int j = 0; j < layout.samples; ++j)
+    if (-params.inside_px + j * params.sample_step_px <= params.sample_step_px + 1e-9) layout.inner_samples = j + 1;
+  return layout;
+}
+
+// Samples the profile from p along normal into profile; the samples' bilinear
+// interpolation is that of sample() (sample_inside() when every sample lies
+// strictly inside the frame, which is then the same value without the clamps).
+template <typename T>
+void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2d p, cv::Point2d normal,
+                    double* profile) {
+  const double t_last = layout.first_t + (layout.samples - 1) * layout.step;
+  const auto inside = [&](double t) {
+    const double x = p.x + t * normal.x, y = p.y + t * normal.y;
+    return x >= 0.0 && y >= 0.0 && x < gray.cols - 1 && y < gray.rows - 1;
+  };
+  if (!(inside(layout.first_t) && inside(t_last))) {
+    for (int j = 0; j < layout.samples; ++j) {
+      const double t = layout.first_t + j * layout.step;
+      profile[j] = sample<T>(gray, p.x + t * normal.x, p.y + t * normal.y);
+    }
+    return;
+  }
+  // Both ends strictly inside the frame, so is every sample (a segment): no
+  // clamps, and the rows addressed from one base pointer.
+  const T* base = gray.ptr<T>(0);
+  const size_t stride = gray.step1();
+  for (int j = 0; j < layout.samples; ++j) {
+    const double t = layout.first_t + j * layout.step;
+    const double x = p.x + t * normal.x, y = p.y + t * normal.y;
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const double fx = x - x0, fy = y - y0;
+    const T* r0 = base + static_cast<size_t>(y0) * stride + x0;
+    const T* r1 = r0 + stride;
+    const double top = r0[0] + fx * (static_cast<double>(r0[1]) - r0[0]);
+    const double bottom = r1[0] + fx * (static_cast<double>(r1[1]) - r1[0]);
+    profile[j] = top + fy * (bottom - top);
+  }
+}
+
 template <typename T>
 std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
   const size_t n = contour.size;
@@ -48,48 +101,44 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
   int64_t twice_area = 0;
   for (size_t i = 0; i < n; ++i) {
     const cv::Point& p = contour[i];
-    const cv::Point& q = contour[(i + 1) % n];
+    const cv::Point& q = contour[i + 1 < n ? i + 1 : 0];
     twice_area += static_cast<int64_t>(p.x) * q.y - static_cast<int64_t>(q.x) * p.y;
   }
   const double side = twice_area >= 0 ? 1.0 : -1.0;
   const size_t k = std::min(static_cast<size_t>(params.tangent_half_window), (n - 1) / 2);
-  const int samples = static_cast<int>(std::floor((params.inside_px + params.outside_px) / params.sample_step_px)) + 1;
+  const ProfileLayout layout = profile_layout(params);
+  const int samples = layout.samples;
   std::vector<double> profile(static_cast<size_t>(samples));
-  for (size_t i = 0; i < n; ++i) {
-    const cv::Point2d tangent = cv::Point2d(contour[(i + k) % n]) - cv::Point2d(contour[(i + n - k) % n]);
-    const double norm = std::hypot(tangent.x, tangent.y);
-    if (norm == 0.0) continue;
-    const cv::Point2d normal = side * cv::Point2d(tangent.y, -tangent.x) / norm;
+  // The tangent at i runs from point i - k to point i + k (cyclic; kept as
+  // indices stepped with the loop: a modulo per point costs more than the rest).
+  size_t ahead = k, behind = n - k;
+  for (size_t i = 0; i < n; ++i, ahead = ahead + 1 < n ? ahead + 1 : 0, behind = behind + 1 < n ? behind + 1 : 0) {
+    // The tangent's components are integers: their squares sum exactly, and
+    // the square root is the correctly rounded norm.
+    const cv::Point d = contour[ahead] - contour[behind];
+    const double norm2 = static_cast<double>(d.x) * d.x + static_cast<double>(d.y) * d.y;
+    if (norm2 == 0.0) continue;
+    const double norm = std::sqrt(norm2);
+    const cv::Point2d normal = side * cv::Point2d(d.y / norm, -d.x / norm);
     const cv::Point2d p = contour[i];
+    sample_profile<T>(gray, layout, p, normal, profile.data());
     int inner = 0;  // index of the profile's maximum up to the pixel centre (+ one step)
-    // Both ends of the profile strictly inside the frame: so is every sample (a segment).
-    const double t_first = -params.inside_px, t_last = -params.inside_px + (samples - 1) * params.sample_step_px;
-    const auto inside = [&](double t) {
-      const double x = p.x + t * normal.x, y = p.y + t * normal.y;
-      return x >= 0.0 && y >= 0.0 && x < gray.cols - 1 && y < gray.rows - 1;
-    };
-    const bool all_inside = inside(t_first) && inside(t_last);
-    for (int j = 0; j < samples; ++j) {
-      const double t = -params.inside_px + j * params.sample_step_px;
-      const double x = p.x + t * normal.x, y = p.y + t * normal.y;
-      profile[static_cast<size_t>(j)] = all_inside ? sample_inside<T>(gray, x, y) : sample<T>(gray, x, y);
-      if (t <= params.sample_step_px + 1e-9 && profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)])
-        inner = j;
-    }
+    for (int j = 1; j < layout.inner_samples; ++j)
+      if (profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)]) inner = j;
     const double inner_level = profile[static_cast<size_t>(inner)];
     const double background =
         0.5 * (profile[static_cast<size_t>(samples - 1)] + profile[static_cast<size_t>(samples - 2)]);
     if (!(inner_level - background >= params.min_relative_contrast * inner_level) || inner_level <= 0.0) continue;
-    const double t_inner = -params.inside_px + inner * params.sample_step_px;
+    const double t_inner = layout.first_t + inner * layout.step;
     if (params.locator == EdgeLocator::area) {
       // The edge lies as far beyond the inner level's position as the profile,
       // scaled to 1 inside and 0 outside, holds area (trapezoid rule).
+      const double contrast = inner_level - background;
       double area = 0.0;
       double previous = 1.0;
       for (int j = inner + 1; j < samples; ++j) {
-        const double g =
-            std::clamp((profile[static_cast<size_t>(j)] - background) / (inner_level - background), 0.0, 1.0);
-        area += 0.5 * (previous + g) * params.sample_step_px;
+        const double g = std::clamp((profile[static_cast<size_t>(j)] - background) / contrast, 0.0, 1.0);
+        area += 0.5 * (previous + g) * layout.step;
         previous = g;
       }
       refined[i] = p + (t_inner + area) * normal;
@@ -100,8 +149,8 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
       const double g1 = profile[static_cast<size_t>(j)];
       if (g1 >= half) continue;
       const double g0 = profile[static_cast<size_t>(j - 1)];
-      const double t0 = -params.inside_px + (j - 1) * params.sample_step_px;
-      const double t = t0 + params.sample_step_px * (g0 - half) / (g0 - g1);
+      const double t0 = layout.first_t + (j - 1) * layout.step;
+      const double t = t0 + layout.step * (g0 - half) / (g0 - g1);
       refined[i] = p + t * normal;
       break;
     }

@@ -103,6 +103,26 @@ void BM_Stage_Length(benchmark::State& state) {
   benchmark::DoNotOptimize(sum);
 }
 
+// The sub-pixel boundary alone, on one frame (in cache) and on every frame in turn.
+void BM_Stage_RefineOneFrame(benchmark::State& state) {
+  size_t points = 0;
+  for (auto _ : state) {
+    for (const auto& o : segmented()[0].objects)
+      if (o.flag == rice::SegmentFlag::kept) points += rice::refine_boundary_to_edge(frames()[0], o.contour).size();
+  }
+  benchmark::DoNotOptimize(points);
+}
+
+void BM_Stage_Refine(benchmark::State& state) {
+  size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % segmented().size();
+    for (const auto& o : segmented()[k].objects)
+      if (o.flag == rice::SegmentFlag::kept) points += rice::refine_boundary_to_edge(frames()[k], o.contour).size();
+  }
+  benchmark::DoNotOptimize(points);
+}
+
 // Everything the elements run per frame, in the library.
 void BM_Chain(benchmark::State& state) {
   cv::Mat binary;
@@ -145,6 +165,8 @@ RICE_BENCH(BM_Stage_SmoothHybridHist);
 RICE_BENCH(BM_Stage_PostFilters);
 RICE_BENCH(BM_Stage_Singles);
 RICE_BENCH(BM_Stage_Length);
+RICE_BENCH(BM_Stage_RefineOneFrame);
+RICE_BENCH(BM_Stage_Refine);
 RICE_BENCH(BM_Chain);
 
 int main(int argc, char** argv) {
