@@ -56,6 +56,18 @@ ProfileLayout profile_layout(const SubpixelEdgeParams& params) {
   return layout;
 }
 
+// Grey levels as doubles. For 8-bit frames from a table: a load in place of
+// an integer-to-double conversion, which costs more here (the same values).
+struct ByteLevels {
+  double value[256];
+  constexpr ByteLevels() : value() {
+    for (int i = 0; i < 256; ++i) value[i] = i;
+  }
+};
+constexpr ByteLevels kByteLevels{};
+inline double level(uint8_t grey) { return kByteLevels.value[grey]; }
+inline double level(uint16_t grey) { return grey; }
+
 // Samples the profile from p along normal into profile; the samples' bilinear
 // interpolation is that of sample() (sample_inside() when every sample lies
 // strictly inside the frame, which is then the same value without the clamps).
@@ -85,8 +97,9 @@ void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2
     const double fx = x - x0, fy = y - y0;
     const T* r0 = base + static_cast<size_t>(y0) * stride + x0;
     const T* r1 = r0 + stride;
-    const double top = r0[0] + fx * (static_cast<double>(r0[1]) - r0[0]);
-    const double bottom = r1[0] + fx * (static_cast<double>(r1[1]) - r1[0]);
+    const double a = level(r0[0]), b = level(r0[1]), c = level(r1[0]), d = level(r1[1]);
+    const double top = a + fx * (b - a);
+    const double bottom = c + fx * (d - c);
     profile[j] = top + fy * (bottom - top);
   }
 }

@@ -175,6 +175,7 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   return thresholds;
 }
 
+__attribute__((target_clones("avx2", "default")))
 void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds, cv::Mat& binary) {
   validate_frame(gray, "apply_tile_thresholds");
   binary.create(gray.size(), CV_8UC1);
