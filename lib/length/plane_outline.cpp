@@ -76,7 +76,7 @@ void polygon_moments(const std::vector<cv::Point2d>& polygon, PlaneOutline& outl
   double a = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   const size_t n = polygon.size();
   for (size_t i = 0; i < n; ++i) {
-    const cv::Point2d p = polygon[i] - o, q = polygon[(i + 1) % n] - o;
+    const cv::Point2d p = polygon[i] - o, q = polygon[i + 1 < n ? i + 1 : 0] - o;
     const double cross = p.x * q.y - q.x * p.y;
     a += cross;
     sx += (p.x + q.x) * cross;

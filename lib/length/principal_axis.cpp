@@ -33,7 +33,7 @@ cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin)
     x_max = std::max(x_max, p.x);
     y_min = std::min(y_min, p.y);
     y_max = std::max(y_max, p.y);
-    const cv::Point& next = contour[(i + 1) % contour.size];
+    const cv::Point& next = contour[i + 1 < contour.size ? i + 1 : 0];
     if (std::abs(next.x - p.x) > 1 || std::abs(next.y - p.y) > 1) unit_steps = false;
   }
   const cv::Point mask_origin(x_min - padding, y_min - padding);
@@ -61,7 +61,7 @@ cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin)
   std::vector<int> row_start(rows + 1, 0);
   for (size_t i = 0; i < contour.size; ++i) {
     const cv::Point& a = contour[i];
-    const cv::Point& b = contour[(i + 1) % contour.size];
+    const cv::Point& b = contour[i + 1 < contour.size ? i + 1 : 0];
     if (a.y != b.y) ++row_start[std::min(a.y, b.y) - y_min + 1];
   }
   for (int r = 0; r < rows; ++r) row_start[r + 1] += row_start[r];
@@ -73,7 +73,7 @@ cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin)
   std::vector<int> row_fill(row_start.begin(), row_start.end() - 1);
   for (size_t i = 0; i < contour.size; ++i) {
     const cv::Point& a = contour[i];
-    const cv::Point& b = contour[(i + 1) % contour.size];
+    const cv::Point& b = contour[i + 1 < contour.size ? i + 1 : 0];
     if (a.y == b.y) continue;
     const bool down = a.y < b.y;
     const int row = (down ? a.y : b.y) - y_min;

@@ -1,10 +1,13 @@
 #include "lwc.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+
+#include <opencv2/imgproc.hpp>
 
 #include "../length/principal_axis.h"
 
@@ -69,22 +72,33 @@ LwcResult detect_single(ContourView contour, const LwcParams& params, double pix
   const double window_area = static_cast<double>(params.corner_window) * params.corner_window;
   const int corner_limit = static_cast<int>(std::floor(params.corner_threshold * window_area));
   // A perimeter pixel may appear twice in the trace (one-pixel-thin parts);
-  // count each pixel once. A visited pixel is marked 254 in the mask: still
-  // inside for the window sums (which count value >> 7).
+  // count each pixel once. A visited pixel is marked 254 in the mask, after
+  // the integral image is taken (the direct sums count 254 as inside).
   constexpr uint8_t kVisited = 254;
   const int window = params.corner_window;
+  // Window sums from the integral image of the mask (four reads per window;
+  // the mask holds 255 inside, so the sums are 255 times the pixel counts,
+  // exact in 32 bits below 8.4 Mpx). Larger masks sum the window directly.
+  const bool use_integral = region.total() < static_cast<size_t>(INT32_MAX / 255);
+  cv::Mat integral;
+  if (use_integral) cv::integral(region, integral, CV_32S);
   for (const cv::Point& point : contour) {
     const int x = point.x - origin.x;
     const int y = point.y - origin.y;
     uint8_t& state = region.at<uint8_t>(y, x);
     if (state == kVisited) continue;
     state = kVisited;
-    // Direct window sum: a perimeter of ~150 pixels needs fewer reads than an
-    // integral image of the whole mask would.
     int covered = 0;
-    for (int dy = 0; dy < window; ++dy) {
-      const uint8_t* row = region.ptr<uint8_t>(y - half_window + dy) + (x - half_window);
-      for (int dx = 0; dx < window; ++dx) covered += row[dx] >> 7;  // 255, 254 -> 1; 0 -> 0
+    if (use_integral) {
+      const int x0 = x - half_window, y0 = y - half_window;
+      const int32_t* top = integral.ptr<int32_t>(y0);
+      const int32_t* bottom = integral.ptr<int32_t>(y0 + window);
+      covered = (bottom[x0 + window] - bottom[x0] - top[x0 + window] + top[x0]) / 255;
+    } else {
+      for (int dy = 0; dy < window; ++dy) {
+        const uint8_t* row = region.ptr<uint8_t>(y - half_window + dy) + (x - half_window);
+        for (int dx = 0; dx < window; ++dx) covered += row[dx] >> 7;  // 255, 254 -> 1; 0 -> 0
+      }
     }
     // covered / window_area > corner_threshold, in integers.
     if (covered > corner_limit) ++result.corner_count;
