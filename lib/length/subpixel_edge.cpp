@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "../core/simd_dispatch.h"
+
 namespace rice {
 
 namespace {
@@ -41,9 +43,11 @@ double sample_inside(const cv::Mat& gray, double x, double y) {
 // The grey profile across the edge at one boundary point: samples at
 // offsets t_j = -inside_px + j * sample_step_px along the outward normal.
 struct ProfileLayout {
+  static constexpr int kMaxSamples = 64;  // the fast path's arrays; longer profiles take the general one
   int samples = 0;        // number of samples
   int inner_samples = 0;  // samples with t_j <= sample_step_px: where the inner level is looked for
   double first_t = 0.0, step = 0.0;
+  double t[kMaxSamples] = {};  // t_j, for the first kMaxSamples samples
 };
 
 ProfileLayout profile_layout(const SubpixelEdgeParams& params) {
@@ -51,8 +55,11 @@ ProfileLayout profile_layout(const SubpixelEdgeParams& params) {
   layout.samples = static_cast<int>(std::floor((params.inside_px + params.outside_px) / params.sample_step_px)) + 1;
   layout.first_t = -params.inside_px;
   layout.step = params.sample_step_px;
-  for (int j = 0; j < layout.samples; ++j)
-    if (-params.inside_px + j * params.sample_step_px <= params.sample_step_px + 1e-9) layout.inner_samples = j + 1;
+  for (int j = 0; j < layout.samples; ++j) {
+    const double t = -params.inside_px + j * params.sample_step_px;
+    if (j < ProfileLayout::kMaxSamples) layout.t[j] = t;
+    if (t <= params.sample_step_px + 1e-9) layout.inner_samples = j + 1;
+  }
   return layout;
 }
 
@@ -72,14 +79,14 @@ inline double level(uint16_t grey) { return grey; }
 // interpolation is that of sample() (sample_inside() when every sample lies
 // strictly inside the frame, which is then the same value without the clamps).
 template <typename T>
-void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2d p, cv::Point2d normal,
+RICE_SIMD_INLINE void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2d p, cv::Point2d normal,
                     double* profile) {
   const double t_last = layout.first_t + (layout.samples - 1) * layout.step;
   const auto inside = [&](double t) {
     const double x = p.x + t * normal.x, y = p.y + t * normal.y;
     return x >= 0.0 && y >= 0.0 && x < gray.cols - 1 && y < gray.rows - 1;
   };
-  if (!(inside(layout.first_t) && inside(t_last))) {
+  if (layout.samples > ProfileLayout::kMaxSamples || !(inside(layout.first_t) && inside(t_last))) {
     for (int j = 0; j < layout.samples; ++j) {
       const double t = layout.first_t + j * layout.step;
       profile[j] = sample<T>(gray, p.x + t * normal.x, p.y + t * normal.y);
@@ -87,25 +94,46 @@ void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2
     return;
   }
   // Both ends strictly inside the frame, so is every sample (a segment): no
-  // clamps, and the rows addressed from one base pointer.
+  // clamps, and the rows addressed from one base pointer. In stages over all
+  // samples, so that the compiler can vectorise the arithmetic and the
+  // conversions (the same operations, sample by sample, as sample_inside()).
+  constexpr int kMaxSamples = ProfileLayout::kMaxSamples;
+  double x[kMaxSamples], y[kMaxSamples], fx[kMaxSamples], fy[kMaxSamples];
+  int x0[kMaxSamples], y0[kMaxSamples];
+  double a[kMaxSamples], b[kMaxSamples], c[kMaxSamples], d[kMaxSamples];
+  const int samples = layout.samples;
+  for (int j = 0; j < samples; ++j) {
+    x[j] = p.x + layout.t[j] * normal.x;
+    y[j] = p.y + layout.t[j] * normal.y;
+  }
+  for (int j = 0; j < samples; ++j) {
+    x0[j] = static_cast<int>(x[j]);
+    y0[j] = static_cast<int>(y[j]);
+  }
+  for (int j = 0; j < samples; ++j) {
+    fx[j] = x[j] - x0[j];
+    fy[j] = y[j] - y0[j];
+  }
   const T* base = gray.ptr<T>(0);
   const size_t stride = gray.step1();
-  for (int j = 0; j < layout.samples; ++j) {
-    const double t = layout.first_t + j * layout.step;
-    const double x = p.x + t * normal.x, y = p.y + t * normal.y;
-    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-    const double fx = x - x0, fy = y - y0;
-    const T* r0 = base + static_cast<size_t>(y0) * stride + x0;
+  for (int j = 0; j < samples; ++j) {
+    const T* r0 = base + static_cast<size_t>(y0[j]) * stride + x0[j];
     const T* r1 = r0 + stride;
-    const double a = level(r0[0]), b = level(r0[1]), c = level(r1[0]), d = level(r1[1]);
-    const double top = a + fx * (b - a);
-    const double bottom = c + fx * (d - c);
-    profile[j] = top + fy * (bottom - top);
+    a[j] = level(r0[0]);
+    b[j] = level(r0[1]);
+    c[j] = level(r1[0]);
+    d[j] = level(r1[1]);
+  }
+  for (int j = 0; j < samples; ++j) {
+    const double top = a[j] + fx[j] * (b[j] - a[j]);
+    const double bottom = c[j] + fx[j] * (d[j] - c[j]);
+    profile[j] = top + fy[j] * (bottom - top);
   }
 }
 
 template <typename T>
-std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
+RICE_SIMD_INLINE std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour,
+                                                 const SubpixelEdgeParams& params) {
   const size_t n = contour.size;
   std::vector<cv::Point2d> refined(contour.begin(), contour.end());
   if (n < 3) return refined;
@@ -150,7 +178,8 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
       double area = 0.0;
       double previous = 1.0;
       for (int j = inner + 1; j < samples; ++j) {
-        const double g = std::clamp((profile[static_cast<size_t>(j)] - background) / contrast, 0.0, 1.0);
+        // Clamped to [0, 1] as std::clamp would (min and max do not branch).
+        const double g = std::min(std::max((profile[static_cast<size_t>(j)] - background) / contrast, 0.0), 1.0);
         area += 0.5 * (previous + g) * layout.step;
         previous = g;
       }
@@ -169,6 +198,16 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
     }
   }
   return refined;
+}
+
+// refine() compiled for the baseline and for AVX2 (simd_dispatch.h).
+std::vector<cv::Point2d> refine_baseline(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
+  return gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
+}
+
+RICE_SIMD_TARGET_AVX2 std::vector<cv::Point2d> refine_avx2(const cv::Mat& gray, ContourView contour,
+                                                           const SubpixelEdgeParams& params) {
+  return gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
 }
 
 // Direction (unit) of the total-least-squares line through pts[first .. first + count - 1] (cyclic).
@@ -286,7 +325,7 @@ std::vector<cv::Point2d> refine_boundary_to_edge(const cv::Mat& gray, ContourVie
         "profile), tangent_half_window >= 1, min_relative_contrast in [0, 1), corner_gap_points >= 1, "
         "corner_side_points >= 4 and corner_max_rounding_px > 0");
   std::vector<cv::Point2d> edge =
-      gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
+      use_avx2() ? refine_avx2(gray, contour, params) : refine_baseline(gray, contour, params);
   if (params.restore_corners) restore_corners(edge, params);
   return edge;
 }

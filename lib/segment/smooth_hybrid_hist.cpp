@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../core/simd_dispatch.h"
 #include "histogram.h"
 
 namespace rice {
@@ -113,6 +114,82 @@ AxisInterpolation axis_interpolation(int length, int tiles) {
   return interpolation;
 }
 
+// Along x the threshold is piecewise linear between tile centres: piece
+// [begin, end) has threshold(x) = V[lower] + (x - centre[lower]) * slope,
+// with V the row's tile thresholds; slope is 0 on the clamped pieces before
+// the first and after the last centre.
+struct LinearPiece {
+  int lower, begin, end;
+  double offset;    // begin - centre[lower]
+  double inv_span;  // 1 / (centre[lower + 1] - centre[lower]), 0 when clamped
+};
+
+// The interpolated compare, row by row (apply_tile_thresholds); compiled for
+// the baseline and for AVX2 (simd_dispatch.h).
+RICE_SIMD_INLINE void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
+                                 const AxisInterpolation& along_y, cv::Mat& binary) {
+  std::vector<float> column_threshold(grid.cols + 1);
+  std::vector<uint8_t> row_threshold(gray.cols);
+  const int width = gray.cols;
+  constexpr int kFractionBits = 23;  // 8.23 fixed point: 255 * 2^23 < 2^31
+  constexpr double kOne = 1 << kFractionBits;
+  for (int y = 0; y < gray.rows; ++y) {
+    // Vertical interpolation of the grid for this row, then horizontal
+    // interpolation into an 8-bit threshold row. A grey level g is above a
+    // real threshold t exactly when g > floor(t), so the compare is integer.
+    const float* upper = grid.ptr<float>(along_y.lower[y]);
+    const float* lower = grid.ptr<float>(std::min(along_y.lower[y] + 1, grid.rows - 1));
+    const float weight_y = along_y.weight[y];
+    for (int c = 0; c < grid.cols; ++c) {
+      column_threshold[c] = weight_y == 0.0f ? upper[c] : upper[c] + weight_y * (lower[c] - upper[c]);
+    }
+    column_threshold[grid.cols] = column_threshold[grid.cols - 1];
+    // Each piece in fixed point, stepping by the per-pixel slope: integer
+    // adds that vectorise; the rounding drift over a piece stays below 1e-4
+    // grey levels.
+    uint8_t* threshold_out = row_threshold.data();
+    for (const LinearPiece& piece : pieces) {
+      const double base = column_threshold[piece.lower];
+      const double slope = (column_threshold[piece.lower + 1] - base) * piece.inv_span;
+      const int32_t first = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
+      const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
+      // Bounds in locals: the byte stores below may alias any memory, which
+      // would otherwise force re-reading them and stop vectorisation. The value
+      // is first + k * step, kept as a running sum in uint32: SSE2 has no 32-bit
+      // multiply, and the sum vectorises as an induction variable (1.5x faster
+      // apply, docs/performance.md). Inside the piece the sum equals
+      // first + k * step exactly (within the grid's [0, 255] range); the step
+      // after the last pixel may pass 2^31 (steep pieces of tiny tiles; found
+      // by the fuzz test), which unsigned arithmetic wraps without harm as that
+      // value is never used.
+      const int begin = piece.begin;
+      const int end = piece.end;
+      uint32_t running = static_cast<uint32_t>(first);
+      const uint32_t running_step = static_cast<uint32_t>(step);
+      for (int x = begin; x < end; ++x) {
+        const int32_t value = static_cast<int32_t>(running);
+        threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
+        running += running_step;
+      }
+    }
+    const uint8_t* in = gray.ptr<uint8_t>(y);
+    uint8_t* out = binary.ptr<uint8_t>(y);
+    const uint8_t* threshold = row_threshold.data();
+    for (int x = 0; x < width; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
+  }
+}
+
+void apply_rows_baseline(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
+                         const AxisInterpolation& along_y, cv::Mat& binary) {
+  apply_rows(gray, grid, pieces, along_y, binary);
+}
+
+RICE_SIMD_TARGET_AVX2 void apply_rows_avx2(const cv::Mat& gray, const cv::Mat& grid,
+                                           const std::vector<LinearPiece>& pieces, const AxisInterpolation& along_y,
+                                           cv::Mat& binary) {
+  apply_rows(gray, grid, pieces, along_y, binary);
+}
+
 }  // namespace
 
 cv::Size tile_grid_size(cv::Size frame, const SmoothHybridHistParams& params) {
@@ -175,7 +252,6 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   return thresholds;
 }
 
-__attribute__((target_clones("avx2", "default")))
 void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds, cv::Mat& binary) {
   validate_frame(gray, "apply_tile_thresholds");
   binary.create(gray.size(), CV_8UC1);
@@ -201,16 +277,7 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
     }
   }
 
-  // Along x the threshold is piecewise linear between tile centres: piece
-  // [begin, end) has threshold(x) = V[lower] + (x - centre[lower]) * slope,
-  // with V the row's tile thresholds; slope is 0 on the clamped pieces before
-  // the first and after the last centre.
-  struct LinearPiece {
-    int lower, begin, end;
-    double offset;    // begin - centre[lower]
-    double inv_span;  // 1 / (centre[lower + 1] - centre[lower]), 0 when clamped
-  };
-  std::vector<LinearPiece> pieces;
+  std::vector<LinearPiece> pieces;  // along x (LinearPiece)
   {
     std::vector<double> centre(grid.cols);
     for (int c = 0; c < grid.cols; ++c) {
@@ -227,54 +294,10 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
   }
 
   const AxisInterpolation along_y = axis_interpolation(gray.rows, grid.rows);
-  std::vector<float> column_threshold(grid.cols + 1);
-  std::vector<uint8_t> row_threshold(gray.cols);
-  const int width = gray.cols;
-  constexpr int kFractionBits = 23;  // 8.23 fixed point: 255 * 2^23 < 2^31
-  constexpr double kOne = 1 << kFractionBits;
-  for (int y = 0; y < gray.rows; ++y) {
-    // Vertical interpolation of the grid for this row, then horizontal
-    // interpolation into an 8-bit threshold row. A grey level g is above a
-    // real threshold t exactly when g > floor(t), so the compare is integer.
-    const float* upper = grid.ptr<float>(along_y.lower[y]);
-    const float* lower = grid.ptr<float>(std::min(along_y.lower[y] + 1, grid.rows - 1));
-    const float weight_y = along_y.weight[y];
-    for (int c = 0; c < grid.cols; ++c) {
-      column_threshold[c] = weight_y == 0.0f ? upper[c] : upper[c] + weight_y * (lower[c] - upper[c]);
-    }
-    column_threshold[grid.cols] = column_threshold[grid.cols - 1];
-    // Each piece in fixed point, stepping by the per-pixel slope: integer
-    // adds that vectorise; the rounding drift over a piece stays below 1e-4
-    // grey levels.
-    uint8_t* threshold_out = row_threshold.data();
-    for (const LinearPiece& piece : pieces) {
-      const double base = column_threshold[piece.lower];
-      const double slope = (column_threshold[piece.lower + 1] - base) * piece.inv_span;
-      const int32_t first = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
-      const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
-      // Bounds in locals: the byte stores below may alias any memory, which
-      // would otherwise force re-reading them and stop vectorisation. The value
-      // is first + k * step, kept as a running sum in uint32: SSE2 has no 32-bit
-      // multiply, and the sum vectorises as an induction variable (1.5x faster
-      // apply, docs/performance.md). Inside the piece the sum equals
-      // first + k * step exactly (within the grid's [0, 255] range); the step
-      // after the last pixel may pass 2^31 (steep pieces of tiny tiles; found
-      // by the fuzz test), which unsigned arithmetic wraps without harm as that
-      // value is never used.
-      const int begin = piece.begin;
-      const int end = piece.end;
-      uint32_t running = static_cast<uint32_t>(first);
-      const uint32_t running_step = static_cast<uint32_t>(step);
-      for (int x = begin; x < end; ++x) {
-        const int32_t value = static_cast<int32_t>(running);
-        threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
-        running += running_step;
-      }
-    }
-    const uint8_t* in = gray.ptr<uint8_t>(y);
-    uint8_t* out = binary.ptr<uint8_t>(y);
-    const uint8_t* threshold = row_threshold.data();
-    for (int x = 0; x < width; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
+  if (use_avx2()) {
+    apply_rows_avx2(gray, grid, pieces, along_y, binary);
+  } else {
+    apply_rows_baseline(gray, grid, pieces, along_y, binary);
   }
 }
 

@@ -111,6 +111,8 @@ void BM_Stage_RefineOneFrame(benchmark::State& state) {
       if (o.flag == rice::SegmentFlag::kept) points += rice::refine_boundary_to_edge(frames()[0], o.contour).size();
   }
   benchmark::DoNotOptimize(points);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_Stage_Refine(benchmark::State& state) {
