@@ -14,3 +14,9 @@ for bench in bench_chain bench_segment bench_knn; do
   echo "== $bench"
   $runner "$exe" --benchmark_color=false "$@"
 done
+# The elements' own cost over the library chain, on the same frames (GStreamer
+# with this build's plugin; an isolated registry).
+. scripts/gst-env.sh "$build"
+export GST_REGISTRY_1_0="$(cd "$build" && pwd)/bench-registry.bin"
+echo "== bench_elements"
+$runner "$build/tests/bench/bench_elements"

@@ -17,6 +17,7 @@
 #include "sim/chute_sim.h"
 #include "singles/lwc.h"
 #include "stats/batch_stats.h"
+#include "library_chain.h"
 
 namespace {
 
@@ -125,24 +126,13 @@ void BM_Stage_Refine(benchmark::State& state) {
   benchmark::DoNotOptimize(points);
 }
 
-// Everything the elements run per frame, in the library.
+// Everything the elements run per frame with their defaults, in the library (library_chain.h).
 void BM_Chain(benchmark::State& state) {
-  cv::Mat binary;
-  rice::BatchAccumulator batch(rice::BatchParams{});
-  const rice::LengthRuleParams rule;
+  rice_bench::LibraryChain chain;
   size_t i = 0;
-  for (auto _ : state) {
-    const cv::Mat& f = frames()[i++ % frames().size()];
-    rice::segment_smooth_hybrid_hist(f, rice::SmoothHybridHistParams{}, binary);
-    const auto objects = rice::extract_objects(binary, rice::PostFilterParams{});
-    batch.begin_frame(0);
-    for (const auto& o : objects) {
-      if (o.flag != rice::SegmentFlag::kept || !rice::detect_single(o.contour, rice::LwcParams{}, rice::kDefaultPixelsPerMm).single) continue;
-      const auto m = rice::measure_kernel(f, o.contour, o.area_px, rice::KernelMeasureParams{});  // as ricelength
-      batch.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule));
-    }
-    if (batch.full()) batch.close_batch(false);
-  }
+  int singles = 0;
+  for (auto _ : state) singles += chain.process(frames()[i++ % frames().size()], static_cast<int64_t>(i) * 50000000);
+  benchmark::DoNotOptimize(singles);
 }
 
 // Records the median of each benchmark for the summary.

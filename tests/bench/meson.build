@@ -12,6 +12,12 @@ if benchmark_dep.found()
   benchmark('bench_knn', bench_knn, timeout : 600)
 endif
 
+# The elements' overhead over the library chain (not Google Benchmark: two
+# chains alternated in one process; make bench runs it).
+gst_app_dep = dependency('gstreamer-app-1.0', version : '>= 1.20')
+bench_elements = executable('bench_elements', 'bench_elements.cpp',
+  dependencies : [rice_dep, opencv_dep, gst_dep, gst_app_dep])
+
 # Every measurement of the library chain on a folder of frames, to compare two
 # builds of the library (docs/performance.md, "Same measurements").
 chain_fingerprint = executable('chain_fingerprint', 'chain_fingerprint.cpp',
