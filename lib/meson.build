@@ -1,7 +1,6 @@
 # librice: the framework-free algorithms (no GStreamer headers here).
 rice_lib_sources = files(
   'core/object.cpp',
-  'core/simd_dispatch.cpp',
   'calib/calibration.cpp',
   'segment/histogram.cpp',
   'segment/smooth_hybrid_hist.cpp',

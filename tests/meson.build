@@ -113,7 +113,7 @@ endforeach
 # lib/segment sources compiled into the test itself, not the shared library.
 segment_fuzz_sanitize = ['-fsanitize=address,undefined', '-fno-omit-frame-pointer', '-fno-sanitize-recover=undefined']
 segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
-  files('../lib/core/object.cpp', '../lib/core/simd_dispatch.cpp', '../lib/segment/histogram.cpp', '../lib/segment/tile_histograms.cpp',
+  files('../lib/core/object.cpp', '../lib/segment/histogram.cpp', '../lib/segment/tile_histograms.cpp',
         '../lib/segment/smooth_hybrid_hist.cpp', '../lib/segment/hybrid_hist.cpp',
         '../lib/segment/global_threshold.cpp', '../lib/segment/local_threshold.cpp',
         '../lib/segment/edge_segment.cpp', '../lib/segment/segmenter.cpp', '../lib/segment/grey_binning.cpp',

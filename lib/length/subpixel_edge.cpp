@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "../core/simd_dispatch.h"
 
 namespace rice {
 
@@ -79,7 +78,7 @@ inline double level(uint16_t grey) { return grey; }
 // interpolation is that of sample() (sample_inside() when every sample lies
 // strictly inside the frame, which is then the same value without the clamps).
 template <typename T>
-RICE_SIMD_INLINE void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2d p, cv::Point2d normal,
+void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2d p, cv::Point2d normal,
                     double* profile) {
   const double t_last = layout.first_t + (layout.samples - 1) * layout.step;
   const auto inside = [&](double t) {
@@ -131,9 +130,10 @@ RICE_SIMD_INLINE void sample_profile(const cv::Mat& gray, const ProfileLayout& l
   }
 }
 
+constexpr size_t kPrefetchAhead = 8;  // boundary points
+
 template <typename T>
-RICE_SIMD_INLINE std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour,
-                                                 const SubpixelEdgeParams& params) {
+std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
   const size_t n = contour.size;
   std::vector<cv::Point2d> refined(contour.begin(), contour.end());
   if (n < 3) return refined;
@@ -162,6 +162,16 @@ RICE_SIMD_INLINE std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourVie
     const double norm = std::sqrt(norm2);
     const cv::Point2d normal = side * cv::Point2d(d.y / norm, -d.x / norm);
     const cv::Point2d p = contour[i];
+    // The frame is usually out of cache by now: ask for the rows around a
+    // point a few steps ahead (the profile reaches about 3 px either side).
+    {
+      const cv::Point& ahead_point = contour[i + kPrefetchAhead < n ? i + kPrefetchAhead : (i + kPrefetchAhead) % n];
+      const int row = std::clamp(ahead_point.y, 0, gray.rows - 1), col = std::clamp(ahead_point.x, 0, gray.cols - 1);
+      for (int dy : {-3, 0, 3}) {
+        const int r = std::clamp(row + dy, 0, gray.rows - 1);
+        __builtin_prefetch(gray.ptr<T>(r) + col);
+      }
+    }
     sample_profile<T>(gray, layout, p, normal, profile.data());
     int inner = 0;  // index of the profile's maximum up to the pixel centre (+ one step)
     for (int j = 1; j < layout.inner_samples; ++j)
@@ -198,16 +208,6 @@ RICE_SIMD_INLINE std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourVie
     }
   }
   return refined;
-}
-
-// refine() compiled for the baseline and for AVX2 (simd_dispatch.h).
-std::vector<cv::Point2d> refine_baseline(const cv::Mat& gray, ContourView contour, const SubpixelEdgeParams& params) {
-  return gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
-}
-
-RICE_SIMD_TARGET_AVX2 std::vector<cv::Point2d> refine_avx2(const cv::Mat& gray, ContourView contour,
-                                                           const SubpixelEdgeParams& params) {
-  return gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
 }
 
 // Direction (unit) of the total-least-squares line through pts[first .. first + count - 1] (cyclic).
@@ -325,7 +325,7 @@ std::vector<cv::Point2d> refine_boundary_to_edge(const cv::Mat& gray, ContourVie
         "profile), tangent_half_window >= 1, min_relative_contrast in [0, 1), corner_gap_points >= 1, "
         "corner_side_points >= 4 and corner_max_rounding_px > 0");
   std::vector<cv::Point2d> edge =
-      use_avx2() ? refine_avx2(gray, contour, params) : refine_baseline(gray, contour, params);
+      gray.type() == CV_8UC1 ? refine<uint8_t>(gray, contour, params) : refine<uint16_t>(gray, contour, params);
   if (params.restore_corners) restore_corners(edge, params);
   return edge;
 }

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <climits>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "../core/simd_dispatch.h"
 #include "histogram.h"
 
 namespace rice {
@@ -124,13 +124,11 @@ struct LinearPiece {
   double inv_span;  // 1 / (centre[lower + 1] - centre[lower]), 0 when clamped
 };
 
-// The interpolated compare, row by row (apply_tile_thresholds); compiled for
-// the baseline and for AVX2 (simd_dispatch.h).
-RICE_SIMD_INLINE void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
+// The interpolated compare, row by row (apply_tile_thresholds).
+void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
                                  const AxisInterpolation& along_y, cv::Mat& binary) {
   std::vector<float> column_threshold(grid.cols + 1);
   std::vector<uint8_t> row_threshold(gray.cols);
-  const int width = gray.cols;
   constexpr int kFractionBits = 23;  // 8.23 fixed point: 255 * 2^23 < 2^31
   constexpr double kOne = 1 << kFractionBits;
   for (int y = 0; y < gray.rows; ++y) {
@@ -147,6 +145,8 @@ RICE_SIMD_INLINE void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const
     // Each piece in fixed point, stepping by the per-pixel slope: integer
     // adds that vectorise; the rounding drift over a piece stays below 1e-4
     // grey levels.
+    const uint8_t* in = gray.ptr<uint8_t>(y);
+    uint8_t* out = binary.ptr<uint8_t>(y);
     uint8_t* threshold_out = row_threshold.data();
     for (const LinearPiece& piece : pieces) {
       const double base = column_threshold[piece.lower];
@@ -154,16 +154,43 @@ RICE_SIMD_INLINE void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const
       const int32_t first = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
       const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
       // Bounds in locals: the byte stores below may alias any memory, which
-      // would otherwise force re-reading them and stop vectorisation. The value
-      // is first + k * step, kept as a running sum in uint32: SSE2 has no 32-bit
-      // multiply, and the sum vectorises as an induction variable (1.5x faster
-      // apply, docs/performance.md). Inside the piece the sum equals
-      // first + k * step exactly (within the grid's [0, 255] range); the step
-      // after the last pixel may pass 2^31 (steep pieces of tiny tiles; found
-      // by the fuzz test), which unsigned arithmetic wraps without harm as that
-      // value is never used.
+      // would otherwise force re-reading them and stop vectorisation.
       const int begin = piece.begin;
       const int end = piece.end;
+      if (begin >= end) continue;
+      // The levels at the piece's ends bound all of its levels (the value is
+      // monotone along the piece). Where they are one level, or no pixel of
+      // the piece lies between them, every pixel compares with the lower one
+      // as with its own: a pixel above the lower level is above the upper one
+      // too. Only the other pieces need the level of each pixel.
+      const int64_t last_value = static_cast<int64_t>(first) + static_cast<int64_t>(end - 1 - begin) * step;
+      if (last_value >= INT32_MIN && last_value <= INT32_MAX) {
+        const int32_t level_first = std::max(first, 0) >> kFractionBits;
+        const int32_t level_last = std::max(static_cast<int32_t>(last_value), 0) >> kFractionBits;
+        const int32_t low = std::min(level_first, level_last), high = std::max(level_first, level_last);
+        if (high <= 255) {
+          bool between = false;
+          if (high > low) {
+            // low < g <= high, as one unsigned compare per pixel.
+            const uint8_t band_start = static_cast<uint8_t>(low + 1), band_width = static_cast<uint8_t>(high - low);
+            uint8_t any = 0;
+            for (int x = begin; x < end; ++x) any |= static_cast<uint8_t>(in[x] - band_start) < band_width;
+            between = any != 0;
+          }
+          if (!between) {
+            const uint8_t level = static_cast<uint8_t>(low);
+            for (int x = begin; x < end; ++x) out[x] = in[x] > level ? 255 : 0;
+            continue;
+          }
+        }
+      }
+      // The value is first + k * step, kept as a running sum in uint32: SSE2
+      // has no 32-bit multiply, and the sum vectorises as an induction
+      // variable (1.5x faster apply, docs/performance.md). Inside the piece
+      // the sum equals first + k * step exactly (within the grid's [0, 255]
+      // range); the step after the last pixel may pass 2^31 (steep pieces of
+      // tiny tiles; found by the fuzz test), which unsigned arithmetic wraps
+      // without harm as that value is never used.
       uint32_t running = static_cast<uint32_t>(first);
       const uint32_t running_step = static_cast<uint32_t>(step);
       for (int x = begin; x < end; ++x) {
@@ -171,23 +198,9 @@ RICE_SIMD_INLINE void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const
         threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
         running += running_step;
       }
+      for (int x = begin; x < end; ++x) out[x] = in[x] > threshold_out[x] ? 255 : 0;
     }
-    const uint8_t* in = gray.ptr<uint8_t>(y);
-    uint8_t* out = binary.ptr<uint8_t>(y);
-    const uint8_t* threshold = row_threshold.data();
-    for (int x = 0; x < width; ++x) out[x] = in[x] > threshold[x] ? 255 : 0;
   }
-}
-
-void apply_rows_baseline(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
-                         const AxisInterpolation& along_y, cv::Mat& binary) {
-  apply_rows(gray, grid, pieces, along_y, binary);
-}
-
-RICE_SIMD_TARGET_AVX2 void apply_rows_avx2(const cv::Mat& gray, const cv::Mat& grid,
-                                           const std::vector<LinearPiece>& pieces, const AxisInterpolation& along_y,
-                                           cv::Mat& binary) {
-  apply_rows(gray, grid, pieces, along_y, binary);
 }
 
 }  // namespace
@@ -294,11 +307,7 @@ void apply_tile_thresholds(const cv::Mat& gray, const TileThresholds& thresholds
   }
 
   const AxisInterpolation along_y = axis_interpolation(gray.rows, grid.rows);
-  if (use_avx2()) {
-    apply_rows_avx2(gray, grid, pieces, along_y, binary);
-  } else {
-    apply_rows_baseline(gray, grid, pieces, along_y, binary);
-  }
+  apply_rows(gray, grid, pieces, along_y, binary);
 }
 
 void segment_smooth_hybrid_hist(const cv::Mat& gray, const SmoothHybridHistParams& params,

@@ -3,6 +3,7 @@
 // the same run. Prints the medians and the chain/floor ratio.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -151,7 +152,11 @@ class MedianReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
-#define RICE_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true)
+// The minimum beside the median: on a shared machine the least disturbed repetition.
+double minimum_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+#define RICE_BENCH(fn)                                                                                  \
+  BENCHMARK(fn)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true)->ComputeStatistics( \
+      "min", minimum_of)
 RICE_BENCH(BM_Floor_GlobalOtsuFindContours);
 RICE_BENCH(BM_Stage_SmoothHybridHist);
 RICE_BENCH(BM_Stage_PostFilters);
