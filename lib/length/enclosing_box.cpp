@@ -86,9 +86,10 @@ LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
     const cv::Point2d& q = hull_in[i + 1 < h ? i + 1 : 0];
     twice_area += p.x * q.y - q.x * p.y;
   }
-  std::vector<size_t> order(h);
-  for (size_t i = 0; i < h; ++i) order[i] = twice_area >= 0.0 ? i : h - 1 - i;
-  const auto at = [&](size_t k) -> const cv::Point2d& { return hull_in[order[k % h]]; };
+  // Vertex k of the sweep (k < 3 h: j runs at most one turn past i), counter-clockwise.
+  std::vector<size_t> order(3 * h);
+  for (size_t k = 0; k < 3 * h; ++k) order[k] = twice_area >= 0.0 ? k % h : h - 1 - k % h;
+  const auto at = [&](size_t k) -> const cv::Point2d& { return hull_in[order[k]]; };
   // The rotating calipers (Shamos): for each edge (i, i + 1) the vertex j
   // farthest from its line, found by advancing j while the triangle on the
   // edge grows; the diameter is between an antipodal pair, and every pair
@@ -99,7 +100,7 @@ LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
   const auto consider = [&](size_t a, size_t b) {
     const cv::Point2d d = at(b) - at(a);
     const double d2 = d.x * d.x + d.y * d.y;
-    size_t lo = order[a % h], hi = order[b % h];
+    size_t lo = order[a], hi = order[b];
     if (lo > hi) std::swap(lo, hi);
     // The largest distance; among equal ones the first pair (lo, hi) in index
     // order, as a comparison of every pair would give.
@@ -116,7 +117,7 @@ LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
   size_t j = 1;
   for (size_t i = 0; i < h; ++i) {
     size_t steps = 0;  // at most one full turn, whatever the rounding
-    while (cross(i, j) > 0.0 && steps++ < h) ++j;
+    while (j + 2 < 3 * h && cross(i, j) > 0.0 && steps++ < h) ++j;
     consider(i, j);
     consider(i + 1, j);
     consider(i, j + 1);

@@ -67,7 +67,8 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
     const int hi = i < 255 ? i + 1 : 255;
     double sum = 0.0;
     for (int j = lo; j <= hi; ++j) sum += histogram[j];
-    smoothed[i] = sum / ((hi - lo + 1) * total_count);
+    // An empty window is 0 (the same as dividing it); most bins of a tile are.
+    smoothed[i] = sum == 0.0 ? 0.0 : sum / ((hi - lo + 1) * total_count);
   }
 
   // §3.3.1 step 3: left to right, a local maximum above eta: higher than the
