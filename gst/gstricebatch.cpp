@@ -34,24 +34,18 @@
  */
 #include "gstricebatch.h"
 
-#include <atomic>
-#include <cerrno>
 #include <cmath>
-#include <condition_variable>
-#include <cstdio>
-#include <cstring>
-#include <deque>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/rice-batch-figures.h"
 #include "common/rice-batch-line-event.h"
 #include "common/rice-report-structure.h"
+#include "common/rice-report-writer.h"
 #include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
+#include "common/rice-warning-message.h"
 #include "health/health_report.h"
 #include "io/line_file.h"
 #include "io/report_csv.h"
@@ -101,90 +95,6 @@ static GType gst_rice_bias_correction_get_type(void) {
 
 constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
 
-// Writes the report files on a thread of its own, so that a slow or stalled
-// disk never holds up the streaming thread (a live camera would drop frames).
-// A job's lines are written and flushed before its bus message, if any, is
-// posted. The queue is bounded: a disk slower than the stream for long holds
-// the streaming thread back rather than losing lines.
-class ReportWriter {
- public:
-  struct Job {
-    rice::LineFile* file = nullptr;
-    const char* what = "";  // "batch report line", ... for the error message
-    std::vector<std::string> lines;
-    GstMessage* message = nullptr;  // posted after the lines are written
-  };
-
-  explicit ReportWriter(GstElement* element) : element_(element), thread_([this] { run(); }) {}
-  ~ReportWriter() {  // writes what is queued, then joins
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  void push(Job job) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    space_.wait(lock, [this] { return jobs_.size() < kMaxJobs; });
-    jobs_.push_back(std::move(job));
-    wake_.notify_all();
-  }
-  // Waits until every job queued so far is written.
-  void drain() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    idle_.wait(lock, [this] { return jobs_.empty() && !busy_; });
-  }
-  bool failed() const { return failed_.load(); }
-
- private:
-  static constexpr size_t kMaxJobs = 4096;  // about 3 minutes of frames at 20 fps
-  void run() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
-      if (jobs_.empty()) break;
-      Job job = std::move(jobs_.front());
-      jobs_.pop_front();
-      busy_ = true;
-      space_.notify_all();
-      lock.unlock();
-      write(job);
-      lock.lock();
-      busy_ = false;
-      if (jobs_.empty()) idle_.notify_all();
-    }
-    idle_.notify_all();
-  }
-  void write(Job& job) {
-    // One write of whole lines (rice::LineFile): a killed process leaves whole lines only.
-    if (job.file && !failed_.load()) {
-      if (const int err = job.file->append(job.lines)) {
-        failed_ = true;
-        const char* location = job.file->path().c_str();
-        if (err == ENOSPC)
-          GST_ELEMENT_ERROR(element_, RESOURCE, NO_SPACE_LEFT,
-                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
-                            (nullptr));
-        else
-          GST_ELEMENT_ERROR(element_, RESOURCE, WRITE,
-                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
-                            (nullptr));
-      }
-    }
-    if (job.message) gst_element_post_message(element_, job.message);
-  }
-
-  GstElement* element_;
-  std::mutex mutex_;
-  std::condition_variable wake_, space_, idle_;
-  std::deque<Job> jobs_;
-  bool stopping_ = false;
-  bool busy_ = false;
-  std::atomic<bool> failed_{false};
-  std::thread thread_;  // last: starts once the members above exist
-};
-
 // The figures riceoverlay draws: those of the last closed batch.
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
@@ -196,7 +106,7 @@ struct BatchState {
   RiceBatchFigures latest;  // attached to every buffer passed on (riceoverlay draws them)
   rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
   rice::HealthBatchSummary health;       // ricehealth's figures over the batch's frames (it posts their changes)
-  std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
+  std::unique_ptr<RiceReportWriter> writer;  // destroyed (drained) before the files close
 };
 
 struct _GstRiceBatch {
@@ -367,29 +277,9 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     delete st;
     return FALSE;
   }
-  st->writer = std::make_unique<ReportWriter>(GST_ELEMENT(self));
+  st->writer = std::make_unique<RiceReportWriter>(GST_ELEMENT(self));
   self->state = st;
   return TRUE;
-}
-
-// Queues lines for the writer thread; message (may be NULL) is posted once they are written.
-static void write_lines(BatchState* st, rice::LineFile* f, std::vector<std::string> lines, const char* what,
-                        GstMessage* message = nullptr) {
-  ReportWriter::Job job;
-  job.file = f;
-  job.what = what;
-  job.lines = std::move(lines);
-  job.message = message;
-  st->writer->push(std::move(job));
-}
-
-// Sets timestamp, stream-time and running-time of ts on s (GUIDE convention 4).
-static void set_times(GstRiceBatch* self, GstStructure* s, GstClockTime ts) {
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
-  gst_structure_set(s, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
-                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
-                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
-                    nullptr);
 }
 
 // Each batch warning is posted when it starts (a GstMessage warning and a "rice-warning" element message,
@@ -398,23 +288,10 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
                                  guint64 batch) {
   BatchState* st = self->state;
   for (const rice::WarningChange& c : changes) {
-    GstStructure* s = gst_structure_new("rice-warning", "code", G_TYPE_STRING, c.code.c_str(), "state",
-                                        G_TYPE_STRING, c.started ? "started" : "ended", "message", G_TYPE_STRING,
-                                        c.message.c_str(), "batch", G_TYPE_UINT64, batch, nullptr);
-    set_times(self, s, st->last_pts);
-    if (c.started) {
-      GST_WARNING_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s started: %s", batch, c.code.c_str(),
-                         c.message.c_str());
-      GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
-      gchar* debug = g_strdup_printf("code=%s batch=%" G_GUINT64_FORMAT " (docs/reports.md, \"Warnings\")",
-                                     c.code.c_str(), batch);
-      write_lines(st, nullptr, {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
-      g_error_free(error);
-      g_free(debug);
-    } else {
-      GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s ended", batch, c.code.c_str());
-    }
-    write_lines(st, nullptr, {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
+    const RiceWarningMessages m = rice_warning_messages(GST_BASE_TRANSFORM(self), GST_CAT_DEFAULT, c,
+                                                        RiceWarningPlace::batch, batch, st->last_pts);
+    if (m.warning) st->writer->write(nullptr, {}, "warning", m.warning);
+    st->writer->write(nullptr, {}, "warning", m.element);
   }
 }
 
@@ -441,15 +318,15 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
     st->csv_header_written = true;
     csv_lines.push_back(rice::csv_row(fields));
-    write_lines(st, st->csv.get(), std::move(csv_lines), "CSV line");
+    st->writer->write(st->csv.get(), std::move(csv_lines), "CSV line");
   }
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
-  set_times(self, s, st->last_pts);
+  rice_structure_set_times(GST_BASE_TRANSFORM(self), s, st->last_pts);
   // The message goes out once the report line is on disk.
   const std::string line = rice::to_json_line(fields);
-  write_lines(st, st->report.get(), {line}, "batch report line",
+  st->writer->write(st->report.get(), {line}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
   // The same line downstream, for ricepublish (common/rice-batch-line-event.h).
   RiceBatchLine batch_line;
@@ -515,9 +392,9 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   }
   st->accumulator->add_counts(counts);
   if (const rice::FrameHealth* health = rice_buffer_get_health(buffer)) st->health.add(*health);
-  rice::sim::FrameTruth truth;
-  if (rice_sim_truth_get(buffer, &truth)) st->truth.add(truth.counts);
-  if (st->grains) write_lines(st, st->grains.get(), std::move(object_lines), "object lines");
+  rice::sim::FrameTruthCounts truth;
+  if (rice_sim_truth_get_counts(buffer, &truth)) st->truth.add(truth);
+  if (st->grains) st->writer->write(st->grains.get(), std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
   st->latest.kernels_in_progress = st->accumulator->grains_in_batch();

@@ -51,6 +51,7 @@
 #include <opencv2/core.hpp>
 
 #include "calib/calibration_file.h"
+#include "common/rice-element.h"
 #include "common/rice-frame-view.h"
 #include "calib/calibration_fit.h"
 #include "calib/calibration_target.h"
@@ -219,17 +220,14 @@ static void set_figures(GstStructure* s, const char* suffix, const rice::Directi
 }
 
 static void post_calibration_message(GstRiceCalib* self, GstBuffer* buffer, const rice::CalibrationFit& fit) {
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
-  const GstClockTime ts = GST_BUFFER_PTS(buffer);
   const rice::TargetDetection& d = fit.detection;
   const cv::Size size = fit.calibration.image_size();
   GstStructure* s = gst_structure_new(
       "rice-calibration", "method", G_TYPE_STRING, rice::to_string(fit.calibration.method()), "calibration-file",
       G_TYPE_STRING, self->state.settings.calibration_file.c_str(), "width", G_TYPE_INT, size.width, "height",
       G_TYPE_INT, size.height, "dots", G_TYPE_UINT, (guint)d.points.size(), "columns", G_TYPE_INT, d.columns, "rows",
-      G_TYPE_INT, d.rows, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
-      (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time", G_TYPE_UINT64,
-      (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts), nullptr);
+      G_TYPE_INT, d.rows, nullptr);
+  rice_structure_set_times(GST_BASE_TRANSFORM(self), s, GST_BUFFER_PTS(buffer));
   set_figures(s, "", fit.before.orthogonal, fit.after.orthogonal);
   set_figures(s, "-horizontal", fit.before.horizontal, fit.after.horizontal);
   set_figures(s, "-vertical", fit.before.vertical, fit.after.vertical);

@@ -27,6 +27,7 @@
 #include <memory>
 
 #include "common/rice-frame-view.h"
+#include "common/rice-warning-message.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "meta/rice-health-meta.h"
 #include "stats/warning_tracker.h"
@@ -121,25 +122,11 @@ static gboolean gst_rice_health_stop(GstBaseTransform* trans) {
 // A condition's start (a GStreamer warning and a "rice-warning" message) or end (the message only).
 static void post_condition_changes(GstRiceHealth* self, const std::vector<rice::WarningChange>& changes,
                                    guint64 frame, GstClockTime ts) {
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
   for (const rice::WarningChange& c : changes) {
-    if (c.started) {
-      GST_WARNING_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %s started: %s", frame, c.code.c_str(), c.message.c_str());
-      GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
-      gchar* debug = g_strdup_printf("code=%s frame=%" G_GUINT64_FORMAT " (docs/health.md)", c.code.c_str(), frame);
-      gst_element_post_message(GST_ELEMENT(self), gst_message_new_warning(GST_OBJECT(self), error, debug));
-      g_error_free(error);
-      g_free(debug);
-    } else {
-      GST_INFO_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %s ended", frame, c.code.c_str());
-    }
-    GstStructure* s = gst_structure_new(
-        "rice-warning", "code", G_TYPE_STRING, c.code.c_str(), "state", G_TYPE_STRING, c.started ? "started" : "ended",
-        "message", G_TYPE_STRING, c.message.c_str(), "frame", G_TYPE_UINT64, frame, "timestamp", G_TYPE_UINT64,
-        (guint64)ts, "stream-time", G_TYPE_UINT64,
-        (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time", G_TYPE_UINT64,
-        (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts), nullptr);
-    gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
+    const RiceWarningMessages m =
+        rice_warning_messages(GST_BASE_TRANSFORM(self), GST_CAT_DEFAULT, c, RiceWarningPlace::frame, frame, ts);
+    if (m.warning) gst_element_post_message(GST_ELEMENT(self), m.warning);
+    gst_element_post_message(GST_ELEMENT(self), m.element);
   }
 }
 

@@ -9,6 +9,8 @@ rice_gst_sources = files(
   'common/rice-sim-truth.cpp',
   'common/rice-batch-figures.cpp',
   'common/rice-batch-line-event.cpp',
+  'common/rice-report-writer.cpp',
+  'common/rice-warning-message.cpp',
   'meta/rice-frame-meta.cpp',
   'meta/rice-calibration-meta.cpp',
   'meta/rice-health-meta.cpp',

@@ -71,3 +71,10 @@ gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* c
   *accepted = TRUE;
   return TRUE;
 }
+
+void rice_structure_set_times(GstBaseTransform* trans, GstStructure* structure, GstClockTime ts) {
+  gst_structure_set(structure, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
+                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
+                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
+                    nullptr);
+}

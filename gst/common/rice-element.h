@@ -55,3 +55,7 @@ void rice_element_extend_unfiltered_caps_answer(GstPadDirection direction, GstQu
 /* For GstBaseTransform::accept_caps: lets raw video of any format through on
  * the sink pad, for the same reason. Returns TRUE when it decided. */
 gboolean rice_element_accept_any_raw_video(GstPadDirection direction, GstCaps* caps, gboolean* accepted);
+
+/* Sets timestamp, stream-time and running-time of ts (in trans's segment) on
+ * structure, the times every element message carries (GUIDE convention 4). */
+void rice_structure_set_times(GstBaseTransform* trans, GstStructure* structure, GstClockTime ts);

@@ -74,11 +74,11 @@ gboolean rice_sim_truth_set(GstBuffer* buffer, const rice::sim::FrameTruth& trut
   return TRUE;
 }
 
-gboolean rice_sim_truth_get(GstBuffer* buffer, rice::sim::FrameTruth* truth) {
-  const GstStructure* s = rice_buffer_get_sim_truth(buffer);
-  if (!s) return FALSE;
-  *truth = rice::sim::FrameTruth{};
-  rice::sim::FrameTruthCounts& c = truth->counts;
+namespace {
+
+void read_counts(const GstStructure* s, rice::sim::FrameTruthCounts* counts) {
+  rice::sim::FrameTruthCounts& c = *counts;
+  c = rice::sim::FrameTruthCounts{};
   guint singles = 0, broken = 0, population = 0, population_broken = 0;
   gst_structure_get_uint(s, "singles", &singles);
   gst_structure_get_uint(s, "broken-singles", &broken);
@@ -92,6 +92,22 @@ gboolean rice_sim_truth_get(GstBuffer* buffer, rice::sim::FrameTruth* truth) {
   c.broken = broken;
   c.population = population;
   c.population_broken = population_broken;
+}
+
+}  // namespace
+
+gboolean rice_sim_truth_get_counts(GstBuffer* buffer, rice::sim::FrameTruthCounts* counts) {
+  const GstStructure* s = rice_buffer_get_sim_truth(buffer);
+  if (!s) return FALSE;
+  read_counts(s, counts);
+  return TRUE;
+}
+
+gboolean rice_sim_truth_get(GstBuffer* buffer, rice::sim::FrameTruth* truth) {
+  const GstStructure* s = rice_buffer_get_sim_truth(buffer);
+  if (!s) return FALSE;
+  *truth = rice::sim::FrameTruth{};
+  read_counts(s, &truth->counts);
   if (const GValue* list = gst_structure_get_value(s, "kernels")) {
     for (guint i = 0; i < gst_value_list_get_size(list); ++i) {
       const GValue* v = gst_value_list_get_value(list, i);

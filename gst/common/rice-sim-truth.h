@@ -13,3 +13,7 @@ gboolean rice_sim_truth_set(GstBuffer* buffer, const rice::sim::FrameTruth& trut
 
 /* Reads the truth a buffer carries into *truth; FALSE when it has none. */
 gboolean rice_sim_truth_get(GstBuffer* buffer, rice::sim::FrameTruth* truth);
+
+/* Reads only the frame's counts into *counts (what a batch needs, every
+ * frame), leaving the kernels' structures alone; FALSE when it has none. */
+gboolean rice_sim_truth_get_counts(GstBuffer* buffer, rice::sim::FrameTruthCounts* counts);

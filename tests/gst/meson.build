@@ -53,3 +53,10 @@ test_ricepublish_exe = executable('test_ricepublish', 'test_ricepublish.cpp',
 test('test_ricepublish', test_ricepublish_exe,
   env : environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'test_ricepublish.registry'}),
   suite : 'gst', timeout : 300, depends : gstrice)
+
+# The typed contracts of gst/common, without a pipeline.
+test_rice_sim_truth_exe = executable('test_rice_sim_truth', 'test_rice_sim_truth.cpp',
+  files('../../gst/common/rice-sim-truth.cpp', '../../gst/meta/rice-frame-meta.cpp'),
+  include_directories : rice_gst_inc,
+  dependencies : [rice_dep, gst_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+test('test_rice_sim_truth', test_rice_sim_truth_exe, suite : 'gst', timeout : 60)
