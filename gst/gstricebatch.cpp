@@ -43,6 +43,7 @@
 #include "common/rice-batch-line-event.h"
 #include "common/rice-report-structure.h"
 #include "common/rice-report-writer.h"
+#include "common/rice-settings.h"
 #include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
 #include "common/rice-warning-message.h"
@@ -109,20 +110,20 @@ struct BatchState {
   std::unique_ptr<RiceReportWriter> writer;  // destroyed (drained) before the files close
 };
 
+// Copied once, in start(): no property changes while running.
+struct BatchSettings {
+  guint64 batch_grains = kDefaultBatchGrains;
+  gdouble batch_seconds = 0.0;
+  std::string report_location, grains_location, csv_location;  // empty: none
+  rice::BatchParams params;  // mass model, correction, bands, histogram, rolling, target
+  std::string mass_model_file, visibility_model_file;
+  std::string band_edges = rice::format_band_edges(rice::BatchParams().band_edges);  // as the user wrote them
+};
+
 struct _GstRiceBatch {
   GstRiceStage parent;
-  // Settings, under GST_OBJECT_LOCK.
-  guint64 batch_grains;
-  gdouble batch_seconds;
-  gchar* report_location;
-  gchar* grains_location;
-  gchar* csv_location;
-  rice::BatchParams* params;  // mass model, correction, bands, histogram, rolling, target
-  gchar* mass_model_file;
-  gchar* visibility_model_file;
-  gchar* band_edges;
-  // Streaming state.
-  BatchState* state;
+  BatchSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<BatchState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceBatch, gst_rice_batch, GST_TYPE_RICE_STAGE);
@@ -131,91 +132,90 @@ GST_ELEMENT_REGISTER_DEFINE(ricebatch, "ricebatch", GST_RANK_NONE, GST_TYPE_RICE
 static void gst_rice_batch_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
   GST_OBJECT_LOCK(self);
+  BatchSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_BATCH_GRAINS: self->batch_grains = g_value_get_uint64(value); break;
-    case PROP_BATCH_SECONDS: self->batch_seconds = g_value_get_double(value); break;
+    case PROP_BATCH_GRAINS: s.batch_grains = g_value_get_uint64(value); break;
+    case PROP_BATCH_SECONDS: s.batch_seconds = g_value_get_double(value); break;
     case PROP_REPORT_LOCATION:
-      g_free(self->report_location);
-      self->report_location = g_value_dup_string(value);
+      s.report_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_GRAINS_LOCATION:
-      g_free(self->grains_location);
-      self->grains_location = g_value_dup_string(value);
+      s.grains_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_CSV_LOCATION:
-      g_free(self->csv_location);
-      self->csv_location = g_value_dup_string(value);
+      s.csv_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
-    case PROP_MASS_MODEL: self->params->mass_model.kind = (rice::MassModelKind)g_value_get_enum(value); break;
-    case PROP_MASS_A: self->params->mass_model.both.a = g_value_get_double(value); break;
-    case PROP_MASS_B: self->params->mass_model.both.b = g_value_get_double(value); break;
-    case PROP_MASS_A_BROKEN: self->params->mass_model.broken.a = g_value_get_double(value); break;
-    case PROP_MASS_B_BROKEN: self->params->mass_model.broken.b = g_value_get_double(value); break;
-    case PROP_MASS_A_HEAD: self->params->mass_model.head.a = g_value_get_double(value); break;
-    case PROP_MASS_B_HEAD: self->params->mass_model.head.b = g_value_get_double(value); break;
+    case PROP_MASS_MODEL: s.params.mass_model.kind = (rice::MassModelKind)g_value_get_enum(value); break;
+    case PROP_MASS_A: s.params.mass_model.both.a = g_value_get_double(value); break;
+    case PROP_MASS_B: s.params.mass_model.both.b = g_value_get_double(value); break;
+    case PROP_MASS_A_BROKEN: s.params.mass_model.broken.a = g_value_get_double(value); break;
+    case PROP_MASS_B_BROKEN: s.params.mass_model.broken.b = g_value_get_double(value); break;
+    case PROP_MASS_A_HEAD: s.params.mass_model.head.a = g_value_get_double(value); break;
+    case PROP_MASS_B_HEAD: s.params.mass_model.head.b = g_value_get_double(value); break;
     case PROP_MASS_MODEL_FILE:
-      g_free(self->mass_model_file);
-      self->mass_model_file = g_value_dup_string(value);
+      s.mass_model_file = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_BIAS_CORRECTION:
-      self->params->bias_correction = (rice::BiasCorrection)g_value_get_enum(value);
+      s.params.bias_correction = (rice::BiasCorrection)g_value_get_enum(value);
       break;
     case PROP_VISIBILITY_MODEL_FILE:
-      g_free(self->visibility_model_file);
-      self->visibility_model_file = g_value_dup_string(value);
+      s.visibility_model_file = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_BAND_EDGES: {
       std::vector<double> edges;
       std::string error;
       if (!rice::parse_band_edges(g_value_get_string(value) ? g_value_get_string(value) : "", edges, error)) {
         GST_OBJECT_UNLOCK(self);
-        RICE_WARN_REFUSED(self, "band-edges", "%s (kept %s)", error.c_str(), self->band_edges);
+        RICE_WARN_REFUSED(self, "band-edges", "%s (kept %s)", error.c_str(), s.band_edges.c_str());
         return;
       }
-      self->params->band_edges = edges;
-      g_free(self->band_edges);
-      self->band_edges = g_value_dup_string(value);
+      s.params.band_edges = edges;
+      s.band_edges = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     }
-    case PROP_HISTOGRAM_BIN_MM: self->params->histogram_bin_mm = g_value_get_double(value); break;
-    case PROP_ROLLING_BATCHES: self->params->rolling_batches = g_value_get_uint(value); break;
-    case PROP_TARGET_CI95: self->params->target_half_width_pct = g_value_get_double(value); break;
+    case PROP_HISTOGRAM_BIN_MM: s.params.histogram_bin_mm = g_value_get_double(value); break;
+    case PROP_ROLLING_BATCHES: s.params.rolling_batches = g_value_get_uint(value); break;
+    case PROP_TARGET_CI95: s.params.target_half_width_pct = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
+}
+
+static void set_string(GValue* value, const std::string& field) {
+  g_value_set_string(value, field.empty() ? nullptr : field.c_str());
 }
 
 static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
   GST_OBJECT_LOCK(self);
+  const BatchSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_BATCH_GRAINS: g_value_set_uint64(value, self->batch_grains); break;
-    case PROP_BATCH_SECONDS: g_value_set_double(value, self->batch_seconds); break;
-    case PROP_REPORT_LOCATION: g_value_set_string(value, self->report_location); break;
-    case PROP_GRAINS_LOCATION: g_value_set_string(value, self->grains_location); break;
-    case PROP_CSV_LOCATION: g_value_set_string(value, self->csv_location); break;
-    case PROP_MASS_MODEL: g_value_set_enum(value, (gint)self->params->mass_model.kind); break;
-    case PROP_MASS_A: g_value_set_double(value, self->params->mass_model.both.a); break;
-    case PROP_MASS_B: g_value_set_double(value, self->params->mass_model.both.b); break;
-    case PROP_MASS_A_BROKEN: g_value_set_double(value, self->params->mass_model.broken.a); break;
-    case PROP_MASS_B_BROKEN: g_value_set_double(value, self->params->mass_model.broken.b); break;
-    case PROP_MASS_A_HEAD: g_value_set_double(value, self->params->mass_model.head.a); break;
-    case PROP_MASS_B_HEAD: g_value_set_double(value, self->params->mass_model.head.b); break;
-    case PROP_MASS_MODEL_FILE: g_value_set_string(value, self->mass_model_file); break;
-    case PROP_BIAS_CORRECTION: g_value_set_enum(value, (gint)self->params->bias_correction); break;
-    case PROP_VISIBILITY_MODEL_FILE: g_value_set_string(value, self->visibility_model_file); break;
-    case PROP_BAND_EDGES: g_value_set_string(value, self->band_edges); break;
-    case PROP_HISTOGRAM_BIN_MM: g_value_set_double(value, self->params->histogram_bin_mm); break;
-    case PROP_ROLLING_BATCHES: g_value_set_uint(value, (guint)self->params->rolling_batches); break;
-    case PROP_TARGET_CI95: g_value_set_double(value, self->params->target_half_width_pct); break;
+    case PROP_BATCH_GRAINS: g_value_set_uint64(value, s.batch_grains); break;
+    case PROP_BATCH_SECONDS: g_value_set_double(value, s.batch_seconds); break;
+    case PROP_REPORT_LOCATION: set_string(value, s.report_location); break;
+    case PROP_GRAINS_LOCATION: set_string(value, s.grains_location); break;
+    case PROP_CSV_LOCATION: set_string(value, s.csv_location); break;
+    case PROP_MASS_MODEL: g_value_set_enum(value, (gint)s.params.mass_model.kind); break;
+    case PROP_MASS_A: g_value_set_double(value, s.params.mass_model.both.a); break;
+    case PROP_MASS_B: g_value_set_double(value, s.params.mass_model.both.b); break;
+    case PROP_MASS_A_BROKEN: g_value_set_double(value, s.params.mass_model.broken.a); break;
+    case PROP_MASS_B_BROKEN: g_value_set_double(value, s.params.mass_model.broken.b); break;
+    case PROP_MASS_A_HEAD: g_value_set_double(value, s.params.mass_model.head.a); break;
+    case PROP_MASS_B_HEAD: g_value_set_double(value, s.params.mass_model.head.b); break;
+    case PROP_MASS_MODEL_FILE: set_string(value, s.mass_model_file); break;
+    case PROP_BIAS_CORRECTION: g_value_set_enum(value, (gint)s.params.bias_correction); break;
+    case PROP_VISIBILITY_MODEL_FILE: set_string(value, s.visibility_model_file); break;
+    case PROP_BAND_EDGES: set_string(value, s.band_edges); break;
+    case PROP_HISTOGRAM_BIN_MM: g_value_set_double(value, s.params.histogram_bin_mm); break;
+    case PROP_ROLLING_BATCHES: g_value_set_uint(value, (guint)s.params.rolling_batches); break;
+    case PROP_TARGET_CI95: g_value_set_double(value, s.params.target_half_width_pct); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
 }
 
-static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const gchar* location,
+static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const std::string& location,
                                                         const char* property) {
-  if (!location || !*location) return nullptr;
   try {
     return std::make_unique<rice::LineFile>(location);
   } catch (const std::exception& e) {
@@ -226,18 +226,14 @@ static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, cons
 
 static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
-  GST_OBJECT_LOCK(self);
-  rice::BatchParams params = *self->params;
-  params.batch_grains = self->batch_grains;
-  params.batch_seconds = self->batch_seconds;
-  gchar* report_location = g_strdup(self->report_location);
-  gchar* grains_location = g_strdup(self->grains_location);
-  gchar* csv_location = g_strdup(self->csv_location);
-  const std::string mass_model_file = self->mass_model_file ? self->mass_model_file : "";
-  const std::string visibility_model_file = self->visibility_model_file ? self->visibility_model_file : "";
-  GST_OBJECT_UNLOCK(self);
+  const BatchSettings settings = rice_settings_copy(self, self->settings);
+  rice::BatchParams params = settings.params;
+  params.batch_grains = settings.batch_grains;
+  params.batch_seconds = settings.batch_seconds;
+  const std::string& mass_model_file = settings.mass_model_file;
+  const std::string& visibility_model_file = settings.visibility_model_file;
 
-  auto* st = new BatchState();
+  auto st = std::make_unique<BatchState>();
   gboolean ok = TRUE;
   try {
     // A model file replaces the lines set by properties.
@@ -258,27 +254,21 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid batch settings: %s", e.what()), (nullptr));
     ok = FALSE;
   }
-  if (ok && report_location && *report_location) {
-    st->report = open_for_writing(self, report_location, "report-location");
+  if (ok && !settings.report_location.empty()) {
+    st->report = open_for_writing(self, settings.report_location, "report-location");
     ok = st->report != nullptr;
   }
-  if (ok && grains_location && *grains_location) {
-    st->grains = open_for_writing(self, grains_location, "grains-location");
+  if (ok && !settings.grains_location.empty()) {
+    st->grains = open_for_writing(self, settings.grains_location, "grains-location");
     ok = st->grains != nullptr;
   }
-  if (ok && csv_location && *csv_location) {
-    st->csv = open_for_writing(self, csv_location, "csv-location");
+  if (ok && !settings.csv_location.empty()) {
+    st->csv = open_for_writing(self, settings.csv_location, "csv-location");
     ok = st->csv != nullptr;
   }
-  g_free(report_location);
-  g_free(grains_location);
-  g_free(csv_location);
-  if (!ok) {
-    delete st;
-    return FALSE;
-  }
+  if (!ok) return FALSE;
   st->writer = std::make_unique<RiceReportWriter>(GST_ELEMENT(self));
-  self->state = st;
+  self->state = std::move(st);
   return TRUE;
 }
 
@@ -286,7 +276,7 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
 // state "started") and when it ends ("rice-warning", state "ended"), after the batch line that shows it.
 static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::WarningChange>& changes,
                                  guint64 batch) {
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   for (const rice::WarningChange& c : changes) {
     const RiceWarningMessages m = rice_warning_messages(GST_BASE_TRANSFORM(self), GST_CAT_DEFAULT, c,
                                                         RiceWarningPlace::batch, batch, st->last_pts);
@@ -296,7 +286,7 @@ static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::War
 }
 
 static void emit_batch(GstRiceBatch* self, bool partial) {
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   const rice::BatchReport report = st->accumulator->close_batch(partial);
   rice::ReportFields fields = rice::batch_report_fields(report);
   rice::append_health_fields(fields, st->health);
@@ -341,7 +331,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
 
 static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceBatch* self = GST_RICE_BATCH(stage);
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(buffer, rice_frame_meta_api_get_type());
   if (!meta || !meta->frame) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("ricebatch needs the objects found by ricesegment upstream"),
@@ -419,21 +409,14 @@ static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (self->state) {
     self->state->writer.reset();  // writes what is still queued
-    delete self->state;  // closes the files
-    self->state = nullptr;
+    self->state.reset();          // closes the files
   }
   return TRUE;
 }
 
 static void gst_rice_batch_finalize(GObject* object) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
-  g_free(self->report_location);
-  g_free(self->grains_location);
-  g_free(self->csv_location);
-  g_free(self->mass_model_file);
-  g_free(self->visibility_model_file);
-  g_free(self->band_edges);
-  delete self->params;
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_batch_parent_class)->finalize(object);
 }
 
@@ -551,14 +534,5 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
 }
 
 static void gst_rice_batch_init(GstRiceBatch* self) {
-  self->batch_grains = kDefaultBatchGrains;
-  self->batch_seconds = 0.0;
-  self->report_location = nullptr;
-  self->grains_location = nullptr;
-  self->csv_location = nullptr;
-  self->params = new rice::BatchParams();
-  self->mass_model_file = nullptr;
-  self->visibility_model_file = nullptr;
-  self->band_edges = g_strdup(rice::format_band_edges(self->params->band_edges).c_str());
-  self->state = nullptr;
+  rice_members_construct(&self->settings, &self->state);
 }

@@ -44,6 +44,7 @@
  */
 #include "gstricecalib.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -53,6 +54,7 @@
 #include "calib/calibration_file.h"
 #include "common/rice-element.h"
 #include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
 #include "calib/calibration_fit.h"
 #include "calib/calibration_target.h"
 #include "meta/rice-calibration-meta.h"
@@ -108,7 +110,7 @@ struct CalibSettings {
 };
 
 struct CalibState {
-  CalibSettings settings;                       // copied at start
+  CalibSettings settings;                       // copied once, in start(): no property changes while running
   std::optional<rice::Calibration> calibration; // apply: loaded; calibrate: fitted
   guint64 frames_tried = 0;
   std::string last_failure;  // why the latest frame gave no calibration
@@ -117,7 +119,7 @@ struct CalibState {
 struct _GstRiceCalib {
   GstRiceStage parent;
   CalibSettings settings;  // under GST_OBJECT_LOCK
-  CalibState state;        // streaming thread only
+  std::unique_ptr<CalibState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceCalib, gst_rice_calib, GST_TYPE_RICE_STAGE);
@@ -165,11 +167,10 @@ static void gst_rice_calib_get_property(GObject* object, guint prop_id, GValue* 
 
 static gboolean gst_rice_calib_start(GstBaseTransform* trans) {
   GstRiceCalib* self = GST_RICE_CALIB(trans);
-  GST_OBJECT_LOCK(self);
-  self->state = CalibState();
-  self->state.settings = self->settings;
-  GST_OBJECT_UNLOCK(self);
-  const CalibSettings& s = self->state.settings;
+  self->state = std::make_unique<CalibState>();
+  CalibState& st = *self->state;
+  st.settings = rice_settings_copy(self, self->settings);
+  const CalibSettings& s = st.settings;
   if (s.mode == RICE_CALIB_MODE_CALIBRATE && s.calibration_file.empty()) {
     GST_ELEMENT_ERROR(self, RESOURCE, NOT_FOUND,
                       ("ricecalib mode=calibrate needs calibration-file: the file to write the calibration to"),
@@ -185,28 +186,27 @@ static gboolean gst_rice_calib_start(GstBaseTransform* trans) {
     return FALSE;
   }
   if (s.mode == RICE_CALIB_MODE_APPLY && s.calibration_file.empty()) {
-    self->state.calibration = rice::Calibration::uniform(s.pixels_per_mm);
+    st.calibration = rice::Calibration::uniform(s.pixels_per_mm);
     GST_INFO_OBJECT(self, "uniform scale %g px/mm", s.pixels_per_mm);
     return TRUE;
   }
   if (s.mode == RICE_CALIB_MODE_APPLY) {
     try {
-      self->state.calibration = rice::read_calibration_file(s.calibration_file);
+      st.calibration = rice::read_calibration_file(s.calibration_file);
     } catch (const std::exception& e) {
       GST_ELEMENT_ERROR(self, RESOURCE, READ, ("Cannot use calibration-file: %s", e.what()),
                         ("file \"%s\"", s.calibration_file.c_str()));
       return FALSE;
     }
     GST_INFO_OBJECT(self, "loaded %s calibration for %dx%d frames from %s",
-                    rice::to_string(self->state.calibration->method()), self->state.calibration->image_size().width,
-                    self->state.calibration->image_size().height, s.calibration_file.c_str());
+                    rice::to_string(st.calibration->method()), st.calibration->image_size().width,
+                    st.calibration->image_size().height, s.calibration_file.c_str());
   }
   return TRUE;
 }
 
 static gboolean gst_rice_calib_stop(GstBaseTransform* trans) {
-  GstRiceCalib* self = GST_RICE_CALIB(trans);
-  self->state = CalibState();
+  GST_RICE_CALIB(trans)->state.reset();
   return TRUE;
 }
 
@@ -224,7 +224,7 @@ static void post_calibration_message(GstRiceCalib* self, GstBuffer* buffer, cons
   const cv::Size size = fit.calibration.image_size();
   GstStructure* s = gst_structure_new(
       "rice-calibration", "method", G_TYPE_STRING, rice::to_string(fit.calibration.method()), "calibration-file",
-      G_TYPE_STRING, self->state.settings.calibration_file.c_str(), "width", G_TYPE_INT, size.width, "height",
+      G_TYPE_STRING, self->state->settings.calibration_file.c_str(), "width", G_TYPE_INT, size.width, "height",
       G_TYPE_INT, size.height, "dots", G_TYPE_UINT, (guint)d.points.size(), "columns", G_TYPE_INT, d.columns, "rows",
       G_TYPE_INT, d.rows, nullptr);
   rice_structure_set_times(GST_BASE_TRANSFORM(self), s, GST_BUFFER_PTS(buffer));
@@ -237,7 +237,7 @@ static void post_calibration_message(GstRiceCalib* self, GstBuffer* buffer, cons
 
 // mode=calibrate: one frame's attempt. Returns GST_FLOW_EOS once the file is written.
 static GstFlowReturn calibrate_from(GstRiceCalib* self, GstBuffer* buffer) {
-  CalibState& st = self->state;
+  CalibState& st = *self->state;
   if (st.calibration) return GST_FLOW_EOS;
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, &GST_VIDEO_FILTER(self)->in_info, buffer, GST_MAP_READ)) {
@@ -277,7 +277,7 @@ static GstFlowReturn calibrate_from(GstRiceCalib* self, GstBuffer* buffer) {
 
 static GstFlowReturn gst_rice_calib_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceCalib* self = GST_RICE_CALIB(stage);
-  CalibState& st = self->state;
+  CalibState& st = *self->state;
   if (st.settings.mode == RICE_CALIB_MODE_CALIBRATE) return calibrate_from(self, buffer);
 
   if (!st.calibration) return GST_FLOW_ERROR;  // start() refused already
@@ -290,7 +290,8 @@ static GstFlowReturn gst_rice_calib_process(GstRiceStage* stage, GstBuffer* buff
 static gboolean gst_rice_calib_set_info(GstVideoFilter* filter, GstCaps*, GstVideoInfo* in_info, GstCaps*,
                                         GstVideoInfo*) {
   GstRiceCalib* self = GST_RICE_CALIB(filter);
-  const CalibState& st = self->state;
+  if (!self->state) return TRUE;
+  const CalibState& st = *self->state;
   if (st.settings.mode != RICE_CALIB_MODE_APPLY || !st.calibration) return TRUE;
   const cv::Size fitted = st.calibration->image_size();
   if (fitted.empty() || (fitted.width == GST_VIDEO_INFO_WIDTH(in_info) && fitted.height == GST_VIDEO_INFO_HEIGHT(in_info)))
@@ -306,15 +307,16 @@ static gboolean gst_rice_calib_set_info(GstVideoFilter* filter, GstCaps*, GstVid
 
 static gboolean gst_rice_calib_sink_event(GstBaseTransform* trans, GstEvent* event) {
   GstRiceCalib* self = GST_RICE_CALIB(trans);
-  if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && self->state.settings.mode == RICE_CALIB_MODE_CALIBRATE &&
-      !self->state.calibration) {
-    if (self->state.frames_tried == 0)
+  const CalibState* st = self->state.get();
+  if (GST_EVENT_TYPE(event) == GST_EVENT_EOS && st && st->settings.mode == RICE_CALIB_MODE_CALIBRATE &&
+      !st->calibration) {
+    if (st->frames_tried == 0)
       GST_ELEMENT_ERROR(self, STREAM, FAILED, ("No frame reached ricecalib: nothing calibrated, no file written"),
                         (nullptr));
     else
       GST_ELEMENT_ERROR(self, STREAM, FAILED,
                         ("No usable calibration target in %" G_GUINT64_FORMAT " frame(s), no file written: %s",
-                         self->state.frames_tried, self->state.last_failure.c_str()),
+                         st->frames_tried, st->last_failure.c_str()),
                         (nullptr));
     gst_event_unref(event);
     return FALSE;
@@ -324,8 +326,7 @@ static gboolean gst_rice_calib_sink_event(GstBaseTransform* trans, GstEvent* eve
 
 static void gst_rice_calib_finalize(GObject* object) {
   GstRiceCalib* self = GST_RICE_CALIB(object);
-  self->settings.~CalibSettings();
-  self->state.~CalibState();
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_calib_parent_class)->finalize(object);
 }
 
@@ -383,6 +384,5 @@ static void gst_rice_calib_class_init(GstRiceCalibClass* klass) {
 }
 
 static void gst_rice_calib_init(GstRiceCalib* self) {
-  new (&self->settings) CalibSettings();
-  new (&self->state) CalibState();
+  rice_members_construct(&self->settings, &self->state);
 }

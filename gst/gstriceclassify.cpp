@@ -36,6 +36,7 @@
 #include "classify/length_rule.h"
 #include "classify/shape_model_file.h"
 #include "common/rice-enum.h"
+#include "common/rice-settings.h"
 #include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "stats/head_length_estimator.h"
@@ -90,6 +91,7 @@ static GType gst_rice_knn_estimator_get_type(void) {
   return type;
 }
 
+// Copied once per frame (method, model-file, estimator and k change only in READY: the model is loaded in start()).
 struct RiceClassifySettings {
   rice::CascadeParams cascade;
   rice::ClassifyMethod method = DEFAULT_METHOD;
@@ -99,11 +101,15 @@ struct RiceClassifySettings {
   bool head_length_auto = false;
 };
 
+struct RiceClassifyState {
+  std::shared_ptr<const rice::ShapeModel> model;  // method=shape|cascade: loaded in start()
+  rice::HeadLengthEstimator head_length;          // the whole-kernel length seen so far
+};
+
 struct _GstRiceClassify {
   GstRiceStage parent;
-  RiceClassifySettings settings;                   // under GST_OBJECT_LOCK
-  std::shared_ptr<const rice::ShapeModel> model;  // loaded in start(), under GST_OBJECT_LOCK
-  rice::HeadLengthEstimator* head_length;         // streaming state: the whole-kernel length seen so far
+  RiceClassifySettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<RiceClassifyState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceClassify, gst_rice_classify, GST_TYPE_RICE_STAGE);
@@ -149,14 +155,10 @@ static void gst_rice_classify_get_property(GObject* object, guint prop_id, GValu
 
 /* Loads the model when the method needs one; an element error otherwise. */
 static gboolean gst_rice_classify_start(GstBaseTransform* trans) {
-  // A new stream: the whole-kernel length is learnt again.
-  delete GST_RICE_CLASSIFY(trans)->head_length;
-  GST_RICE_CLASSIFY(trans)->head_length = new rice::HeadLengthEstimator();
   GstRiceClassify* self = GST_RICE_CLASSIFY(trans);
-  GST_OBJECT_LOCK(self);
-  const RiceClassifySettings s = self->settings;
-  self->model.reset();
-  GST_OBJECT_UNLOCK(self);
+  // A new stream: the whole-kernel length is learnt again.
+  self->state = std::make_unique<RiceClassifyState>();
+  const RiceClassifySettings s = rice_settings_copy(self, self->settings);
   if (s.method == rice::ClassifyMethod::length) return TRUE;
   if (s.model_file.empty()) {
     GST_ELEMENT_ERROR(self, RESOURCE, NOT_FOUND,
@@ -178,9 +180,7 @@ static gboolean gst_rice_classify_start(GstBaseTransform* trans) {
                                s.model_file + "'");
     GST_INFO_OBJECT(self, "loaded shape model '%s': %zu features, %zu training kernels, K = %d", s.model_file.c_str(),
                     model->features.size(), model->spaces.front().training().size(), model->k());
-    GST_OBJECT_LOCK(self);
-    self->model = model;
-    GST_OBJECT_UNLOCK(self);
+    self->state->model = model;
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, RESOURCE, READ, ("Cannot use the shape model: %s", e.what()), (nullptr));
     return FALSE;
@@ -189,10 +189,7 @@ static gboolean gst_rice_classify_start(GstBaseTransform* trans) {
 }
 
 static gboolean gst_rice_classify_stop(GstBaseTransform* trans) {
-  GstRiceClassify* self = GST_RICE_CLASSIFY(trans);
-  GST_OBJECT_LOCK(self);
-  self->model.reset();
-  GST_OBJECT_UNLOCK(self);
+  GST_RICE_CLASSIFY(trans)->state.reset();
   return TRUE;
 }
 
@@ -211,18 +208,17 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
                       (nullptr));
     return GST_FLOW_ERROR;
   }
-  GST_OBJECT_LOCK(self);
-  RiceClassifySettings s = self->settings;
-  const std::shared_ptr<const rice::ShapeModel> model = self->model;
-  GST_OBJECT_UNLOCK(self);
+  RiceClassifySettings s = rice_settings_copy(self, self->settings);
+  RiceClassifyState& st = *self->state;
+  const std::shared_ptr<const rice::ShapeModel>& model = st.model;
   bool settled = true;
   if (s.head_length_auto) {
     // The estimate from the kernels before this frame; head-length-mm, provisionally, until there are enough.
-    const double estimate = self->head_length->estimate();
+    const double estimate = st.head_length.estimate();
     settled = std::isfinite(estimate);
     if (settled) s.cascade.length.head_length_mm = estimate;
     for (guint i = 0; i < frame->n_objects; ++i)
-      if (frame->objects[i].status == RICE_OBJECT_STATUS_SINGLE) self->head_length->add(frame->objects[i].length_mm);
+      if (frame->objects[i].status == RICE_OBJECT_STATUS_SINGLE) st.head_length.add(frame->objects[i].length_mm);
   }
   // While the head length settles, the cascade decides by length alone: its margin is around a tau not known
   // yet, and ricebatch re-decides length-rule classes once it is (frame->classes_by_length).
@@ -269,9 +265,7 @@ static GstFlowReturn gst_rice_classify_process(GstRiceStage* stage, GstBuffer* b
 
 static void gst_rice_classify_finalize(GObject* object) {
   GstRiceClassify* self = GST_RICE_CLASSIFY(object);
-  self->settings.~RiceClassifySettings();
-  self->model.~shared_ptr();
-  delete self->head_length;
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_classify_parent_class)->finalize(object);
 }
 
@@ -358,7 +352,5 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
 }
 
 static void gst_rice_classify_init(GstRiceClassify* self) {
-  new (&self->settings) RiceClassifySettings();
-  new (&self->model) std::shared_ptr<const rice::ShapeModel>();
-  self->head_length = new rice::HeadLengthEstimator();
+  rice_members_construct(&self->settings, &self->state);
 }

@@ -27,6 +27,7 @@
 #include <memory>
 
 #include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
 #include "common/rice-warning-message.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "meta/rice-health-meta.h"
@@ -41,6 +42,11 @@ enum {
   PROP_REFERENCE_KERNELS
 };
 
+// Copied once, in start(): no property changes while running.
+struct HealthSettings {
+  rice::RigHealthParams checks;
+};
+
 struct HealthState {
   std::unique_ptr<rice::RigHealth> health;
   rice::WarningTracker conditions;
@@ -49,8 +55,8 @@ struct HealthState {
 
 struct _GstRiceHealth {
   GstRiceStage parent;
-  rice::RigHealthParams* params;  // settings, under GST_OBJECT_LOCK
-  HealthState* state;             // streaming state
+  HealthSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<HealthState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceHealth, gst_rice_health, GST_TYPE_RICE_STAGE);
@@ -59,7 +65,7 @@ GST_ELEMENT_REGISTER_DEFINE(ricehealth, "ricehealth", GST_RANK_NONE, GST_TYPE_RI
 static void gst_rice_health_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
   GST_OBJECT_LOCK(self);
-  rice::RigHealthParams& p = *self->params;
+  rice::RigHealthParams& p = self->settings.checks;
   switch (prop_id) {
     case PROP_MAX_LIGHT_DRIFT: p.max_light_drift = g_value_get_double(value); break;
     case PROP_MAX_EDGE_WIDTH_RATIO: p.max_edge_width_ratio = g_value_get_double(value); break;
@@ -80,7 +86,7 @@ static void gst_rice_health_set_property(GObject* object, guint prop_id, const G
 static void gst_rice_health_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
   GST_OBJECT_LOCK(self);
-  const rice::RigHealthParams& p = *self->params;
+  const rice::RigHealthParams& p = self->settings.checks;
   switch (prop_id) {
     case PROP_MAX_LIGHT_DRIFT: g_value_set_double(value, p.max_light_drift); break;
     case PROP_MAX_EDGE_WIDTH_RATIO: g_value_set_double(value, p.max_edge_width_ratio); break;
@@ -98,13 +104,11 @@ static void gst_rice_health_get_property(GObject* object, guint prop_id, GValue*
 
 static gboolean gst_rice_health_start(GstBaseTransform* trans) {
   GstRiceHealth* self = GST_RICE_HEALTH(trans);
-  GST_OBJECT_LOCK(self);
-  const rice::RigHealthParams params = *self->params;
-  GST_OBJECT_UNLOCK(self);
+  const HealthSettings settings = rice_settings_copy(self, self->settings);
   try {
-    auto* st = new HealthState();
-    st->health = std::make_unique<rice::RigHealth>(params);
-    self->state = st;
+    auto st = std::make_unique<HealthState>();
+    st->health = std::make_unique<rice::RigHealth>(settings.checks);
+    self->state = std::move(st);
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid health settings: %s", e.what()), (nullptr));
     return FALSE;
@@ -113,9 +117,7 @@ static gboolean gst_rice_health_start(GstBaseTransform* trans) {
 }
 
 static gboolean gst_rice_health_stop(GstBaseTransform* trans) {
-  GstRiceHealth* self = GST_RICE_HEALTH(trans);
-  delete self->state;
-  self->state = nullptr;
+  GST_RICE_HEALTH(trans)->state.reset();
   return TRUE;
 }
 
@@ -132,7 +134,7 @@ static void post_condition_changes(GstRiceHealth* self, const std::vector<rice::
 
 static GstFlowReturn gst_rice_health_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceHealth* self = GST_RICE_HEALTH(stage);
-  HealthState* st = self->state;
+  HealthState* st = self->state.get();
   RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(buffer, rice_frame_meta_api_get_type());
   if (!meta || !meta->frame || !(meta->frame->stages & RICE_STAGE_SINGLES)) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT,
@@ -192,8 +194,7 @@ static gboolean gst_rice_health_sink_event(GstBaseTransform* trans, GstEvent* ev
 
 static void gst_rice_health_finalize(GObject* object) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
-  delete self->params;
-  delete self->state;
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_health_parent_class)->finalize(object);
 }
 
@@ -266,6 +267,5 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
 }
 
 static void gst_rice_health_init(GstRiceHealth* self) {
-  self->params = new rice::RigHealthParams();
-  self->state = nullptr;
+  rice_members_construct(&self->settings, &self->state);
 }

@@ -25,13 +25,14 @@
  * ]|
  */
 #include "gstricelength.h"
-#include "common/rice-enum.h"
-#include "common/rice-frame-view.h"
 
 #include <limits>
 
-#include "length/kernel_measure.h"
+#include "common/rice-enum.h"
+#include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
 #include "common/rice-stage.h"
+#include "length/kernel_measure.h"
 #include "meta/rice-frame-meta-impl.h"
 
 static_assert((int)rice::CalibrationMethod::uniform == RICE_CALIBRATION_UNIFORM &&
@@ -76,9 +77,15 @@ static GType gst_rice_length_boundary_get_type(void) {
   return type;
 }
 
+// Copied once per frame.
+struct LengthSettings {
+  rice::KernelMeasureParams measure;
+};
+
+// No State: ricelength keeps nothing from one frame to the next.
 struct _GstRiceLength {
   GstRiceStage parent;
-  rice::KernelMeasureParams params;  // under GST_OBJECT_LOCK
+  LengthSettings settings;  // under GST_OBJECT_LOCK
 };
 
 G_DEFINE_TYPE(GstRiceLength, gst_rice_length, GST_TYPE_RICE_STAGE);
@@ -88,8 +95,8 @@ static void gst_rice_length_set_property(GObject* object, guint prop_id, const G
   GstRiceLength* self = GST_RICE_LENGTH(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_DEFINITION: self->params.definition = (rice::LengthDefinition)g_value_get_enum(value); break;
-    case PROP_BOUNDARY: self->params.boundary = (rice::BoundaryModel)g_value_get_enum(value); break;
+    case PROP_DEFINITION: self->settings.measure.definition = (rice::LengthDefinition)g_value_get_enum(value); break;
+    case PROP_BOUNDARY: self->settings.measure.boundary = (rice::BoundaryModel)g_value_get_enum(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -99,8 +106,8 @@ static void gst_rice_length_get_property(GObject* object, guint prop_id, GValue*
   GstRiceLength* self = GST_RICE_LENGTH(object);
   GST_OBJECT_LOCK(self);
   switch (prop_id) {
-    case PROP_DEFINITION: g_value_set_enum(value, (gint)self->params.definition); break;
-    case PROP_BOUNDARY: g_value_set_enum(value, (gint)self->params.boundary); break;
+    case PROP_DEFINITION: g_value_set_enum(value, (gint)self->settings.measure.definition); break;
+    case PROP_BOUNDARY: g_value_set_enum(value, (gint)self->settings.measure.boundary); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -115,9 +122,7 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
                       (nullptr));
     return GST_FLOW_ERROR;
   }
-  GST_OBJECT_LOCK(self);
-  const rice::KernelMeasureParams params = self->params;
-  GST_OBJECT_UNLOCK(self);
+  const rice::KernelMeasureParams params = rice_settings_copy(self, self->settings).measure;
 
   const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
   GstVideoFrame video;
@@ -160,10 +165,13 @@ static GstFlowReturn gst_rice_length_process(GstRiceStage* stage, GstBuffer* buf
   return GST_FLOW_OK;
 }
 
+static void gst_rice_length_finalize(GObject* object);
+
 static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
   GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
   gobject_class->set_property = gst_rice_length_set_property;
   gobject_class->get_property = gst_rice_length_get_property;
+  gobject_class->finalize = gst_rice_length_finalize;
   const rice::KernelMeasureParams d;
   g_object_class_install_property(
       gobject_class, PROP_DEFINITION,
@@ -187,4 +195,9 @@ static void gst_rice_length_class_init(GstRiceLengthClass* klass) {
   GST_DEBUG_CATEGORY_INIT(rice_length_debug, "ricelength", 0, "rice kernel length");
 }
 
-static void gst_rice_length_init(GstRiceLength* self) { new (&self->params) rice::KernelMeasureParams(); }
+static void gst_rice_length_finalize(GObject* object) {
+  rice_members_destroy(&GST_RICE_LENGTH(object)->settings);
+  G_OBJECT_CLASS(gst_rice_length_parent_class)->finalize(object);
+}
+
+static void gst_rice_length_init(GstRiceLength* self) { rice_members_construct(&self->settings); }

@@ -25,13 +25,14 @@
  * ]|
  */
 #include "gstriceoverlay.h"
-#include "common/rice-frame-view.h"
 
 #include <stdexcept>
 #include <vector>
 
 #include "common/rice-batch-figures.h"
 #include "common/rice-element.h"
+#include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
 #include "draw/overlay.h"
 #include "meta/rice-frame-meta-impl.h"
 
@@ -73,10 +74,16 @@ static const ColourProperty kColourProperties[] = {
 
 constexpr int kDefaultGray16SignificantBits = 16;
 
+// Copied once per frame.
+struct OverlaySettings {
+  rice::OverlayStyle style;
+  int gray16_significant_bits = kDefaultGray16SignificantBits;
+};
+
+// No State: each picture is drawn from its own frame's meta.
 struct _GstRiceOverlay {
   GstVideoFilter parent;
-  rice::OverlayStyle style;     // under GST_OBJECT_LOCK
-  int gray16_significant_bits;  // under GST_OBJECT_LOCK
+  OverlaySettings settings;  // under GST_OBJECT_LOCK
 };
 
 G_DEFINE_TYPE(GstRiceOverlay, gst_rice_overlay, GST_TYPE_VIDEO_FILTER);
@@ -96,25 +103,25 @@ static void gst_rice_overlay_set_property(GObject* object, guint prop_id, const 
   GST_OBJECT_LOCK(self);
   if (prop_id >= PROP_COLOUR_FIRST && prop_id < PROP_COLOUR_FIRST + G_N_ELEMENTS(kColourProperties)) {
     const ColourProperty& p = kColourProperties[prop_id - PROP_COLOUR_FIRST];
-    self->style.colours[(int)p.category] = rice::overlay_colour_from_rgb(g_value_get_uint(value));
+    self->settings.style.colours[(int)p.category] = rice::overlay_colour_from_rgb(g_value_get_uint(value));
     GST_OBJECT_UNLOCK(self);
     return;
   }
   switch (prop_id) {
     case PROP_LINE_WIDTH:
-      self->style.line_width_px = (int)g_value_get_uint(value);
+      self->settings.style.line_width_px = (int)g_value_get_uint(value);
       break;
     case PROP_FILL:
-      self->style.fill = g_value_get_boolean(value);
+      self->settings.style.fill = g_value_get_boolean(value);
       break;
     case PROP_LEGEND:
-      self->style.legend = g_value_get_boolean(value);
+      self->settings.style.legend = g_value_get_boolean(value);
       break;
     case PROP_GRAY16_SIGNIFICANT_BITS:
-      self->gray16_significant_bits = (int)g_value_get_uint(value);
+      self->settings.gray16_significant_bits = (int)g_value_get_uint(value);
       break;
     case PROP_COLOUR_LENGTH_LINE:
-      self->style.length_line = rice::overlay_colour_from_rgb(g_value_get_uint(value));
+      self->settings.style.length_line = rice::overlay_colour_from_rgb(g_value_get_uint(value));
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -128,25 +135,25 @@ static void gst_rice_overlay_get_property(GObject* object, guint prop_id, GValue
   GST_OBJECT_LOCK(self);
   if (prop_id >= PROP_COLOUR_FIRST && prop_id < PROP_COLOUR_FIRST + G_N_ELEMENTS(kColourProperties)) {
     const ColourProperty& p = kColourProperties[prop_id - PROP_COLOUR_FIRST];
-    g_value_set_uint(value, colour_to_uint(self->style.colours[(int)p.category]));
+    g_value_set_uint(value, colour_to_uint(self->settings.style.colours[(int)p.category]));
     GST_OBJECT_UNLOCK(self);
     return;
   }
   switch (prop_id) {
     case PROP_LINE_WIDTH:
-      g_value_set_uint(value, (guint)self->style.line_width_px);
+      g_value_set_uint(value, (guint)self->settings.style.line_width_px);
       break;
     case PROP_FILL:
-      g_value_set_boolean(value, self->style.fill);
+      g_value_set_boolean(value, self->settings.style.fill);
       break;
     case PROP_LEGEND:
-      g_value_set_boolean(value, self->style.legend);
+      g_value_set_boolean(value, self->settings.style.legend);
       break;
     case PROP_GRAY16_SIGNIFICANT_BITS:
-      g_value_set_uint(value, (guint)self->gray16_significant_bits);
+      g_value_set_uint(value, (guint)self->settings.gray16_significant_bits);
       break;
     case PROP_COLOUR_LENGTH_LINE:
-      g_value_set_uint(value, colour_to_uint(self->style.length_line));
+      g_value_set_uint(value, colour_to_uint(self->settings.style.length_line));
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -202,10 +209,9 @@ static gboolean gst_rice_overlay_transform_meta(GstBaseTransform* trans, GstBuff
 
 static GstFlowReturn gst_rice_overlay_transform_frame(GstVideoFilter* filter, GstVideoFrame* in, GstVideoFrame* out) {
   GstRiceOverlay* self = GST_RICE_OVERLAY(filter);
-  GST_OBJECT_LOCK(self);
-  const rice::OverlayStyle style = self->style;
-  const int significant_bits = self->gray16_significant_bits;
-  GST_OBJECT_UNLOCK(self);
+  const OverlaySettings settings = rice_settings_copy(self, self->settings);
+  const rice::OverlayStyle& style = settings.style;
+  const int significant_bits = settings.gray16_significant_bits;
 
   RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(in->buffer, rice_frame_meta_api_get_type());
   if (!meta || !meta->frame) {
@@ -258,6 +264,8 @@ static GstFlowReturn gst_rice_overlay_transform_frame(GstVideoFilter* filter, Gs
   return GST_FLOW_OK;
 }
 
+static void gst_rice_overlay_finalize(GObject* object);
+
 static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   GObjectClass* gobject_class = G_OBJECT_CLASS(klass);
   GstElementClass* element_class = GST_ELEMENT_CLASS(klass);
@@ -265,6 +273,7 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   GstVideoFilterClass* filter_class = GST_VIDEO_FILTER_CLASS(klass);
   gobject_class->set_property = gst_rice_overlay_set_property;
   gobject_class->get_property = gst_rice_overlay_get_property;
+  gobject_class->finalize = gst_rice_overlay_finalize;
   const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING);
   const rice::OverlayStyle d;
   g_object_class_install_property(
@@ -318,7 +327,9 @@ static void gst_rice_overlay_class_init(GstRiceOverlayClass* klass) {
   GST_DEBUG_CATEGORY_INIT(rice_overlay_debug, "riceoverlay", 0, "rice overlay");
 }
 
-static void gst_rice_overlay_init(GstRiceOverlay* self) {
-  self->style = rice::OverlayStyle();
-  self->gray16_significant_bits = kDefaultGray16SignificantBits;
+static void gst_rice_overlay_finalize(GObject* object) {
+  rice_members_destroy(&GST_RICE_OVERLAY(object)->settings);
+  G_OBJECT_CLASS(gst_rice_overlay_parent_class)->finalize(object);
 }
+
+static void gst_rice_overlay_init(GstRiceOverlay* self) { rice_members_construct(&self->settings); }

@@ -47,6 +47,7 @@
 
 #include "common/rice-batch-line-event.h"
 #include "common/rice-element.h"
+#include "common/rice-settings.h"
 #include "io/broker_address.h"
 #include "io/credentials_file.h"
 #include "io/json_object_fields.h"
@@ -82,36 +83,34 @@ constexpr double kDefaultSpoolMaxMb = 64.0;      // about 30,000 batch lines of 
 constexpr double kDefaultSnapshotSeconds = 5.0;  // a screen's picture, not a video
 constexpr int kStopDrainMs = 5000;               // at stop, how long the spool may take to empty
 
+// Copied once, in start(): no property changes while running.
+struct PublishSettings {
+  std::string broker = DEFAULT_BROKER;
+  std::string topic_prefix = DEFAULT_TOPIC_PREFIX;
+  std::string line;  // empty: the host's name
+  std::string credentials_file, ca_file, cert_file, key_file;
+  std::string spool_location;  // empty: default_spool_location(line)
+  double spool_max_mb = kDefaultSpoolMaxMb;
+  double snapshot_seconds = kDefaultSnapshotSeconds;
+  bool kernels = false;
+};
+
 struct PublishState {
+  PublishSettings settings;
   std::string stream_id, line, batch_topic, health_topic, image_topic, kernels_topic;
   std::mutex spool_mutex;
   std::unique_ptr<rice::LineSpool> spool;
   std::unique_ptr<rice::SpoolPublisher> publisher;
-  double spool_max_mb = 0;
-  double snapshot_seconds = 0;
-  bool kernels = false;
   gint64 last_snapshot_us = -1;
   bool snapshot_format_warned = false;
 };
 
 struct _GstRicePublish {
   GstBaseTransform parent;
-  // Settings, under GST_OBJECT_LOCK.
-  gchar* broker;
-  gchar* topic_prefix;
-  gchar* line;
-  gchar* credentials_file;
-  gchar* ca_file;
-  gchar* cert_file;
-  gchar* key_file;
-  gchar* spool_location;
-  gdouble spool_max_mb;
-  gdouble snapshot_seconds;
-  gboolean kernels;
-  // Streaming state.
-  GstVideoInfo info;
+  PublishSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<PublishState> state;  // from start() to stop()
+  GstVideoInfo info;                    // negotiated in set_caps()
   gboolean have_info;
-  PublishState* state;
 };
 
 G_DEFINE_TYPE(GstRicePublish, gst_rice_publish, GST_TYPE_BASE_TRANSFORM);
@@ -136,9 +135,12 @@ static const char* topic_part_problem(const gchar* value, bool one_level) {
   return nullptr;
 }
 
-static void replace_string(gchar** field, const GValue* value) {
-  g_free(*field);
-  *field = g_value_dup_string(value);
+static void replace_string(std::string* field, const GValue* value) {
+  *field = g_value_get_string(value) ? g_value_get_string(value) : "";
+}
+
+static void set_string(GValue* value, const std::string& field) {
+  g_value_set_string(value, field.empty() ? nullptr : field.c_str());
 }
 
 static void gst_rice_publish_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
@@ -151,39 +153,40 @@ static void gst_rice_publish_set_property(GObject* object, guint prop_id, const 
     }
   }
   GST_OBJECT_LOCK(self);
+  PublishSettings& s = self->settings;
   switch (prop_id) {
     case PROP_BROKER:
-      replace_string(&self->broker, value);
+      replace_string(&s.broker, value);
       break;
     case PROP_TOPIC_PREFIX:
-      replace_string(&self->topic_prefix, value);
+      replace_string(&s.topic_prefix, value);
       break;
     case PROP_LINE:
-      replace_string(&self->line, value);
+      replace_string(&s.line, value);
       break;
     case PROP_CREDENTIALS_FILE:
-      replace_string(&self->credentials_file, value);
+      replace_string(&s.credentials_file, value);
       break;
     case PROP_CA_FILE:
-      replace_string(&self->ca_file, value);
+      replace_string(&s.ca_file, value);
       break;
     case PROP_CERT_FILE:
-      replace_string(&self->cert_file, value);
+      replace_string(&s.cert_file, value);
       break;
     case PROP_KEY_FILE:
-      replace_string(&self->key_file, value);
+      replace_string(&s.key_file, value);
       break;
     case PROP_SPOOL_LOCATION:
-      replace_string(&self->spool_location, value);
+      replace_string(&s.spool_location, value);
       break;
     case PROP_SPOOL_MAX_MB:
-      self->spool_max_mb = g_value_get_double(value);
+      s.spool_max_mb = g_value_get_double(value);
       break;
     case PROP_SNAPSHOT_SECONDS:
-      self->snapshot_seconds = g_value_get_double(value);
+      s.snapshot_seconds = g_value_get_double(value);
       break;
     case PROP_KERNELS:
-      self->kernels = g_value_get_boolean(value);
+      s.kernels = g_value_get_boolean(value);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -195,39 +198,40 @@ static void gst_rice_publish_set_property(GObject* object, guint prop_id, const 
 static void gst_rice_publish_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRicePublish* self = GST_RICE_PUBLISH(object);
   GST_OBJECT_LOCK(self);
+  const PublishSettings& s = self->settings;
   switch (prop_id) {
     case PROP_BROKER:
-      g_value_set_string(value, self->broker);
+      set_string(value, s.broker);
       break;
     case PROP_TOPIC_PREFIX:
-      g_value_set_string(value, self->topic_prefix);
+      set_string(value, s.topic_prefix);
       break;
     case PROP_LINE:
-      g_value_set_string(value, self->line);
+      set_string(value, s.line);
       break;
     case PROP_CREDENTIALS_FILE:
-      g_value_set_string(value, self->credentials_file);
+      set_string(value, s.credentials_file);
       break;
     case PROP_CA_FILE:
-      g_value_set_string(value, self->ca_file);
+      set_string(value, s.ca_file);
       break;
     case PROP_CERT_FILE:
-      g_value_set_string(value, self->cert_file);
+      set_string(value, s.cert_file);
       break;
     case PROP_KEY_FILE:
-      g_value_set_string(value, self->key_file);
+      set_string(value, s.key_file);
       break;
     case PROP_SPOOL_LOCATION:
-      g_value_set_string(value, self->spool_location);
+      set_string(value, s.spool_location);
       break;
     case PROP_SPOOL_MAX_MB:
-      g_value_set_double(value, self->spool_max_mb);
+      g_value_set_double(value, s.spool_max_mb);
       break;
     case PROP_SNAPSHOT_SECONDS:
-      g_value_set_double(value, self->snapshot_seconds);
+      g_value_set_double(value, s.snapshot_seconds);
       break;
     case PROP_KERNELS:
-      g_value_set_boolean(value, self->kernels);
+      g_value_set_boolean(value, s.kernels);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec);
@@ -235,8 +239,6 @@ static void gst_rice_publish_get_property(GObject* object, guint prop_id, GValue
   }
   GST_OBJECT_UNLOCK(self);
 }
-
-static std::string str_or_empty(const gchar* s) { return s ? s : ""; }
 
 // The default spool folder: one per line, in the user's state folder.
 static std::string default_spool_location(const std::string& line) {
@@ -272,21 +274,18 @@ static void post_notice(GstRicePublish* self, const rice::PublisherNotice& n) {
 
 static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
   GstRicePublish* self = GST_RICE_PUBLISH(trans);
-  GST_OBJECT_LOCK(self);
-  const std::string broker = str_or_empty(self->broker), prefix = str_or_empty(self->topic_prefix);
-  const std::string line = self->line ? self->line : g_get_host_name();
-  const std::string credentials_file = str_or_empty(self->credentials_file);
-  rice::PublisherSettings settings;
-  settings.ca_file = str_or_empty(self->ca_file);
-  settings.cert_file = str_or_empty(self->cert_file);
-  settings.key_file = str_or_empty(self->key_file);
-  const std::string spool_location =
-      self->spool_location && *self->spool_location ? self->spool_location : default_spool_location(line);
   auto st = std::make_unique<PublishState>();
-  st->spool_max_mb = self->spool_max_mb;
-  st->snapshot_seconds = self->snapshot_seconds;
-  st->kernels = self->kernels;
-  GST_OBJECT_UNLOCK(self);
+  st->settings = rice_settings_copy(self, self->settings);
+  const PublishSettings& s = st->settings;
+  const std::string& broker = s.broker;
+  const std::string& prefix = s.topic_prefix;
+  const std::string line = !s.line.empty() ? s.line : g_get_host_name();
+  const std::string& credentials_file = s.credentials_file;
+  rice::PublisherSettings settings;
+  settings.ca_file = s.ca_file;
+  settings.cert_file = s.cert_file;
+  settings.key_file = s.key_file;
+  const std::string spool_location = !s.spool_location.empty() ? s.spool_location : default_spool_location(line);
 
   try {
     settings.broker = rice::parse_broker_address(broker);
@@ -319,7 +318,7 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
   }
   g_mkdir_with_parents(spool_location.c_str(), 0700);  // the default's parents may not exist yet; errors below
   try {
-    st->spool = std::make_unique<rice::LineSpool>(spool_location, (uint64_t)(st->spool_max_mb * 1024 * 1024));
+    st->spool = std::make_unique<rice::LineSpool>(spool_location, (uint64_t)(s.spool_max_mb * 1024 * 1024));
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, RESOURCE, OPEN_READ_WRITE, ("Cannot open the spool (spool-location): %s", e.what()),
                       (nullptr));
@@ -346,7 +345,7 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
   st->publisher = std::make_unique<rice::SpoolPublisher>(
       settings, *st->spool, st->spool_mutex, [self](const rice::PublisherNotice& n) { post_notice(self, n); });
   st->publisher->start();
-  self->state = st.release();
+  self->state = std::move(st);
   return TRUE;
 }
 
@@ -358,8 +357,7 @@ static gboolean gst_rice_publish_stop(GstBaseTransform* trans) {
                     "stopped; %zu lines left in the spool for the next run; %" G_GUINT64_FORMAT
                     " kernel lines dropped while not connected",
                     self->state->spool->undelivered_lines(), (guint64)self->state->publisher->best_effort_dropped());
-    delete self->state;
-    self->state = nullptr;
+    self->state.reset();
   }
   self->have_info = FALSE;
   return TRUE;
@@ -372,7 +370,7 @@ static std::string identity_fields(const PublishState* st) {
 
 // Spools the batch line and its health object; FALSE after an element error.
 static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batch_line) {
-  PublishState* st = self->state;
+  PublishState* st = self->state.get();
   try {
     const std::string identity = identity_fields(st);
     const std::string payload = rice::json_prepend_fields(batch_line.json, identity);
@@ -394,9 +392,9 @@ static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batc
     if (dropped > 0)
       GST_ELEMENT_WARNING(
           self, RESOURCE, NO_SPACE_LEFT,
-          ("The spool is over spool-max-mb=%g: dropped the %zu oldest lines not yet delivered", st->spool_max_mb,
+          ("The spool is over spool-max-mb=%g: dropped the %zu oldest lines not yet delivered", st->settings.spool_max_mb,
            dropped),
-          ("broker %s unreachable for long; raise spool-max-mb to keep more", self->broker ? self->broker : ""));
+          ("broker %s unreachable for long; raise spool-max-mb to keep more", st->settings.broker.c_str()));
   } catch (const std::invalid_argument& e) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT,
                       ("Batch %" G_GUINT64_FORMAT " is not a JSON object line: %s", batch_line.batch, e.what()),
@@ -461,10 +459,10 @@ static cv::Mat snapshot_view(GstVideoFrame* frame, rice::ChannelOrder* order) {
 }
 
 static void publish_snapshot(GstRicePublish* self, GstBuffer* buffer) {
-  PublishState* st = self->state;
+  PublishState* st = self->state.get();
   const gint64 now_us = g_get_monotonic_time();
-  if (st->snapshot_seconds <= 0 || !self->have_info) return;
-  if (st->last_snapshot_us >= 0 && now_us - st->last_snapshot_us < (gint64)(st->snapshot_seconds * 1e6)) return;
+  if (st->settings.snapshot_seconds <= 0 || !self->have_info) return;
+  if (st->last_snapshot_us >= 0 && now_us - st->last_snapshot_us < (gint64)(st->settings.snapshot_seconds * 1e6)) return;
   st->last_snapshot_us = now_us;
   GstVideoFrame frame;
   if (!gst_video_frame_map(&frame, &self->info, buffer, GST_MAP_READ)) return;
@@ -488,7 +486,7 @@ static void publish_snapshot(GstRicePublish* self, GstBuffer* buffer) {
 }
 
 static void publish_kernels(GstRicePublish* self, GstBuffer* buffer) {
-  PublishState* st = self->state;
+  PublishState* st = self->state.get();
   RiceFrameMeta* meta = gst_buffer_get_rice_frame_meta(buffer);
   if (!meta || !meta->frame) return;
   const GstClockTime pts = GST_BUFFER_PTS(buffer);
@@ -505,15 +503,13 @@ static GstFlowReturn gst_rice_publish_transform_ip(GstBaseTransform* trans, GstB
   GstRicePublish* self = GST_RICE_PUBLISH(trans);
   if (!self->state) return GST_FLOW_OK;
   publish_snapshot(self, buffer);
-  if (self->state->kernels) publish_kernels(self, buffer);
+  if (self->state->settings.kernels) publish_kernels(self, buffer);
   return GST_FLOW_OK;
 }
 
 static void gst_rice_publish_finalize(GObject* object) {
   GstRicePublish* self = GST_RICE_PUBLISH(object);
-  for (gchar* s : {self->broker, self->topic_prefix, self->line, self->credentials_file, self->ca_file, self->cert_file,
-                   self->key_file, self->spool_location})
-    g_free(s);
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_publish_parent_class)->finalize(object);
 }
 
@@ -588,19 +584,8 @@ static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
 }
 
 static void gst_rice_publish_init(GstRicePublish* self) {
-  self->broker = g_strdup(DEFAULT_BROKER);
-  self->topic_prefix = g_strdup(DEFAULT_TOPIC_PREFIX);
-  self->line = nullptr;
-  self->credentials_file = nullptr;
-  self->ca_file = nullptr;
-  self->cert_file = nullptr;
-  self->key_file = nullptr;
-  self->spool_location = nullptr;
-  self->spool_max_mb = kDefaultSpoolMaxMb;
-  self->snapshot_seconds = kDefaultSnapshotSeconds;
-  self->kernels = FALSE;
+  rice_members_construct(&self->settings, &self->state);
   self->have_info = FALSE;
-  self->state = nullptr;
   gst_base_transform_set_in_place(GST_BASE_TRANSFORM(self), TRUE);
   gst_base_transform_set_passthrough(GST_BASE_TRANSFORM(self), TRUE);
 }

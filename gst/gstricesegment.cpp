@@ -28,12 +28,15 @@
  * ]|
  */
 #include "gstricesegment.h"
-#include "common/rice-enum.h"
-#include "common/rice-frame-view.h"
+
+#include <memory>
 
 #include <opencv2/core.hpp>
 
 #include "common/rice-element.h"
+#include "common/rice-enum.h"
+#include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
 #include "common/rice-stage.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "segment/grey_binning.h"
@@ -59,14 +62,21 @@ static GType gst_rice_segment_method_get_type(void) {
   return type;
 }
 
-struct _GstRiceSegment {
-  GstRiceStage parent;
-  // Settings, under GST_OBJECT_LOCK.
+// Read once per frame.
+struct SegmentSettings {
   rice::SegmentParams segment_params;
   rice::PostFilterAreasMm2 filter_areas;
-  // Streaming state.
-  guint64 frame_index;
+};
+
+struct SegmentState {
+  guint64 frame_index = 0;
   cv::Mat binary;  // reused between frames
+};
+
+struct _GstRiceSegment {
+  GstRiceStage parent;
+  SegmentSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<SegmentState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceSegment, gst_rice_segment, GST_TYPE_RICE_STAGE);
@@ -75,57 +85,58 @@ GST_ELEMENT_REGISTER_DEFINE(ricesegment, "ricesegment", GST_RANK_NONE, GST_TYPE_
 static void gst_rice_segment_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceSegment* self = GST_RICE_SEGMENT(object);
   GST_OBJECT_LOCK(self);
+  SegmentSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_TILES_X: self->segment_params.tiles.tiles_x = g_value_get_int(value); break;
-    case PROP_TILES_Y: self->segment_params.tiles.tiles_y = g_value_get_int(value); break;
-    case PROP_PEAK_ETA: self->segment_params.tiles.peak_eta = g_value_get_double(value) / 100.0; break;
+    case PROP_TILES_X: s.segment_params.tiles.tiles_x = g_value_get_int(value); break;
+    case PROP_TILES_Y: s.segment_params.tiles.tiles_y = g_value_get_int(value); break;
+    case PROP_PEAK_ETA: s.segment_params.tiles.peak_eta = g_value_get_double(value) / 100.0; break;
     case PROP_SMOOTH_KERNEL: {
       const int k = g_value_get_int(value);
       if (k % 2 == 0) {
         GST_OBJECT_UNLOCK(self);
         RICE_WARN_REFUSED(self, "smooth-kernel", "%d is even; the Gaussian needs an odd size (kept %d)", k,
-                          self->segment_params.tiles.smooth_kernel);
+                          s.segment_params.tiles.smooth_kernel);
         return;
       }
-      self->segment_params.tiles.smooth_kernel = k;
+      s.segment_params.tiles.smooth_kernel = k;
       break;
     }
-    case PROP_SMOOTH_SIGMA: self->segment_params.tiles.smooth_sigma = g_value_get_double(value); break;
-    case PROP_METHOD: self->segment_params.method = (rice::SegmentMethod)g_value_get_enum(value); break;
+    case PROP_SMOOTH_SIGMA: s.segment_params.tiles.smooth_sigma = g_value_get_double(value); break;
+    case PROP_METHOD: s.segment_params.method = (rice::SegmentMethod)g_value_get_enum(value); break;
     case PROP_WINDOW: {
       const int w = g_value_get_int(value);
       if (w % 2 == 0) {
         GST_OBJECT_UNLOCK(self);
         RICE_WARN_REFUSED(self, "window", "%d is even; the window needs a centre pixel (kept %d)", w,
-                          self->segment_params.local.window_px);
+                          s.segment_params.local.window_px);
         return;
       }
-      self->segment_params.local.window_px = w;
+      s.segment_params.local.window_px = w;
       break;
     }
-    case PROP_NIBLACK_K: self->segment_params.local.niblack_k = g_value_get_double(value); break;
-    case PROP_SAUVOLA_K: self->segment_params.local.sauvola_k = g_value_get_double(value); break;
-    case PROP_SAUVOLA_RANGE: self->segment_params.local.sauvola_range = g_value_get_double(value); break;
-    case PROP_LOG_SIGMA: self->segment_params.edge.log_sigma = g_value_get_double(value); break;
-    case PROP_LOG_THRESHOLD: self->segment_params.edge.log_threshold = g_value_get_double(value); break;
-    case PROP_CANNY_SIGMA: self->segment_params.edge.canny_sigma = g_value_get_double(value); break;
+    case PROP_NIBLACK_K: s.segment_params.local.niblack_k = g_value_get_double(value); break;
+    case PROP_SAUVOLA_K: s.segment_params.local.sauvola_k = g_value_get_double(value); break;
+    case PROP_SAUVOLA_RANGE: s.segment_params.local.sauvola_range = g_value_get_double(value); break;
+    case PROP_LOG_SIGMA: s.segment_params.edge.log_sigma = g_value_get_double(value); break;
+    case PROP_LOG_THRESHOLD: s.segment_params.edge.log_threshold = g_value_get_double(value); break;
+    case PROP_CANNY_SIGMA: s.segment_params.edge.canny_sigma = g_value_get_double(value); break;
     case PROP_CANNY_LOW:
     case PROP_CANNY_HIGH: {
       const double v = g_value_get_double(value);
-      const double low = prop_id == PROP_CANNY_LOW ? v : self->segment_params.edge.canny_low;
-      const double high = prop_id == PROP_CANNY_HIGH ? v : self->segment_params.edge.canny_high;
+      const double low = prop_id == PROP_CANNY_LOW ? v : s.segment_params.edge.canny_low;
+      const double high = prop_id == PROP_CANNY_HIGH ? v : s.segment_params.edge.canny_high;
       if (low > high) {
         GST_OBJECT_UNLOCK(self);
         RICE_WARN_REFUSED(self, prop_id == PROP_CANNY_LOW ? "canny-low" : "canny-high",
                           "canny-low (%g) must not exceed canny-high (%g); kept the old value", low, high);
         return;
       }
-      self->segment_params.edge.canny_low = low;
-      self->segment_params.edge.canny_high = high;
+      s.segment_params.edge.canny_low = low;
+      s.segment_params.edge.canny_high = high;
       break;
     }
-    case PROP_DUST_AREA_MM2: self->filter_areas.dust_area_mm2 = g_value_get_double(value); break;
-    case PROP_CLUMP_AREA_MM2: self->filter_areas.clump_area_mm2 = g_value_get_double(value); break;
+    case PROP_DUST_AREA_MM2: s.filter_areas.dust_area_mm2 = g_value_get_double(value); break;
+    case PROP_CLUMP_AREA_MM2: s.filter_areas.clump_area_mm2 = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
@@ -134,31 +145,37 @@ static void gst_rice_segment_set_property(GObject* object, guint prop_id, const 
 static void gst_rice_segment_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceSegment* self = GST_RICE_SEGMENT(object);
   GST_OBJECT_LOCK(self);
+  const SegmentSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_TILES_X: g_value_set_int(value, self->segment_params.tiles.tiles_x); break;
-    case PROP_TILES_Y: g_value_set_int(value, self->segment_params.tiles.tiles_y); break;
-    case PROP_PEAK_ETA: g_value_set_double(value, self->segment_params.tiles.peak_eta * 100.0); break;
-    case PROP_SMOOTH_KERNEL: g_value_set_int(value, self->segment_params.tiles.smooth_kernel); break;
-    case PROP_SMOOTH_SIGMA: g_value_set_double(value, self->segment_params.tiles.smooth_sigma); break;
-    case PROP_METHOD: g_value_set_enum(value, (gint)self->segment_params.method); break;
-    case PROP_WINDOW: g_value_set_int(value, self->segment_params.local.window_px); break;
-    case PROP_NIBLACK_K: g_value_set_double(value, self->segment_params.local.niblack_k); break;
-    case PROP_SAUVOLA_K: g_value_set_double(value, self->segment_params.local.sauvola_k); break;
-    case PROP_SAUVOLA_RANGE: g_value_set_double(value, self->segment_params.local.sauvola_range); break;
-    case PROP_LOG_SIGMA: g_value_set_double(value, self->segment_params.edge.log_sigma); break;
-    case PROP_LOG_THRESHOLD: g_value_set_double(value, self->segment_params.edge.log_threshold); break;
-    case PROP_CANNY_SIGMA: g_value_set_double(value, self->segment_params.edge.canny_sigma); break;
-    case PROP_CANNY_LOW: g_value_set_double(value, self->segment_params.edge.canny_low); break;
-    case PROP_CANNY_HIGH: g_value_set_double(value, self->segment_params.edge.canny_high); break;
-    case PROP_DUST_AREA_MM2: g_value_set_double(value, self->filter_areas.dust_area_mm2); break;
-    case PROP_CLUMP_AREA_MM2: g_value_set_double(value, self->filter_areas.clump_area_mm2); break;
+    case PROP_TILES_X: g_value_set_int(value, s.segment_params.tiles.tiles_x); break;
+    case PROP_TILES_Y: g_value_set_int(value, s.segment_params.tiles.tiles_y); break;
+    case PROP_PEAK_ETA: g_value_set_double(value, s.segment_params.tiles.peak_eta * 100.0); break;
+    case PROP_SMOOTH_KERNEL: g_value_set_int(value, s.segment_params.tiles.smooth_kernel); break;
+    case PROP_SMOOTH_SIGMA: g_value_set_double(value, s.segment_params.tiles.smooth_sigma); break;
+    case PROP_METHOD: g_value_set_enum(value, (gint)s.segment_params.method); break;
+    case PROP_WINDOW: g_value_set_int(value, s.segment_params.local.window_px); break;
+    case PROP_NIBLACK_K: g_value_set_double(value, s.segment_params.local.niblack_k); break;
+    case PROP_SAUVOLA_K: g_value_set_double(value, s.segment_params.local.sauvola_k); break;
+    case PROP_SAUVOLA_RANGE: g_value_set_double(value, s.segment_params.local.sauvola_range); break;
+    case PROP_LOG_SIGMA: g_value_set_double(value, s.segment_params.edge.log_sigma); break;
+    case PROP_LOG_THRESHOLD: g_value_set_double(value, s.segment_params.edge.log_threshold); break;
+    case PROP_CANNY_SIGMA: g_value_set_double(value, s.segment_params.edge.canny_sigma); break;
+    case PROP_CANNY_LOW: g_value_set_double(value, s.segment_params.edge.canny_low); break;
+    case PROP_CANNY_HIGH: g_value_set_double(value, s.segment_params.edge.canny_high); break;
+    case PROP_DUST_AREA_MM2: g_value_set_double(value, s.filter_areas.dust_area_mm2); break;
+    case PROP_CLUMP_AREA_MM2: g_value_set_double(value, s.filter_areas.clump_area_mm2); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
 }
 
 static gboolean gst_rice_segment_start(GstBaseTransform* trans) {
-  GST_RICE_SEGMENT(trans)->frame_index = 0;
+  GST_RICE_SEGMENT(trans)->state = std::make_unique<SegmentState>();
+  return TRUE;
+}
+
+static gboolean gst_rice_segment_stop(GstBaseTransform* trans) {
+  GST_RICE_SEGMENT(trans)->state.reset();
   return TRUE;
 }
 
@@ -166,10 +183,10 @@ static gboolean gst_rice_segment_start(GstBaseTransform* trans) {
 static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceSegment* self = GST_RICE_SEGMENT(stage);
   GstVideoFilter* filter = GST_VIDEO_FILTER(stage);
-  GST_OBJECT_LOCK(self);
-  const rice::SegmentParams segment_params = self->segment_params;
-  const rice::PostFilterAreasMm2 filter_areas = self->filter_areas;
-  GST_OBJECT_UNLOCK(self);
+  const SegmentSettings settings = rice_settings_copy(self, self->settings);
+  const rice::SegmentParams& segment_params = settings.segment_params;
+  const rice::PostFilterAreasMm2& filter_areas = settings.filter_areas;
+  SegmentState& st = *self->state;
   const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
 
   GstVideoFrame frame;
@@ -182,7 +199,7 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   const bool sixteen_bit = gray.depth() == CV_16U;
   if (sixteen_bit && gst_debug_category_get_threshold(GST_CAT_DEFAULT) >= GST_LEVEL_LOG) {
     const rice::GreyBinning binning = rice::occupied_range_binning(gray);
-    GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": 16-bit levels from %d in bins of %d counts", self->frame_index,
+    GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": 16-bit levels from %d in bins of %d counts", st.frame_index,
                    binning.offset, 1 << binning.shift);
   }
   std::vector<rice::SegmentedObject> objects;
@@ -190,8 +207,8 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
     // The area limits in pixels at the frame centre's scale.
     const rice::PostFilterParams filter_params = rice::post_filter_params_in_px(
         filter_areas, calibration.pixel_area_mm2(cv::Point2d((width - 1) / 2.0, (height - 1) / 2.0)));
-    rice::segment_frame(gray, segment_params, self->binary);
-    objects = rice::extract_objects(self->binary, filter_params);
+    rice::segment_frame(gray, segment_params, st.binary);
+    objects = rice::extract_objects(st.binary, filter_params);
   } catch (const std::exception& e) {
     gst_video_frame_unmap(&frame);
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Segmentation failed: %s", e.what()), (nullptr));
@@ -199,10 +216,10 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
   }
   gst_video_frame_unmap(&frame);
 
-  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %zu objects (%s)", self->frame_index, objects.size(),
+  GST_LOG_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %zu objects (%s)", st.frame_index, objects.size(),
                  rice::thesis_name(segment_params.method));
-  rice_buffer_set_frame(buffer, rice_frame_new(self->frame_index, width, height, objects));
-  self->frame_index++;
+  rice_buffer_set_frame(buffer, rice_frame_new(st.frame_index, width, height, objects));
+  st.frame_index++;
   return GST_FLOW_OK;
 }
 
@@ -312,20 +329,16 @@ static void gst_rice_segment_class_init(GstRiceSegmentClass* klass) {
                                         "methods, default SMOOTHHYBRIDHIST, and the post filters of thesis §3.3)",
                                         "rice-broken project");
   trans_class->start = gst_rice_segment_start;
+  trans_class->stop = gst_rice_segment_stop;
   GST_RICE_STAGE_CLASS(klass)->process = gst_rice_segment_process;
   GST_DEBUG_CATEGORY_INIT(rice_segment_debug, "ricesegment", 0, "rice segmentation");
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SEGMENT_METHOD, (GstPluginAPIFlags)0);
 }
 
-static void gst_rice_segment_init(GstRiceSegment* self) {
-  new (&self->segment_params) rice::SegmentParams();
-  new (&self->filter_areas) rice::PostFilterAreasMm2();
-  new (&self->binary) cv::Mat();
-  self->frame_index = 0;
-}
+static void gst_rice_segment_init(GstRiceSegment* self) { rice_members_construct(&self->settings, &self->state); }
 
 static void gst_rice_segment_finalize(GObject* object) {
   GstRiceSegment* self = GST_RICE_SEGMENT(object);
-  self->binary.~Mat();
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_segment_parent_class)->finalize(object);
 }

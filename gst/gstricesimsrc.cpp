@@ -40,7 +40,10 @@
 
 #include <cstring>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "common/rice-settings.h"
 #include "common/rice-sim-truth.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "sim/chute_sim.h"
@@ -102,28 +105,35 @@ constexpr guint64 kDefaultSeed = 1;
 // 3 to 20 mg this gives an r^2 near Table 4.10's 0.92-0.93.
 constexpr double kDefaultMassScatter = 0.08;
 
+// Copied once in start(); fault, mass-scatter and framerate also once per frame.
+struct SimSrcSettings {
+  rice::sim::SimParams params;
+  guint64 seed = kDefaultSeed;
+  gint fps_n = 20, fps_d = 1;
+  gdouble mass_scatter = kDefaultMassScatter;
+  gint scene = RICE_SIM_SCENE_RICE;
+  std::optional<std::string> lens = std::string("none");  // lens preset name (lib/sim/lens_model.h); unset: none
+  std::shared_ptr<const GstStructure> lens_overrides;    // optional fields replacing the preset's values
+  gdouble target_rotation_deg = 0.0;
+  std::string kernels;  // folder of real kernel photos (lib/sim/kernel_photos.h); empty: synthetic kernels
+  gdouble kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;  // their scale
+  std::string blend;    // variety shares, "Basmati:0.5,Karacadag:0.5"
+  rice::sim::RigFaultParams fault;  // the rig fault played (lib/sim/rig_fault.h)
+};
+
+struct SimSrcState {
+  std::optional<cv::Mat> target_image;  // scene=target: the rendered target, sent every frame
+  std::unique_ptr<rice::sim::ChuteSimulator> simulator;
+  std::unique_ptr<rice::sim::RealKernelScene> real_scene;  // kernels=: used instead of simulator
+  std::mt19937_64 mass_rng;  // true kernel masses, seeded from seed
+  guint64 n_frames = 0;
+};
+
 struct _GstRiceSimSrc {
   GstPushSrc parent;
-  // Settings, under GST_OBJECT_LOCK.
-  rice::sim::SimParams params;
-  guint64 seed;
-  gint fps_n, fps_d;
-  gdouble mass_scatter;
-  gint scene;                    // RiceSimScene
-  gchar* lens;                   // lens preset name (lib/sim/lens_model.h)
-  GstStructure* lens_overrides;  // optional fields replacing the preset's values
-  gdouble target_rotation_deg;
-  gchar* kernels;                  // folder of real kernel photos (lib/sim/kernel_photos.h); null: synthetic kernels
-  gdouble kernels_pixels_per_mm;   // their scale
-  gchar* blend;                    // variety shares, "Basmati:0.5,Karacadag:0.5"
-  rice::sim::RigFaultParams fault;  // the rig fault played (lib/sim/rig_fault.h)
-  // Streaming state.
-  cv::Mat* target_image;  // scene=target: the rendered target, sent every frame
-  std::unique_ptr<rice::sim::ChuteSimulator>* simulator;
-  std::unique_ptr<rice::sim::RealKernelScene>* real_scene;  // kernels=: used instead of simulator
-  std::mt19937_64* mass_rng;  // true kernel masses, seeded from seed
-  GstVideoInfo info;
-  guint64 n_frames;
+  SimSrcSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<SimSrcState> state;  // from start() to stop()
+  GstVideoInfo info;                   // negotiated in set_caps()
 };
 
 G_DEFINE_TYPE(GstRiceSimSrc, gst_rice_sim_src, GST_TYPE_PUSH_SRC);
@@ -137,48 +147,46 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE(
 static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
   GST_OBJECT_LOCK(self);
-  rice::sim::SimParams& p = self->params;
+  SimSrcSettings& st = self->settings;
+  rice::sim::SimParams& p = st.params;
   switch (prop_id) {
-    case PROP_SEED: self->seed = g_value_get_uint64(value); break;
+    case PROP_SEED: st.seed = g_value_get_uint64(value); break;
     case PROP_BROKEN_FRACTION: p.broken_fraction = g_value_get_double(value); break;
     case PROP_COVERAGE: p.coverage = g_value_get_double(value); break;
     case PROP_PIXELS_PER_MM: p.pixels_per_mm = g_value_get_double(value); break;
     case PROP_WIDTH: p.width = g_value_get_int(value); break;
     case PROP_HEIGHT: p.height = g_value_get_int(value); break;
     case PROP_FRAMERATE:
-      self->fps_n = gst_value_get_fraction_numerator(value);
-      self->fps_d = gst_value_get_fraction_denominator(value);
+      st.fps_n = gst_value_get_fraction_numerator(value);
+      st.fps_d = gst_value_get_fraction_denominator(value);
       break;
     case PROP_ILLUMINATION_GRADIENT: p.illumination_gradient = g_value_get_double(value); break;
     case PROP_DUST: p.dust = g_value_get_double(value); break;
     case PROP_NOISE: p.noise = g_value_get_double(value); break;
     case PROP_HEAD_LENGTH_MM: p.head_length_mm = g_value_get_double(value); break;
-    case PROP_MASS_SCATTER: self->mass_scatter = g_value_get_double(value); break;
+    case PROP_MASS_SCATTER: st.mass_scatter = g_value_get_double(value); break;
     case PROP_TUMBLING: p.tumbling_fraction = g_value_get_double(value); break;
-    case PROP_SCENE: self->scene = g_value_get_enum(value); break;
+    case PROP_SCENE: st.scene = g_value_get_enum(value); break;
     case PROP_LENS:
-      g_free(self->lens);
-      self->lens = g_value_dup_string(value);
+      if (g_value_get_string(value))
+        st.lens = g_value_get_string(value);
+      else
+        st.lens.reset();
       break;
     case PROP_LENS_OVERRIDES: {
-      if (self->lens_overrides) gst_structure_free(self->lens_overrides);
       const GstStructure* o = gst_value_get_structure(value);
-      self->lens_overrides = o ? gst_structure_copy(o) : nullptr;
+      st.lens_overrides.reset(o ? gst_structure_copy(o) : nullptr, [](const GstStructure* g) {
+        if (g) gst_structure_free(const_cast<GstStructure*>(g));
+      });
       break;
     }
-    case PROP_TARGET_ROTATION_DEG: self->target_rotation_deg = g_value_get_double(value); break;
-    case PROP_KERNELS:
-      g_free(self->kernels);
-      self->kernels = g_value_dup_string(value);
-      break;
-    case PROP_KERNELS_PIXELS_PER_MM: self->kernels_pixels_per_mm = g_value_get_double(value); break;
-    case PROP_BLEND:
-      g_free(self->blend);
-      self->blend = g_value_dup_string(value);
-      break;
-    case PROP_FAULT: self->fault.fault = (rice::sim::RigFault)g_value_get_enum(value); break;
-    case PROP_FAULT_START_FRAME: self->fault.start_frame = g_value_get_uint64(value); break;
-    case PROP_FAULT_END_FRAME: self->fault.end_frame = g_value_get_uint64(value); break;
+    case PROP_TARGET_ROTATION_DEG: st.target_rotation_deg = g_value_get_double(value); break;
+    case PROP_KERNELS: st.kernels = g_value_get_string(value) ? g_value_get_string(value) : ""; break;
+    case PROP_KERNELS_PIXELS_PER_MM: st.kernels_pixels_per_mm = g_value_get_double(value); break;
+    case PROP_BLEND: st.blend = g_value_get_string(value) ? g_value_get_string(value) : ""; break;
+    case PROP_FAULT: st.fault.fault = (rice::sim::RigFault)g_value_get_enum(value); break;
+    case PROP_FAULT_START_FRAME: st.fault.start_frame = g_value_get_uint64(value); break;
+    case PROP_FAULT_END_FRAME: st.fault.end_frame = g_value_get_uint64(value); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       gst_base_src_set_live(GST_BASE_SRC(self), g_value_get_boolean(value));
@@ -191,31 +199,32 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
 static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
   GST_OBJECT_LOCK(self);
-  const rice::sim::SimParams& p = self->params;
+  const SimSrcSettings& st = self->settings;
+  const rice::sim::SimParams& p = st.params;
   switch (prop_id) {
-    case PROP_SEED: g_value_set_uint64(value, self->seed); break;
+    case PROP_SEED: g_value_set_uint64(value, st.seed); break;
     case PROP_BROKEN_FRACTION: g_value_set_double(value, p.broken_fraction); break;
     case PROP_COVERAGE: g_value_set_double(value, p.coverage); break;
     case PROP_PIXELS_PER_MM: g_value_set_double(value, p.pixels_per_mm); break;
     case PROP_WIDTH: g_value_set_int(value, p.width); break;
     case PROP_HEIGHT: g_value_set_int(value, p.height); break;
-    case PROP_FRAMERATE: gst_value_set_fraction(value, self->fps_n, self->fps_d); break;
+    case PROP_FRAMERATE: gst_value_set_fraction(value, st.fps_n, st.fps_d); break;
     case PROP_ILLUMINATION_GRADIENT: g_value_set_double(value, p.illumination_gradient); break;
     case PROP_DUST: g_value_set_double(value, p.dust); break;
     case PROP_NOISE: g_value_set_double(value, p.noise); break;
     case PROP_HEAD_LENGTH_MM: g_value_set_double(value, p.head_length_mm); break;
-    case PROP_MASS_SCATTER: g_value_set_double(value, self->mass_scatter); break;
+    case PROP_MASS_SCATTER: g_value_set_double(value, st.mass_scatter); break;
     case PROP_TUMBLING: g_value_set_double(value, p.tumbling_fraction); break;
-    case PROP_SCENE: g_value_set_enum(value, self->scene); break;
-    case PROP_LENS: g_value_set_string(value, self->lens); break;
-    case PROP_LENS_OVERRIDES: gst_value_set_structure(value, self->lens_overrides); break;
-    case PROP_TARGET_ROTATION_DEG: g_value_set_double(value, self->target_rotation_deg); break;
-    case PROP_KERNELS: g_value_set_string(value, self->kernels); break;
-    case PROP_KERNELS_PIXELS_PER_MM: g_value_set_double(value, self->kernels_pixels_per_mm); break;
-    case PROP_BLEND: g_value_set_string(value, self->blend); break;
-    case PROP_FAULT: g_value_set_enum(value, (gint)self->fault.fault); break;
-    case PROP_FAULT_START_FRAME: g_value_set_uint64(value, self->fault.start_frame); break;
-    case PROP_FAULT_END_FRAME: g_value_set_uint64(value, self->fault.end_frame); break;
+    case PROP_SCENE: g_value_set_enum(value, st.scene); break;
+    case PROP_LENS: g_value_set_string(value, st.lens ? st.lens->c_str() : nullptr); break;
+    case PROP_LENS_OVERRIDES: gst_value_set_structure(value, st.lens_overrides.get()); break;
+    case PROP_TARGET_ROTATION_DEG: g_value_set_double(value, st.target_rotation_deg); break;
+    case PROP_KERNELS: g_value_set_string(value, st.kernels.empty() ? nullptr : st.kernels.c_str()); break;
+    case PROP_KERNELS_PIXELS_PER_MM: g_value_set_double(value, st.kernels_pixels_per_mm); break;
+    case PROP_BLEND: g_value_set_string(value, st.blend.empty() ? nullptr : st.blend.c_str()); break;
+    case PROP_FAULT: g_value_set_enum(value, (gint)st.fault.fault); break;
+    case PROP_FAULT_START_FRAME: g_value_set_uint64(value, st.fault.start_frame); break;
+    case PROP_FAULT_END_FRAME: g_value_set_uint64(value, st.fault.end_frame); break;
     case PROP_IS_LIVE:
       GST_OBJECT_UNLOCK(self);
       g_value_set_boolean(value, gst_base_src_is_live(GST_BASE_SRC(self)));
@@ -228,9 +237,10 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
 static GstCaps* gst_rice_sim_src_get_caps(GstBaseSrc* src, GstCaps* filter) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
   GST_OBJECT_LOCK(self);
+  const SimSrcSettings& st = self->settings;
   GstCaps* caps = gst_caps_new_simple("video/x-raw", "format", G_TYPE_STRING, "GRAY8", "width", G_TYPE_INT,
-                                      self->params.width, "height", G_TYPE_INT, self->params.height, "framerate",
-                                      GST_TYPE_FRACTION, self->fps_n, self->fps_d, nullptr);
+                                      st.params.width, "height", G_TYPE_INT, st.params.height, "framerate",
+                                      GST_TYPE_FRACTION, st.fps_n, st.fps_d, nullptr);
   GST_OBJECT_UNLOCK(self);
   if (filter) {
     GstCaps* both = gst_caps_intersect_full(filter, caps, GST_CAPS_INTERSECT_FIRST);
@@ -278,19 +288,16 @@ static rice::sim::LensParams lens_from_settings(const gchar* preset, const GstSt
 
 static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
-  GST_OBJECT_LOCK(self);
-  rice::sim::SimParams params = self->params;
-  const guint64 seed = self->seed;
-  const gint scene = self->scene;
-  const std::string lens_name = self->lens ? self->lens : "none";
-  GstStructure* overrides = self->lens_overrides ? gst_structure_copy(self->lens_overrides) : nullptr;
-  const double target_rotation_deg = self->target_rotation_deg;
-  const std::string kernels = self->kernels ? self->kernels : "";
+  const SimSrcSettings settings = rice_settings_copy(self, self->settings);
+  rice::sim::SimParams params = settings.params;
+  const guint64 seed = settings.seed;
+  const gint scene = settings.scene;
+  const std::string kernels = settings.kernels;
   rice::sim::RealSceneParams scene_params;
-  scene_params.kernels_pixels_per_mm = self->kernels_pixels_per_mm;
-  scene_params.blend = self->blend ? self->blend : "";
-  const rice::sim::RigFaultParams fault = self->fault;
-  GST_OBJECT_UNLOCK(self);
+  scene_params.kernels_pixels_per_mm = settings.kernels_pixels_per_mm;
+  scene_params.blend = settings.blend;
+  const rice::sim::RigFaultParams& fault = settings.fault;
+  auto st = std::make_unique<SimSrcState>();
   try {
     if (fault.fault != rice::sim::RigFault::none) {
       rice::sim::validate(fault);
@@ -298,48 +305,36 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
         throw std::invalid_argument("fault= is played on the synthetic rice scene only (not with scene=target or "
                                     "kernels=)");
     }
-    params.lens = lens_from_settings(lens_name.c_str(), overrides, params.pixels_per_mm);
-    if (overrides) gst_structure_free(overrides);
-    overrides = nullptr;
+    params.lens = lens_from_settings(settings.lens ? settings.lens->c_str() : "none", settings.lens_overrides.get(),
+                                     params.pixels_per_mm);
     if (scene == RICE_SIM_SCENE_TARGET) {
       rice::sim::TargetRenderParams t;
       t.width = params.width;
       t.height = params.height;
       t.lens = params.lens;
-      t.rotation_deg = target_rotation_deg;
+      t.rotation_deg = settings.target_rotation_deg;
       t.noise = params.noise;
-      self->target_image = new cv::Mat(rice::sim::render_target(t, seed).image);
+      st->target_image = rice::sim::render_target(t, seed).image;
     }
-    self->simulator = new std::unique_ptr<rice::sim::ChuteSimulator>(
-        std::make_unique<rice::sim::ChuteSimulator>(params, seed));
+    st->simulator = std::make_unique<rice::sim::ChuteSimulator>(params, seed);
     if (!kernels.empty() && scene == RICE_SIM_SCENE_RICE) {
       scene_params.frame = params;
       auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(kernels));
       GST_INFO_OBJECT(self, "kernels=%s: %zu kernel photos used, %zu skipped", kernels.c_str(),
                       photos->kernels.size(), photos->skipped.size());
-      self->real_scene = new std::unique_ptr<rice::sim::RealKernelScene>(
-          std::make_unique<rice::sim::RealKernelScene>(photos, scene_params, seed));
+      st->real_scene = std::make_unique<rice::sim::RealKernelScene>(photos, scene_params, seed);
     }
   } catch (const std::exception& e) {
-    if (overrides) gst_structure_free(overrides);
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid simulator settings: %s", e.what()), (nullptr));
     return FALSE;
   }
-  self->n_frames = 0;
-  self->mass_rng = new std::mt19937_64(seed ^ 0x6d617373ULL);  // "mass": a stream apart from the images'
+  st->mass_rng.seed(seed ^ 0x6d617373ULL);  // "mass": a stream apart from the images'
+  self->state = std::move(st);
   return TRUE;
 }
 
 static gboolean gst_rice_sim_src_stop(GstBaseSrc* src) {
-  GstRiceSimSrc* self = GST_RICE_SIM_SRC(src);
-  delete self->simulator;
-  self->simulator = nullptr;
-  delete self->real_scene;
-  self->real_scene = nullptr;
-  delete self->target_image;
-  self->target_image = nullptr;
-  delete self->mass_rng;
-  self->mass_rng = nullptr;
+  GST_RICE_SIM_SRC(src)->state.reset();
   return TRUE;
 }
 
@@ -356,37 +351,37 @@ static void gst_rice_sim_src_get_times(GstBaseSrc* src, GstBuffer* buffer, GstCl
 
 // The truth of one frame (lib/sim/frame_truth.h) with the kernels' true
 // masses, drawn from the element's own stream of random numbers.
-static void attach_truth(GstRiceSimSrc* self, GstBuffer* buffer, const rice::sim::SimFrame& sim,
+static void attach_truth(SimSrcState& st, double mass_scatter, GstBuffer* buffer, const rice::sim::SimFrame& sim,
                          const std::vector<std::string>* varieties) {
-  GST_OBJECT_LOCK(self);
-  const double scatter = self->mass_scatter;
-  GST_OBJECT_UNLOCK(self);
-  const std::vector<double> masses = rice::sim::draw_true_masses_mg(sim, scatter, *self->mass_rng);
+  const std::vector<double> masses = rice::sim::draw_true_masses_mg(sim, mass_scatter, st.mass_rng);
   rice_sim_truth_set(buffer, rice::sim::count_frame_truth(sim, masses, varieties));
 }
 
 static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(psrc);
-  if (!self->simulator || GST_VIDEO_INFO_FORMAT(&self->info) == GST_VIDEO_FORMAT_UNKNOWN)
+  if (!self->state || GST_VIDEO_INFO_FORMAT(&self->info) == GST_VIDEO_FORMAT_UNKNOWN)
     return GST_FLOW_NOT_NEGOTIATED;
+  SimSrcState& st = *self->state;
   GST_OBJECT_LOCK(self);
-  const rice::sim::RigFaultParams fault = self->fault;
+  const rice::sim::RigFaultParams fault = self->settings.fault;
+  const double mass_scatter = self->settings.mass_scatter;
+  const gint fps_n = self->settings.fps_n, fps_d = self->settings.fps_d;
   GST_OBJECT_UNLOCK(self);
   rice::sim::SimFrame sim;
   for (;;) {
-    if (self->target_image) {
-      sim.image = *self->target_image;
-    } else if (self->real_scene) {
-      sim = (*self->real_scene)->next_frame();
+    if (st.target_image) {
+      sim.image = *st.target_image;
+    } else if (st.real_scene) {
+      sim = st.real_scene->next_frame();
     } else {
-      rice::sim::ChuteSimulator& simulator = **self->simulator;
-      simulator.set_fault_state(rice::sim::rig_fault_state(fault, self->n_frames,
+      rice::sim::ChuteSimulator& simulator = *st.simulator;
+      simulator.set_fault_state(rice::sim::rig_fault_state(fault, st.n_frames,
                                                            cv::Size(simulator.params().width, simulator.params().height),
                                                            simulator.params().pixels_per_mm));
       sim = simulator.next_frame();
     }
-    if (!rice::sim::frame_dropped(fault, self->n_frames)) break;
-    self->n_frames++;  // lost by the camera: its counter and clock move on
+    if (!rice::sim::frame_dropped(fault, st.n_frames)) break;
+    st.n_frames++;  // lost by the camera: its counter and clock move on
   }
   const int width = GST_VIDEO_INFO_WIDTH(&self->info), height = GST_VIDEO_INFO_HEIGHT(&self->info);
   if (sim.image.cols != width || sim.image.rows != height) {
@@ -407,28 +402,21 @@ static GstFlowReturn gst_rice_sim_src_create(GstPushSrc* psrc, GstBuffer** out) 
   for (int y = 0; y < height; ++y) std::memcpy(dst + (gsize)y * stride, sim.image.ptr(y), (size_t)width);
   gst_video_frame_unmap(&frame);
 
-  GST_OBJECT_LOCK(self);
-  const gint fps_n = self->fps_n, fps_d = self->fps_d;
-  GST_OBJECT_UNLOCK(self);
-  GST_BUFFER_PTS(buffer) = gst_util_uint64_scale(self->n_frames, (guint64)fps_d * GST_SECOND, (guint64)fps_n);
+  GST_BUFFER_PTS(buffer) = gst_util_uint64_scale(st.n_frames, (guint64)fps_d * GST_SECOND, (guint64)fps_n);
   GST_BUFFER_DURATION(buffer) =
-      gst_util_uint64_scale(self->n_frames + 1, (guint64)fps_d * GST_SECOND, (guint64)fps_n) - GST_BUFFER_PTS(buffer);
-  GST_BUFFER_OFFSET(buffer) = self->n_frames;
-  GST_BUFFER_OFFSET_END(buffer) = self->n_frames + 1;
-  self->n_frames++;
-  if (!self->target_image)
-    attach_truth(self, buffer, sim, self->real_scene ? &(*self->real_scene)->varieties() : nullptr);
+      gst_util_uint64_scale(st.n_frames + 1, (guint64)fps_d * GST_SECOND, (guint64)fps_n) - GST_BUFFER_PTS(buffer);
+  GST_BUFFER_OFFSET(buffer) = st.n_frames;
+  GST_BUFFER_OFFSET_END(buffer) = st.n_frames + 1;
+  st.n_frames++;
+  if (!st.target_image)
+    attach_truth(st, mass_scatter, buffer, sim, st.real_scene ? &st.real_scene->varieties() : nullptr);
   *out = buffer;
   return GST_FLOW_OK;
 }
 
 static void gst_rice_sim_src_finalize(GObject* object) {
   GstRiceSimSrc* self = GST_RICE_SIM_SRC(object);
-  self->params.~SimParams();
-  g_free(self->lens);
-  g_free(self->kernels);
-  g_free(self->blend);
-  if (self->lens_overrides) gst_structure_free(self->lens_overrides);
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_sim_src_parent_class)->finalize(object);
 }
 
@@ -580,25 +568,8 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
 }
 
 static void gst_rice_sim_src_init(GstRiceSimSrc* self) {
-  new (&self->params) rice::sim::SimParams();
-  new (&self->fault) rice::sim::RigFaultParams();
-  self->seed = kDefaultSeed;
-  self->fps_n = 20;
-  self->fps_d = 1;
-  self->simulator = nullptr;
-  self->mass_rng = nullptr;
-  self->mass_scatter = kDefaultMassScatter;
-  self->scene = RICE_SIM_SCENE_RICE;
-  self->lens = g_strdup("none");
-  self->lens_overrides = nullptr;
-  self->target_rotation_deg = 0.0;
-  self->target_image = nullptr;
-  self->kernels = nullptr;
-  self->kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
-  self->blend = nullptr;
-  self->real_scene = nullptr;
+  rice_members_construct(&self->settings, &self->state);
   gst_video_info_init(&self->info);
-  self->n_frames = 0;
   gst_base_src_set_format(GST_BASE_SRC(self), GST_FORMAT_TIME);
   gst_base_src_set_live(GST_BASE_SRC(self), FALSE);
 }

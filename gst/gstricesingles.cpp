@@ -41,13 +41,15 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <system_error>
 
 #include "common/rice-element.h"
+#include "common/rice-settings.h"
+#include "common/rice-stage.h"
 #include "io/thumbnail_folder.h"
 #include "meta/rice-frame-meta-impl.h"
-#include "common/rice-stage.h"
 #include "singles/lwc.h"
 #include "singles/singles_limits.h"
 
@@ -75,6 +77,7 @@ static GType gst_rice_singles_limits_get_type(void) {
   return type;
 }
 
+// Copied once per frame (thumbnails-location is also checked in start()).
 struct SinglesSettings {
   rice::LwcParams params;
   RiceSinglesLimits limits = RICE_SINGLES_LIMITS_LEARNED;
@@ -88,7 +91,7 @@ struct SinglesState {
 struct _GstRiceSingles {
   GstRiceStage parent;
   SinglesSettings settings;  // under GST_OBJECT_LOCK
-  SinglesState* state;       // streaming thread; created in start(), freed in stop()
+  std::unique_ptr<SinglesState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceSingles, gst_rice_singles, GST_TYPE_RICE_STAGE);
@@ -146,9 +149,7 @@ static GstFlowReturn gst_rice_singles_process(GstRiceStage* stage, GstBuffer* bu
   GstRiceSingles* self = GST_RICE_SINGLES(stage);
   RiceFrame* frame = gst_rice_stage_require_frame(stage, buffer);
   if (!frame) return GST_FLOW_ERROR;
-  GST_OBJECT_LOCK(self);
-  const SinglesSettings settings = self->settings;
-  GST_OBJECT_UNLOCK(self);
+  const SinglesSettings settings = rice_settings_copy(self, self->settings);
   const rice::Calibration& calibration = gst_rice_stage_frame_calibration(stage, buffer);
   SinglesState& state = *self->state;
 
@@ -206,8 +207,7 @@ static gboolean gst_rice_singles_start(GstBaseTransform* trans) {
   GST_OBJECT_LOCK(self);
   const std::string location = self->settings.thumbnails_location;
   GST_OBJECT_UNLOCK(self);
-  delete self->state;
-  self->state = new SinglesState();
+  self->state = std::make_unique<SinglesState>();
   if (location.empty()) return TRUE;
   std::error_code ec;
   std::filesystem::create_directories(location, ec);
@@ -222,16 +222,13 @@ static gboolean gst_rice_singles_start(GstBaseTransform* trans) {
 }
 
 static gboolean gst_rice_singles_stop(GstBaseTransform* trans) {
-  GstRiceSingles* self = GST_RICE_SINGLES(trans);
-  delete self->state;
-  self->state = nullptr;
+  GST_RICE_SINGLES(trans)->state.reset();
   return TRUE;
 }
 
 static void gst_rice_singles_finalize(GObject* object) {
   GstRiceSingles* self = GST_RICE_SINGLES(object);
-  delete self->state;
-  self->settings.~SinglesSettings();
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_singles_parent_class)->finalize(object);
 }
 
@@ -285,7 +282,4 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   GST_DEBUG_CATEGORY_INIT(rice_singles_debug, "ricesingles", 0, "rice single-kernel detection");
 }
 
-static void gst_rice_singles_init(GstRiceSingles* self) {
-  new (&self->settings) SinglesSettings();
-  self->state = nullptr;
-}
+static void gst_rice_singles_init(GstRiceSingles* self) { rice_members_construct(&self->settings, &self->state); }
