@@ -1,3 +1,4 @@
+tools_inc = include_directories('.')
 # CLIs
 rice_sim_exe = executable('rice-sim', 'rice-sim.cpp',
   dependencies : [rice_dep, opencv_dep],
@@ -25,6 +26,7 @@ rice_eval_sources = files(
   'rice-eval/eval_corners.cpp',
 )
 rice_train_exe = executable('rice-train', 'rice-train.cpp',
+  include_directories : tools_inc,
   dependencies : [rice_eval_dep, opencv_dep],
   install : true)
 
@@ -33,7 +35,6 @@ rice_eval_exe = executable('rice-eval', rice_eval_sources,
   install : true)
 
 # Batch statistics tools (thesis §4.4, §4.5).
-tools_inc = include_directories('.')
 rice_mass_fit_exe = executable('rice-mass-fit', 'rice-mass-fit.cpp',
   include_directories : tools_inc, dependencies : [rice_dep], install : true)
 rice_visibility_exe = executable('rice-visibility', 'rice-visibility.cpp',

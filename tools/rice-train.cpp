@@ -8,9 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "classify/shape_model_file.h"
+#include "common/cli.h"
 #include "io/thumbnail_folder.h"
 #include "eval/feature_csv.h"
 #include "shape/shape_features.h"
@@ -20,50 +22,25 @@
 
 namespace {
 
-const char* kHelp =
-    "Usage: rice-train --output MODEL.yml[.gz] (--thumbnails DIR | --kernels DIR | --feature-csv NAME=FILE ...)\n"
-    "       [OPTION...]\n"
+const char* kUsage =
+    "rice-train [OPTION...] --output MODEL.yml[.gz] (--thumbnails DIR | --kernels DIR | --feature-csv NAME=FILE ...)";
+const char* kDescription =
     "Trains the K-NN shape model of thesis chapter 5 that `riceclassify method=shape`\n"
     "or `method=cascade` reads: the training vectors of each shape feature, their\n"
     "labels, the feature definition, the WPROP weights and the tabulated statistics\n"
     "(§5.1), in a versioned OpenCV FileStorage file.\n\n"
-    "Training data, one of:\n"
-    "  --thumbnails DIR       labelled kernel thumbnails, DIR/<label>/f*_o*.png binary\n"
-    "                         masks (ricesingles writes them; a person sorts singles into\n"
-    "                         label folders); the features are computed from each\n"
-    "                         thumbnail's contour in mm\n"
-    "  --kernels DIR          single-kernel photos, one sub-folder per variety (the Koklu\n"
-    "                         set): each variety's real-kernel scene (lib/sim, some kernels\n"
-    "                         cut into pieces) is run through the default chain at\n"
-    "                         --pixels-per-mm (segmentation, LWC with learned limits), and\n"
-    "                         its singles are labelled by the scene's truth: broken (shorter\n"
-    "                         than 3/4 of the variety's median whole kernel) or head\n"
-    "  --feature-csv NAME=FILE  precomputed feature vectors, rows `label,v1,...,vn`; NAME\n"
-    "                         is the shape feature (ccdc, vel or ch) and n its size;\n"
-    "                         repeat per feature, same rows in the same order\n\n"
-    "Options:\n"
-    "  --output FILE          the model file (.yml, .yml.gz or .json)\n"
-    "  --pixels-per-mm X      scale of the thumbnails, or of the --kernels frames (the\n"
-    "                         chain's scale; required with either)\n"
-    "  --kernels-pixels-per-mm X  with --kernels: scale of the photos (default 26, the\n"
-    "                         Koklu set's, docs/real-kernels.md)\n"
-    "  --varieties LIST       with --kernels: varieties to train on, comma separated\n"
-    "                         (default every sub-folder)\n"
-    "  --frames N             with --kernels: frames per variety (default 60)\n"
-    "  --broken-fraction X    with --kernels: share of kernels cut into pieces (default\n"
-    "                         0.5: about as many pieces as whole kernels)\n"
-    "  --seed S               with --kernels: the scenes' seed (default 1)\n"
-    "  --features LIST        with --thumbnails or --kernels: features, comma separated (default\n"
-    "                         ccdc,ch,vel: Exp. 5.5)\n"
-    "  --size N               with --thumbnails or --kernels: elements per feature (default 16, Exp. 5.5)\n"
-    "  --labels LIST          with --thumbnails: label folders to train on, comma\n"
-    "                         separated (default broken,head); other folders are ignored\n"
-    "  --broken-label NAME    the class riceclassify reports as broken (default broken)\n"
-    "  --k N                  neighbours of the tabulated statistics (default 3, Exp. 5.1)\n"
-    "  --omega X              model-failure share (default 0.01, §5.1.6)\n"
-    "  --write-csv DIR        also write the feature vectors as DIR/<feature>.csv (the\n"
-    "                         input of `rice-eval knn`)\n"
-    "  -h, --help             this help\n";
+    "Training data, one of --thumbnails, --kernels or --feature-csv:\n"
+    "  --thumbnails: labelled kernel thumbnails, DIR/<label>/f*_o*.png binary masks\n"
+    "    (ricesingles writes them; a person sorts singles into label folders); the\n"
+    "    features are computed from each thumbnail's contour in mm\n"
+    "  --kernels: single-kernel photos, one sub-folder per variety (the Koklu set):\n"
+    "    each variety's real-kernel scene (lib/sim, some kernels cut into pieces) is\n"
+    "    run through the default chain at --pixels-per-mm (segmentation, LWC with\n"
+    "    learned limits), and its singles are labelled by the scene's truth: broken\n"
+    "    (shorter than 3/4 of the variety's median whole kernel) or head\n"
+    "  --feature-csv: precomputed feature vectors, rows `label,v1,...,vn`; NAME is the\n"
+    "    shape feature (ccdc, vel or ch) and n its size; repeat per feature, same rows\n"
+    "    in the same order";
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -72,11 +49,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   while (std::getline(ss, part, sep))
     if (!part.empty()) out.push_back(part);
   return out;
-}
-
-int usage_error(const std::string& m) {
-  std::fprintf(stderr, "rice-train: %s (see rice-train --help)\n", m.c_str());
-  return 2;
 }
 
 double number(const std::string& option, const std::string& v, double min, double max) {
@@ -100,57 +72,51 @@ int main(int argc, char** argv) {
   double pixels_per_mm = 0.0;
   int size = 16;
   rice::KnnModelParams params;
+  // A number option within [min, max], stored in *target.
+  auto ranged = [](const char* name, auto* target, double min, double max) {
+    return [name, target, min, max](const std::string& v) {
+      *target = static_cast<std::remove_pointer_t<decltype(target)>>(number(std::string("--") + name, v, min, max));
+    };
+  };
+  auto list = [](std::vector<std::string>* target) { return [target](const std::string& v) { *target = split(v, ','); }; };
+  rice_cli::Options options(kUsage, kDescription);
+  options.text("output", "FILE", &output, "the model file (.yml, .yml.gz or .json)")
+      .text("thumbnails", "DIR", &thumbnails, "training data: labelled kernel thumbnails (above)")
+      .text("kernels", "DIR", &kernels, "training data: single-kernel photos, one sub-folder per variety (above)")
+      .custom("feature-csv", "NAME=FILE",
+              [&csvs](const std::string& v) {
+                const size_t eq = v.find('=');
+                if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--feature-csv needs NAME=FILE");
+                csvs.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+              },
+              "training data: precomputed feature vectors of feature NAME (above); repeat per feature")
+      .custom("pixels-per-mm", "X", ranged("pixels-per-mm", &pixels_per_mm, 1e-3, 1e5),
+              "scale of the thumbnails, or of the --kernels frames (the chain's scale; required with either)")
+      .custom("kernels-pixels-per-mm", "X", ranged("kernels-pixels-per-mm", &kernels_pixels_per_mm, 1e-3, 1e5),
+              "with --kernels: scale of the photos (default 26, the Koklu set's, docs/real-kernels.md)")
+      .text("varieties", "LIST", &varieties_text,
+            "with --kernels: varieties to train on, comma separated (default every sub-folder)")
+      .custom("frames", "N", ranged("frames", &frames, 1, 1e6), "with --kernels: frames per variety (default 60)")
+      .custom("broken-fraction", "X", ranged("broken-fraction", &broken_fraction, 0, 1),
+              "with --kernels: share of kernels cut into pieces (default 0.5: about as many pieces as whole kernels)")
+      .custom("seed", "S", ranged("seed", &seed, 0, 1e15), "with --kernels: the scenes' seed (default 1)")
+      .custom("features", "LIST", list(&feature_names),
+              "with --thumbnails or --kernels: features, comma separated (default ccdc,ch,vel: Exp. 5.5)")
+      .custom("size", "N", ranged("size", &size, 2, 4096),
+              "with --thumbnails or --kernels: elements per feature (default 16, Exp. 5.5)")
+      .custom("labels", "LIST", list(&labels),
+              "with --thumbnails: label folders to train on, comma separated (default broken,head); other folders "
+              "are ignored")
+      .text("broken-label", "NAME", &broken_label, "the class riceclassify reports as broken")
+      .custom("k", "N", ranged("k", &params.k, 1, 1000),
+              "neighbours of the tabulated statistics (default 3, Exp. 5.1)")
+      .custom("omega", "X", ranged("omega", &params.omega, 1e-9, 1 - 1e-9),
+              "model-failure share (default 0.01, §5.1.6)")
+      .text("write-csv", "DIR", &write_csv,
+            "also write the feature vectors as DIR/<feature>.csv (the input of `rice-eval knn`)");
+  bool stop = false;
+  if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        std::fputs(kHelp, stdout);
-        return 0;
-      } else if (a == "--output") {
-        output = value();
-      } else if (a == "--thumbnails") {
-        thumbnails = value();
-      } else if (a == "--kernels") {
-        kernels = value();
-      } else if (a == "--kernels-pixels-per-mm") {
-        kernels_pixels_per_mm = number(a, value(), 1e-3, 1e5);
-      } else if (a == "--varieties") {
-        varieties_text = value();
-      } else if (a == "--frames") {
-        frames = static_cast<int>(number(a, value(), 1, 1e6));
-      } else if (a == "--broken-fraction") {
-        broken_fraction = number(a, value(), 0, 1);
-      } else if (a == "--seed") {
-        seed = static_cast<uint64_t>(number(a, value(), 0, 1e15));
-      } else if (a == "--feature-csv") {
-        const std::string v = value();
-        const size_t eq = v.find('=');
-        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--feature-csv needs NAME=FILE");
-        csvs.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-      } else if (a == "--pixels-per-mm") {
-        pixels_per_mm = number(a, value(), 1e-3, 1e5);
-      } else if (a == "--features") {
-        feature_names = split(value(), ',');
-      } else if (a == "--size") {
-        size = static_cast<int>(number(a, value(), 2, 4096));
-      } else if (a == "--labels") {
-        labels = split(value(), ',');
-      } else if (a == "--broken-label") {
-        broken_label = value();
-      } else if (a == "--k") {
-        params.k = static_cast<int>(number(a, value(), 1, 1000));
-      } else if (a == "--omega") {
-        params.omega = number(a, value(), 1e-9, 1 - 1e-9);
-      } else if (a == "--write-csv") {
-        write_csv = value();
-      } else {
-        throw std::invalid_argument("unknown option '" + a + "'");
-      }
-    }
     if (output.empty()) throw std::invalid_argument("--output is required");
     if (!thumbnails.empty() + !kernels.empty() + !csvs.empty() != 1)
       throw std::invalid_argument("give one of --thumbnails, --kernels or --feature-csv");
@@ -159,7 +125,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--kernels needs --pixels-per-mm (the scale the chain will run at)");
     if (labels.empty() || feature_names.empty()) throw std::invalid_argument("--labels and --features need names");
   } catch (const std::invalid_argument& e) {
-    return usage_error(e.what());
+    return options.error(e.what());
   }
 
   try {

@@ -17,6 +17,7 @@
 #include "io/json_writer.h"
 #include "eval/cross_validation.h"
 #include "knn/estimator_kind.h"
+#include "../common/cli.h"
 #include "eval/feature_csv.h"
 #include "subcommands.h"
 
@@ -24,35 +25,15 @@ namespace rice_eval {
 
 namespace {
 
-const char* kKnnHelp =
-    "Usage: rice-eval knn --feature [NAME=]FILE.csv [--feature ...] [OPTION...]\n"
+const char* kKnnUsage = "rice-eval knn [OPTION...] --feature [NAME=]FILE.csv [--feature ...]";
+const char* kKnnDescription =
     "Ten-fold cross-validation of the K-NN posterior estimators of thesis §2.6.3 and\n"
     "§5.1 (PROP, WPROP and the tabulated ones), one K-NN system per feature file,\n"
     "their posteriors combined by eq. 2.37. Prints LP (mean natural log posterior of\n"
     "the true class, eq. 2.36), ACC, mean PRE and mean REC (%) per estimator and\n"
     "feature combination, as Tables 5.1 and 5.2.\n\n"
     "Each CSV row is `label,value[,value...]`; all files hold the same rows in the\n"
-    "same order. Every class keeps as many rows as the smallest (equal priors).\n\n"
-    "Options:\n"
-    "  --feature [NAME=]FILE  a feature space (NAME defaults to the file name without\n"
-    "                         directory and extension); repeat for each\n"
-    "  --k N                  neighbours (default 3, Exp. 5.1)\n"
-    "  --folds N              cross-validation folds (default 10)\n"
-    "  --omega X              model-failure share (default 0.01, §5.1.6)\n"
-    "  --distance-bins N      DISTANCE quantisation (default 10)\n"
-    "  --estimator NAME       an estimator (repeat; default all ten): PROP, WPROP,\n"
-    "                         VOTINGSPLIT, RANK, DISTANCE, CONFMAT,\n"
-    "                         DISTANCE+VOTINGSPLIT, RANK+VOTINGSPLIT, CONFMAT+RANK,\n"
-    "                         CONFMAT+RANK+VOTINGSPLIT\n"
-    "  --combination A+B+...  features combined (repeat; default: those of\n"
-    "                         --reference, else each feature alone and all of them)\n"
-    "  --all-combinations     every non-empty subset of the features\n"
-    "  --reference FILE.csv   published figures (estimator,features,lp,acc) to print\n"
-    "                         beside ours, e.g. tests/data/knn/thesis_table_5_1.csv\n"
-    "  --markdown             print a Markdown table\n"
-    "  --json                 one JSON line per estimator and combination (fields\n"
-    "                         estimator, features, k, lp, acc, pre, rec, tests)\n"
-    "  -h, --help             this help\n";
+    "same order. Every class keeps as many rows as the smallest (equal priors).";
 
 struct Reference {
   double lp = NAN, acc = NAN;
@@ -102,11 +83,6 @@ ReferenceTable read_reference(const std::string& path) {
   return t;
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "rice-eval knn: %s (see rice-eval knn --help)\n", message.c_str());
-  return 2;
-}
-
 std::string fmt(double v, int decimals) {
   if (std::isnan(v)) return "-";
   char buf[32];
@@ -121,68 +97,60 @@ int run_knn(int argc, char** argv) {
   std::string reference_path;
   rice::CrossValidationParams params;
   bool json = false, markdown = false, all_combinations = false;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      auto integer = [&](int min) {
-        const std::string v = value();
-        char* end = nullptr;
-        const long n = std::strtol(v.c_str(), &end, 10);
-        if (*end || v.empty() || n < min || n > 1000000)
-          throw std::invalid_argument(a + " needs an integer >= " + std::to_string(min) + ", not '" + v + "'");
-        return static_cast<int>(n);
-      };
-      if (a == "-h" || a == "--help") {
-        std::fputs(kKnnHelp, stdout);
-        return 0;
-      } else if (a == "--feature") {
-        const std::string v = value();
-        const size_t eq = v.find('=');
-        std::string path = eq == std::string::npos ? v : v.substr(eq + 1);
-        std::string name = eq == std::string::npos ? "" : v.substr(0, eq);
-        if (name.empty()) {
-          name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-          name = name.substr(0, name.find('.'));
-        }
-        feature_names.push_back(name);
-        feature_paths.push_back(path);
-      } else if (a == "--k") {
-        params.model.k = integer(1);
-      } else if (a == "--folds") {
-        params.folds = integer(2);
-      } else if (a == "--distance-bins") {
-        params.model.tables.distance_bins = integer(1);
-      } else if (a == "--omega") {
-        const std::string v = value();
-        char* end = nullptr;
-        params.model.omega = std::strtod(v.c_str(), &end);
-        if (*end || !(params.model.omega > 0 && params.model.omega < 1))
-          throw std::invalid_argument("--omega needs a number in (0, 1), not '" + v + "'");
-      } else if (a == "--estimator") {
-        estimator_args.push_back(value());
-      } else if (a == "--combination") {
-        combination_args.push_back(value());
-      } else if (a == "--all-combinations") {
-        all_combinations = true;
-      } else if (a == "--reference") {
-        reference_path = value();
-      } else if (a == "--json") {
-        json = true;
-      } else if (a == "--markdown") {
-        markdown = true;
-      } else {
-        throw std::invalid_argument("unknown option '" + a + "'");
-      }
-    }
-    if (feature_paths.empty()) throw std::invalid_argument("give at least one --feature FILE.csv");
-    if (json && markdown) throw std::invalid_argument("--json and --markdown exclude each other");
-  } catch (const std::invalid_argument& e) {
-    return usage_error(e.what());
-  }
+  // An integer option of at least min, stored in *target.
+  auto integer = [](const char* name, int* target, int min) {
+    return [name, target, min](const std::string& v) {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (*end || v.empty() || n < min || n > 1000000)
+        throw std::invalid_argument(std::string("--") + name + " needs an integer >= " + std::to_string(min) +
+                                    ", not '" + v + "'");
+      *target = static_cast<int>(n);
+    };
+  };
+  rice_cli::Options options(kKnnUsage, kKnnDescription);
+  options
+      .custom("feature", "[NAME=]FILE",
+              [&](const std::string& v) {
+                const size_t eq = v.find('=');
+                std::string path = eq == std::string::npos ? v : v.substr(eq + 1);
+                std::string name = eq == std::string::npos ? "" : v.substr(0, eq);
+                if (name.empty()) {
+                  name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+                  name = name.substr(0, name.find('.'));
+                }
+                feature_names.push_back(name);
+                feature_paths.push_back(path);
+              },
+              "a feature space (NAME defaults to the file name without directory and extension); repeat for each")
+      .custom("k", "N", integer("k", &params.model.k, 1), "neighbours (default 3, Exp. 5.1)")
+      .custom("folds", "N", integer("folds", &params.folds, 2), "cross-validation folds (default 10)")
+      .custom("omega", "X",
+              [&](const std::string& v) {
+                char* end = nullptr;
+                params.model.omega = std::strtod(v.c_str(), &end);
+                if (*end || !(params.model.omega > 0 && params.model.omega < 1))
+                  throw std::invalid_argument("--omega needs a number in (0, 1), not '" + v + "'");
+              },
+              "model-failure share (default 0.01, §5.1.6)")
+      .custom("distance-bins", "N", integer("distance-bins", &params.model.tables.distance_bins, 1),
+              "DISTANCE quantisation (default 10)")
+      .texts("estimator", "NAME", &estimator_args,
+             "an estimator (repeat; default all ten): PROP, WPROP, VOTINGSPLIT, RANK, DISTANCE, CONFMAT, "
+             "DISTANCE+VOTINGSPLIT, RANK+VOTINGSPLIT, CONFMAT+RANK, CONFMAT+RANK+VOTINGSPLIT")
+      .texts("combination", "A+B+...", &combination_args,
+             "features combined (repeat; default: those of --reference, else each feature alone and all of them)")
+      .flag("all-combinations", &all_combinations, "every non-empty subset of the features")
+      .text("reference", "FILE.csv", &reference_path,
+            "published figures (estimator,features,lp,acc) to print beside ours, e.g. "
+            "tests/data/knn/thesis_table_5_1.csv")
+      .flag("markdown", &markdown, "print a Markdown table")
+      .flag("json", &json,
+            "one JSON line per estimator and combination (fields estimator, features, k, lp, acc, pre, rec, tests)");
+  bool stop = false;
+  if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
+  if (feature_paths.empty()) return options.error("give at least one --feature FILE.csv");
+  if (json && markdown) return options.error("--json and --markdown exclude each other");
 
   try {
     std::vector<rice::KnnEstimator> estimators;
