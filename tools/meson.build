@@ -1,6 +1,7 @@
 tools_inc = include_directories('.')
 # CLIs
 rice_sim_exe = executable('rice-sim', 'rice-sim.cpp',
+  include_directories : tools_inc,
   dependencies : [rice_dep, opencv_dep],
   install : true)
 

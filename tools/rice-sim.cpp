@@ -18,6 +18,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/cli.h"
 #include "stats/median.h"
 #include "sim/chute_sim.h"
 #include "sim/kernel_photos.h"
@@ -27,16 +28,6 @@
 
 namespace {
 
-enum class Kind { real, integer, unsigned64, flag, text };
-
-struct Option {
-  const char* name;
-  const char* metavar;
-  Kind kind;
-  void* target;
-  const char* help;
-};
-
 struct Settings {
   rice::sim::SimParams params;
   uint64_t seed = 1;
@@ -44,7 +35,6 @@ struct Settings {
   std::string output;
   std::string truth_name = "truth.jsonl";
   std::string raw_name;
-  bool help = false;
   // Lens (lens_model.h): a preset, then any coefficient given overrides it (NaN: not given).
   std::string lens = "none";
   double focal_px = NAN, k1 = NAN, k2 = NAN, k3 = NAN, p1 = NAN, p2 = NAN, tilt_x_deg = NAN, tilt_y_deg = NAN;
@@ -77,224 +67,100 @@ rice::sim::LensParams lens_of(const Settings& s) {
   return l;
 }
 
-std::vector<Option> make_options(Settings& s) {
+const char* kUsage = "rice-sim [OPTION...] --output DIR";
+const char* kDescription =
+    "Writes simulated frames of rice kernels sliding down a glass chute under a\n"
+    "dark-field strobe (bright kernels on a dark background) as DIR/frame_%05d.png,\n"
+    "and their ground truth as JSON Lines, one line per kernel at least partly in\n"
+    "view: frame, id, length_mm (Feret), width_mm, area_mm2, broken, status\n"
+    "(single, touching or edge), x and y (centroid, pixels), angle_rad, tilt_rad\n"
+    "(tumbling, 0 when flat; the lengths are those of the kernel lying flat).\n"
+    "With --kernels DIR the kernels are real photographed ones (their truth from\n"
+    "each photo's mask at photo resolution), and each line adds variety and\n"
+    "parent_length_mm (the whole kernel's length for a broken piece, else 0).\n"
+    "-o and -n are short for --output and --frames.";
+
+// The options, each writing its field of s.
+void add_options(rice_cli::Options& options, Settings& s) {
   rice::sim::SimParams& p = s.params;
-  return {
-      {"output", "DIR", Kind::text, &s.output, "output folder, created if missing (required)"},
-      {"frames", "N", Kind::integer, &s.frames, "number of frames to write"},
-      {"seed", "S", Kind::unsigned64, &s.seed, "random seed: the same seed gives the same frames"},
-      {"truth", "FILE", Kind::text, &s.truth_name, "ground-truth JSON Lines file name inside DIR"},
-      {"width", "PX", Kind::integer, &p.width, "frame width in pixels"},
-      {"height", "PX", Kind::integer, &p.height, "frame height in pixels"},
-      {"pixels-per-mm", "V", Kind::real, &p.pixels_per_mm, "image scale"},
-      {"broken-fraction", "V", Kind::real, &p.broken_fraction,
-       "share of kernels that are broken, by count, in [0, 1]"},
-      {"coverage", "V", Kind::real, &p.coverage,
-       "share of the frame covered by kernels, in [0, 0.9]"},
-      {"head-length", "MM", Kind::real, &p.head_length_mm, "mean head-kernel (Feret) length"},
-      {"head-length-sd", "MM", Kind::real, &p.head_length_sd_mm,
-       "standard deviation of the head-kernel length"},
-      {"head-width", "MM", Kind::real, &p.head_width_mm, "mean kernel width"},
-      {"head-width-sd", "MM", Kind::real, &p.head_width_sd_mm,
-       "standard deviation of the kernel width"},
-      {"broken-min-fraction", "V", Kind::real, &p.broken_min_fraction,
-       "shortest broken fragment, as a share of --head-length"},
-      {"broken-max-fraction", "V", Kind::real, &p.broken_max_fraction,
-       "broken fragments are shorter than this share of --head-length (at most 0.8)"},
-      {"illumination-gradient", "V", Kind::real, &p.illumination_gradient,
-       "relative light fall-off from the centre to the corners, in [0, 1]"},
-      {"dust", "V", Kind::real, &p.dust, "dust specks per 10,000 pixels"},
-      {"noise", "V", Kind::real, &p.noise, "sensor noise, grey-level standard deviation"},
-      {"background-level", "N", Kind::integer, &p.background_level,
-       "background grey level, 0..255"},
-      {"kernel-level", "N", Kind::integer, &p.kernel_level,
-       "kernel body grey level at full illumination, above the background"},
-      {"rim-level", "N", Kind::integer, &p.rim_level,
-       "grey level of the brighter kernel rim at full illumination"},
-      {"tumbling-fraction", "V", Kind::real, &p.tumbling_fraction,
-       "share of kernels tilted out of the glass plane (0 to 90 degrees) and seen foreshortened, in [0, 1] "
-       "(thesis §4.3: 0.02)"},
-      {"max-tilt-deg", "DEG", Kind::real, &p.max_tilt_deg, "largest tilt of a tumbling kernel, in [0, 90] degrees"},
-      {"supersample", "N", Kind::integer, &p.supersample,
-       "anti-aliasing factor: kernels are drawn at N x N subpixels per pixel, 1..16"},
-      {"raw", "FILE", Kind::text, &s.raw_name,
-       "also write every frame into DIR/FILE as raw Mono8, rows unpadded, frames back to back"},
-      {"truth-mask", nullptr, Kind::flag, &p.render_truth_mask,
-       "also write mask_%05d.png: 255 where kernels cover at least half a pixel"},
-      {"lens", "PRESET", Kind::text, &s.lens,
-       "camera lens: none, 8mm or 16mm (Table 3.2; lib/sim/lens_model.h); kernels are placed on the plane in mm"},
-      {"focal-px", "PX", Kind::real, &s.focal_px, "lens focal length in pixels (overrides the preset's)"},
-      {"k1", "V", Kind::real, &s.k1, "radial distortion k1 (eq. 2.8; overrides the preset's)"},
-      {"k2", "V", Kind::real, &s.k2, "radial distortion k2"},
-      {"k3", "V", Kind::real, &s.k3, "radial distortion k3"},
-      {"p1", "V", Kind::real, &s.p1, "tangential distortion p1"},
-      {"p2", "V", Kind::real, &s.p2, "tangential distortion p2"},
-      {"tilt-x-deg", "DEG", Kind::real, &s.tilt_x_deg, "tilt of the chute plane about the image x axis"},
-      {"tilt-y-deg", "DEG", Kind::real, &s.tilt_y_deg, "tilt of the chute plane about the image y axis"},
-      {"target", nullptr, Kind::flag, &s.target,
-       "write one image of the dot-grid calibration target (§3.1.1) as DIR/--target-name instead of rice frames, "
-       "and its dots' truth (column, row, x_mm, y_mm, u, v) as --truth"},
-      {"target-name", "FILE", Kind::text, &s.target_name, "file name of the target image inside DIR"},
-      {"pitch-mm", "MM", Kind::real, &s.target_params.pitch_mm, "target: dot pitch"},
-      {"dot-diameter-mm", "MM", Kind::real, &s.target_params.dot_diameter_mm, "target: dot diameter"},
-      {"rotation-deg", "DEG", Kind::real, &s.target_params.rotation_deg, "target: rotation of its rows from x"},
-      {"offset-x-mm", "MM", Kind::real, &s.offset_x_mm, "target: plane x of its dot (0, 0)"},
-      {"offset-y-mm", "MM", Kind::real, &s.offset_y_mm, "target: plane y of its dot (0, 0)"},
-      {"target-width-mm", "MM", Kind::real, &s.target_width_mm, "target: printed width, 0 = larger than the view"},
-      {"target-height-mm", "MM", Kind::real, &s.target_height_mm, "target: printed height, 0 = larger than the view"},
-      {"missing-dots", "N", Kind::integer, &s.target_params.missing_dots, "target: dots left out at random"},
-      {"target-dust", "V", Kind::real, &s.target_params.dust, "target: dark specks (3..40 px) per 10,000 pixels"},
-      {"target-noise", "V", Kind::real, &s.target_params.noise, "target: grey-level noise standard deviation"},
-      {"bit-depth", "N", Kind::integer, &s.target_params.bit_depth, "target: 8 or 16 bits per pixel"},
-      {"kernels", "DIR", Kind::text, &s.kernels,
-       "compose the frames from real single-kernel photos (dark background) instead of synthetic kernels: DIR holds "
-       "one sub-folder of photos per variety (e.g. data/koklu) or is one variety's folder; the truth adds variety "
-       "and parent_length_mm (docs/real-kernels.md)"},
-      {"kernels-pixels-per-mm", "V", Kind::real, &s.kernels_pixels_per_mm,
-       "--kernels: scale of the photos, photo pixels per mm (the Koklu set's estimate, docs/real-kernels.md)"},
-      {"blend", "SPEC", Kind::text, &s.blend,
-       "--kernels: shares of the varieties, e.g. Basmati:0.5,Karacadag:0.5 (default: all equally)"},
-      {"list-kernels", nullptr, Kind::flag, &s.list_kernels,
-       "--kernels: print per variety the photos used and skipped and the median truth length, width and area "
-       "in mm, then exit (no --output needed)"},
-      {"help", nullptr, Kind::flag, &s.help, "show this help and exit"},
-  };
-}
-
-std::string default_text(const Option& o) {
-  char buffer[64];
-  switch (o.kind) {
-    case Kind::real:
-      if (std::isnan(*static_cast<double*>(o.target))) return "";
-      std::snprintf(buffer, sizeof buffer, "%g", *static_cast<double*>(o.target));
-      break;
-    case Kind::integer:
-      if (std::strcmp(o.name, "frames") == 0) {
-        std::snprintf(buffer, sizeof buffer, "%lld", *static_cast<long long*>(o.target));
-      } else {
-        std::snprintf(buffer, sizeof buffer, "%d", *static_cast<int*>(o.target));
-      }
-      break;
-    case Kind::unsigned64:
-      std::snprintf(buffer, sizeof buffer, "%" PRIu64, *static_cast<uint64_t*>(o.target));
-      break;
-    case Kind::text: return *static_cast<std::string*>(o.target);
-    case Kind::flag: return "";
-  }
-  return buffer;
-}
-
-void print_help(const std::vector<Option>& options) {
-  std::printf(
-      "Usage: rice-sim --output DIR [OPTION...]\n"
-      "Writes simulated frames of rice kernels sliding down a glass chute under a\n"
-      "dark-field strobe (bright kernels on a dark background) as DIR/frame_%%05d.png,\n"
-      "and their ground truth as JSON Lines, one line per kernel at least partly in\n"
-      "view: frame, id, length_mm (Feret), width_mm, area_mm2, broken, status\n"
-      "(single, touching or edge), x and y (centroid, pixels), angle_rad, tilt_rad\n"
-      "(tumbling, 0 when flat; the lengths are those of the kernel lying flat).\n"
-      "With --kernels DIR the kernels are real photographed ones (their truth from\n"
-      "each photo's mask at photo resolution), and each line adds variety and\n"
-      "parent_length_mm (the whole kernel's length for a broken piece, else 0).\n\n"
-      "Options (--name VALUE or --name=VALUE):\n");
-  for (const auto& o : options) {
-    std::string left = std::string("  --") + o.name;
-    if (o.metavar) left += std::string(" ") + o.metavar;
-    const std::string def = default_text(o);
-    std::printf("%-30s %s", left.c_str(), o.help);
-    if (!def.empty()) std::printf(" [%s]", def.c_str());
-    std::printf("\n");
-  }
-}
-
-bool parse_value(const Option& o, const std::string& text, std::string& error) {
-  errno = 0;
-  char* end = nullptr;
-  const char* begin = text.c_str();
-  switch (o.kind) {
-    case Kind::real: {
-      const double v = std::strtod(begin, &end);
-      if (text.empty() || *end != '\0' || errno == ERANGE) break;
-      *static_cast<double*>(o.target) = v;
-      return true;
-    }
-    case Kind::integer: {
-      const long long v = std::strtoll(begin, &end, 10);
-      if (text.empty() || *end != '\0' || errno == ERANGE) break;
-      if (std::strcmp(o.name, "frames") == 0) {
-        *static_cast<long long*>(o.target) = v;
-      } else {
-        if (v < -2147483647LL || v > 2147483647LL) break;
-        *static_cast<int*>(o.target) = static_cast<int>(v);
-      }
-      return true;
-    }
-    case Kind::unsigned64: {
-      if (!text.empty() && text[0] == '-') break;
-      const unsigned long long v = std::strtoull(begin, &end, 10);
-      if (text.empty() || *end != '\0' || errno == ERANGE) break;
-      *static_cast<uint64_t*>(o.target) = v;
-      return true;
-    }
-    case Kind::text:
-      if (text.empty()) break;
-      *static_cast<std::string*>(o.target) = text;
-      return true;
-    case Kind::flag: return true;
-  }
-  error = std::string("--") + o.name + ": '" + text + "' is not a valid " +
-          (o.kind == Kind::real   ? "number"
-           : o.kind == Kind::text ? "value"
-                                  : "integer");
-  return false;
-}
-
-bool parse_args(int argc, char** argv, Settings& settings, std::string& error) {
-  const std::vector<Option> options = make_options(settings);
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "-h") arg = "--help";
-    if (arg == "-o") arg = "--output";
-    if (arg == "-n") arg = "--frames";
-    if (arg.rfind("--", 0) != 0) {
-      error = "unexpected argument '" + arg + "'";
-      return false;
-    }
-    std::string name = arg.substr(2);
-    std::string value;
-    bool has_value = false;
-    const size_t eq = name.find('=');
-    if (eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-      has_value = true;
-    }
-    const Option* option = nullptr;
-    for (const auto& o : options) {
-      if (name == o.name) option = &o;
-    }
-    if (!option) {
-      error = "unknown option '--" + name + "' (see --help)";
-      return false;
-    }
-    if (option->kind == Kind::flag) {
-      if (has_value) {
-        error = "--" + name + " takes no value";
-        return false;
-      }
-      *static_cast<bool*>(option->target) = true;
-      continue;
-    }
-    if (!has_value) {
-      if (i + 1 >= argc) {
-        error = "--" + name + " needs a value";
-        return false;
-      }
-      value = argv[++i];
-    }
-    if (!parse_value(*option, value, error)) return false;
-  }
-  return true;
+  options.text("output", "DIR", &s.output, "output folder, created if missing (required)")
+      .refuse_empty()
+      .integer("frames", "N", &s.frames, "number of frames to write")
+      .unsigned64("seed", "S", &s.seed, "random seed: the same seed gives the same frames")
+      .text("truth", "FILE", &s.truth_name, "ground-truth JSON Lines file name inside DIR")
+      .refuse_empty()
+      .integer("width", "PX", &p.width, "frame width in pixels")
+      .integer("height", "PX", &p.height, "frame height in pixels")
+      .real("pixels-per-mm", "V", &p.pixels_per_mm, "image scale")
+      .real("broken-fraction", "V", &p.broken_fraction, "share of kernels that are broken, by count, in [0, 1]")
+      .real("coverage", "V", &p.coverage, "share of the frame covered by kernels, in [0, 0.9]")
+      .real("head-length", "MM", &p.head_length_mm, "mean head-kernel (Feret) length")
+      .real("head-length-sd", "MM", &p.head_length_sd_mm, "standard deviation of the head-kernel length")
+      .real("head-width", "MM", &p.head_width_mm, "mean kernel width")
+      .real("head-width-sd", "MM", &p.head_width_sd_mm, "standard deviation of the kernel width")
+      .real("broken-min-fraction", "V", &p.broken_min_fraction, "shortest broken fragment, as a share of --head-length")
+      .real("broken-max-fraction", "V", &p.broken_max_fraction,
+            "broken fragments are shorter than this share of --head-length (at most 0.8)")
+      .real("illumination-gradient", "V", &p.illumination_gradient,
+            "relative light fall-off from the centre to the corners, in [0, 1]")
+      .real("dust", "V", &p.dust, "dust specks per 10,000 pixels")
+      .real("noise", "V", &p.noise, "sensor noise, grey-level standard deviation")
+      .integer("background-level", "N", &p.background_level, "background grey level, 0..255")
+      .integer("kernel-level", "N", &p.kernel_level,
+               "kernel body grey level at full illumination, above the background")
+      .integer("rim-level", "N", &p.rim_level, "grey level of the brighter kernel rim at full illumination")
+      .real("tumbling-fraction", "V", &p.tumbling_fraction,
+            "share of kernels tilted out of the glass plane (0 to 90 degrees) and seen foreshortened, in [0, 1] "
+            "(thesis §4.3: 0.02)")
+      .real("max-tilt-deg", "DEG", &p.max_tilt_deg, "largest tilt of a tumbling kernel, in [0, 90] degrees")
+      .integer("supersample", "N", &p.supersample,
+               "anti-aliasing factor: kernels are drawn at N x N subpixels per pixel, 1..16")
+      .text("raw", "FILE", &s.raw_name,
+            "also write every frame into DIR/FILE as raw Mono8, rows unpadded, frames back to back")
+      .refuse_empty()
+      .flag("truth-mask", &p.render_truth_mask,
+            "also write mask_%05d.png: 255 where kernels cover at least half a pixel")
+      .text("lens", "PRESET", &s.lens,
+            "camera lens: none, 8mm or 16mm (Table 3.2; lib/sim/lens_model.h); kernels are placed on the plane in mm")
+      .refuse_empty()
+      .real("focal-px", "PX", &s.focal_px, "lens focal length in pixels (overrides the preset's)")
+      .real("k1", "V", &s.k1, "radial distortion k1 (eq. 2.8; overrides the preset's)")
+      .real("k2", "V", &s.k2, "radial distortion k2")
+      .real("k3", "V", &s.k3, "radial distortion k3")
+      .real("p1", "V", &s.p1, "tangential distortion p1")
+      .real("p2", "V", &s.p2, "tangential distortion p2")
+      .real("tilt-x-deg", "DEG", &s.tilt_x_deg, "tilt of the chute plane about the image x axis")
+      .real("tilt-y-deg", "DEG", &s.tilt_y_deg, "tilt of the chute plane about the image y axis")
+      .flag("target", &s.target,
+            "write one image of the dot-grid calibration target (§3.1.1) as DIR/--target-name instead of rice frames, "
+            "and its dots' truth (column, row, x_mm, y_mm, u, v) as --truth")
+      .text("target-name", "FILE", &s.target_name, "file name of the target image inside DIR")
+      .refuse_empty()
+      .real("pitch-mm", "MM", &s.target_params.pitch_mm, "target: dot pitch")
+      .real("dot-diameter-mm", "MM", &s.target_params.dot_diameter_mm, "target: dot diameter")
+      .real("rotation-deg", "DEG", &s.target_params.rotation_deg, "target: rotation of its rows from x")
+      .real("offset-x-mm", "MM", &s.offset_x_mm, "target: plane x of its dot (0, 0)")
+      .real("offset-y-mm", "MM", &s.offset_y_mm, "target: plane y of its dot (0, 0)")
+      .real("target-width-mm", "MM", &s.target_width_mm, "target: printed width, 0 = larger than the view")
+      .real("target-height-mm", "MM", &s.target_height_mm, "target: printed height, 0 = larger than the view")
+      .integer("missing-dots", "N", &s.target_params.missing_dots, "target: dots left out at random")
+      .real("target-dust", "V", &s.target_params.dust, "target: dark specks (3..40 px) per 10,000 pixels")
+      .real("target-noise", "V", &s.target_params.noise, "target: grey-level noise standard deviation")
+      .integer("bit-depth", "N", &s.target_params.bit_depth, "target: 8 or 16 bits per pixel")
+      .text(
+          "kernels", "DIR", &s.kernels,
+          "compose the frames from real single-kernel photos (dark background) instead of synthetic kernels: DIR holds "
+          "one sub-folder of photos per variety (e.g. data/koklu) or is one variety's folder; the truth adds variety "
+          "and parent_length_mm (docs/real-kernels.md)")
+      .refuse_empty()
+      .real("kernels-pixels-per-mm", "V", &s.kernels_pixels_per_mm,
+            "--kernels: scale of the photos, photo pixels per mm (the Koklu set's estimate, docs/real-kernels.md)")
+      .text("blend", "SPEC", &s.blend,
+            "--kernels: shares of the varieties, e.g. Basmati:0.5,Karacadag:0.5 (default: all equally)")
+      .refuse_empty()
+      .flag("list-kernels", &s.list_kernels,
+            "--kernels: print per variety the photos used and skipped and the median truth length, width and area "
+            "in mm, then exit (no --output needed)");
 }
 
 // JSON string of a fixed, known set of characters (status names): no escaping needed.
@@ -421,11 +287,21 @@ int write_target(Settings& settings) {
 
 int main(int argc, char** argv) {
   Settings settings;
-  std::string error;
-  if (!parse_args(argc, argv, settings, error)) return fail(error, 2);
-  if (settings.help) {
+  rice_cli::Options options(kUsage, kDescription);
+  add_options(options, settings);
+  options.caller_prints_help();
+  // The short forms -o and -n.
+  std::vector<std::string> words(argv, argv + argc);
+  for (std::string& w : words) w = w == "-o" ? "--output" : w == "-n" ? "--frames" : w;
+  std::vector<char*> args;
+  for (std::string& w : words) args.push_back(w.data());
+  bool stop = false;
+  if (const int rc = options.parse(static_cast<int>(args.size()), args.data(), 1, nullptr, &stop); rc != 0) return rc;
+  if (stop) {  // the defaults, whatever came before --help
     Settings defaults;
-    print_help(make_options(defaults));
+    rice_cli::Options help(kUsage, kDescription);
+    add_options(help, defaults);
+    help.print_help();
     return 0;
   }
   std::shared_ptr<rice::sim::KernelPhotoSet> photos;

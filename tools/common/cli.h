@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -23,6 +24,13 @@ class Options {
   Options& integer(const char* name, const char* metavar, long long* target, const char* help) {
     return add({name, metavar, Kind::integer, target, help});
   }
+  Options& integer(const char* name, const char* metavar, int* target, const char* help) {
+    return add({name, metavar, Kind::int32, target, help});
+  }
+  // A count or seed: no sign, up to 2^64 - 1.
+  Options& unsigned64(const char* name, const char* metavar, uint64_t* target, const char* help) {
+    return add({name, metavar, Kind::uint64, target, help});
+  }
   Options& text(const char* name, const char* metavar, std::string* target, const char* help) {
     return add({name, metavar, Kind::text, target, help});
   }
@@ -30,6 +38,11 @@ class Options {
     return add({name, metavar, Kind::texts, target, help});
   }
   Options& flag(const char* name, bool* target, const char* help) { return add({name, nullptr, Kind::flag, target, help}); }
+  // The option added last refuses an empty value ("--name ''").
+  Options& refuse_empty() {
+    options_.back().refuse_empty = true;
+    return *this;
+  }
   // parse() then only reports --help through *stop: the caller prints its own.
   Options& caller_prints_help() {
     caller_prints_help_ = true;
@@ -112,7 +125,7 @@ class Options {
   }
 
  private:
-  enum class Kind { real, integer, text, texts, flag, custom };
+  enum class Kind { real, integer, int32, uint64, text, texts, flag, custom };
   struct Option {
     const char* name;
     const char* metavar;
@@ -120,6 +133,7 @@ class Options {
     void* target;
     const char* help;
     std::function<void(const std::string&)> setter = nullptr;  // Kind::custom
+    bool refuse_empty = false;
   };
   // Runs a custom option's setter; false after printing its error.
   bool call(const Option& o, const std::string& value) const {
@@ -149,8 +163,15 @@ class Options {
   static std::string default_text(const Option& o) {
     char buf[64];
     switch (o.kind) {
-      case Kind::real: std::snprintf(buf, sizeof buf, " [%g]", *static_cast<double*>(o.target)); return buf;
+      case Kind::real:
+        if (std::isnan(*static_cast<double*>(o.target))) return "";  // NaN: not given, no default
+        std::snprintf(buf, sizeof buf, " [%g]", *static_cast<double*>(o.target));
+        return buf;
       case Kind::integer: std::snprintf(buf, sizeof buf, " [%lld]", *static_cast<long long*>(o.target)); return buf;
+      case Kind::int32: std::snprintf(buf, sizeof buf, " [%d]", *static_cast<int*>(o.target)); return buf;
+      case Kind::uint64:
+        std::snprintf(buf, sizeof buf, " [%llu]", static_cast<unsigned long long>(*static_cast<uint64_t*>(o.target)));
+        return buf;
       case Kind::text: {
         const std::string& s = *static_cast<std::string*>(o.target);
         return s.empty() ? "" : " [" + s + "]";
@@ -161,6 +182,10 @@ class Options {
   static bool set(const Option& o, const std::string& value, std::string& why) {
     char* end = nullptr;
     errno = 0;
+    if (o.refuse_empty && value.empty()) {
+      why = "'' is not a valid value";
+      return false;
+    }
     switch (o.kind) {
       case Kind::real: {
         const double v = std::strtod(value.c_str(), &end);
@@ -178,6 +203,24 @@ class Options {
           return false;
         }
         *static_cast<long long*>(o.target) = v;
+        return true;
+      }
+      case Kind::int32: {
+        const long long v = std::strtoll(value.c_str(), &end, 10);
+        if (value.empty() || *end || errno || v < -2147483647LL || v > 2147483647LL) {
+          why = "'" + value + "' is not an integer";
+          return false;
+        }
+        *static_cast<int*>(o.target) = static_cast<int>(v);
+        return true;
+      }
+      case Kind::uint64: {
+        const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
+        if (value.empty() || value[0] == '-' || *end || errno) {
+          why = "'" + value + "' is not a whole number";
+          return false;
+        }
+        *static_cast<uint64_t*>(o.target) = v;
         return true;
       }
       case Kind::text: *static_cast<std::string*>(o.target) = value; return true;
