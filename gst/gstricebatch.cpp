@@ -430,19 +430,17 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BATCH_GRAINS,
       g_param_spec_uint64("batch-grains", "Batch size (kernels)",
-                          "Close a batch once it holds this many measured single kernels; 0 for no count limit "
-                          "(thesis Exp. 4.1 recommends at least 2,000)",
+                          "Close a batch once it holds this many measured single kernels; 0: no count limit",
                           0, G_MAXUINT64, kDefaultBatchGrains, flags));
   g_object_class_install_property(
       gobject_class, PROP_BATCH_SECONDS,
       g_param_spec_double("batch-seconds", "Batch duration (s)",
-                          "Close a batch once its frames span this many seconds of stream time; 0 for no time limit",
+                          "Close a batch once its frames span this many seconds; 0: no time limit",
                           0.0, 1e9, 0.0, flags));
   g_object_class_install_property(
       gobject_class, PROP_REPORT_LOCATION,
       g_param_spec_string("report-location", "Batch report file",
-                          "File that receives one JSON line per batch (/dev/stdout to print); unset: bus messages "
-                          "only",
+                          "File that receives one JSON line per batch (/dev/stdout to print); unset: none",
                           nullptr, flags));
   g_object_class_install_property(
       gobject_class, PROP_GRAINS_LOCATION,
@@ -451,8 +449,7 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CSV_LOCATION,
       g_param_spec_string("csv-location", "Batch report CSV file",
-                          "File that receives the batch lines as CSV, a header row first, for spreadsheets (arrays "
-                          "in one cell, ';'-separated); unset: none",
+                          "File that receives the batch lines as CSV, a header row first; unset: none",
                           nullptr, flags));
   const rice::BatchParams d;
   g_object_class_install_property(
@@ -467,19 +464,18 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
     double value;
   };
   const MassProp mass_props[] = {
-      {PROP_MASS_A, "mass-a", "Mass slope (mg/mm^2)", "Slope a of M = aA + b for every kernel with mass-model=both "
-       "(thesis Table 4.10, All/Both: 1.8065)", d.mass_model.both.a},
-      {PROP_MASS_B, "mass-b", "Mass intercept (mg)", "Intercept b with mass-model=both (Table 4.10, All/Both: -2.2819)",
+      {PROP_MASS_A, "mass-a", "Mass slope (mg/mm^2)", "Slope a of M = aA + b with mass-model=both", d.mass_model.both.a},
+      {PROP_MASS_B, "mass-b", "Mass intercept (mg)", "Intercept b of M = aA + b with mass-model=both",
        d.mass_model.both.b},
       {PROP_MASS_A_BROKEN, "mass-a-broken", "Broken mass slope (mg/mm^2)",
-       "Slope a for broken kernels with mass-model=by-class (Table 4.10, All/Broken: 1.8804)", d.mass_model.broken.a},
+       "Slope a for broken kernels with mass-model=by-class", d.mass_model.broken.a},
       {PROP_MASS_B_BROKEN, "mass-b-broken", "Broken mass intercept (mg)",
-       "Intercept b for broken kernels with mass-model=by-class (Table 4.10, All/Broken: -2.3564)",
+       "Intercept b for broken kernels with mass-model=by-class",
        d.mass_model.broken.b},
       {PROP_MASS_A_HEAD, "mass-a-head", "Head mass slope (mg/mm^2)",
-       "Slope a for head kernels with mass-model=by-class (Table 4.10, All/Head: 2.1805)", d.mass_model.head.a},
+       "Slope a for head kernels with mass-model=by-class", d.mass_model.head.a},
       {PROP_MASS_B_HEAD, "mass-b-head", "Head mass intercept (mg)",
-       "Intercept b for head kernels with mass-model=by-class (Table 4.10, All/Head: -6.4688)", d.mass_model.head.b},
+       "Intercept b for head kernels with mass-model=by-class", d.mass_model.head.b},
   };
   for (const MassProp& m : mass_props)
     g_object_class_install_property(gobject_class, m.id,
@@ -487,13 +483,12 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MASS_MODEL_FILE,
       g_param_spec_string("mass-model-file", "Mass model file",
-                          "YAML mass model (from rice-mass-fit) replacing the mass-* properties; unset: the properties",
+                          "YAML mass model from rice-mass-fit; unset: the mass-* properties",
                           nullptr, flags));
   g_object_class_install_property(
       gobject_class, PROP_BIAS_CORRECTION,
       g_param_spec_enum("bias-correction", "Visibility-bias correction",
-                        "Correction of the bias towards short kernels (thesis §4.4); batch lines carry both the "
-                        "corrected and the uncorrected figures",
+                        "Correction of the visibility bias towards short kernels (thesis §4.4)",
                         GST_TYPE_RICE_BIAS_CORRECTION, (gint)d.bias_correction, flags));
   g_object_class_install_property(
       gobject_class, PROP_VISIBILITY_MODEL_FILE,
@@ -502,9 +497,7 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BAND_EDGES,
       g_param_spec_string("band-edges", "Length band edges",
-                          "Comma-separated increasing fractions of the whole-kernel length that split the kernels "
-                          "into bands reported by count and mass (USDA broken < 3/4; EU fine < 1/4, medium 1/4-1/2, "
-                          "large >= 1/2)",
+                          "Comma-separated increasing fractions of the whole-kernel length that bound the bands",
                           "0.25,0.5,0.75", flags));
   g_object_class_install_property(
       gobject_class, PROP_HISTOGRAM_BIN_MM,
@@ -514,13 +507,12 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_ROLLING_BATCHES,
       g_param_spec_uint("rolling-batches", "Rolling batches",
-                        "The rolling figure pools this batch and the ones before it, this many in all; 0: off", 0,
+                        "Batches the rolling figure pools, this one included; 0: off", 0,
                         100000, (guint)d.rolling_batches, flags));
   g_object_class_install_property(
       gobject_class, PROP_TARGET_CI95,
       g_param_spec_double("target-ci95", "Target 95 % half-width (points)",
-                          "A batch with fewer kernels than this half-width needs at its broken % carries a warning "
-                          "(thesis Table 4.1: 2,000 kernels give 1.34 points at 10 %)",
+                          "95 % half-width of broken % a batch should reach, in points; fewer kernels: a warning",
                           0.01, 100.0, d.target_half_width_pct, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice batch statistics", "Filter/Analyzer/Video",
                                         "Reports broken % by count per batch of kernels, as JSON lines and bus "

@@ -280,63 +280,47 @@ static void gst_rice_classify_class_init(GstRiceClassifyClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_HEAD_LENGTH_MM,
       g_param_spec_double("head-length-mm", "Head-kernel length (mm)",
-                          "Mean length of a whole kernel of the variety; tau is three quarters of it "
-                          "(thesis §4.1) unless broken-threshold-mm is set",
+                          "Mean length of a whole kernel of the variety; tau is three quarters of it",
                           0.1, 100.0, d.length.head_length_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_BROKEN_THRESHOLD_MM,
       g_param_spec_double("broken-threshold-mm", "Broken threshold tau (mm)",
-                          "Kernels shorter than this are broken; 0 means 0.75 x head-length-mm (thesis §4.1)", 0.0,
+                          "Kernels shorter than this are broken; 0: 0.75 x head-length-mm", 0.0,
                           100.0, d.length.broken_threshold_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_METHOD,
       g_param_spec_enum("method", "Classification method",
-                        "length: the §4.1 length rule; shape: the chapter 5 K-NN shape posterior (needs "
-                        "model-file); cascade: length for kernels further than margin-mm from tau, shape for the "
-                        "others (chapter 5, Fig. 5.1)",
+                        "Classification method: length rule, K-NN shape posterior, or a cascade of both",
                         GST_TYPE_RICE_CLASSIFY_METHOD, (gint)DEFAULT_METHOD, ready_flags));
   g_object_class_install_property(
       gobject_class, PROP_MODEL_FILE,
       g_param_spec_string("model-file", "Shape model file",
-                          "Shape model written by rice-train (training kernels, labels, CCDC/VEL/CH feature "
-                          "definition, tabulated statistics of thesis §5.1); read at start by method=shape|cascade",
+                          "Shape model written by rice-train, read at start by method=shape or cascade",
                           nullptr, ready_flags));
   g_object_class_install_property(
       gobject_class, PROP_ESTIMATOR,
       g_param_spec_enum("estimator", "K-NN posterior estimator",
-                        "Posterior estimator of each feature's K-NN system (thesis §2.6.3, §5.1); default PROP, the "
-                        "best on 6,000 Sona Masoori kernels (Exp. 5.5, Table 5.4)",
+                        "Posterior estimator of each feature's K-NN system (thesis §2.6.3, §5.1)",
                         GST_TYPE_RICE_KNN_ESTIMATOR, (gint)DEFAULT_ESTIMATOR, ready_flags));
   g_object_class_install_property(
       gobject_class, PROP_K,
       g_param_spec_uint("k", "Neighbours K",
-                        "Nearest neighbours per query; 0 uses the model's K (the tabulated estimators only work "
-                        "with it; thesis Exp. 5.1 used K = 3)",
+                        "Nearest neighbours per query; 0: the model's K",
                         0, 1000, DEFAULT_K, ready_flags));
   g_object_class_install_property(
       gobject_class, PROP_MARGIN_MM,
       g_param_spec_double("margin-mm", "Cascade margin (mm)",
-                          "method=cascade: kernels up to this many mm above tau (and below it, if margin-below-mm "
-                          "is smaller) are classified by shape, the others by length. No thesis value; 0.5 mm is "
-                          "three times the largest mean length error of PARALLELPRINCIPALAXIS (Exp. 3.9)",
+                          "method=cascade: shape decides up to this many mm above tau (below: margin-below-mm)",
                           0.0, 100.0, d.margin_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_MARGIN_BELOW_MM,
       g_param_spec_double("margin-below-mm", "Cascade margin below tau (mm)",
-                          "method=cascade: kernels down to this many mm below tau are classified by shape, so that "
-                          "the whole kernels of a blend's shorter variety are not called broken by the longer "
-                          "one's tau; 0 keeps margin-mm on both sides (the thesis's cascade). Default measured on "
-                          "real kernels (docs/real-kernels.md)",
+                          "method=cascade: shape decides down to this many mm below tau; 0: margin-mm",
                           0.0, 100.0, d.margin_below_mm, flags));
   g_object_class_install_property(
       gobject_class, PROP_HEAD_LENGTH_AUTO,
       g_param_spec_boolean("head-length-auto", "Whole-kernel length from the stream",
-                           "Estimate the variety's whole-kernel length from the kernels seen so far (the median of "
-                           "the upper length mode of the last 5,000 kernels), so that tau follows a change of "
-                           "variety. Until 200 kernels have been seen, head-length-mm stands in provisionally: "
-                           "ricebatch holds those kernels and counts them with the settled tau, so no batch mixes "
-                           "two thresholds (method=cascade decides by length alone meanwhile). Every batch line "
-                           "carries head_length_mm and head_length_settled",
+                           "Learn the whole-kernel length, and with it tau, from the kernels seen so far",
                            FALSE, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice kernel classification",
                                         "Filter/Analyzer/Video",

@@ -209,20 +209,17 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_LIGHT_DRIFT,
       g_param_spec_double("max-light-drift", "Light drift limit",
-                          "light_drift when the kernels' smoothed brightness differs from its level at the start by "
-                          "more than this share (docs/health.md)",
+                          "light_drift when the kernels' brightness drifts from its start by this share",
                           0.01, 0.99, d.max_light_drift, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_EDGE_WIDTH_RATIO,
       g_param_spec_double("max-edge-width-ratio", "Edge width limit",
-                          "focus_drift when the kernels' smoothed 10-90 % edge width exceeds its width at the start "
-                          "by this factor (docs/health.md)",
+                          "focus_drift when the kernels' edge width grows by this factor over its start",
                           1.01, 10.0, d.max_edge_width_ratio, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_TOUCHING_SHARE,
       g_param_spec_double("max-touching-share", "Touching share limit",
-                          "feed_dense when the smoothed share of touching kernels (touching + clumps over singles + "
-                          "touching + clumps) exceeds this (docs/health.md)",
+                          "feed_dense when the smoothed share of touching kernels exceeds this",
                           0.01, 0.99, d.max_touching_share, flags));
   g_object_class_install_property(
       gobject_class, PROP_NO_KERNELS_FRAMES,
@@ -232,13 +229,12 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_DROPPED_FRAMES,
       g_param_spec_uint("max-dropped-frames", "Dropped frames allowed",
-                        "frame_drops when more than this many frames were lost within drop-window-frames", 0,
+                        "frame_drops when more frames than this are lost within drop-window-frames", 0,
                         G_MAXUINT, (guint)d.max_dropped_frames, flags));
   g_object_class_install_property(
       gobject_class, PROP_DROP_WINDOW_FRAMES,
       g_param_spec_uint("drop-window-frames", "Drop window (frames)",
-                        "Frames received over which lost frames are counted (frame_drops ends this many frames after "
-                        "the last loss)",
+                        "Frames received over which lost frames count towards frame_drops",
                         1, 1000000, (guint)d.gaps.window_frames, flags));
   g_object_class_install_property(
       gobject_class, PROP_DIRT_WINDOW_FRAMES,
@@ -248,12 +244,12 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_DIRT_MIN_PRESENCE,
       g_param_spec_double("dirt-min-presence", "Dirt presence",
-                          "glass_dirt where a place holds an object in at least this share of recent frames", 0.01,
+                          "glass_dirt where a place holds an object in this share of recent frames", 0.01,
                           1.0, d.static_objects.min_presence, flags));
   g_object_class_install_property(
       gobject_class, PROP_REFERENCE_KERNELS,
       g_param_spec_uint("reference-kernels", "Reference kernels",
-                        "The brightness and edge width at the start are the means over this many single kernels",
+                        "Single kernels whose mean brightness and edge width are the start's",
                         1, G_MAXUINT, (guint)d.brightness.reference_samples, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice rig self-checks", "Filter/Analyzer/Video",
                                         "Checks the rig frame by frame: light, focus, dirt on the glass, feed "

@@ -527,45 +527,41 @@ static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
   gobject_class->finalize = gst_rice_publish_finalize;
   const auto flags = (GParamFlags)(G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY);
   install_string(gobject_class, PROP_BROKER, "broker", "Broker",
-                 "MQTT broker as mqtt://host:port, or mqtts://host:port for TLS (ports default to 1883 and 8883)",
+                 "MQTT broker as mqtt://host:port, or mqtts://host:port for TLS",
                  DEFAULT_BROKER, flags);
   install_string(gobject_class, PROP_TOPIC_PREFIX, "topic-prefix", "Topic prefix",
-                 "First topic levels: topics are <topic-prefix>/<line>/batch, .../health, .../status, .../image, "
-                 ".../kernels",
+                 "First topic levels: <topic-prefix>/<line>/batch, .../health, ...",
                  DEFAULT_TOPIC_PREFIX, flags);
   install_string(gobject_class, PROP_LINE, "line", "Production line",
-                 "The production line's name, one topic level (no '/', '+' or '#'); unset: the host name", nullptr,
+                 "The production line's name, one topic level; unset: the host name", nullptr,
                  flags);
   install_string(gobject_class, PROP_CREDENTIALS_FILE, "credentials-file", "Credentials file",
-                 "File with user=NAME and password=SECRET lines for the broker (kept off the command line and logs; "
-                 "chmod 600); unset: anonymous",
+                 "File of user=NAME and password=SECRET lines for the broker; unset: anonymous",
                  nullptr, flags);
   install_string(gobject_class, PROP_CA_FILE, "ca-file", "CA certificate file",
-                 "PEM file of the CA that signed the broker's certificate, for mqtts://; unset: the system's CAs",
+                 "PEM file of the CA of the broker's certificate, for mqtts://; unset: the system's",
                  nullptr, flags);
   install_string(gobject_class, PROP_CERT_FILE, "cert-file", "Client certificate file",
-                 "PEM client certificate for brokers that require one (with key-file); unset: none", nullptr, flags);
+                 "PEM client certificate, with key-file; unset: none", nullptr, flags);
   install_string(gobject_class, PROP_KEY_FILE, "key-file", "Client key file",
                  "PEM private key of cert-file; unset: none", nullptr, flags);
   install_string(gobject_class, PROP_SPOOL_LOCATION, "spool-location", "Spool folder",
-                 "Folder of the on-disk spool that keeps batch and health lines until the broker acknowledges them, "
-                 "across restarts; unset: $XDG_STATE_HOME/rice/spool/<line>",
+                 "Spool folder of undelivered lines; unset: one per line in the user's state folder",
                  nullptr, flags);
   g_object_class_install_property(
       gobject_class, PROP_SPOOL_MAX_MB,
       g_param_spec_double("spool-max-mb", "Spool limit (MB)",
-                          "Largest size of the undelivered lines; past it the oldest are dropped with a warning", 0.001,
+                          "Largest size of the spool's undelivered lines, in MB; past it the oldest go", 0.001,
                           1e6, kDefaultSpoolMaxMb, flags));
   g_object_class_install_property(
       gobject_class, PROP_SNAPSHOT_SECONDS,
       g_param_spec_double("snapshot-seconds", "Snapshot interval (s)",
-                          "Publish a retained JPEG of the frame every this many seconds (wall clock) on .../image; "
-                          "0: never",
+                          "Seconds between retained JPEG snapshots on .../image; 0: never",
                           0.0, 86400.0, kDefaultSnapshotSeconds, flags));
   g_object_class_install_property(
       gobject_class, PROP_KERNELS,
       g_param_spec_boolean("kernels", "Per-kernel lines",
-                           "Also publish one line per object of every frame on .../kernels (QoS 0, not spooled)", FALSE,
+                           "Also publish one line per object of every frame on .../kernels (not spooled)", FALSE,
                            flags));
   gst_element_class_add_static_pad_template(element_class, &sink_template);
   gst_element_class_add_static_pad_template(element_class, &src_template);

@@ -437,14 +437,12 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BROKEN_FRACTION,
       g_param_spec_double("broken-fraction", "Broken fraction",
-                          "Share of kernels that are broken, by count (0 to 1); broken kernels are fragments of 1/4 "
-                          "to 3/4 of a head kernel's length",
+                          "Share of kernels that are broken, by count (0 to 1)",
                           0.0, 1.0, d.broken_fraction, flags));
   g_object_class_install_property(
       gobject_class, PROP_COVERAGE,
       g_param_spec_double("coverage", "Coverage",
-                          "Share of the frame area covered by kernels (0 to 0.5): more coverage, more touching "
-                          "kernels (thesis §4.4: 0.042 at 250 kg/h, 0.10 at 650 kg/h)",
+                          "Share of the frame area covered by kernels (0 to 0.5)",
                           0.0, 0.5, d.coverage, flags));
   g_object_class_install_property(gobject_class, PROP_PIXELS_PER_MM,
                                   g_param_spec_double("pixels-per-mm", "Pixels per mm",
@@ -479,35 +477,27 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MASS_SCATTER,
       g_param_spec_double("mass-scatter", "Mass scatter",
-                          "Relative standard deviation of the kernels' true masses about the mass lines of thesis "
-                          "Table 4.10 (by class), reported in the truth",
+                          "Relative standard deviation of the kernels' true masses about the mass lines",
                           0.0, 0.5, kDefaultMassScatter, flags));
   g_object_class_install_property(
       gobject_class, PROP_TUMBLING,
       g_param_spec_double("tumbling", "Tumbling share",
-                          "Share of kernels (0 to 1) tilted out of the glass plane by a random tilt of 0 to 90 degrees "
-                          "and seen foreshortened by cos(tilt) along their length (thesis §4.3: 0.02 on the first "
-                          "prototype); the truth keeps the true length and reports tilt-deg. Default 0: all flat",
+                          "Share of kernels tilted out of the glass plane and seen foreshortened (0 to 1)",
                           0.0, 1.0, d.tumbling_fraction, flags));
   g_object_class_install_property(
       gobject_class, PROP_SCENE,
       g_param_spec_enum("scene", "Scene",
-                        "What the camera sees: the rice flow, or the dot-grid calibration target (for ricecalib "
-                        "mode=calibrate; no truth meta)",
+                        "What the camera sees: the rice flow, or the dot-grid calibration target",
                         GST_TYPE_RICE_SIM_SCENE, RICE_SIM_SCENE_RICE, flags));
   g_object_class_install_property(
       gobject_class, PROP_LENS,
       g_param_spec_string("lens", "Lens",
-                          "Camera model the scene is seen through (lib/sim/lens_model.h): none (a uniform "
-                          "pixels-per-mm), 8mm (strong barrel distortion and a slight tilt, like the thesis's "
-                          "8 mm lens, Table 3.2) or 16mm (mild). pixels-per-mm is the scale at the image centre",
+                          "Camera lens model: none, 8mm or 16mm; pixels-per-mm is the scale at the image centre",
                           "none", flags));
   g_object_class_install_property(
       gobject_class, PROP_LENS_OVERRIDES,
       g_param_spec_boxed("lens-overrides", "Lens overrides",
-                         "Values replacing the lens preset's, as a structure with any of the double fields "
-                         "focal-px, k1, k2, k3 (radial), p1, p2 (tangential, thesis eq. 2.8-2.9), tilt-x-deg, "
-                         "tilt-y-deg (chute plane tilt), e.g. \"lens, k1=(double)-0.05, tilt-x-deg=(double)1.0\"",
+                         "Values replacing the lens preset's, e.g. \"lens, k1=(double)-0.05\"",
                          GST_TYPE_STRUCTURE, flags));
   g_object_class_install_property(
       gobject_class, PROP_TARGET_ROTATION_DEG,
@@ -517,8 +507,7 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_KERNELS,
       g_param_spec_string("kernels", "Kernel photos",
-                          "Folder of real single-kernel photos on a dark background (one sub-folder per variety, or "
-                          "one variety's folder) composing the frames instead of synthetic kernels; NULL: synthetic",
+                          "Folder of real single-kernel photos composing the frames; NULL: synthetic kernels",
                           nullptr, flags));
   g_object_class_install_property(
       gobject_class, PROP_KERNELS_PIXELS_PER_MM,
@@ -528,19 +517,18 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BLEND,
       g_param_spec_string("blend", "Variety blend",
-                          "kernels=: shares of the varieties, e.g. \"Basmati:0.5,Karacadag:0.5\"; NULL: all equally",
+                          "kernels=: variety shares, e.g. \"Basmati:0.5,Karacadag:0.5\"; NULL: all equally",
                           nullptr, flags));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_SCENE, (GstPluginAPIFlags)0);
   g_object_class_install_property(
       gobject_class, PROP_FAULT,
       g_param_spec_enum("fault", "Rig fault",
-                        "A fault of the rig played from fault-start-frame to fault-end-frame, for ricehealth "
-                        "(docs/health.md); synthetic rice scene only",
+                        "Rig fault played from fault-start-frame to fault-end-frame (synthetic rice scene only)",
                         GST_TYPE_RICE_SIM_FAULT, (gint)rice::sim::RigFault::none, flags));
   g_object_class_install_property(
       gobject_class, PROP_FAULT_START_FRAME,
       g_param_spec_uint64("fault-start-frame", "Fault start frame",
-                          "First frame of the fault, in the camera's count (0-based; dropped frames count)", 0,
+                          "First frame of the fault, 0-based, dropped frames counted", 0,
                           G_MAXUINT64 - 1, 0, flags));
   g_object_class_install_property(
       gobject_class, PROP_FAULT_END_FRAME,
