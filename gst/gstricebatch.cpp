@@ -17,7 +17,8 @@
  * and leaves no half line. Field names: docs/reports.md; faults:
  * docs/robustness.md.
  *
- * The files are written by a thread of ricebatch's own, so that a slow disk
+ * The files are written by a thread of ricebatch's own
+ * (common/rice-report-writer.h), so that a slow disk
  * never holds up the streaming thread of a live camera; a batch's bus message
  * is posted once its line is on disk, and the batch in progress at end of
  * stream is written before EOS passes on. A write that fails (a full disk) is
@@ -41,11 +42,11 @@
 
 #include "common/rice-batch-figures.h"
 #include "common/rice-batch-line-event.h"
+#include "common/rice-element.h"
 #include "common/rice-report-structure.h"
 #include "common/rice-report-writer.h"
 #include "common/rice-settings.h"
 #include "common/rice-sim-truth.h"
-#include "common/rice-element.h"
 #include "common/rice-warning-message.h"
 #include "health/health_report.h"
 #include "io/line_file.h"
@@ -96,7 +97,7 @@ static GType gst_rice_bias_correction_get_type(void) {
 
 constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
 
-// The figures riceoverlay draws: those of the last closed batch.
+// One stream's batches: the accumulators, the open report files and their writer thread.
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
   rice::sim::BatchTruthAccumulator truth;  // the simulator's truth over the same frames, when the stream has it
