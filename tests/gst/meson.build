@@ -60,3 +60,14 @@ test_rice_sim_truth_exe = executable('test_rice_sim_truth', 'test_rice_sim_truth
   include_directories : rice_gst_inc,
   dependencies : [rice_dep, gst_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 test('test_rice_sim_truth', test_rice_sim_truth_exe, suite : 'gst', timeout : 60)
+test_rice_report_writer_exe = executable('test_rice_report_writer', 'test_rice_report_writer.cpp',
+  files('../../gst/common/rice-report-writer.cpp'),
+  include_directories : rice_gst_inc,
+  dependencies : [rice_dep, gst_dep, gtest_nomain_dep])
+test('test_rice_report_writer', test_rice_report_writer_exe, suite : 'gst', timeout : 60)
+test_rice_warning_message_exe = executable('test_rice_warning_message', 'test_rice_warning_message.cpp',
+  files('../../gst/common/rice-warning-message.cpp', '../../gst/common/rice-element.cpp'),
+  include_directories : rice_gst_inc,
+  dependencies : [rice_dep, gst_dep, gst_base_dep, gst_video_dep, gtest_nomain_dep])
+test('test_rice_warning_message', test_rice_warning_message_exe, suite : 'gst', timeout : 60,
+  env : environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / 'test_rice_warning_message.registry'}))
