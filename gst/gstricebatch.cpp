@@ -17,7 +17,8 @@
  * and leaves no half line. Field names: docs/reports.md; faults:
  * docs/robustness.md.
  *
- * The files are written by a thread of ricebatch's own, so that a slow disk
+ * The files are written by a thread of ricebatch's own
+ * (common/rice-report-writer.h), so that a slow disk
  * never holds up the streaming thread of a live camera; a batch's bus message
  * is posted once its line is on disk, and the batch in progress at end of
  * stream is written before EOS passes on. A write that fails (a full disk) is
@@ -34,24 +35,19 @@
  */
 #include "gstricebatch.h"
 
-#include <atomic>
-#include <cerrno>
 #include <cmath>
-#include <condition_variable>
-#include <cstdio>
-#include <cstring>
-#include <deque>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/rice-batch-figures.h"
 #include "common/rice-batch-line-event.h"
-#include "common/rice-report-structure.h"
-#include "common/rice-sim-truth.h"
 #include "common/rice-element.h"
+#include "common/rice-report-structure.h"
+#include "common/rice-report-writer.h"
+#include "common/rice-settings.h"
+#include "common/rice-sim-truth.h"
+#include "common/rice-warning-message.h"
 #include "health/health_report.h"
 #include "io/line_file.h"
 #include "io/report_csv.h"
@@ -101,91 +97,7 @@ static GType gst_rice_bias_correction_get_type(void) {
 
 constexpr guint64 kDefaultBatchGrains = 25000;  // the batch size of a mill's laboratory sample
 
-// Writes the report files on a thread of its own, so that a slow or stalled
-// disk never holds up the streaming thread (a live camera would drop frames).
-// A job's lines are written and flushed before its bus message, if any, is
-// posted. The queue is bounded: a disk slower than the stream for long holds
-// the streaming thread back rather than losing lines.
-class ReportWriter {
- public:
-  struct Job {
-    rice::LineFile* file = nullptr;
-    const char* what = "";  // "batch report line", ... for the error message
-    std::vector<std::string> lines;
-    GstMessage* message = nullptr;  // posted after the lines are written
-  };
-
-  explicit ReportWriter(GstElement* element) : element_(element), thread_([this] { run(); }) {}
-  ~ReportWriter() {  // writes what is queued, then joins
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stopping_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  void push(Job job) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    space_.wait(lock, [this] { return jobs_.size() < kMaxJobs; });
-    jobs_.push_back(std::move(job));
-    wake_.notify_all();
-  }
-  // Waits until every job queued so far is written.
-  void drain() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    idle_.wait(lock, [this] { return jobs_.empty() && !busy_; });
-  }
-  bool failed() const { return failed_.load(); }
-
- private:
-  static constexpr size_t kMaxJobs = 4096;  // about 3 minutes of frames at 20 fps
-  void run() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
-      if (jobs_.empty()) break;
-      Job job = std::move(jobs_.front());
-      jobs_.pop_front();
-      busy_ = true;
-      space_.notify_all();
-      lock.unlock();
-      write(job);
-      lock.lock();
-      busy_ = false;
-      if (jobs_.empty()) idle_.notify_all();
-    }
-    idle_.notify_all();
-  }
-  void write(Job& job) {
-    // One write of whole lines (rice::LineFile): a killed process leaves whole lines only.
-    if (job.file && !failed_.load()) {
-      if (const int err = job.file->append(job.lines)) {
-        failed_ = true;
-        const char* location = job.file->path().c_str();
-        if (err == ENOSPC)
-          GST_ELEMENT_ERROR(element_, RESOURCE, NO_SPACE_LEFT,
-                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
-                            (nullptr));
-        else
-          GST_ELEMENT_ERROR(element_, RESOURCE, WRITE,
-                            ("Could not write the %s to \"%s\": %s", job.what, location, std::strerror(err)),
-                            (nullptr));
-      }
-    }
-    if (job.message) gst_element_post_message(element_, job.message);
-  }
-
-  GstElement* element_;
-  std::mutex mutex_;
-  std::condition_variable wake_, space_, idle_;
-  std::deque<Job> jobs_;
-  bool stopping_ = false;
-  bool busy_ = false;
-  std::atomic<bool> failed_{false};
-  std::thread thread_;  // last: starts once the members above exist
-};
-
-// The figures riceoverlay draws: those of the last closed batch.
+// One stream's batches: the accumulators, the open report files and their writer thread.
 struct BatchState {
   std::unique_ptr<rice::BatchAccumulator> accumulator;
   rice::sim::BatchTruthAccumulator truth;  // the simulator's truth over the same frames, when the stream has it
@@ -196,23 +108,23 @@ struct BatchState {
   RiceBatchFigures latest;  // attached to every buffer passed on (riceoverlay draws them)
   rice::WarningTracker warnings;         // which batch warnings are on, to post each start and end once
   rice::HealthBatchSummary health;       // ricehealth's figures over the batch's frames (it posts their changes)
-  std::unique_ptr<ReportWriter> writer;  // destroyed (drained) before the files close
+  std::unique_ptr<RiceReportWriter> writer;  // destroyed (drained) before the files close
+};
+
+// Copied once, in start(): no property changes while running.
+struct BatchSettings {
+  guint64 batch_grains = kDefaultBatchGrains;
+  gdouble batch_seconds = 0.0;
+  std::string report_location, grains_location, csv_location;  // empty: none
+  rice::BatchParams params;  // mass model, correction, bands, histogram, rolling, target
+  std::string mass_model_file, visibility_model_file;
+  std::string band_edges = rice::format_band_edges(rice::BatchParams().band_edges);  // as the user wrote them
 };
 
 struct _GstRiceBatch {
   GstRiceStage parent;
-  // Settings, under GST_OBJECT_LOCK.
-  guint64 batch_grains;
-  gdouble batch_seconds;
-  gchar* report_location;
-  gchar* grains_location;
-  gchar* csv_location;
-  rice::BatchParams* params;  // mass model, correction, bands, histogram, rolling, target
-  gchar* mass_model_file;
-  gchar* visibility_model_file;
-  gchar* band_edges;
-  // Streaming state.
-  BatchState* state;
+  BatchSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<BatchState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceBatch, gst_rice_batch, GST_TYPE_RICE_STAGE);
@@ -221,91 +133,90 @@ GST_ELEMENT_REGISTER_DEFINE(ricebatch, "ricebatch", GST_RANK_NONE, GST_TYPE_RICE
 static void gst_rice_batch_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
   GST_OBJECT_LOCK(self);
+  BatchSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_BATCH_GRAINS: self->batch_grains = g_value_get_uint64(value); break;
-    case PROP_BATCH_SECONDS: self->batch_seconds = g_value_get_double(value); break;
+    case PROP_BATCH_GRAINS: s.batch_grains = g_value_get_uint64(value); break;
+    case PROP_BATCH_SECONDS: s.batch_seconds = g_value_get_double(value); break;
     case PROP_REPORT_LOCATION:
-      g_free(self->report_location);
-      self->report_location = g_value_dup_string(value);
+      s.report_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_GRAINS_LOCATION:
-      g_free(self->grains_location);
-      self->grains_location = g_value_dup_string(value);
+      s.grains_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_CSV_LOCATION:
-      g_free(self->csv_location);
-      self->csv_location = g_value_dup_string(value);
+      s.csv_location = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
-    case PROP_MASS_MODEL: self->params->mass_model.kind = (rice::MassModelKind)g_value_get_enum(value); break;
-    case PROP_MASS_A: self->params->mass_model.both.a = g_value_get_double(value); break;
-    case PROP_MASS_B: self->params->mass_model.both.b = g_value_get_double(value); break;
-    case PROP_MASS_A_BROKEN: self->params->mass_model.broken.a = g_value_get_double(value); break;
-    case PROP_MASS_B_BROKEN: self->params->mass_model.broken.b = g_value_get_double(value); break;
-    case PROP_MASS_A_HEAD: self->params->mass_model.head.a = g_value_get_double(value); break;
-    case PROP_MASS_B_HEAD: self->params->mass_model.head.b = g_value_get_double(value); break;
+    case PROP_MASS_MODEL: s.params.mass_model.kind = (rice::MassModelKind)g_value_get_enum(value); break;
+    case PROP_MASS_A: s.params.mass_model.both.a = g_value_get_double(value); break;
+    case PROP_MASS_B: s.params.mass_model.both.b = g_value_get_double(value); break;
+    case PROP_MASS_A_BROKEN: s.params.mass_model.broken.a = g_value_get_double(value); break;
+    case PROP_MASS_B_BROKEN: s.params.mass_model.broken.b = g_value_get_double(value); break;
+    case PROP_MASS_A_HEAD: s.params.mass_model.head.a = g_value_get_double(value); break;
+    case PROP_MASS_B_HEAD: s.params.mass_model.head.b = g_value_get_double(value); break;
     case PROP_MASS_MODEL_FILE:
-      g_free(self->mass_model_file);
-      self->mass_model_file = g_value_dup_string(value);
+      s.mass_model_file = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_BIAS_CORRECTION:
-      self->params->bias_correction = (rice::BiasCorrection)g_value_get_enum(value);
+      s.params.bias_correction = (rice::BiasCorrection)g_value_get_enum(value);
       break;
     case PROP_VISIBILITY_MODEL_FILE:
-      g_free(self->visibility_model_file);
-      self->visibility_model_file = g_value_dup_string(value);
+      s.visibility_model_file = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     case PROP_BAND_EDGES: {
       std::vector<double> edges;
       std::string error;
       if (!rice::parse_band_edges(g_value_get_string(value) ? g_value_get_string(value) : "", edges, error)) {
         GST_OBJECT_UNLOCK(self);
-        RICE_WARN_REFUSED(self, "band-edges", "%s (kept %s)", error.c_str(), self->band_edges);
+        RICE_WARN_REFUSED(self, "band-edges", "%s (kept %s)", error.c_str(), s.band_edges.c_str());
         return;
       }
-      self->params->band_edges = edges;
-      g_free(self->band_edges);
-      self->band_edges = g_value_dup_string(value);
+      s.params.band_edges = edges;
+      s.band_edges = g_value_get_string(value) ? g_value_get_string(value) : "";
       break;
     }
-    case PROP_HISTOGRAM_BIN_MM: self->params->histogram_bin_mm = g_value_get_double(value); break;
-    case PROP_ROLLING_BATCHES: self->params->rolling_batches = g_value_get_uint(value); break;
-    case PROP_TARGET_CI95: self->params->target_half_width_pct = g_value_get_double(value); break;
+    case PROP_HISTOGRAM_BIN_MM: s.params.histogram_bin_mm = g_value_get_double(value); break;
+    case PROP_ROLLING_BATCHES: s.params.rolling_batches = g_value_get_uint(value); break;
+    case PROP_TARGET_CI95: s.params.target_half_width_pct = g_value_get_double(value); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
+}
+
+static void set_string(GValue* value, const std::string& field) {
+  g_value_set_string(value, field.empty() ? nullptr : field.c_str());
 }
 
 static void gst_rice_batch_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
   GST_OBJECT_LOCK(self);
+  const BatchSettings& s = self->settings;
   switch (prop_id) {
-    case PROP_BATCH_GRAINS: g_value_set_uint64(value, self->batch_grains); break;
-    case PROP_BATCH_SECONDS: g_value_set_double(value, self->batch_seconds); break;
-    case PROP_REPORT_LOCATION: g_value_set_string(value, self->report_location); break;
-    case PROP_GRAINS_LOCATION: g_value_set_string(value, self->grains_location); break;
-    case PROP_CSV_LOCATION: g_value_set_string(value, self->csv_location); break;
-    case PROP_MASS_MODEL: g_value_set_enum(value, (gint)self->params->mass_model.kind); break;
-    case PROP_MASS_A: g_value_set_double(value, self->params->mass_model.both.a); break;
-    case PROP_MASS_B: g_value_set_double(value, self->params->mass_model.both.b); break;
-    case PROP_MASS_A_BROKEN: g_value_set_double(value, self->params->mass_model.broken.a); break;
-    case PROP_MASS_B_BROKEN: g_value_set_double(value, self->params->mass_model.broken.b); break;
-    case PROP_MASS_A_HEAD: g_value_set_double(value, self->params->mass_model.head.a); break;
-    case PROP_MASS_B_HEAD: g_value_set_double(value, self->params->mass_model.head.b); break;
-    case PROP_MASS_MODEL_FILE: g_value_set_string(value, self->mass_model_file); break;
-    case PROP_BIAS_CORRECTION: g_value_set_enum(value, (gint)self->params->bias_correction); break;
-    case PROP_VISIBILITY_MODEL_FILE: g_value_set_string(value, self->visibility_model_file); break;
-    case PROP_BAND_EDGES: g_value_set_string(value, self->band_edges); break;
-    case PROP_HISTOGRAM_BIN_MM: g_value_set_double(value, self->params->histogram_bin_mm); break;
-    case PROP_ROLLING_BATCHES: g_value_set_uint(value, (guint)self->params->rolling_batches); break;
-    case PROP_TARGET_CI95: g_value_set_double(value, self->params->target_half_width_pct); break;
+    case PROP_BATCH_GRAINS: g_value_set_uint64(value, s.batch_grains); break;
+    case PROP_BATCH_SECONDS: g_value_set_double(value, s.batch_seconds); break;
+    case PROP_REPORT_LOCATION: set_string(value, s.report_location); break;
+    case PROP_GRAINS_LOCATION: set_string(value, s.grains_location); break;
+    case PROP_CSV_LOCATION: set_string(value, s.csv_location); break;
+    case PROP_MASS_MODEL: g_value_set_enum(value, (gint)s.params.mass_model.kind); break;
+    case PROP_MASS_A: g_value_set_double(value, s.params.mass_model.both.a); break;
+    case PROP_MASS_B: g_value_set_double(value, s.params.mass_model.both.b); break;
+    case PROP_MASS_A_BROKEN: g_value_set_double(value, s.params.mass_model.broken.a); break;
+    case PROP_MASS_B_BROKEN: g_value_set_double(value, s.params.mass_model.broken.b); break;
+    case PROP_MASS_A_HEAD: g_value_set_double(value, s.params.mass_model.head.a); break;
+    case PROP_MASS_B_HEAD: g_value_set_double(value, s.params.mass_model.head.b); break;
+    case PROP_MASS_MODEL_FILE: set_string(value, s.mass_model_file); break;
+    case PROP_BIAS_CORRECTION: g_value_set_enum(value, (gint)s.params.bias_correction); break;
+    case PROP_VISIBILITY_MODEL_FILE: set_string(value, s.visibility_model_file); break;
+    case PROP_BAND_EDGES: set_string(value, s.band_edges); break;
+    case PROP_HISTOGRAM_BIN_MM: g_value_set_double(value, s.params.histogram_bin_mm); break;
+    case PROP_ROLLING_BATCHES: g_value_set_uint(value, (guint)s.params.rolling_batches); break;
+    case PROP_TARGET_CI95: g_value_set_double(value, s.params.target_half_width_pct); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID(object, prop_id, pspec); break;
   }
   GST_OBJECT_UNLOCK(self);
 }
 
-static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const gchar* location,
+static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, const std::string& location,
                                                         const char* property) {
-  if (!location || !*location) return nullptr;
   try {
     return std::make_unique<rice::LineFile>(location);
   } catch (const std::exception& e) {
@@ -316,18 +227,14 @@ static std::unique_ptr<rice::LineFile> open_for_writing(GstRiceBatch* self, cons
 
 static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
-  GST_OBJECT_LOCK(self);
-  rice::BatchParams params = *self->params;
-  params.batch_grains = self->batch_grains;
-  params.batch_seconds = self->batch_seconds;
-  gchar* report_location = g_strdup(self->report_location);
-  gchar* grains_location = g_strdup(self->grains_location);
-  gchar* csv_location = g_strdup(self->csv_location);
-  const std::string mass_model_file = self->mass_model_file ? self->mass_model_file : "";
-  const std::string visibility_model_file = self->visibility_model_file ? self->visibility_model_file : "";
-  GST_OBJECT_UNLOCK(self);
+  const BatchSettings settings = rice_settings_copy(self, self->settings);
+  rice::BatchParams params = settings.params;
+  params.batch_grains = settings.batch_grains;
+  params.batch_seconds = settings.batch_seconds;
+  const std::string& mass_model_file = settings.mass_model_file;
+  const std::string& visibility_model_file = settings.visibility_model_file;
 
-  auto* st = new BatchState();
+  auto st = std::make_unique<BatchState>();
   gboolean ok = TRUE;
   try {
     // A model file replaces the lines set by properties.
@@ -348,78 +255,39 @@ static gboolean gst_rice_batch_start(GstBaseTransform* trans) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid batch settings: %s", e.what()), (nullptr));
     ok = FALSE;
   }
-  if (ok && report_location && *report_location) {
-    st->report = open_for_writing(self, report_location, "report-location");
+  if (ok && !settings.report_location.empty()) {
+    st->report = open_for_writing(self, settings.report_location, "report-location");
     ok = st->report != nullptr;
   }
-  if (ok && grains_location && *grains_location) {
-    st->grains = open_for_writing(self, grains_location, "grains-location");
+  if (ok && !settings.grains_location.empty()) {
+    st->grains = open_for_writing(self, settings.grains_location, "grains-location");
     ok = st->grains != nullptr;
   }
-  if (ok && csv_location && *csv_location) {
-    st->csv = open_for_writing(self, csv_location, "csv-location");
+  if (ok && !settings.csv_location.empty()) {
+    st->csv = open_for_writing(self, settings.csv_location, "csv-location");
     ok = st->csv != nullptr;
   }
-  g_free(report_location);
-  g_free(grains_location);
-  g_free(csv_location);
-  if (!ok) {
-    delete st;
-    return FALSE;
-  }
-  st->writer = std::make_unique<ReportWriter>(GST_ELEMENT(self));
-  self->state = st;
+  if (!ok) return FALSE;
+  st->writer = std::make_unique<RiceReportWriter>(GST_ELEMENT(self));
+  self->state = std::move(st);
   return TRUE;
-}
-
-// Queues lines for the writer thread; message (may be NULL) is posted once they are written.
-static void write_lines(BatchState* st, rice::LineFile* f, std::vector<std::string> lines, const char* what,
-                        GstMessage* message = nullptr) {
-  ReportWriter::Job job;
-  job.file = f;
-  job.what = what;
-  job.lines = std::move(lines);
-  job.message = message;
-  st->writer->push(std::move(job));
-}
-
-// Sets timestamp, stream-time and running-time of ts on s (GUIDE convention 4).
-static void set_times(GstRiceBatch* self, GstStructure* s, GstClockTime ts) {
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
-  gst_structure_set(s, "timestamp", G_TYPE_UINT64, (guint64)ts, "stream-time", G_TYPE_UINT64,
-                    (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time",
-                    G_TYPE_UINT64, (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts),
-                    nullptr);
 }
 
 // Each batch warning is posted when it starts (a GstMessage warning and a "rice-warning" element message,
 // state "started") and when it ends ("rice-warning", state "ended"), after the batch line that shows it.
 static void post_warning_changes(GstRiceBatch* self, const std::vector<rice::WarningChange>& changes,
                                  guint64 batch) {
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   for (const rice::WarningChange& c : changes) {
-    GstStructure* s = gst_structure_new("rice-warning", "code", G_TYPE_STRING, c.code.c_str(), "state",
-                                        G_TYPE_STRING, c.started ? "started" : "ended", "message", G_TYPE_STRING,
-                                        c.message.c_str(), "batch", G_TYPE_UINT64, batch, nullptr);
-    set_times(self, s, st->last_pts);
-    if (c.started) {
-      GST_WARNING_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s started: %s", batch, c.code.c_str(),
-                         c.message.c_str());
-      GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
-      gchar* debug = g_strdup_printf("code=%s batch=%" G_GUINT64_FORMAT " (docs/reports.md, \"Warnings\")",
-                                     c.code.c_str(), batch);
-      write_lines(st, nullptr, {}, "warning", gst_message_new_warning(GST_OBJECT(self), error, debug));
-      g_error_free(error);
-      g_free(debug);
-    } else {
-      GST_INFO_OBJECT(self, "batch %" G_GUINT64_FORMAT ": %s ended", batch, c.code.c_str());
-    }
-    write_lines(st, nullptr, {}, "warning", gst_message_new_element(GST_OBJECT(self), s));
+    const RiceWarningMessages m = rice_warning_messages(GST_BASE_TRANSFORM(self), GST_CAT_DEFAULT, c,
+                                                        RiceWarningPlace::batch, batch, st->last_pts);
+    if (m.warning) st->writer->write(nullptr, {}, "warning", m.warning);
+    st->writer->write(nullptr, {}, "warning", m.element);
   }
 }
 
 static void emit_batch(GstRiceBatch* self, bool partial) {
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   const rice::BatchReport report = st->accumulator->close_batch(partial);
   rice::ReportFields fields = rice::batch_report_fields(report);
   rice::append_health_fields(fields, st->health);
@@ -441,15 +309,15 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
     if (!st->csv_header_written) csv_lines.push_back(rice::csv_header(fields));
     st->csv_header_written = true;
     csv_lines.push_back(rice::csv_row(fields));
-    write_lines(st, st->csv.get(), std::move(csv_lines), "CSV line");
+    st->writer->write(st->csv.get(), std::move(csv_lines), "CSV line");
   }
 
   GstStructure* s = gst_structure_new_empty("rice-batch");
   rice_structure_set_report_fields(s, fields);
-  set_times(self, s, st->last_pts);
+  rice_structure_set_times(GST_BASE_TRANSFORM(self), s, st->last_pts);
   // The message goes out once the report line is on disk.
   const std::string line = rice::to_json_line(fields);
-  write_lines(st, st->report.get(), {line}, "batch report line",
+  st->writer->write(st->report.get(), {line}, "batch report line",
               gst_message_new_element(GST_OBJECT(self), s));
   // The same line downstream, for ricepublish (common/rice-batch-line-event.h).
   RiceBatchLine batch_line;
@@ -464,7 +332,7 @@ static void emit_batch(GstRiceBatch* self, bool partial) {
 
 static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceBatch* self = GST_RICE_BATCH(stage);
-  BatchState* st = self->state;
+  BatchState* st = self->state.get();
   RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(buffer, rice_frame_meta_api_get_type());
   if (!meta || !meta->frame) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT, ("ricebatch needs the objects found by ricesegment upstream"),
@@ -515,9 +383,9 @@ static GstFlowReturn gst_rice_batch_process(GstRiceStage* stage, GstBuffer* buff
   }
   st->accumulator->add_counts(counts);
   if (const rice::FrameHealth* health = rice_buffer_get_health(buffer)) st->health.add(*health);
-  rice::sim::FrameTruth truth;
-  if (rice_sim_truth_get(buffer, &truth)) st->truth.add(truth.counts);
-  if (st->grains) write_lines(st, st->grains.get(), std::move(object_lines), "object lines");
+  rice::sim::FrameTruthCounts truth;
+  if (rice_sim_truth_get_counts(buffer, &truth)) st->truth.add(truth);
+  if (st->grains) st->writer->write(st->grains.get(), std::move(object_lines), "object lines");
   st->frames_seen++;
   if (st->accumulator->full()) emit_batch(self, false);
   st->latest.kernels_in_progress = st->accumulator->grains_in_batch();
@@ -542,21 +410,14 @@ static gboolean gst_rice_batch_stop(GstBaseTransform* trans) {
   GstRiceBatch* self = GST_RICE_BATCH(trans);
   if (self->state) {
     self->state->writer.reset();  // writes what is still queued
-    delete self->state;  // closes the files
-    self->state = nullptr;
+    self->state.reset();          // closes the files
   }
   return TRUE;
 }
 
 static void gst_rice_batch_finalize(GObject* object) {
   GstRiceBatch* self = GST_RICE_BATCH(object);
-  g_free(self->report_location);
-  g_free(self->grains_location);
-  g_free(self->csv_location);
-  g_free(self->mass_model_file);
-  g_free(self->visibility_model_file);
-  g_free(self->band_edges);
-  delete self->params;
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_batch_parent_class)->finalize(object);
 }
 
@@ -570,19 +431,17 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BATCH_GRAINS,
       g_param_spec_uint64("batch-grains", "Batch size (kernels)",
-                          "Close a batch once it holds this many measured single kernels; 0 for no count limit "
-                          "(thesis Exp. 4.1 recommends at least 2,000)",
+                          "Close a batch once it holds this many measured single kernels; 0: no count limit",
                           0, G_MAXUINT64, kDefaultBatchGrains, flags));
   g_object_class_install_property(
       gobject_class, PROP_BATCH_SECONDS,
       g_param_spec_double("batch-seconds", "Batch duration (s)",
-                          "Close a batch once its frames span this many seconds of stream time; 0 for no time limit",
+                          "Close a batch once its frames span this many seconds; 0: no time limit",
                           0.0, 1e9, 0.0, flags));
   g_object_class_install_property(
       gobject_class, PROP_REPORT_LOCATION,
       g_param_spec_string("report-location", "Batch report file",
-                          "File that receives one JSON line per batch (/dev/stdout to print); unset: bus messages "
-                          "only",
+                          "File that receives one JSON line per batch (/dev/stdout to print); unset: none",
                           nullptr, flags));
   g_object_class_install_property(
       gobject_class, PROP_GRAINS_LOCATION,
@@ -591,8 +450,7 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CSV_LOCATION,
       g_param_spec_string("csv-location", "Batch report CSV file",
-                          "File that receives the batch lines as CSV, a header row first, for spreadsheets (arrays "
-                          "in one cell, ';'-separated); unset: none",
+                          "File that receives the batch lines as CSV, a header row first; unset: none",
                           nullptr, flags));
   const rice::BatchParams d;
   g_object_class_install_property(
@@ -607,19 +465,18 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
     double value;
   };
   const MassProp mass_props[] = {
-      {PROP_MASS_A, "mass-a", "Mass slope (mg/mm^2)", "Slope a of M = aA + b for every kernel with mass-model=both "
-       "(thesis Table 4.10, All/Both: 1.8065)", d.mass_model.both.a},
-      {PROP_MASS_B, "mass-b", "Mass intercept (mg)", "Intercept b with mass-model=both (Table 4.10, All/Both: -2.2819)",
+      {PROP_MASS_A, "mass-a", "Mass slope (mg/mm^2)", "Slope a of M = aA + b with mass-model=both", d.mass_model.both.a},
+      {PROP_MASS_B, "mass-b", "Mass intercept (mg)", "Intercept b of M = aA + b with mass-model=both",
        d.mass_model.both.b},
       {PROP_MASS_A_BROKEN, "mass-a-broken", "Broken mass slope (mg/mm^2)",
-       "Slope a for broken kernels with mass-model=by-class (Table 4.10, All/Broken: 1.8804)", d.mass_model.broken.a},
+       "Slope a for broken kernels with mass-model=by-class", d.mass_model.broken.a},
       {PROP_MASS_B_BROKEN, "mass-b-broken", "Broken mass intercept (mg)",
-       "Intercept b for broken kernels with mass-model=by-class (Table 4.10, All/Broken: -2.3564)",
+       "Intercept b for broken kernels with mass-model=by-class",
        d.mass_model.broken.b},
       {PROP_MASS_A_HEAD, "mass-a-head", "Head mass slope (mg/mm^2)",
-       "Slope a for head kernels with mass-model=by-class (Table 4.10, All/Head: 2.1805)", d.mass_model.head.a},
+       "Slope a for head kernels with mass-model=by-class", d.mass_model.head.a},
       {PROP_MASS_B_HEAD, "mass-b-head", "Head mass intercept (mg)",
-       "Intercept b for head kernels with mass-model=by-class (Table 4.10, All/Head: -6.4688)", d.mass_model.head.b},
+       "Intercept b for head kernels with mass-model=by-class", d.mass_model.head.b},
   };
   for (const MassProp& m : mass_props)
     g_object_class_install_property(gobject_class, m.id,
@@ -627,13 +484,12 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MASS_MODEL_FILE,
       g_param_spec_string("mass-model-file", "Mass model file",
-                          "YAML mass model (from rice-mass-fit) replacing the mass-* properties; unset: the properties",
+                          "YAML mass model from rice-mass-fit; unset: the mass-* properties",
                           nullptr, flags));
   g_object_class_install_property(
       gobject_class, PROP_BIAS_CORRECTION,
       g_param_spec_enum("bias-correction", "Visibility-bias correction",
-                        "Correction of the bias towards short kernels (thesis §4.4); batch lines carry both the "
-                        "corrected and the uncorrected figures",
+                        "Correction of the visibility bias towards short kernels (thesis §4.4)",
                         GST_TYPE_RICE_BIAS_CORRECTION, (gint)d.bias_correction, flags));
   g_object_class_install_property(
       gobject_class, PROP_VISIBILITY_MODEL_FILE,
@@ -642,9 +498,7 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_BAND_EDGES,
       g_param_spec_string("band-edges", "Length band edges",
-                          "Comma-separated increasing fractions of the whole-kernel length that split the kernels "
-                          "into bands reported by count and mass (USDA broken < 3/4; EU fine < 1/4, medium 1/4-1/2, "
-                          "large >= 1/2)",
+                          "Comma-separated increasing fractions of the whole-kernel length that bound the bands",
                           "0.25,0.5,0.75", flags));
   g_object_class_install_property(
       gobject_class, PROP_HISTOGRAM_BIN_MM,
@@ -654,13 +508,12 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_ROLLING_BATCHES,
       g_param_spec_uint("rolling-batches", "Rolling batches",
-                        "The rolling figure pools this batch and the ones before it, this many in all; 0: off", 0,
+                        "Batches the rolling figure pools, this one included; 0: off", 0,
                         100000, (guint)d.rolling_batches, flags));
   g_object_class_install_property(
       gobject_class, PROP_TARGET_CI95,
       g_param_spec_double("target-ci95", "Target 95 % half-width (points)",
-                          "A batch with fewer kernels than this half-width needs at its broken % carries a warning "
-                          "(thesis Table 4.1: 2,000 kernels give 1.34 points at 10 %)",
+                          "95 % half-width of broken % a batch should reach, in points; fewer kernels: a warning",
                           0.01, 100.0, d.target_half_width_pct, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice batch statistics", "Filter/Analyzer/Video",
                                         "Reports broken % by count per batch of kernels, as JSON lines and bus "
@@ -674,14 +527,5 @@ static void gst_rice_batch_class_init(GstRiceBatchClass* klass) {
 }
 
 static void gst_rice_batch_init(GstRiceBatch* self) {
-  self->batch_grains = kDefaultBatchGrains;
-  self->batch_seconds = 0.0;
-  self->report_location = nullptr;
-  self->grains_location = nullptr;
-  self->csv_location = nullptr;
-  self->params = new rice::BatchParams();
-  self->mass_model_file = nullptr;
-  self->visibility_model_file = nullptr;
-  self->band_edges = g_strdup(rice::format_band_edges(self->params->band_edges).c_str());
-  self->state = nullptr;
+  rice_members_construct(&self->settings, &self->state);
 }

@@ -27,6 +27,8 @@
 #include <memory>
 
 #include "common/rice-frame-view.h"
+#include "common/rice-settings.h"
+#include "common/rice-warning-message.h"
 #include "meta/rice-frame-meta-impl.h"
 #include "meta/rice-health-meta.h"
 #include "stats/warning_tracker.h"
@@ -40,6 +42,11 @@ enum {
   PROP_REFERENCE_KERNELS
 };
 
+// Copied once, in start(): no property changes while running.
+struct HealthSettings {
+  rice::RigHealthParams checks;
+};
+
 struct HealthState {
   std::unique_ptr<rice::RigHealth> health;
   rice::WarningTracker conditions;
@@ -48,8 +55,8 @@ struct HealthState {
 
 struct _GstRiceHealth {
   GstRiceStage parent;
-  rice::RigHealthParams* params;  // settings, under GST_OBJECT_LOCK
-  HealthState* state;             // streaming state
+  HealthSettings settings;             // under GST_OBJECT_LOCK
+  std::unique_ptr<HealthState> state;  // from start() to stop()
 };
 
 G_DEFINE_TYPE(GstRiceHealth, gst_rice_health, GST_TYPE_RICE_STAGE);
@@ -58,7 +65,7 @@ GST_ELEMENT_REGISTER_DEFINE(ricehealth, "ricehealth", GST_RANK_NONE, GST_TYPE_RI
 static void gst_rice_health_set_property(GObject* object, guint prop_id, const GValue* value, GParamSpec* pspec) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
   GST_OBJECT_LOCK(self);
-  rice::RigHealthParams& p = *self->params;
+  rice::RigHealthParams& p = self->settings.checks;
   switch (prop_id) {
     case PROP_MAX_LIGHT_DRIFT: p.max_light_drift = g_value_get_double(value); break;
     case PROP_MAX_EDGE_WIDTH_RATIO: p.max_edge_width_ratio = g_value_get_double(value); break;
@@ -79,7 +86,7 @@ static void gst_rice_health_set_property(GObject* object, guint prop_id, const G
 static void gst_rice_health_get_property(GObject* object, guint prop_id, GValue* value, GParamSpec* pspec) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
   GST_OBJECT_LOCK(self);
-  const rice::RigHealthParams& p = *self->params;
+  const rice::RigHealthParams& p = self->settings.checks;
   switch (prop_id) {
     case PROP_MAX_LIGHT_DRIFT: g_value_set_double(value, p.max_light_drift); break;
     case PROP_MAX_EDGE_WIDTH_RATIO: g_value_set_double(value, p.max_edge_width_ratio); break;
@@ -97,13 +104,11 @@ static void gst_rice_health_get_property(GObject* object, guint prop_id, GValue*
 
 static gboolean gst_rice_health_start(GstBaseTransform* trans) {
   GstRiceHealth* self = GST_RICE_HEALTH(trans);
-  GST_OBJECT_LOCK(self);
-  const rice::RigHealthParams params = *self->params;
-  GST_OBJECT_UNLOCK(self);
+  const HealthSettings settings = rice_settings_copy(self, self->settings);
   try {
-    auto* st = new HealthState();
-    st->health = std::make_unique<rice::RigHealth>(params);
-    self->state = st;
+    auto st = std::make_unique<HealthState>();
+    st->health = std::make_unique<rice::RigHealth>(settings.checks);
+    self->state = std::move(st);
   } catch (const std::exception& e) {
     GST_ELEMENT_ERROR(self, LIBRARY, SETTINGS, ("Invalid health settings: %s", e.what()), (nullptr));
     return FALSE;
@@ -112,40 +117,24 @@ static gboolean gst_rice_health_start(GstBaseTransform* trans) {
 }
 
 static gboolean gst_rice_health_stop(GstBaseTransform* trans) {
-  GstRiceHealth* self = GST_RICE_HEALTH(trans);
-  delete self->state;
-  self->state = nullptr;
+  GST_RICE_HEALTH(trans)->state.reset();
   return TRUE;
 }
 
 // A condition's start (a GStreamer warning and a "rice-warning" message) or end (the message only).
 static void post_condition_changes(GstRiceHealth* self, const std::vector<rice::WarningChange>& changes,
                                    guint64 frame, GstClockTime ts) {
-  GstBaseTransform* trans = GST_BASE_TRANSFORM(self);
   for (const rice::WarningChange& c : changes) {
-    if (c.started) {
-      GST_WARNING_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %s started: %s", frame, c.code.c_str(), c.message.c_str());
-      GError* error = g_error_new_literal(GST_STREAM_ERROR, GST_STREAM_ERROR_FAILED, c.message.c_str());
-      gchar* debug = g_strdup_printf("code=%s frame=%" G_GUINT64_FORMAT " (docs/health.md)", c.code.c_str(), frame);
-      gst_element_post_message(GST_ELEMENT(self), gst_message_new_warning(GST_OBJECT(self), error, debug));
-      g_error_free(error);
-      g_free(debug);
-    } else {
-      GST_INFO_OBJECT(self, "frame %" G_GUINT64_FORMAT ": %s ended", frame, c.code.c_str());
-    }
-    GstStructure* s = gst_structure_new(
-        "rice-warning", "code", G_TYPE_STRING, c.code.c_str(), "state", G_TYPE_STRING, c.started ? "started" : "ended",
-        "message", G_TYPE_STRING, c.message.c_str(), "frame", G_TYPE_UINT64, frame, "timestamp", G_TYPE_UINT64,
-        (guint64)ts, "stream-time", G_TYPE_UINT64,
-        (guint64)gst_segment_to_stream_time(&trans->segment, GST_FORMAT_TIME, ts), "running-time", G_TYPE_UINT64,
-        (guint64)gst_segment_to_running_time(&trans->segment, GST_FORMAT_TIME, ts), nullptr);
-    gst_element_post_message(GST_ELEMENT(self), gst_message_new_element(GST_OBJECT(self), s));
+    const RiceWarningMessages m =
+        rice_warning_messages(GST_BASE_TRANSFORM(self), GST_CAT_DEFAULT, c, RiceWarningPlace::frame, frame, ts);
+    if (m.warning) gst_element_post_message(GST_ELEMENT(self), m.warning);
+    gst_element_post_message(GST_ELEMENT(self), m.element);
   }
 }
 
 static GstFlowReturn gst_rice_health_process(GstRiceStage* stage, GstBuffer* buffer) {
   GstRiceHealth* self = GST_RICE_HEALTH(stage);
-  HealthState* st = self->state;
+  HealthState* st = self->state.get();
   RiceFrameMeta* meta = (RiceFrameMeta*)gst_buffer_get_meta(buffer, rice_frame_meta_api_get_type());
   if (!meta || !meta->frame || !(meta->frame->stages & RICE_STAGE_SINGLES)) {
     GST_ELEMENT_ERROR(self, STREAM, FORMAT,
@@ -205,8 +194,7 @@ static gboolean gst_rice_health_sink_event(GstBaseTransform* trans, GstEvent* ev
 
 static void gst_rice_health_finalize(GObject* object) {
   GstRiceHealth* self = GST_RICE_HEALTH(object);
-  delete self->params;
-  delete self->state;
+  rice_members_destroy(&self->settings, &self->state);
   G_OBJECT_CLASS(gst_rice_health_parent_class)->finalize(object);
 }
 
@@ -221,20 +209,17 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_LIGHT_DRIFT,
       g_param_spec_double("max-light-drift", "Light drift limit",
-                          "light_drift when the kernels' smoothed brightness differs from its level at the start by "
-                          "more than this share (docs/health.md)",
+                          "light_drift when the kernels' brightness drifts from its start by this share",
                           0.01, 0.99, d.max_light_drift, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_EDGE_WIDTH_RATIO,
       g_param_spec_double("max-edge-width-ratio", "Edge width limit",
-                          "focus_drift when the kernels' smoothed 10-90 % edge width exceeds its width at the start "
-                          "by this factor (docs/health.md)",
+                          "focus_drift when the kernels' edge width grows by this factor over its start",
                           1.01, 10.0, d.max_edge_width_ratio, flags));
   g_object_class_install_property(
       gobject_class, PROP_MAX_TOUCHING_SHARE,
       g_param_spec_double("max-touching-share", "Touching share limit",
-                          "feed_dense when the smoothed share of touching kernels (touching + clumps over singles + "
-                          "touching + clumps) exceeds this (docs/health.md)",
+                          "feed_dense when the smoothed share of touching kernels exceeds this",
                           0.01, 0.99, d.max_touching_share, flags));
   g_object_class_install_property(
       gobject_class, PROP_NO_KERNELS_FRAMES,
@@ -244,13 +229,12 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_MAX_DROPPED_FRAMES,
       g_param_spec_uint("max-dropped-frames", "Dropped frames allowed",
-                        "frame_drops when more than this many frames were lost within drop-window-frames", 0,
+                        "frame_drops when more frames than this are lost within drop-window-frames", 0,
                         G_MAXUINT, (guint)d.max_dropped_frames, flags));
   g_object_class_install_property(
       gobject_class, PROP_DROP_WINDOW_FRAMES,
       g_param_spec_uint("drop-window-frames", "Drop window (frames)",
-                        "Frames received over which lost frames are counted (frame_drops ends this many frames after "
-                        "the last loss)",
+                        "Frames received over which lost frames count towards frame_drops",
                         1, 1000000, (guint)d.gaps.window_frames, flags));
   g_object_class_install_property(
       gobject_class, PROP_DIRT_WINDOW_FRAMES,
@@ -260,12 +244,12 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_DIRT_MIN_PRESENCE,
       g_param_spec_double("dirt-min-presence", "Dirt presence",
-                          "glass_dirt where a place holds an object in at least this share of recent frames", 0.01,
+                          "glass_dirt where a place holds an object in this share of recent frames", 0.01,
                           1.0, d.static_objects.min_presence, flags));
   g_object_class_install_property(
       gobject_class, PROP_REFERENCE_KERNELS,
       g_param_spec_uint("reference-kernels", "Reference kernels",
-                        "The brightness and edge width at the start are the means over this many single kernels",
+                        "Single kernels whose mean brightness and edge width are the start's",
                         1, G_MAXUINT, (guint)d.brightness.reference_samples, flags));
   gst_element_class_set_static_metadata(GST_ELEMENT_CLASS(klass), "Rice rig self-checks", "Filter/Analyzer/Video",
                                         "Checks the rig frame by frame: light, focus, dirt on the glass, feed "
@@ -279,6 +263,5 @@ static void gst_rice_health_class_init(GstRiceHealthClass* klass) {
 }
 
 static void gst_rice_health_init(GstRiceHealth* self) {
-  self->params = new rice::RigHealthParams();
-  self->state = nullptr;
+  rice_members_construct(&self->settings, &self->state);
 }
