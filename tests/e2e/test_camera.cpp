@@ -386,9 +386,18 @@ TEST(Camera, UnpluggedCameraIsAnErrorNamingItAndCompleteBatchesAreOnDisk) {
   EXPECT_NE((r.error + r.error_source).find(kAddress), std::string::npos)
       << "the error does not name the camera: " << r.error << " from " << r.error_source;
   ASSERT_GE(r.batches.size(), 3u);
+  // Every complete batch posted is on disk, in order. The source ends the
+  // stream after its error, so ricebatch may also have written the batch in
+  // progress as a partial one (docs/reports.md) before the pipeline stopped:
+  // whether it did depends on how many frames were still queued.
   const auto lines = read_lines(report);
-  EXPECT_EQ(lines.size(), r.batches.size());
-  for (const std::string& l : lines) EXPECT_NE(l.find("\"partial\":false"), std::string::npos) << l;
+  ASSERT_GE(lines.size(), r.batches.size());
+  ASSERT_LE(lines.size(), r.batches.size() + 1);
+  for (size_t i = 0; i < r.batches.size(); ++i) {
+    EXPECT_NE(lines[i].find("\"partial\":false"), std::string::npos) << lines[i];
+    EXPECT_EQ(json_int(lines[i], "batch"), static_cast<long long>(i)) << lines[i];
+  }
+  if (lines.size() > r.batches.size()) EXPECT_NE(lines.back().find("\"partial\":true"), std::string::npos) << lines.back();
 }
 
 // pipelines/measure-camera.sh, as docs/field.md tells users to run it, against the camera.
