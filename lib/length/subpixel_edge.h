@@ -38,7 +38,10 @@ struct SubpixelEdgeParams {
   // Corners (restore_corners below): a half-contrast contour cuts every convex
   // corner (by 0.29 px on the bisector of a right angle for an area-sampled
   // edge), which shortens a broken kernel's corner-to-corner caliper.
-  bool restore_corners = false;  // off by default until the whole suite runs with it on (docs/length.md, "Sharp corners")
+  // On by default: it brings broken pieces' corner-to-corner length to the
+  // whole kernels' level and leaves round tips as they are (docs/length.md,
+  // "Sharp corners"; about 25 us per kernel).
+  bool restore_corners = true;
   int corner_gap_points = 2;            // points on either side of a corner left out of the side lines (its rounding)
   int corner_side_points = 6;           // points in each side line
   double corner_min_turn_deg = 40.0;    // the side lines turn at least this much at a corner (a cut: 55-125)

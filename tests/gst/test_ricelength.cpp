@@ -115,9 +115,11 @@ TEST(RiceLength, SubpixelBoundaryIsTheDefaultAndFindsAStepEdgeAtThePixelBorder) 
   // bright and the first dark pixel: the edge is the rectangle's outline, 6 x 2 mm.
   EXPECT_NEAR(measured_length("definition=parallel-principal-axis"), 6.0, 0.01);
   EXPECT_NEAR(measured_length("definition=bounding-box"), 6.0, 0.01);
-  // The default Feret length runs corner to corner: the diagonal, less the
-  // grey-level edge's cut of the two right-angle corners (a few hundredths of a mm).
-  EXPECT_NEAR(measured_length(""), std::hypot(6.0, 2.0) - 0.02, 0.02);
+  // The default Feret length runs corner to corner. The grey-level edge cuts
+  // each right-angle corner, and the default restore_corners moves it back to
+  // where the straight sides meet. Those sides lie on the pixel border, so
+  // they meet at the rectangle's own corners: the length is its diagonal.
+  EXPECT_NEAR(measured_length(""), std::hypot(6.0, 2.0), 0.01);
   GstBuffer* out = run_chain("ricesegment ! ricesingles ! ricelength", rectangle_frame());
   EXPECT_NEAR(frame_of(out)->objects[0].width_mm, 2.0, 0.01);
   EXPECT_NEAR(frame_of(out)->objects[0].perimeter_mm, 16.0, 0.1);

@@ -348,7 +348,7 @@ int run_length(int argc, char** argv) {
            throw std::invalid_argument("--edge-locator: '" + v + "' is not area or half-contrast");
          s.edge.locator = v == "area" ? rice::EdgeLocator::area : rice::EdgeLocator::half_contrast;
        }},
-      {"restore-corners", "yes|no", "sub-pixel boundary: restore convex corners [no]",
+      {"restore-corners", "yes|no", "sub-pixel boundary: restore convex corners [yes]",
        [&](const std::string& v) {
          if (v != "yes" && v != "no") throw std::invalid_argument("--restore-corners: '" + v + "' is not yes or no");
          s.edge.restore_corners = v == "yes";
