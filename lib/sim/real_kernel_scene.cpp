@@ -9,6 +9,7 @@
 
 #include "../stats/median.h"
 #include "chute_frame.h"
+#include "raster.h"
 #include "sim_random.h"
 #include "core/math_constants.h"
 
@@ -47,13 +48,14 @@ struct Placement {
   }
 };
 
-// Coverage and premultiplied light of a patch placed in the frame: warped
-// bilinearly at supersample x the frame's resolution and area-averaged down.
-void render_patch(RenderedKernel& kernel, const cv::Mat& mask, const cv::Mat& grey, double level_gain,
-                  const Placement& placement, int supersample) {
+// Coverage and premultiplied light of a patch (photo pixels, photo_share_and_light)
+// placed in the frame: warped bilinearly at supersample x the frame's
+// resolution and area-averaged down.
+void render_patch(RenderedKernel& kernel, const cv::Mat& share, const cv::Mat& light, const Placement& placement,
+                  int supersample) {
   const std::vector<cv::Point2d> corners = {
-      placement.map({0, 0}), placement.map({double(mask.cols), 0}),
-      placement.map({double(mask.cols), double(mask.rows)}), placement.map({0, double(mask.rows)})};
+      placement.map({0, 0}), placement.map({double(share.cols), 0}),
+      placement.map({double(share.cols), double(share.rows)}), placement.map({0, double(share.rows)})};
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const auto& c : corners) {
     x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
@@ -70,10 +72,6 @@ void render_patch(RenderedKernel& kernel, const cv::Mat& mask, const cv::Mat& gr
   const cv::Matx23d to_fine(s * ex.x, s * ey.x, s * (o.x - kernel.roi.x) - 0.5,  //
                             s * ex.y, s * ey.y, s * (o.y - kernel.roi.y) - 0.5);
   const cv::Size fine_size(kernel.roi.width * supersample, kernel.roi.height * supersample);
-  cv::Mat share, light;
-  mask.convertTo(share, CV_32F, 1.0 / 255.0);
-  grey.convertTo(light, CV_32F, level_gain);
-  light = light.mul(share);
   cv::Mat fine_share, fine_light;
   cv::warpAffine(share, fine_share, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
   cv::warpAffine(light, fine_light, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
@@ -86,6 +84,34 @@ void require(bool ok, const std::string& message) {
 }
 
 }  // namespace
+
+void photo_share_and_light(const PhotoKernel& photo, const cv::Mat& mask, const cv::Mat& keep, double level,
+                           bool photo_rim, int rim_px, cv::Mat& share, cv::Mat& light) {
+  if (!photo_rim) {
+    mask.convertTo(share, CV_32F, 1.0 / 255.0);
+    photo.grey.convertTo(light, CV_32F, level / std::max(photo.kernel_grey, 1.0));
+    light = light.mul(share);
+    return;
+  }
+  const double excess = std::max(photo.kernel_grey - photo.background_grey, 1.0);
+  cv::Mat above;  // the grey's excess over the photo's background, in kernel excesses
+  photo.grey.convertTo(above, CV_32F, 1.0 / excess, -photo.background_grey / excess);
+  above = cv::max(above, 0.0);
+  cv::Mat window;
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rim_px + 1, 2 * rim_px + 1));
+  cv::dilate(mask, window, disc);
+  if (!keep.empty()) {
+    cv::bitwise_and(window, keep, window);
+    window.setTo(0, (photo.mask != 0) & (mask == 0));  // crumbs a jagged break left beside the piece
+  }
+  cv::Mat interior;
+  cv::erode(mask, interior, cv::Mat());
+  share = cv::min(above, 1.0);
+  share.setTo(0.0f, window == 0);
+  share.setTo(1.0f, interior != 0);
+  light = above * level;
+  light.setTo(0.0f, window == 0);
+}
 
 std::vector<double> parse_blend(const std::string& spec, const std::vector<std::string>& varieties) {
   std::vector<double> shares(varieties.size(), 0.0);
@@ -131,6 +157,7 @@ RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, c
   require(std::isfinite(params_.kernels_pixels_per_mm) && params_.kernels_pixels_per_mm > 0.1 &&
               params_.kernels_pixels_per_mm <= 1000.0,
           "RealSceneParams.kernels_pixels_per_mm must be in (0.1, 1000]");
+  require(params_.photo_rim_px >= 1 && params_.photo_rim_px <= 50, "RealSceneParams.photo_rim_px must be in [1, 50]");
   shares_ = parse_blend(params_.blend, photos_->varieties);
   kernels_of_variety_.assign(photos_->varieties.size(), {});
   for (size_t i = 0; i < photos_->kernels.size(); ++i) {
@@ -209,9 +236,17 @@ SimFrame RealKernelScene::next_frame() {
     const OutlineMeasure& measure = broken ? cut.truth : photo.truth;
     placement.pivot = measure.centroid_px;
 
+    cv::Mat keep;
+    if (broken && params_.photo_rim) {
+      keep = cv::Mat::zeros(mask.size(), CV_8UC1);
+      fill_polygon(keep, kept_side(photo.truth, cut.spec));
+      keep *= 255;
+    }
+    cv::Mat share, light;
+    photo_share_and_light(photo, mask, keep, gain * p.kernel_level, params_.photo_rim, params_.photo_rim_px, share,
+                          light);
     RenderedKernel kernel;
-    const double level_gain = gain * p.kernel_level / std::max(photo.kernel_grey, 1.0);
-    render_patch(kernel, mask, photo.grey, level_gain, placement, p.supersample);
+    render_patch(kernel, share, light, placement, p.supersample);
     if (!place_in_frame(kernel, frame_size)) continue;
 
     KernelTruth truth;

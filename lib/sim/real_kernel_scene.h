@@ -35,11 +35,36 @@ struct RealSceneParams {
   std::string blend;
   CutParams cut;               // how broken kernels are cut
   KernelPhotoParams measure;   // outline definition of the cut pieces' truth
+  // How a kernel's outline is drawn. true: as the photo shows it, its grey
+  // levels up to photo_rim_px beyond the mask (the camera's mixed pixels and
+  // faint halo round the kernel), each photo pixel covered by the kernel in
+  // proportion to its grey over the photo's background; a break stays as
+  // sharp as the cut. false: the photo's grey times its 0/1 mask (the first
+  // design: every mask pixel fully covered, nothing beyond the mask), which
+  // reads whole kernels about 0.02 mm shorter (docs/real-kernels.md).
+  bool photo_rim = true;
+  int photo_rim_px = 4;  // photo pixels beyond the mask (the patch's own margin, patch_margin_px)
 };
 
 // Shares per variety of varieties (summing to 1) from a blend spec. Throws
 // std::invalid_argument naming an unknown variety or a malformed share.
 std::vector<double> parse_blend(const std::string& spec, const std::vector<std::string>& varieties);
+
+// What each photo pixel holds of a kernel drawn in a frame: its share
+// (coverage, 0..1) and its light premultiplied by that share, the photo's
+// median kernel grey mapped to level. mask: the kernel drawn (photo.mask, or
+// a cut piece's mask), CV_8U non-zero inside; keep: the kept side of the
+// break at the photo's resolution, CV_8U non-zero kept (empty: uncut).
+// photo_rim (RealSceneParams::photo_rim): within rim_px of the mask (and on
+// the kept side, leaving out the parent's pixels not in mask) the share is
+// the photo grey's excess over
+// photo.background_grey as a share of the kernel's median excess, clamped to
+// [0, 1], and 1 on the mask's interior (its pixels not on its boundary); the
+// light is that excess, unclamped, times level. Otherwise the share is the
+// 0/1 mask and the light photo.grey * level / photo.kernel_grey * mask.
+// share and light are CV_32F of the photo patch's size.
+void photo_share_and_light(const PhotoKernel& photo, const cv::Mat& mask, const cv::Mat& keep, double level,
+                           bool photo_rim, int rim_px, cv::Mat& share, cv::Mat& light);
 
 // Deterministic per seed: the same (photos, params, seed) gives the same frames.
 // Truth in mm comes from the photo masks at photo resolution divided by

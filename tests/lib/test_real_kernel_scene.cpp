@@ -194,3 +194,70 @@ TEST(RealKernelScene, KernelsCutByTheFrameAreEdge) {
 }
 
 }  // namespace
+
+namespace {
+
+// A hand-made photo kernel: a 6 x 6 px block of grey 210 with its outer ring
+// of mask pixels at 130 (the photo's mixed pixels), a one-pixel halo of 30
+// just outside the mask and 12 one pixel further, on a background of 10, in a
+// 20 x 20 patch. Median kernel grey 210 (20 of the 36 mask pixels).
+rice::sim::PhotoKernel hand_made_kernel() {
+  rice::sim::PhotoKernel k;
+  k.mask = cv::Mat::zeros(20, 20, CV_8UC1);
+  k.mask(cv::Rect(7, 7, 6, 6)).setTo(255);
+  k.grey = cv::Mat(20, 20, CV_8UC1, cv::Scalar(10));
+  k.grey(cv::Rect(5, 5, 10, 10)).setTo(12);
+  k.grey(cv::Rect(6, 6, 8, 8)).setTo(30);
+  k.grey(cv::Rect(7, 7, 6, 6)).setTo(130);
+  k.grey(cv::Rect(8, 8, 4, 4)).setTo(210);
+  k.kernel_grey = 210.0;
+  k.background_grey = 10.0;
+  return k;
+}
+
+}  // namespace
+
+TEST(PhotoShareAndLight, WithThePhotoRimEachPixelHoldsItsGreyOverTheBackground) {
+  const rice::sim::PhotoKernel k = hand_made_kernel();
+  cv::Mat share, light;
+  rice::sim::photo_share_and_light(k, k.mask, cv::Mat(), 185.0, true, 4, share, light);
+  // Interior: fully covered, light (210 - 10) / (210 - 10) * 185.
+  EXPECT_NEAR(share.at<float>(9, 9), 1.0f, 1e-4);
+  EXPECT_NEAR(light.at<float>(9, 9), 185.0f, 1e-3);
+  // The mask's boundary ring: covered (130 - 10) / 200 = 0.6 of a kernel pixel.
+  EXPECT_NEAR(share.at<float>(7, 9), 0.6f, 1e-4);
+  EXPECT_NEAR(light.at<float>(7, 9), 0.6f * 185.0f, 1e-3);
+  // The halo beyond the mask, which a mask-times-grey rendering drops: 20 / 200, then 2 / 200.
+  EXPECT_NEAR(share.at<float>(6, 9), 0.1f, 1e-4);
+  EXPECT_NEAR(light.at<float>(6, 9), 0.1f * 185.0f, 1e-3);
+  EXPECT_NEAR(share.at<float>(5, 9), 0.01f, 1e-4);
+  // Background: nothing.
+  EXPECT_NEAR(share.at<float>(1, 1), 0.0f, 1e-4);
+  EXPECT_NEAR(light.at<float>(1, 1), 0.0f, 1e-3);
+  // Only within rim_px of the mask: with 1 px the second halo ring is left out.
+  rice::sim::photo_share_and_light(k, k.mask, cv::Mat(), 185.0, true, 1, share, light);
+  EXPECT_NEAR(share.at<float>(6, 9), 0.1f, 1e-4);
+  EXPECT_NEAR(share.at<float>(5, 9), 0.0f, 1e-4);
+  EXPECT_NEAR(light.at<float>(5, 9), 0.0f, 1e-3);
+}
+
+TEST(PhotoShareAndLight, ABreakStaysSharpAndTheMaskRenderingIsTheMaskTimesTheGrey) {
+  const rice::sim::PhotoKernel k = hand_made_kernel();
+  // Cut between columns 9 and 10, keeping the left: the piece is columns 7-9.
+  cv::Mat keep = cv::Mat::zeros(k.mask.size(), CV_8UC1);
+  keep.colRange(0, 10).setTo(255);
+  cv::Mat piece = k.mask & keep;
+  cv::Mat share, light;
+  rice::sim::photo_share_and_light(k, piece, keep, 185.0, true, 4, share, light);
+  EXPECT_NEAR(share.at<float>(9, 9), 1.0f, 1e-4);  // the piece's last column, on the break
+  EXPECT_NEAR(share.at<float>(9, 10), 0.0f, 1e-4);  // the parent beyond the break: gone
+  EXPECT_NEAR(light.at<float>(9, 10), 0.0f, 1e-3);
+  EXPECT_NEAR(share.at<float>(6, 10), 0.0f, 1e-4);  // and its halo
+  EXPECT_NEAR(share.at<float>(6, 8), 0.1f, 1e-4);   // the piece keeps its own halo
+  // photo_rim false: the 0/1 mask, and the grey * level / median grey inside it.
+  rice::sim::photo_share_and_light(k, k.mask, cv::Mat(), 185.0, false, 4, share, light);
+  EXPECT_NEAR(share.at<float>(7, 9), 1.0f, 1e-4);
+  EXPECT_NEAR(light.at<float>(7, 9), 130.0f * 185.0f / 210.0f, 1e-3);
+  EXPECT_NEAR(share.at<float>(6, 9), 0.0f, 1e-4);
+  EXPECT_NEAR(light.at<float>(6, 9), 0.0f, 1e-3);
+}

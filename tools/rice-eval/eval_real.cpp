@@ -35,6 +35,7 @@ struct RealSettings {
   std::string varieties;  // comma-separated; empty: every variety of the folder; "none": no single variety
   std::string blend;      // a mixed lot, as RealSceneParams::blend
   std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
+  std::string photo_rim;        // "yes" / "no": RealSceneParams::photo_rim; empty: the scene's default
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -134,6 +135,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   params.frame.broken_fraction = s.broken_fraction;
   params.kernels_pixels_per_mm = s.kernels_pixels_per_mm;
   params.blend = lot.blend;
+  if (!s.photo_rim.empty()) params.photo_rim = s.photo_rim == "yes";
   rice::sim::RealKernelScene scene(std::move(photos), params, static_cast<uint64_t>(s.seed));
 
   // ricesegment: the mm² limits at the frame's (uniform) scale.
@@ -373,7 +375,9 @@ int run_real(int argc, char** argv) {
             "single-variety lot)")
       .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5")
       .text("restore-corners", "yes|no", &s.restore_corners,
-            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)");
+            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)")
+      .text("photo-rim", "yes|no", &s.photo_rim,
+            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -382,6 +386,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
+  if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")
+    return options.error("--photo-rim: '" + s.photo_rim + "' is not yes or no");
   try {
     auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(s.kernels));
     std::vector<Lot> lots;
@@ -397,11 +403,13 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
         s.coverage, s.broken_fraction, s.frames, s.seed,
         s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
-                                  : s.restore_corners.c_str());
+                                  : s.restore_corners.c_str(),
+        s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
+                            : s.photo_rim.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
     print_singles(results);
