@@ -48,36 +48,45 @@ struct Placement {
   }
 };
 
-// Coverage and premultiplied light of a patch (photo pixels, photo_share_and_light)
-// placed in the frame: warped bilinearly at supersample x the frame's
-// resolution and area-averaged down.
-void render_patch(RenderedKernel& kernel, const cv::Mat& share, const cv::Mat& light, const Placement& placement,
-                  int supersample) {
-  const std::vector<cv::Point2d> corners = {
-      placement.map({0, 0}), placement.map({double(share.cols), 0}),
-      placement.map({double(share.cols), double(share.rows)}), placement.map({0, double(share.rows)})};
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& c : corners) {
-    x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+// A patch (photo pixels) placed in the frame: its region of interest, and
+// each patch map warped bilinearly at supersample x the frame's resolution
+// and area-averaged down to it.
+class PatchWarp {
+ public:
+  PatchWarp(const cv::Size& patch, const Placement& placement, int supersample) : supersample_(supersample) {
+    const std::vector<cv::Point2d> corners = {
+        placement.map({0, 0}), placement.map({double(patch.width), 0}),
+        placement.map({double(patch.width), double(patch.height)}), placement.map({0, double(patch.height)})};
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const auto& c : corners) {
+      x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    }
+    roi_ = cv::Rect(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, 0, 0);
+    roi_.width = static_cast<int>(std::ceil(x1)) + 1 - roi_.x;
+    roi_.height = static_cast<int>(std::ceil(y1)) + 1 - roi_.y;
+    // Index coordinates (pixel centres at integers) of the fine grid from the
+    // patch's: f = s * (map(p + 0.5) - roi.tl) - 0.5.
+    const double s = supersample;
+    const cv::Point2d o = placement.map({0.5, 0.5});
+    const cv::Point2d ex = placement.map({1.5, 0.5}) - o;
+    const cv::Point2d ey = placement.map({0.5, 1.5}) - o;
+    to_fine_ = cv::Matx23d(s * ex.x, s * ey.x, s * (o.x - roi_.x) - 0.5,  //
+                           s * ex.y, s * ey.y, s * (o.y - roi_.y) - 0.5);
   }
-  kernel.roi = cv::Rect(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, 0, 0);
-  kernel.roi.width = static_cast<int>(std::ceil(x1)) + 1 - kernel.roi.x;
-  kernel.roi.height = static_cast<int>(std::ceil(y1)) + 1 - kernel.roi.y;
-  // Index coordinates (pixel centres at integers) of the fine grid from the
-  // patch's: f = s * (map(p + 0.5) - roi.tl) - 0.5.
-  const double s = supersample;
-  const cv::Point2d o = placement.map({0.5, 0.5});
-  const cv::Point2d ex = placement.map({1.5, 0.5}) - o;
-  const cv::Point2d ey = placement.map({0.5, 1.5}) - o;
-  const cv::Matx23d to_fine(s * ex.x, s * ey.x, s * (o.x - kernel.roi.x) - 0.5,  //
-                            s * ex.y, s * ey.y, s * (o.y - kernel.roi.y) - 0.5);
-  const cv::Size fine_size(kernel.roi.width * supersample, kernel.roi.height * supersample);
-  cv::Mat fine_share, fine_light;
-  cv::warpAffine(share, fine_share, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-  cv::warpAffine(light, fine_light, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-  cv::resize(fine_share, kernel.coverage, kernel.roi.size(), 0, 0, cv::INTER_AREA);
-  cv::resize(fine_light, kernel.light, kernel.roi.size(), 0, 0, cv::INTER_AREA);
-}
+  const cv::Rect& roi() const { return roi_; }
+  cv::Mat operator()(const cv::Mat& patch_map) const {
+    cv::Mat fine, out;
+    cv::warpAffine(patch_map, fine, cv::Mat(to_fine_), cv::Size(roi_.width * supersample_, roi_.height * supersample_),
+                   cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::resize(fine, out, roi_.size(), 0, 0, cv::INTER_AREA);
+    return out;
+  }
+
+ private:
+  int supersample_;
+  cv::Rect roi_;
+  cv::Matx23d to_fine_;
+};
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
@@ -236,17 +245,14 @@ SimFrame RealKernelScene::next_frame() {
     const OutlineMeasure& measure = broken ? cut.truth : photo.truth;
     placement.pivot = measure.centroid_px;
 
-    cv::Mat keep;
-    if (broken && params_.photo_rim) {
-      keep = cv::Mat::zeros(mask.size(), CV_8UC1);
-      fill_polygon(keep, kept_side(photo.truth, cut.spec));
-      keep *= 255;
-    }
-    cv::Mat share, light;
-    photo_share_and_light(photo, mask, keep, gain * p.kernel_level, params_.photo_rim, params_.photo_rim_px, share,
-                          light);
+    // The kernel's own extent, its 0/1 mask, decides the footprint, touching
+    // and the frame edge; its halo (photo_rim) is light, not kernel.
+    const PatchWarp warp(mask.size(), placement, p.supersample);
+    cv::Mat body;
+    mask.convertTo(body, CV_32F, 1.0 / 255.0);
     RenderedKernel kernel;
-    render_patch(kernel, share, light, placement, p.supersample);
+    kernel.roi = warp.roi();
+    kernel.coverage = warp(body);
     if (!place_in_frame(kernel, frame_size)) continue;
 
     KernelTruth truth;
@@ -267,6 +273,17 @@ SimFrame RealKernelScene::next_frame() {
     const bool partly_outside = cv::sum(kernel.coverage)[0] - cv::sum(kernel.coverage(local))[0] > 1e-4;
     truth.status = (partly_outside || footprint_on_frame_border(kernel, frame_size)) ? TruthStatus::edge
                                                                                     : TruthStatus::single;
+    cv::Mat keep;
+    if (broken && params_.photo_rim) {
+      keep = cv::Mat::zeros(mask.size(), CV_8UC1);
+      fill_polygon(keep, kept_side(photo.truth, cut.spec));
+      keep *= 255;
+    }
+    cv::Mat share, light;
+    photo_share_and_light(photo, mask, keep, gain * p.kernel_level, params_.photo_rim, params_.photo_rim_px, share,
+                          light);
+    if (params_.photo_rim) kernel.coverage = warp(share);  // otherwise share is body
+    kernel.light = warp(light);
     truths.push_back(truth);
     rendered.push_back(std::move(kernel));
   }
