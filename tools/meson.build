@@ -22,6 +22,7 @@ rice_eval_sources = files(
   'rice-eval/eval_calibration.cpp',
   'rice-eval/eval_real.cpp',
   'rice-eval/eval_real_shape.cpp',
+  'rice-eval/eval_photo_edges.cpp',
   'rice-eval/eval_corners.cpp',
 )
 rice_train_exe = executable('rice-train', 'rice-train.cpp',

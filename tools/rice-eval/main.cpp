@@ -27,6 +27,9 @@ const rice_eval::Subcommand kSubcommands[] = {
      rice_eval::run_real_shape},
     {"corners", "Feret length of sharp corners and round tips on the sub-pixel boundary, exact shapes (docs/length.md)",
      rice_eval::run_corners},
+    {"photo-edges", "the default length on the kernel photos themselves, area-averaged to frame scales, no scene "
+     "(docs/real-kernels.md)",
+     rice_eval::run_photo_edges},
     {nullptr, nullptr, nullptr},  // (end of table)
 };
 

@@ -23,4 +23,5 @@ int run_calibration(int argc, char** argv);  // eval_calibration.cpp: thesis §3
 int run_real(int argc, char** argv);  // eval_real.cpp: the default chain on the real-kernel scene, per variety
 int run_real_shape(int argc, char** argv);  // eval_real_shape.cpp: the shape model on real kernels, per variety
 int run_corners(int argc, char** argv);  // eval_corners.cpp: the sub-pixel boundary at sharp corners
+int run_photo_edges(int argc, char** argv);  // eval_photo_edges.cpp: the default length on the kernel photos themselves
 }  // namespace rice_eval
