@@ -41,7 +41,9 @@ struct RealSceneParams {
   // proportion to its grey over the photo's background; a break stays as
   // sharp as the cut. false: the photo's grey times its 0/1 mask (the first
   // design: every mask pixel fully covered, nothing beyond the mask), which
-  // reads whole kernels about 0.02 mm shorter (docs/real-kernels.md).
+  // reads whole kernels 0.005-0.008 mm shorter at 12 px/mm
+  // (docs/real-kernels.md). Either way the 0/1 mask alone decides the
+  // footprint, touching and the frame edge, so the truth is the same.
   bool photo_rim = true;
   int photo_rim_px = 4;  // photo pixels beyond the mask (the patch's own margin, patch_margin_px)
 };
