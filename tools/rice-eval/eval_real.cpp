@@ -74,6 +74,7 @@ struct LotResult {
   double whole_length_mm = NAN, whole_width_mm = NAN;  // the estimator's whole kernel
   double head_length_mm = NAN;                         // median truth length of the whole kernels in view
   long frames = 0;
+  std::vector<double> learned_length_limit_mm;  // per frame with learned limits: the length limit in use
 };
 
 // Counts of one limits mode on the objects reaching LWC.
@@ -162,6 +163,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
     // As gst_rice_singles_process: the limits learned from the frames before this one.
     const rice::LwcParams learned_params = estimator.lwc_params(fixed_params);
     const bool limits_learned = estimator.learned();
+    if (limits_learned) r.learned_length_limit_mm.push_back(learned_params.max_length_mm);
     std::vector<bool> seen(frame.kernels.size(), false);
     for (const MatchedObject& m : segment_and_match(frame, filters)) {
       const bool truth_single = m.truth_single(frame);
@@ -292,6 +294,23 @@ void print_singles(const std::vector<LotResult>& results) {
                 long_truth.size(), rice::median_of(long_truth), rice::median_of(long_rough), wide_truth.size(),
                 rice::median_of(wide_truth), rice::median_of(wide_rough), rice::median_of(truth_l),
                 rice::median_of(rough_l), rice::median_of(truth_w), rice::median_of(rough_w));
+  }
+  std::printf(
+      "\nThe learned length limit over the frames in which it was in use (after the warm-up): its quantiles (mm), "
+      "and the frames in which it moved by more than 10 %% from the frame before (the estimator taking another length "
+      "mode as the whole kernel).\n\n"
+      "| variety | frames | min | 10 %% | median | 90 %% | max | jumps over 10 %% |\n|---|---|---|---|---|---|---|---|\n");
+  for (const LotResult& r : results) {
+    const std::vector<double>& l = r.learned_length_limit_mm;
+    long jumps = 0;
+    for (size_t i = 1; i < l.size(); ++i) jumps += std::abs(l[i] - l[i - 1]) > 0.1 * l[i - 1];
+    std::vector<double> sorted = l;
+    std::sort(sorted.begin(), sorted.end());
+    const auto q = [&](double share) {
+      return sorted.empty() ? NAN : sorted[static_cast<size_t>(std::lround(share * double(sorted.size() - 1)))];
+    };
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %ld |\n", r.lot.name.c_str(), l.size(), q(0.0),
+                q(0.1), q(0.5), q(0.9), q(1.0), jumps);
   }
   std::printf("\n");
 }
