@@ -83,7 +83,7 @@ done
 
 # Singles per variety on the six test photos each (30 frames, the default
 # chain): with the learned limits, recall at least 0.98 for every variety (the
-# issue's aim; on the full 500-photo set Jasmine misses it, 0.90:
+# issue's aim; on the full 500-photo set Jasmine misses it, 0.88-0.92:
 # docs/real-kernels.md) and at least the fixed limits' recall; precision at
 # least 0.98 (the aim, 0.995, is not met: kernels drawn over each other,
 # docs/real-kernels.md).
@@ -103,4 +103,18 @@ sed -n '/^### Singles per variety/,/^Where truth/p' "$tmp/real30.md" | awk -F'|'
     if (n != 5) { print "expected 5 varieties, read " n; bad = 1 }
     exit bad
   }' || fail "rice-eval real singles per variety: $(cat "$tmp/real30.md")"
+# rice-eval photo-edges (docs/real-kernels.md, "Length on real outlines"): the
+# default length on the test photos themselves at 12 px/mm, one row per
+# variety, every error a number; a scale finer than the photos' is refused
+# naming the option.
+"$tools/rice-eval" photo-edges --help | grep -q -- "--pixels-per-mm" || fail "photo-edges --help lacks --pixels-per-mm"
+if "$tools/rice-eval" photo-edges 2> "$tmp/err"; then fail "rice-eval photo-edges ran without --kernels"; fi
+if "$tools/rice-eval" photo-edges --kernels "$source/tests/data/koklu" --pixels-per-mm 30 2> "$tmp/err"; then
+  fail "rice-eval photo-edges took a scale finer than the photos'"
+fi
+grep -q -- "--pixels-per-mm" "$tmp/err" || fail "photo-edges' error does not name --pixels-per-mm: $(cat "$tmp/err")"
+"$tools/rice-eval" photo-edges --kernels "$source/tests/data/koklu" --pixels-per-mm 12 > "$tmp/edges.md"
+awk -F'|' '$3 ~ /^ 12 $/ { n++; if ($4 + 0 != 6 || $6 !~ /^ [-+]0\.[0-9]+ \/ 0\.[0-9]+ $/) { print "bad row: " $0; bad = 1 } }
+  END { if (n != 5) { print "expected 5 rows, read " n; bad = 1 } exit bad }' "$tmp/edges.md" ||
+  fail "rice-eval photo-edges: $(cat "$tmp/edges.md")"
 echo "stats tools OK"
