@@ -9,6 +9,7 @@
 
 #include "../stats/median.h"
 #include "chute_frame.h"
+#include "raster.h"
 #include "sim_random.h"
 #include "core/math_constants.h"
 
@@ -47,45 +48,79 @@ struct Placement {
   }
 };
 
-// Coverage and premultiplied light of a patch placed in the frame: warped
-// bilinearly at supersample x the frame's resolution and area-averaged down.
-void render_patch(RenderedKernel& kernel, const cv::Mat& mask, const cv::Mat& grey, double level_gain,
-                  const Placement& placement, int supersample) {
-  const std::vector<cv::Point2d> corners = {
-      placement.map({0, 0}), placement.map({double(mask.cols), 0}),
-      placement.map({double(mask.cols), double(mask.rows)}), placement.map({0, double(mask.rows)})};
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const auto& c : corners) {
-    x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+// A patch (photo pixels) placed in the frame: its region of interest, and
+// each patch map warped bilinearly at supersample x the frame's resolution
+// and area-averaged down to it.
+class PatchWarp {
+ public:
+  PatchWarp(const cv::Size& patch, const Placement& placement, int supersample) : supersample_(supersample) {
+    const std::vector<cv::Point2d> corners = {
+        placement.map({0, 0}), placement.map({double(patch.width), 0}),
+        placement.map({double(patch.width), double(patch.height)}), placement.map({0, double(patch.height)})};
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const auto& c : corners) {
+      x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+    }
+    roi_ = cv::Rect(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, 0, 0);
+    roi_.width = static_cast<int>(std::ceil(x1)) + 1 - roi_.x;
+    roi_.height = static_cast<int>(std::ceil(y1)) + 1 - roi_.y;
+    // Index coordinates (pixel centres at integers) of the fine grid from the
+    // patch's: f = s * (map(p + 0.5) - roi.tl) - 0.5.
+    const double s = supersample;
+    const cv::Point2d o = placement.map({0.5, 0.5});
+    const cv::Point2d ex = placement.map({1.5, 0.5}) - o;
+    const cv::Point2d ey = placement.map({0.5, 1.5}) - o;
+    to_fine_ = cv::Matx23d(s * ex.x, s * ey.x, s * (o.x - roi_.x) - 0.5,  //
+                           s * ex.y, s * ey.y, s * (o.y - roi_.y) - 0.5);
   }
-  kernel.roi = cv::Rect(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1, 0, 0);
-  kernel.roi.width = static_cast<int>(std::ceil(x1)) + 1 - kernel.roi.x;
-  kernel.roi.height = static_cast<int>(std::ceil(y1)) + 1 - kernel.roi.y;
-  // Index coordinates (pixel centres at integers) of the fine grid from the
-  // patch's: f = s * (map(p + 0.5) - roi.tl) - 0.5.
-  const double s = supersample;
-  const cv::Point2d o = placement.map({0.5, 0.5});
-  const cv::Point2d ex = placement.map({1.5, 0.5}) - o;
-  const cv::Point2d ey = placement.map({0.5, 1.5}) - o;
-  const cv::Matx23d to_fine(s * ex.x, s * ey.x, s * (o.x - kernel.roi.x) - 0.5,  //
-                            s * ex.y, s * ey.y, s * (o.y - kernel.roi.y) - 0.5);
-  const cv::Size fine_size(kernel.roi.width * supersample, kernel.roi.height * supersample);
-  cv::Mat share, light;
-  mask.convertTo(share, CV_32F, 1.0 / 255.0);
-  grey.convertTo(light, CV_32F, level_gain);
-  light = light.mul(share);
-  cv::Mat fine_share, fine_light;
-  cv::warpAffine(share, fine_share, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-  cv::warpAffine(light, fine_light, cv::Mat(to_fine), fine_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
-  cv::resize(fine_share, kernel.coverage, kernel.roi.size(), 0, 0, cv::INTER_AREA);
-  cv::resize(fine_light, kernel.light, kernel.roi.size(), 0, 0, cv::INTER_AREA);
-}
+  const cv::Rect& roi() const { return roi_; }
+  cv::Mat operator()(const cv::Mat& patch_map) const {
+    cv::Mat fine, out;
+    cv::warpAffine(patch_map, fine, cv::Mat(to_fine_), cv::Size(roi_.width * supersample_, roi_.height * supersample_),
+                   cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::resize(fine, out, roi_.size(), 0, 0, cv::INTER_AREA);
+    return out;
+  }
+
+ private:
+  int supersample_;
+  cv::Rect roi_;
+  cv::Matx23d to_fine_;
+};
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
 
 }  // namespace
+
+void photo_share_and_light(const PhotoKernel& photo, const cv::Mat& mask, const cv::Mat& keep, double level,
+                           bool photo_rim, int rim_px, cv::Mat& share, cv::Mat& light) {
+  if (!photo_rim) {
+    mask.convertTo(share, CV_32F, 1.0 / 255.0);
+    photo.grey.convertTo(light, CV_32F, level / std::max(photo.kernel_grey, 1.0));
+    light = light.mul(share);
+    return;
+  }
+  const double excess = std::max(photo.kernel_grey - photo.background_grey, 1.0);
+  cv::Mat above;  // the grey's excess over the photo's background, in kernel excesses
+  photo.grey.convertTo(above, CV_32F, 1.0 / excess, -photo.background_grey / excess);
+  above = cv::max(above, 0.0);
+  cv::Mat window;
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rim_px + 1, 2 * rim_px + 1));
+  cv::dilate(mask, window, disc);
+  if (!keep.empty()) {
+    cv::bitwise_and(window, keep, window);
+    window.setTo(0, (photo.mask != 0) & (mask == 0));  // crumbs a jagged break left beside the piece
+  }
+  cv::Mat interior;
+  cv::erode(mask, interior, cv::Mat());
+  share = cv::min(above, 1.0);
+  share.setTo(0.0f, window == 0);
+  share.setTo(1.0f, interior != 0);
+  light = above * level;
+  light.setTo(0.0f, window == 0);
+}
 
 std::vector<double> parse_blend(const std::string& spec, const std::vector<std::string>& varieties) {
   std::vector<double> shares(varieties.size(), 0.0);
@@ -131,6 +166,7 @@ RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, c
   require(std::isfinite(params_.kernels_pixels_per_mm) && params_.kernels_pixels_per_mm > 0.1 &&
               params_.kernels_pixels_per_mm <= 1000.0,
           "RealSceneParams.kernels_pixels_per_mm must be in (0.1, 1000]");
+  require(params_.photo_rim_px >= 1 && params_.photo_rim_px <= 50, "RealSceneParams.photo_rim_px must be in [1, 50]");
   shares_ = parse_blend(params_.blend, photos_->varieties);
   kernels_of_variety_.assign(photos_->varieties.size(), {});
   for (size_t i = 0; i < photos_->kernels.size(); ++i) {
@@ -209,9 +245,14 @@ SimFrame RealKernelScene::next_frame() {
     const OutlineMeasure& measure = broken ? cut.truth : photo.truth;
     placement.pivot = measure.centroid_px;
 
+    // The kernel's own extent, its 0/1 mask, decides the footprint, touching
+    // and the frame edge; its halo (photo_rim) is light, not kernel.
+    const PatchWarp warp(mask.size(), placement, p.supersample);
+    cv::Mat body;
+    mask.convertTo(body, CV_32F, 1.0 / 255.0);
     RenderedKernel kernel;
-    const double level_gain = gain * p.kernel_level / std::max(photo.kernel_grey, 1.0);
-    render_patch(kernel, mask, photo.grey, level_gain, placement, p.supersample);
+    kernel.roi = warp.roi();
+    kernel.coverage = warp(body);
     if (!place_in_frame(kernel, frame_size)) continue;
 
     KernelTruth truth;
@@ -232,6 +273,17 @@ SimFrame RealKernelScene::next_frame() {
     const bool partly_outside = cv::sum(kernel.coverage)[0] - cv::sum(kernel.coverage(local))[0] > 1e-4;
     truth.status = (partly_outside || footprint_on_frame_border(kernel, frame_size)) ? TruthStatus::edge
                                                                                     : TruthStatus::single;
+    cv::Mat keep;
+    if (broken && params_.photo_rim) {
+      keep = cv::Mat::zeros(mask.size(), CV_8UC1);
+      fill_polygon(keep, kept_side(photo.truth, cut.spec));
+      keep *= 255;
+    }
+    cv::Mat share, light;
+    photo_share_and_light(photo, mask, keep, gain * p.kernel_level, params_.photo_rim, params_.photo_rim_px, share,
+                          light);
+    if (params_.photo_rim) kernel.coverage = warp(share);  // otherwise share is body
+    kernel.light = warp(light);
     truths.push_back(truth);
     rendered.push_back(std::move(kernel));
   }

@@ -35,6 +35,7 @@ struct RealSettings {
   std::string varieties;  // comma-separated; empty: every variety of the folder; "none": no single variety
   std::string blend;      // a mixed lot, as RealSceneParams::blend
   std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
+  std::string photo_rim;        // "yes" / "no": RealSceneParams::photo_rim; empty: the scene's default
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -73,6 +74,7 @@ struct LotResult {
   double whole_length_mm = NAN, whole_width_mm = NAN;  // the estimator's whole kernel
   double head_length_mm = NAN;                         // median truth length of the whole kernels in view
   long frames = 0;
+  std::vector<double> learned_length_limit_mm;  // per frame with learned limits: the length limit in use
 };
 
 // Counts of one limits mode on the objects reaching LWC.
@@ -134,6 +136,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   params.frame.broken_fraction = s.broken_fraction;
   params.kernels_pixels_per_mm = s.kernels_pixels_per_mm;
   params.blend = lot.blend;
+  if (!s.photo_rim.empty()) params.photo_rim = s.photo_rim == "yes";
   rice::sim::RealKernelScene scene(std::move(photos), params, static_cast<uint64_t>(s.seed));
 
   // ricesegment: the mm² limits at the frame's (uniform) scale.
@@ -160,6 +163,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
     // As gst_rice_singles_process: the limits learned from the frames before this one.
     const rice::LwcParams learned_params = estimator.lwc_params(fixed_params);
     const bool limits_learned = estimator.learned();
+    if (limits_learned) r.learned_length_limit_mm.push_back(learned_params.max_length_mm);
     std::vector<bool> seen(frame.kernels.size(), false);
     for (const MatchedObject& m : segment_and_match(frame, filters)) {
       const bool truth_single = m.truth_single(frame);
@@ -291,6 +295,23 @@ void print_singles(const std::vector<LotResult>& results) {
                 rice::median_of(wide_truth), rice::median_of(wide_rough), rice::median_of(truth_l),
                 rice::median_of(rough_l), rice::median_of(truth_w), rice::median_of(rough_w));
   }
+  std::printf(
+      "\nThe learned length limit over the frames in which it was in use (after the warm-up): its quantiles (mm), "
+      "and the frames in which it moved by more than 10 %% from the frame before (the estimator taking another length "
+      "mode as the whole kernel).\n\n"
+      "| variety | frames | min | 10 %% | median | 90 %% | max | jumps over 10 %% |\n|---|---|---|---|---|---|---|---|\n");
+  for (const LotResult& r : results) {
+    const std::vector<double>& l = r.learned_length_limit_mm;
+    long jumps = 0;
+    for (size_t i = 1; i < l.size(); ++i) jumps += std::abs(l[i] - l[i - 1]) > 0.1 * l[i - 1];
+    std::vector<double> sorted = l;
+    std::sort(sorted.begin(), sorted.end());
+    const auto q = [&](double share) {
+      return sorted.empty() ? NAN : sorted[static_cast<size_t>(std::lround(share * double(sorted.size() - 1)))];
+    };
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %ld |\n", r.lot.name.c_str(), l.size(), q(0.0),
+                q(0.1), q(0.5), q(0.9), q(1.0), jumps);
+  }
   std::printf("\n");
 }
 
@@ -373,7 +394,9 @@ int run_real(int argc, char** argv) {
             "single-variety lot)")
       .text("blend", "SPEC", &s.blend, "also run a mixed lot of these shares, e.g. Basmati:0.5,Karacadag:0.5")
       .text("restore-corners", "yes|no", &s.restore_corners,
-            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)");
+            "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)")
+      .text("photo-rim", "yes|no", &s.photo_rim,
+            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -382,6 +405,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
+  if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")
+    return options.error("--photo-rim: '" + s.photo_rim + "' is not yes or no");
   try {
     auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(s.kernels));
     std::vector<Lot> lots;
@@ -397,11 +422,13 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
         s.coverage, s.broken_fraction, s.frames, s.seed,
         s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
-                                  : s.restore_corners.c_str());
+                                  : s.restore_corners.c_str(),
+        s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
+                            : s.photo_rim.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
     print_singles(results);
