@@ -181,8 +181,8 @@ int main(int argc, char** argv) {
     std::printf("\nmedian per frame (CPU time; wall time in brackets):\n");
     for (const auto& [name, ms] : cpu) std::printf("  %-34s %7.3f ms  (%7.3f ms)\n", name.c_str(), ms, real.at(name));
     const double chain = cpu.at("BM_Chain"), floor = cpu.at("BM_Floor_GlobalOtsuFindContours");
-    std::printf("chain / floor ratio: %.2f (aim: under 3)\n", chain / floor);
-    std::printf("chain frames per second on one core: %.0f (aim: above 300)\n", 1000.0 / chain);
+    std::printf("chain / floor ratio: %.2f (aim: 3 or less)\n", chain / floor);
+    std::printf("chain frames per second on one core: %.0f (aim: at least 400)\n", 1000.0 / chain);
   }
   benchmark::Shutdown();
   return 0;
