@@ -216,22 +216,46 @@ struct FittedLine {
   cv::Point2d direction;  // unit, from the first point towards the last
 };
 
+// pts holds the boundary twice over (2 n points), so that first + count <= 2 n never wraps.
 FittedLine fit_line(const std::vector<cv::Point2d>& pts, size_t first, size_t count) {
-  const size_t n = pts.size();
   cv::Point2d mean(0, 0);
-  for (size_t j = 0; j < count; ++j) mean += pts[(first + j) % n];
+  for (size_t j = 0; j < count; ++j) mean += pts[first + j];
   mean *= 1.0 / static_cast<double>(count);
   double sxx = 0, sxy = 0, syy = 0;
   for (size_t j = 0; j < count; ++j) {
-    const cv::Point2d d = pts[(first + j) % n] - mean;
+    const cv::Point2d d = pts[first + j] - mean;
     sxx += d.x * d.x;
     sxy += d.x * d.y;
     syy += d.y * d.y;
   }
   const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
   cv::Point2d direction(std::cos(angle), std::sin(angle));
-  if (direction.dot(pts[(first + count - 1) % n] - pts[first % n]) < 0) direction = -direction;
+  if (direction.dot(pts[first + count - 1] - pts[first]) < 0) direction = -direction;
   return {mean, direction};
+}
+
+// The direction fit_line gives, without its trigonometry (the half angle from
+// the double angle's cosine), for the quick test of restore_corners; false
+// where the points have almost no direction (then only fit_line may decide).
+bool quick_direction(const std::vector<cv::Point2d>& pts, size_t first, size_t count, cv::Point2d& direction) {
+  cv::Point2d mean(0, 0);
+  for (size_t j = 0; j < count; ++j) mean += pts[first + j];
+  mean *= 1.0 / static_cast<double>(count);
+  double sxx = 0, sxy = 0, syy = 0;
+  for (size_t j = 0; j < count; ++j) {
+    const cv::Point2d d = pts[first + j] - mean;
+    sxx += d.x * d.x;
+    sxy += d.x * d.y;
+    syy += d.y * d.y;
+  }
+  const double a = sxx - syy, b = 2 * sxy;
+  const double r = std::sqrt(a * a + b * b);
+  if (!(r > 1e-6 * (sxx + syy))) return false;
+  const double cos_double = a / r;
+  direction.x = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_double)));
+  direction.y = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_double))), b);
+  if (direction.dot(pts[first + count - 1] - pts[first]) < 0) direction = -direction;
+  return true;
 }
 
 double angle_between(cv::Point2d u, cv::Point2d v) {
@@ -261,7 +285,20 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
   const size_t half = side / 2;
   if (half < 2 || n < 2 * (gap + side) + 1) return;
   const double min_turn = params.corner_min_turn_deg * CV_PI / 180.0;
+  // A point whose side lines turn clearly less than min_turn (the cosine of
+  // the turn more than this above cos(min_turn)) is no corner: most points,
+  // told by quick_direction; the others take the full test below, whose
+  // results are those of fit_line alone.
+  const double quick_cos_limit = std::cos(min_turn) + 1e-7;
   const std::vector<cv::Point2d> points = edge;
+  std::vector<cv::Point2d> twice(points);  // the boundary twice over, for the side lines without wrapping
+  twice.insert(twice.end(), points.begin(), points.end());
+  // The quick direction of the side line starting at each point (a point's
+  // back and front sides are two of these).
+  std::vector<cv::Point2d> side_direction(n);
+  std::vector<uint8_t> side_directed(n);
+  for (size_t first = 0; first < n; ++first)
+    side_directed[first] = quick_direction(twice, first, side, side_direction[first]);
   // Turn between the two side lines at each point, and the corner they meet in.
   std::vector<double> turn(n, 0.0);
   std::vector<double> shift(n, 0.0);
@@ -269,15 +306,30 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
   for (size_t i = 0; i < n; ++i) {
     const size_t back_first = (i + n - gap - side + 1) % n;  // back side: i - gap - side + 1 .. i - gap
     const size_t front_first = (i + gap) % n;                // front side: i + gap .. i + gap + side - 1
-    const FittedLine back = fit_line(points, back_first, side), front = fit_line(points, front_first, side);
+    if (side_directed[back_first] && side_directed[front_first]) {
+      const cv::Point2d& quick_back = side_direction[back_first];
+      const cv::Point2d& quick_front = side_direction[front_first];
+      if (quick_back.dot(quick_front) > quick_cos_limit) continue;
+      // The straightness test below, told quickly where it fails clearly
+      // (a round tip's sides turn about a third as much as its lines).
+      cv::Point2d b0, b1, f0, f1;
+      if (quick_direction(twice, back_first, half, b0) && quick_direction(twice, back_first + side - half, half, b1) &&
+          quick_direction(twice, front_first, half, f0) && quick_direction(twice, front_first + side - half, half, f1)) {
+        const double quick_limit = params.corner_max_side_turn_share * angle_between(quick_back, quick_front);
+        if (angle_between(b0, b1) > quick_limit * (1.0 + 1e-6) + 1e-7 ||
+            angle_between(f0, f1) > quick_limit * (1.0 + 1e-6) + 1e-7)
+          continue;
+      }
+    }
+    const FittedLine back = fit_line(twice, back_first, side), front = fit_line(twice, front_first, side);
     const double between = angle_between(back.direction, front.direction);
     if (between < min_turn) continue;
     // Each side must be straight: its near and far halves turn much less than the corner does
     // (on a round tip of any radius they turn about a third as much).
-    const double back_turn = angle_between(fit_line(points, back_first, half).direction,
-                                           fit_line(points, back_first + side - half, half).direction);
-    const double front_turn = angle_between(fit_line(points, front_first, half).direction,
-                                            fit_line(points, front_first + side - half, half).direction);
+    const double back_turn = angle_between(fit_line(twice, back_first, half).direction,
+                                           fit_line(twice, back_first + side - half, half).direction);
+    const double front_turn = angle_between(fit_line(twice, front_first, half).direction,
+                                            fit_line(twice, front_first + side - half, half).direction);
     const double side_limit = params.corner_max_side_turn_share * between;
     if (back_turn > side_limit || front_turn > side_limit) continue;
     // Intersection of the two lines.
