@@ -80,6 +80,7 @@ cv::Mat fill_contour_region(ContourView contour, int padding, cv::Point* origin)
     crossings[static_cast<size_t>(row_fill[row]++)] = {down ? a.x : b.x, down ? 1 : -1};
   }
   for (int r = 0; r < rows; ++r) {
+    if (row_start[r + 1] - row_start[r] < 2) continue;  // nothing to fill; and no c + 1 on an empty vector's null data()
     Crossing* first = crossings.data() + row_start[r];
     Crossing* last = crossings.data() + row_start[r + 1];
     std::sort(first, last, [](const Crossing& u, const Crossing& v) { return u.x < v.x; });
