@@ -39,10 +39,11 @@ soak: build
 fuzz: deps
 	./scripts/fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
-# The library's test suite under AddressSanitizer and UBSan (clang, the fuzz build's library).
+# The library's, MQTT spool's and elements' tests under AddressSanitizer, LeakSanitizer and
+# UBSan (clang, the fuzz build; tests/sanitizer sets the options and suppressions).
 sanitize: deps
 	./scripts/sanitizer-build.sh $(FUZZ_BUILD)
-	meson test -C $(FUZZ_BUILD) --suite lib --print-errorlogs --num-processes 2
+	meson test -C $(FUZZ_BUILD) --print-errorlogs --num-processes 2
 
 clean:
 	rm -rf $(BUILD) $(FUZZ_BUILD)

@@ -24,9 +24,6 @@ endif
 subdir('lib')
 if get_option('fuzz')
   subdir('tests/fuzz')
-  # The library's test suite under the same sanitizers: meson test -C build-fuzz --suite lib.
-  subdir('tests')
-  subdir_done()
 endif
 
 gst_dep = dependency('gstreamer-1.0', version : '>= 1.20')
@@ -35,6 +32,13 @@ gst_video_dep = dependency('gstreamer-video-1.0', version : '>= 1.20')
 gst_check_dep = dependency('gstreamer-check-1.0', version : '>= 1.20', required : get_option('tests'))
 
 subdir('gst')
+if get_option('fuzz')
+  # The library's, the MQTT spool's and the elements' tests under the same
+  # sanitizers (make sanitize, docs/robustness.md); no tools, e2e or benchmarks.
+  subdir('tests/sanitizer')
+  subdir('tests')
+  subdir_done()
+endif
 subdir('tools')
 subdir('examples')
 if get_option('tests').allowed()

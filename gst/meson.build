@@ -31,7 +31,7 @@ gstrice = shared_module('gstrice',
   include_directories : rice_gst_inc,
   dependencies : [rice_dep, rice_mqtt_dep, gst_dep, gst_base_dep, gst_video_dep],
   cpp_args : ['-DPACKAGE="rice-broken"'],
-  link_args : ['-Wl,--no-undefined'],
+  link_args : get_option('b_lundef') ? ['-Wl,--no-undefined'] : [],  # clang's sanitizer build leaves __asan_* to the executable
   install : true,
   install_dir : gst_plugins_install_dir)
 

@@ -125,14 +125,14 @@ segment_fuzz_exe = executable('test_segment_fuzz', 'lib/test_segment_fuzz.cpp',
   link_args : segment_fuzz_sanitize)
 test('test_segment_fuzz', segment_fuzz_exe, suite : 'lib', timeout : 300)
 
-# The sanitizer build (-Dfuzz=true) runs the library's tests only.
+subdir('mqtt')
+subdir('gst')
+# The sanitizer build (-Dfuzz=true) runs the library's, MQTT and element tests only.
 if get_option('fuzz')
   subdir_done()
 endif
 
-subdir('mqtt')
 subdir('dashboard')
-subdir('gst')
 subdir('soak')
 subdir('e2e')
 if get_option('benchmarks').allowed()

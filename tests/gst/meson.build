@@ -25,12 +25,19 @@ gst_test_support = static_library('gst_test_support', 'gst_test_support.cpp',
   include_directories : rice_gst_inc,
   dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
 
+# The sanitizer build (-Dfuzz=true) has no tools: the shape tests of
+# riceclassify, which train a model with rice-train, run in the main build only.
+gst_tests_needing_tools = {'test_riceclassify' : '-RiceClassifyShape.*'}
+
 foreach t : gst_tests
   exe = executable(t, t + '.cpp',
     include_directories : rice_gst_inc,
     link_with : gst_test_support,
     dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
   env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
+  if get_option('fuzz') and t in gst_tests_needing_tools
+    env.set('GTEST_FILTER', gst_tests_needing_tools[t])
+  endif
   test(t, exe, env : env, suite : 'gst', timeout : 300, depends : gstrice)
 endforeach
 
