@@ -217,40 +217,45 @@ struct FittedLine {
 };
 
 // pts holds the boundary twice over (2 n points), so that first + count <= 2 n never wraps.
-FittedLine fit_line(const std::vector<cv::Point2d>& pts, size_t first, size_t count) {
-  cv::Point2d mean(0, 0);
-  for (size_t j = 0; j < count; ++j) mean += pts[first + j];
-  mean *= 1.0 / static_cast<double>(count);
+// Not cv::fitLine: it takes float points and returns a float line, and at
+// frame coordinates near 1,000 px a float resolves only 6e-5 px, which would
+// move the restored corners; this is the same total-least-squares line in double.
+// The mean and the second central moments (sums) of pts[first .. first + count - 1].
+struct LineMoments {
+  cv::Point2d mean;
   double sxx = 0, sxy = 0, syy = 0;
+};
+
+LineMoments line_moments(const std::vector<cv::Point2d>& pts, size_t first, size_t count) {
+  LineMoments m;
+  m.mean = cv::Point2d(0, 0);
+  for (size_t j = 0; j < count; ++j) m.mean += pts[first + j];
+  m.mean *= 1.0 / static_cast<double>(count);
   for (size_t j = 0; j < count; ++j) {
-    const cv::Point2d d = pts[first + j] - mean;
-    sxx += d.x * d.x;
-    sxy += d.x * d.y;
-    syy += d.y * d.y;
+    const cv::Point2d d = pts[first + j] - m.mean;
+    m.sxx += d.x * d.x;
+    m.sxy += d.x * d.y;
+    m.syy += d.y * d.y;
   }
-  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return m;
+}
+
+FittedLine fit_line(const std::vector<cv::Point2d>& pts, size_t first, size_t count) {
+  const LineMoments m = line_moments(pts, first, count);
+  const double angle = 0.5 * std::atan2(2 * m.sxy, m.sxx - m.syy);
   cv::Point2d direction(std::cos(angle), std::sin(angle));
   if (direction.dot(pts[first + count - 1] - pts[first]) < 0) direction = -direction;
-  return {mean, direction};
+  return {m.mean, direction};
 }
 
 // The direction fit_line gives, without its trigonometry (the half angle from
 // the double angle's cosine), for the quick test of restore_corners; false
 // where the points have almost no direction (then only fit_line may decide).
 bool quick_direction(const std::vector<cv::Point2d>& pts, size_t first, size_t count, cv::Point2d& direction) {
-  cv::Point2d mean(0, 0);
-  for (size_t j = 0; j < count; ++j) mean += pts[first + j];
-  mean *= 1.0 / static_cast<double>(count);
-  double sxx = 0, sxy = 0, syy = 0;
-  for (size_t j = 0; j < count; ++j) {
-    const cv::Point2d d = pts[first + j] - mean;
-    sxx += d.x * d.x;
-    sxy += d.x * d.y;
-    syy += d.y * d.y;
-  }
-  const double a = sxx - syy, b = 2 * sxy;
+  const LineMoments m = line_moments(pts, first, count);
+  const double a = m.sxx - m.syy, b = 2 * m.sxy;
   const double r = std::sqrt(a * a + b * b);
-  if (!(r > 1e-6 * (sxx + syy))) return false;
+  if (!(r > 1e-6 * (m.sxx + m.syy))) return false;
   const double cos_double = a / r;
   direction.x = std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_double)));
   direction.y = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_double))), b);
