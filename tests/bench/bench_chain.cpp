@@ -11,13 +11,11 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "classify/length_rule.h"
 #include "length/kernel_measure.h"
 #include "segment/post_filters.h"
 #include "segment/smooth_hybrid_hist.h"
 #include "sim/chute_sim.h"
 #include "singles/lwc.h"
-#include "stats/batch_stats.h"
 #include "library_chain.h"
 
 namespace {

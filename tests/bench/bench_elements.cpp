@@ -8,7 +8,6 @@
 // the medians minus one (docs/performance.md). A benchmark, not a test.
 //
 // Usage: bench_elements [--rounds R] [--frames N]   (defaults 7 and 160)
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +20,7 @@
 
 #include "library_chain.h"
 #include "sim/chute_sim.h"
+#include "stats/median.h"
 
 namespace {
 
@@ -28,11 +28,6 @@ double process_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 constexpr int64_t kFramePeriodNs = 50000000;  // 20 fps
@@ -147,7 +142,7 @@ int main(int argc, char** argv) {
     elements.push_back(e);
     std::printf("round %d: library %.3f ms, elements %.3f ms per frame\n", r + 1, 1e3 * library.back(), 1e3 * e);
   }
-  const double lib = median(library), el = median(elements);
+  const double lib = rice::median_of(library), el = rice::median_of(elements);
   std::printf("median per frame over %d rounds of %d frames (process CPU time):\n"
               "  library chain  %.3f ms\n  elements       %.3f ms\n"
               "elements' overhead: %+.1f %% (aim: under 10 %%)\n",
