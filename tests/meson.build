@@ -44,6 +44,7 @@ lib_tests = [
   'test_head_length_estimator',
   'test_robust_mode',
   'test_median',
+  'test_approximate_angle',
   'test_wilson_interval',
   'test_bimodality',
   'test_batch_warnings',

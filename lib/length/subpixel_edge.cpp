@@ -5,6 +5,12 @@
 #include <cstdint>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "../core/approximate_angle.h"
+
 
 namespace rice {
 
@@ -263,6 +269,58 @@ bool quick_direction(const std::vector<cv::Point2d>& pts, size_t first, size_t c
   return true;
 }
 
+// quick_direction of the windows pts[first .. first + count - 1] for every
+// first in [0, windows), pts the boundary held twice over (xs and ys its
+// coordinates): with SSE2 two windows at a time, in the same operations in
+// the same order, so the same values.
+void quick_directions(const std::vector<cv::Point2d>& pts, const double* xs, const double* ys, size_t windows,
+                      size_t count, cv::Point2d* direction, uint8_t* directed) {
+  size_t first = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), one = _mm_set1_pd(1.0), two = _mm_set1_pd(2.0);
+  const __m128d share = _mm_set1_pd(1.0 / static_cast<double>(count)), tiny = _mm_set1_pd(1e-6);
+  const __m128d sign = _mm_set1_pd(-0.0);
+  for (; first + 2 <= windows; first += 2) {
+    __m128d mx = zero, my = zero;
+    for (size_t j = 0; j < count; ++j) {
+      mx = _mm_add_pd(mx, _mm_loadu_pd(xs + first + j));
+      my = _mm_add_pd(my, _mm_loadu_pd(ys + first + j));
+    }
+    mx = _mm_mul_pd(mx, share);
+    my = _mm_mul_pd(my, share);
+    __m128d sxx = zero, sxy = zero, syy = zero;
+    for (size_t j = 0; j < count; ++j) {
+      const __m128d dx = _mm_sub_pd(_mm_loadu_pd(xs + first + j), mx);
+      const __m128d dy = _mm_sub_pd(_mm_loadu_pd(ys + first + j), my);
+      sxx = _mm_add_pd(sxx, _mm_mul_pd(dx, dx));
+      sxy = _mm_add_pd(sxy, _mm_mul_pd(dx, dy));
+      syy = _mm_add_pd(syy, _mm_mul_pd(dy, dy));
+    }
+    const __m128d a = _mm_sub_pd(sxx, syy), b = _mm_mul_pd(two, sxy);
+    const __m128d r = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b)));
+    const int ok = _mm_movemask_pd(_mm_cmpgt_pd(r, _mm_mul_pd(tiny, _mm_add_pd(sxx, syy))));
+    const __m128d cos_double = _mm_div_pd(a, r);
+    // std::max(0.0, v) is v where v > 0, else 0: maxpd(v, 0) (which also gives 0 for a NaN v).
+    __m128d ux = _mm_sqrt_pd(_mm_max_pd(_mm_mul_pd(half, _mm_add_pd(one, cos_double)), zero));
+    __m128d uy = _mm_sqrt_pd(_mm_max_pd(_mm_mul_pd(half, _mm_sub_pd(one, cos_double)), zero));
+    uy = _mm_or_pd(_mm_andnot_pd(sign, uy), _mm_and_pd(sign, b));  // copysign
+    const __m128d ex = _mm_sub_pd(_mm_loadu_pd(xs + first + count - 1), _mm_loadu_pd(xs + first));
+    const __m128d ey = _mm_sub_pd(_mm_loadu_pd(ys + first + count - 1), _mm_loadu_pd(ys + first));
+    const __m128d flip = _mm_and_pd(_mm_cmplt_pd(_mm_add_pd(_mm_mul_pd(ux, ex), _mm_mul_pd(uy, ey)), zero), sign);
+    ux = _mm_xor_pd(ux, flip);
+    uy = _mm_xor_pd(uy, flip);
+    _mm_storeu_pd(&direction[first].x, _mm_unpacklo_pd(ux, uy));
+    _mm_storeu_pd(&direction[first + 1].x, _mm_unpackhi_pd(ux, uy));
+    directed[first] = static_cast<uint8_t>(ok & 1);
+    directed[first + 1] = static_cast<uint8_t>((ok >> 1) & 1);
+  }
+#else
+  (void)xs;
+  (void)ys;
+#endif
+  for (; first < windows; ++first) directed[first] = quick_direction(pts, first, count, direction[first]);
+}
+
 double angle_between(cv::Point2d u, cv::Point2d v) {
   return std::atan2(std::abs(u.x * v.y - u.y * v.x), u.x * v.x + u.y * v.y);
 }
@@ -295,19 +353,46 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
   // told by quick_direction; the others take the full test below, whose
   // results are those of fit_line alone.
   const double quick_cos_limit = std::cos(min_turn) + 1e-7;
-  const std::vector<cv::Point2d> points = edge;
-  std::vector<cv::Point2d> twice(points);  // the boundary twice over, for the side lines without wrapping
+  // Scratch space, kept between calls (one per thread).
+  struct Scratch {
+    std::vector<cv::Point2d> points, twice, side_direction, half_direction, corner;
+    std::vector<double> xs, ys, turn, shift;
+    std::vector<uint8_t> side_directed, half_directed;
+  };
+  thread_local Scratch scratch;
+  std::vector<cv::Point2d>& points = scratch.points;
+  points.assign(edge.begin(), edge.end());
+  std::vector<cv::Point2d>& twice = scratch.twice;  // the boundary twice over, for the side lines without wrapping
+  twice.assign(points.begin(), points.end());
   twice.insert(twice.end(), points.begin(), points.end());
+  scratch.xs.resize(2 * n);
+  scratch.ys.resize(2 * n);
+  for (size_t j = 0; j < 2 * n; ++j) {
+    scratch.xs[j] = twice[j].x;
+    scratch.ys[j] = twice[j].y;
+  }
   // The quick direction of the side line starting at each point (a point's
-  // back and front sides are two of these).
-  std::vector<cv::Point2d> side_direction(n);
-  std::vector<uint8_t> side_directed(n);
-  for (size_t first = 0; first < n; ++first)
-    side_directed[first] = quick_direction(twice, first, side, side_direction[first]);
+  // back and front sides are two of these), and of the half side lines that
+  // the straightness test takes (starting up to side - half past n).
+  std::vector<cv::Point2d>& side_direction = scratch.side_direction;
+  std::vector<uint8_t>& side_directed = scratch.side_directed;
+  side_direction.resize(n);
+  side_directed.resize(n);
+  quick_directions(twice, scratch.xs.data(), scratch.ys.data(), n, side, side_direction.data(), side_directed.data());
+  const size_t half_windows = n + side - half + 1;
+  std::vector<cv::Point2d>& half_direction = scratch.half_direction;
+  std::vector<uint8_t>& half_directed = scratch.half_directed;
+  half_direction.resize(half_windows);
+  half_directed.resize(half_windows);
+  quick_directions(twice, scratch.xs.data(), scratch.ys.data(), half_windows, half, half_direction.data(),
+                   half_directed.data());
   // Turn between the two side lines at each point, and the corner they meet in.
-  std::vector<double> turn(n, 0.0);
-  std::vector<double> shift(n, 0.0);
-  std::vector<cv::Point2d> corner(n);
+  std::vector<double>& turn = scratch.turn;
+  std::vector<double>& shift = scratch.shift;
+  std::vector<cv::Point2d>& corner = scratch.corner;
+  turn.assign(n, 0.0);
+  shift.assign(n, 0.0);
+  corner.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const size_t back_first = (i + n - gap - side + 1) % n;  // back side: i - gap - side + 1 .. i - gap
     const size_t front_first = (i + gap) % n;                // front side: i + gap .. i + gap + side - 1
@@ -317,12 +402,24 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
       if (quick_back.dot(quick_front) > quick_cos_limit) continue;
       // The straightness test below, told quickly where it fails clearly
       // (a round tip's sides turn about a third as much as its lines).
-      cv::Point2d b0, b1, f0, f1;
-      if (quick_direction(twice, back_first, half, b0) && quick_direction(twice, back_first + side - half, half, b1) &&
-          quick_direction(twice, front_first, half, f0) && quick_direction(twice, front_first + side - half, half, f1)) {
-        const double quick_limit = params.corner_max_side_turn_share * angle_between(quick_back, quick_front);
-        if (angle_between(b0, b1) > quick_limit * (1.0 + 1e-6) + 1e-7 ||
-            angle_between(f0, f1) > quick_limit * (1.0 + 1e-6) + 1e-7)
+      const size_t b1_first = back_first + side - half, f1_first = front_first + side - half;
+      if (half_directed[back_first] && half_directed[b1_first] && half_directed[front_first] &&
+          half_directed[f1_first]) {
+        const cv::Point2d& b0 = half_direction[back_first];
+        const cv::Point2d& b1 = half_direction[b1_first];
+        const cv::Point2d& f0 = half_direction[front_first];
+        const cv::Point2d& f1 = half_direction[f1_first];
+        // In approximate angles, each side's turn at least its error below
+        // and the corner's at least its error above the std::atan2 values
+        // (core/approximate_angle.h): where this holds, so does the test on
+        // those values, which fit_line's directions fail as well.
+        const auto angle = [](const cv::Point2d& u, const cv::Point2d& v) {
+          return approximate_angle_between(u.x, u.y, v.x, v.y);
+        };
+        const double quick_limit =
+            params.corner_max_side_turn_share * (angle(quick_back, quick_front) + kApproximateAngleMaxError);
+        if (angle(b0, b1) - kApproximateAngleMaxError > quick_limit * (1.0 + 1e-6) + 1e-7 ||
+            angle(f0, f1) - kApproximateAngleMaxError > quick_limit * (1.0 + 1e-6) + 1e-7)
           continue;
       }
     }
