@@ -61,15 +61,17 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
   // §3.3.1 steps 1-2: normalise, then 3-bin moving mean. At the end bins the
   // window is cut to the bins that exist (H(0) = (h0 + h1) / 2), so a
   // background clipped at 0 or kernels saturated at 255 keep their height.
+  // An empty window is 0 (the same as dividing it); most bins of a tile
+  // are. The inner bins in one loop without bounds to work out, which the
+  // compiler vectorises (the same sums and divisions, bin by bin).
   double smoothed[256];
-  for (int i = 0; i < 256; ++i) {
-    const int lo = i > 0 ? i - 1 : 0;
-    const int hi = i < 255 ? i + 1 : 255;
-    double sum = 0.0;
-    for (int j = lo; j <= hi; ++j) sum += histogram[j];
-    // An empty window is 0 (the same as dividing it); most bins of a tile are.
-    smoothed[i] = sum == 0.0 ? 0.0 : sum / ((hi - lo + 1) * total_count);
-  }
+  double level[256];
+  for (int i = 0; i < 256; ++i) level[i] = histogram[i];
+  const auto mean_of = [](double sum, double bins_times_total) { return sum == 0.0 ? 0.0 : sum / bins_times_total; };
+  smoothed[0] = mean_of((0.0 + level[0]) + level[1], 2 * total_count);
+  const double three_totals = 3 * total_count;
+  for (int i = 1; i < 255; ++i) smoothed[i] = mean_of(((0.0 + level[i - 1]) + level[i]) + level[i + 1], three_totals);
+  smoothed[255] = mean_of((0.0 + level[254]) + level[255], 2 * total_count);
 
   // §3.3.1 step 3: left to right, a local maximum above eta: higher than the
   // bin before it and followed by a descent. The descent may come after a
