@@ -120,7 +120,7 @@ void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2
     fy[j] = y[j] - y0[j];
   }
   const T* base = gray.ptr<T>(0);
-  const size_t stride = gray.step1();
+  const size_t stride = gray.step[0] / sizeof(T);  // elements per row (step1(), which the compiler left out of line)
   for (int j = 0; j < samples; ++j) {
     const T* r0 = base + static_cast<size_t>(y0[j]) * stride + x0[j];
     const T* r1 = r0 + stride;
