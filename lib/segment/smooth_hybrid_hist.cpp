@@ -9,10 +9,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "histogram.h"
 
 namespace rice {
@@ -128,54 +124,11 @@ struct LinearPiece {
   double inv_span;  // 1 / (centre[lower + 1] - centre[lower]), 0 when clamped
 };
 
-// std::lround for |v| < 2^62, inline (the library call cost more than the
-// rest of a piece): the integer part, then one away from zero from a half on;
-// v minus its integer part is exact in double.
-inline int64_t round_half_away(double v) {
-  int64_t i = static_cast<int64_t>(v);
-  const double fraction = v - static_cast<double>(i);
-  if (fraction >= 0.5) ++i;
-  if (fraction <= -0.5) --i;
-  return i;
-}
-
-// The threshold levels of one piece of a row: out[k] = max(value_k, 0) >>
-// 23 for the running sum value_k = first + k * step (as int32), k < count.
-// With SSE2 sixteen at a time, writing up to kThresholdLevelsOverrun - 1
-// bytes past out + count (the next piece, filled after it, or the row
-// buffer's spare end), with no loop for the rest: the same levels, as
-// packssdw and packuswb saturate a shifted value below 0 to 0 as max does.
-constexpr int kThresholdLevelsOverrun = 16;
-void fill_threshold_levels(uint8_t* out, int count, uint32_t first, uint32_t step) {
-#if defined(__SSE2__)
-  const __m128i step4 = _mm_set1_epi32(static_cast<int32_t>(step * 4u));
-  __m128i v0 = _mm_setr_epi32(static_cast<int32_t>(first), static_cast<int32_t>(first + step),
-                              static_cast<int32_t>(first + 2u * step), static_cast<int32_t>(first + 3u * step));
-  __m128i v1 = _mm_add_epi32(v0, step4), v2 = _mm_add_epi32(v1, step4), v3 = _mm_add_epi32(v2, step4);
-  const __m128i step16 = _mm_set1_epi32(static_cast<int32_t>(step * 16u));
-  for (int k = 0; k < count; k += 16) {
-    const __m128i low = _mm_packs_epi32(_mm_srai_epi32(v0, 23), _mm_srai_epi32(v1, 23));
-    const __m128i high = _mm_packs_epi32(_mm_srai_epi32(v2, 23), _mm_srai_epi32(v3, 23));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi16(low, high));
-    v0 = _mm_add_epi32(v0, step16);
-    v1 = _mm_add_epi32(v1, step16);
-    v2 = _mm_add_epi32(v2, step16);
-    v3 = _mm_add_epi32(v3, step16);
-  }
-#else
-  uint32_t running = first;
-  for (int k = 0; k < count; ++k) {
-    out[k] = static_cast<uint8_t>(std::max(static_cast<int32_t>(running), 0) >> 23);
-    running += step;
-  }
-#endif
-}
-
 // The interpolated compare, row by row (apply_tile_thresholds).
 void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const std::vector<LinearPiece>& pieces,
                                  const AxisInterpolation& along_y, cv::Mat& binary) {
   std::vector<float> column_threshold(grid.cols + 1);
-  std::vector<uint8_t> row_threshold(static_cast<size_t>(gray.cols) + kThresholdLevelsOverrun);
+  std::vector<uint8_t> row_threshold(gray.cols);
   constexpr int kFractionBits = 23;  // 8.23 fixed point: 255 * 2^23 < 2^31
   constexpr double kOne = 1 << kFractionBits;
   for (int y = 0; y < gray.rows; ++y) {
@@ -189,29 +142,64 @@ void apply_rows(const cv::Mat& gray, const cv::Mat& grid, const std::vector<Line
       column_threshold[c] = weight_y == 0.0f ? upper[c] : upper[c] + weight_y * (lower[c] - upper[c]);
     }
     column_threshold[grid.cols] = column_threshold[grid.cols - 1];
-    // The row's 8-bit thresholds, piece by piece, then one compare over the
-    // whole row. Along a piece the threshold is first + k * step in 8.23
-    // fixed point (k = x - begin), kept as a running sum in uint32 (SSE2 has
-    // no 32-bit multiply; inside the piece the sum equals first + k * step
-    // exactly, within the grid's [0, 255] range, and past the piece's end it
-    // may wrap, harmlessly, as those values are overwritten or unused), and
-    // its level is floor(max(value, 0) / 2^23).
+    // Each piece in fixed point, stepping by the per-pixel slope: integer
+    // adds that vectorise; the rounding drift over a piece stays below 1e-4
+    // grey levels.
     const uint8_t* in = gray.ptr<uint8_t>(y);
     uint8_t* out = binary.ptr<uint8_t>(y);
     uint8_t* threshold_out = row_threshold.data();
     for (const LinearPiece& piece : pieces) {
       const double base = column_threshold[piece.lower];
       const double slope = (column_threshold[piece.lower + 1] - base) * piece.inv_span;
-      const int32_t first = static_cast<int32_t>(round_half_away((base + piece.offset * slope) * kOne));
-      const int32_t step = static_cast<int32_t>(round_half_away(slope * kOne));
+      const int32_t first = static_cast<int32_t>(std::lround((base + piece.offset * slope) * kOne));
+      const int32_t step = static_cast<int32_t>(std::lround(slope * kOne));
+      // Bounds in locals: the byte stores below may alias any memory, which
+      // would otherwise force re-reading them and stop vectorisation.
       const int begin = piece.begin;
       const int end = piece.end;
       if (begin >= end) continue;
-      fill_threshold_levels(threshold_out + begin, end - begin, static_cast<uint32_t>(first),
-                            static_cast<uint32_t>(step));
+      // The levels at the piece's ends bound all of its levels (the value is
+      // monotone along the piece). Where they are one level, or no pixel of
+      // the piece lies between them, every pixel compares with the lower one
+      // as with its own: a pixel above the lower level is above the upper one
+      // too. Only the other pieces need the level of each pixel.
+      const int64_t last_value = static_cast<int64_t>(first) + static_cast<int64_t>(end - 1 - begin) * step;
+      if (last_value >= INT32_MIN && last_value <= INT32_MAX) {
+        const int32_t level_first = std::max(first, 0) >> kFractionBits;
+        const int32_t level_last = std::max(static_cast<int32_t>(last_value), 0) >> kFractionBits;
+        const int32_t low = std::min(level_first, level_last), high = std::max(level_first, level_last);
+        if (high <= 255) {
+          bool between = false;
+          if (high > low) {
+            // low < g <= high, as one unsigned compare per pixel.
+            const uint8_t band_start = static_cast<uint8_t>(low + 1), band_width = static_cast<uint8_t>(high - low);
+            uint8_t any = 0;
+            for (int x = begin; x < end; ++x) any |= static_cast<uint8_t>(in[x] - band_start) < band_width;
+            between = any != 0;
+          }
+          if (!between) {
+            const uint8_t level = static_cast<uint8_t>(low);
+            for (int x = begin; x < end; ++x) out[x] = in[x] > level ? 255 : 0;
+            continue;
+          }
+        }
+      }
+      // The value is first + k * step, kept as a running sum in uint32: SSE2
+      // has no 32-bit multiply, and the sum vectorises as an induction
+      // variable (1.5x faster apply, docs/performance.md). Inside the piece
+      // the sum equals first + k * step exactly (within the grid's [0, 255]
+      // range); the step after the last pixel may pass 2^31 (steep pieces of
+      // tiny tiles; found by the fuzz test), which unsigned arithmetic wraps
+      // without harm as that value is never used.
+      uint32_t running = static_cast<uint32_t>(first);
+      const uint32_t running_step = static_cast<uint32_t>(step);
+      for (int x = begin; x < end; ++x) {
+        const int32_t value = static_cast<int32_t>(running);
+        threshold_out[x] = static_cast<uint8_t>(std::max(value, 0) >> kFractionBits);  // floor
+        running += running_step;
+      }
+      for (int x = begin; x < end; ++x) out[x] = in[x] > threshold_out[x] ? 255 : 0;
     }
-    const int cols = gray.cols;
-    for (int x = 0; x < cols; ++x) out[x] = in[x] > threshold_out[x] ? 255 : 0;
   }
 }
 
