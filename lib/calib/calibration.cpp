@@ -11,6 +11,14 @@ class UniformScale final : public PlaneModel {
   explicit UniformScale(double pixels_per_mm) : mm_per_px_(1.0 / pixels_per_mm) {}
   CalibrationMethod method() const override { return CalibrationMethod::uniform; }
   cv::Point2d to_mm(cv::Point2d px) const override { return px * mm_per_px_; }
+  // One multiply per coordinate in a loop that vectorises (no call per point).
+  void to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const override {
+    mm.resize(px.size());
+    const double scale = mm_per_px_;
+    const double* in = &px.data()->x;
+    double* out = &mm.data()->x;
+    for (size_t i = 0; i < 2 * px.size(); ++i) out[i] = in[i] * scale;
+  }
   cv::Matx22d jacobian(cv::Point2d) const override { return cv::Matx22d(mm_per_px_, 0, 0, mm_per_px_); }
 
  private:
@@ -94,9 +102,13 @@ Calibration::Calibration(std::shared_ptr<const PlaneModel> model, cv::Size image
     throw std::invalid_argument("Calibration: image size must be positive");
 }
 
-void Calibration::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
+void PlaneModel::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
   mm.resize(px.size());
-  for (size_t i = 0; i < px.size(); ++i) mm[i] = model_->to_mm(px[i]);
+  for (size_t i = 0; i < px.size(); ++i) mm[i] = to_mm(px[i]);
+}
+
+void Calibration::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
+  model_->to_mm(px, mm);
 }
 
 Calibration Calibration::scaled(double sx, double sy) const {

@@ -49,6 +49,9 @@ class PlaneModel {
   // Image pixel coordinates (x right, y down; pixel centres at integers) to
   // millimetres on the chute plane.
   virtual cv::Point2d to_mm(cv::Point2d px) const = 0;
+  // Every point of px, into mm (resized): the same values as to_mm point by
+  // point; a model may do it in one pass (the default calls to_mm for each).
+  virtual void to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const;
   // d(mm)/d(px) at px, rows (dX, dY), columns (d/dx, d/dy). The default is a
   // central difference of to_mm over +-0.5 px.
   virtual cv::Matx22d jacobian(cv::Point2d px) const;

@@ -29,11 +29,16 @@ int otsu_threshold(const Histogram256& histogram) {
   double best_variance = -1.0;
   int best_first = -1;
   int best_last = -1;
+  double variance = 0.0;
   for (int t = first_occupied; t < last_occupied; ++t) {
-    below_count += histogram[t];
-    below_sum += static_cast<double>(t) * histogram[t];
-    const double spread = total_count * below_sum - below_count * total_sum;
-    const double variance = spread * spread / (below_count * (total_count - below_count));
+    // An empty bin leaves n0 and s0, and so the variance, as they were (the
+    // first bin is occupied): no division for it.
+    if (histogram[t] != 0) {
+      below_count += histogram[t];
+      below_sum += static_cast<double>(t) * histogram[t];
+      const double spread = total_count * below_sum - below_count * total_sum;
+      variance = spread * spread / (below_count * (total_count - below_count));
+    }
     if (variance > best_variance) {
       best_variance = variance;
       best_first = best_last = t;

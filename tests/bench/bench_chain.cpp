@@ -130,7 +130,10 @@ void BM_Chain(benchmark::State& state) {
   rice_bench::LibraryChain chain;
   size_t i = 0;
   int singles = 0;
-  for (auto _ : state) singles += chain.process(frames()[i++ % frames().size()], static_cast<int64_t>(i) * 50000000);
+  for (auto _ : state) {
+    const size_t k = i++;  // one frame every 50 ms
+    singles += chain.process(frames()[k % frames().size()], static_cast<int64_t>(k + 1) * 50000000);
+  }
   benchmark::DoNotOptimize(singles);
 }
 
