@@ -25,8 +25,13 @@
  * acknowledged them, in order. While the broker is away the pipeline runs on
  * (it never waits for the network) and the spool grows, up to spool-max-mb,
  * past which the oldest lines are dropped with a warning that says how many.
- * The spool survives a restart of the pipeline: the next run sends what is
- * left first. The client reconnects with a backoff doubling from 0.5 s to
+ * A broker acknowledges a line when it has it, not when it has saved it:
+ * killed before its next save, it loses it. So acknowledged lines stay in
+ * the spool for resend-seconds (an hour by default, twice Mosquitto's
+ * default autosave interval), and every new connection sends them again,
+ * in order, before the new ones; consumers drop the duplicates by
+ * (stream_id, batch). The spool survives a restart of the pipeline, the
+ * window with it: the next run sends what is left first. The client reconnects with a backoff doubling from 0.5 s to
  * 30 s. A broker that refuses the credentials, or a certificate not signed
  * by ca-file, is an element error naming the broker.
  *
@@ -73,6 +78,7 @@ enum {
   PROP_KEY_FILE,
   PROP_SPOOL_LOCATION,
   PROP_SPOOL_MAX_MB,
+  PROP_RESEND_SECONDS,
   PROP_SNAPSHOT_SECONDS,
   PROP_KERNELS
 };
@@ -82,6 +88,8 @@ enum {
 constexpr double kDefaultSpoolMaxMb = 64.0;      // about 30,000 batch lines of 2 kB: weeks of a mill's batches
 constexpr double kDefaultSnapshotSeconds = 5.0;  // a screen's picture, not a video
 constexpr int kStopDrainMs = 5000;               // at stop, how long the spool may take to empty
+// Acknowledged lines are kept this long (rice::kDefaultResendWindow: twice Mosquitto's default autosave).
+constexpr double kDefaultResendSeconds = std::chrono::duration<double>(rice::kDefaultResendWindow).count();
 
 // Copied once, in start(): no property changes while running.
 struct PublishSettings {
@@ -91,6 +99,7 @@ struct PublishSettings {
   std::string credentials_file, ca_file, cert_file, key_file;
   std::string spool_location;  // empty: default_spool_location(line)
   double spool_max_mb = kDefaultSpoolMaxMb;
+  double resend_seconds = kDefaultResendSeconds;
   double snapshot_seconds = kDefaultSnapshotSeconds;
   bool kernels = false;
 };
@@ -103,6 +112,7 @@ struct PublishState {
   std::unique_ptr<rice::SpoolPublisher> publisher;
   gint64 last_snapshot_us = -1;
   bool snapshot_format_warned = false;
+  bool window_squeeze_warned = false;
 };
 
 struct _GstRicePublish {
@@ -182,6 +192,9 @@ static void gst_rice_publish_set_property(GObject* object, guint prop_id, const 
     case PROP_SPOOL_MAX_MB:
       s.spool_max_mb = g_value_get_double(value);
       break;
+    case PROP_RESEND_SECONDS:
+      s.resend_seconds = g_value_get_double(value);
+      break;
     case PROP_SNAPSHOT_SECONDS:
       s.snapshot_seconds = g_value_get_double(value);
       break;
@@ -226,6 +239,9 @@ static void gst_rice_publish_get_property(GObject* object, guint prop_id, GValue
       break;
     case PROP_SPOOL_MAX_MB:
       g_value_set_double(value, s.spool_max_mb);
+      break;
+    case PROP_RESEND_SECONDS:
+      g_value_set_double(value, s.resend_seconds);
       break;
     case PROP_SNAPSHOT_SECONDS:
       g_value_set_double(value, s.snapshot_seconds);
@@ -285,6 +301,7 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
   settings.ca_file = s.ca_file;
   settings.cert_file = s.cert_file;
   settings.key_file = s.key_file;
+  settings.resend_window = std::chrono::milliseconds((int64_t)std::llround(s.resend_seconds * 1000.0));
   const std::string spool_location = !s.spool_location.empty() ? s.spool_location : default_spool_location(line);
 
   try {
@@ -330,8 +347,8 @@ static gboolean gst_rice_publish_start(GstBaseTransform* trans) {
         ("The spool %s held %zu torn and %zu unreadable lines (a crash while writing); dropped them",
          spool_location.c_str(), st->spool->torn_lines_dropped(), st->spool->unreadable_lines_dropped()),
         (nullptr));
-  GST_INFO_OBJECT(self, "spool %s: %zu lines waiting from an earlier run", spool_location.c_str(),
-                  st->spool->undelivered_lines());
+  GST_INFO_OBJECT(self, "spool %s: %zu lines waiting from an earlier run, %zu acknowledged ones kept to send again",
+                  spool_location.c_str(), st->spool->undelivered_lines(), st->spool->kept_lines());
 
   st->stream_id = rice::make_stream_id();
   st->line = line;
@@ -354,9 +371,10 @@ static gboolean gst_rice_publish_stop(GstBaseTransform* trans) {
   if (self->state) {
     self->state->publisher->stop(std::chrono::milliseconds(kStopDrainMs));
     GST_INFO_OBJECT(self,
-                    "stopped; %zu lines left in the spool for the next run; %" G_GUINT64_FORMAT
-                    " kernel lines dropped while not connected",
-                    self->state->spool->undelivered_lines(), (guint64)self->state->publisher->best_effort_dropped());
+                    "stopped; %zu lines left in the spool for the next run, %zu acknowledged ones kept to send "
+                    "again; %" G_GUINT64_FORMAT " kernel lines dropped while not connected",
+                    self->state->spool->undelivered_lines(), self->state->spool->kept_lines(),
+                    (guint64)self->state->publisher->best_effort_dropped());
     self->state.reset();
   }
   self->have_info = FALSE;
@@ -376,6 +394,7 @@ static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batc
     const std::string payload = rice::json_prepend_fields(batch_line.json, identity);
     const std::optional<std::string> health = rice::json_top_level_value(batch_line.json, "health");
     size_t dropped = 0;
+    uint64_t kept_dropped = 0;
     {
       std::lock_guard<std::mutex> lock(st->spool_mutex);
       dropped += st->spool->append(rice::spool_entry(st->batch_topic, payload));
@@ -388,6 +407,15 @@ static gboolean spool_batch_line(GstRicePublish* self, const RiceBatchLine& batc
         dropped +=
             st->spool->append(rice::spool_entry(st->health_topic, rice::json_prepend_fields(*health, with_batch)));
       }
+      kept_dropped = st->spool->kept_lines_dropped();
+    }
+    if (kept_dropped > 0 && !st->window_squeeze_warned) {
+      st->window_squeeze_warned = true;
+      GST_ELEMENT_WARNING(self, RESOURCE, NO_SPACE_LEFT,
+                          ("The spool is at spool-max-mb=%g: acknowledged lines leave before resend-seconds=%g is "
+                           "over, so a broker killed before its next save may lose some",
+                           st->settings.spool_max_mb, st->settings.resend_seconds),
+                          ("raise spool-max-mb, or lower resend-seconds to the broker's autosave interval"));
     }
     if (dropped > 0)
       GST_ELEMENT_WARNING(
@@ -553,6 +581,12 @@ static void gst_rice_publish_class_init(GstRicePublishClass* klass) {
       g_param_spec_double("spool-max-mb", "Spool limit (MB)",
                           "Largest size of the spool's undelivered lines, in MB; past it the oldest go", 0.001,
                           1e6, kDefaultSpoolMaxMb, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_RESEND_SECONDS,
+      g_param_spec_double("resend-seconds", "Resend window (s)",
+                          "Seconds acknowledged lines stay spooled, sent again after each reconnection "
+                          "(cover the broker's autosave interval); 0: none",
+                          0.0, 1e7, kDefaultResendSeconds, flags));
   g_object_class_install_property(
       gobject_class, PROP_SNAPSHOT_SECONDS,
       g_param_spec_double("snapshot-seconds", "Snapshot interval (s)",

@@ -141,7 +141,7 @@ rice_dep = declare_dependency(
 # The MQTT publisher over the spool (libmosquitto): its own small library, so
 # that librice stays OpenCV + Eigen only. Used by ricepublish.
 mosquitto_dep = dependency('libmosquitto')
-rice_mqtt_lib = static_library('rice-mqtt', 'mqtt/spool_publisher.cpp',
+rice_mqtt_lib = static_library('rice-mqtt', 'mqtt/spool_publisher.cpp', 'mqtt/resend_window.cpp',
   dependencies : [rice_dep, mosquitto_dep, threads_dep],
   cpp_args : ['-Wshadow'],
   pic : true)

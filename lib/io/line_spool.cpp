@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,8 +15,8 @@ namespace rice {
 
 namespace {
 
-// The delivered head is rewritten away once it is at least this large and
-// outweighs the undelivered tail: the file stays under about twice its limit.
+// The released head is rewritten away once it is at least this large and
+// outweighs the tail held: the file stays under about twice its limit.
 constexpr uint64_t kMinCompactBytes = 64 * 1024;
 
 std::runtime_error system_error(const std::string& what, const std::string& path) {
@@ -95,12 +96,21 @@ LineSpool::~LineSpool() {
 }
 
 void LineSpool::recover() {
-  // The committed position; a missing or unreadable file means nothing was delivered yet.
+  // "<first undelivered> <first kept>"; a missing or unreadable file means
+  // nothing was delivered yet, a missing second number nothing kept.
+  uint64_t committed_kept = 0;
+  bool have_kept = false;
   if (FILE* f = std::fopen(committed_path_.c_str(), "r")) {
-    unsigned long long value = 0;
-    if (std::fscanf(f, "%llu", &value) == 1) first_undelivered_ = value;
+    unsigned long long undelivered = 0, kept = 0;
+    const int got = std::fscanf(f, "%llu %llu", &undelivered, &kept);
+    if (got >= 1) first_undelivered_ = undelivered;
+    if (got == 2 && kept <= undelivered) {
+      committed_kept = kept;
+      have_kept = true;
+    }
     std::fclose(f);
   }
+  if (!have_kept) committed_kept = first_undelivered_;
   next_sequence_ = first_undelivered_;
 
   struct stat st {};
@@ -131,9 +141,15 @@ void LineSpool::recover() {
     } else {
       any = true;
       last_sequence = sequence;
-      if (sequence >= first_undelivered_) {
-        index_.push_back({sequence, start, end - start + 1});
-        undelivered_bytes_ += end - start + 1;
+      const uint64_t size = end - start + 1;
+      if (sequence >= committed_kept) {
+        index_.push_back({sequence, start, size});
+        if (sequence < first_undelivered_) {
+          ++kept_lines_;
+          kept_bytes_ += size;
+        } else {
+          undelivered_bytes_ += size;
+        }
       }
       if (sequence + 1 > next_sequence_) next_sequence_ = sequence + 1;
     }
@@ -142,10 +158,23 @@ void LineSpool::recover() {
   file_size_ = start;
   if (file_size_ < content.size() && ::ftruncate(fd_, static_cast<off_t>(file_size_)) != 0)
     throw system_error("Could not drop the torn last line of the spool file", lines_path_);
-  if (!index_.empty())
-    first_undelivered_ = index_.front().sequence;
-  else
-    first_undelivered_ = next_sequence_;
+  update_positions();
+}
+
+void LineSpool::update_positions() {
+  first_kept_ = index_.empty() ? next_sequence_ : index_.front().sequence;
+  first_undelivered_ = kept_lines_ < index_.size() ? index_[kept_lines_].sequence : next_sequence_;
+}
+
+void LineSpool::pop_front() {
+  const Record& r = index_.front();
+  if (kept_lines_ > 0) {
+    --kept_lines_;
+    kept_bytes_ -= r.size;
+  } else {
+    undelivered_bytes_ -= r.size;
+  }
+  index_.pop_front();
 }
 
 size_t LineSpool::append(const std::string& text) {
@@ -153,8 +182,10 @@ size_t LineSpool::append(const std::string& text) {
     throw std::invalid_argument("A spool line must not hold a line break");
   const std::string record = record_of(next_sequence_, text);
   size_t dropped = 0;
+  const size_t held_before = index_.size();
   drop_oldest_until_fits(record.size(), dropped);
-  if (dropped > 0) write_committed();
+  const bool made_room = index_.size() < held_before;
+  if (made_room) write_committed();
   if (::lseek(fd_, static_cast<off_t>(file_size_), SEEK_SET) < 0)
     throw system_error("Could not write the spool file", lines_path_);
   write_all(fd_, record.data(), record.size(), lines_path_);
@@ -164,24 +195,29 @@ size_t LineSpool::append(const std::string& text) {
   file_size_ += record.size();
   undelivered_bytes_ += record.size();
   ++next_sequence_;
-  if (dropped > 0) compact();
+  update_positions();
+  if (made_room) compact();
   return dropped;
 }
 
 void LineSpool::drop_oldest_until_fits(uint64_t incoming_bytes, size_t& dropped) {
-  while (!index_.empty() && undelivered_bytes_ + incoming_bytes > max_bytes_) {
-    undelivered_bytes_ -= index_.front().size;
-    index_.pop_front();
-    ++dropped;
+  // Kept lines were delivered: they make room before any undelivered line does.
+  while (!index_.empty() && kept_bytes_ + undelivered_bytes_ + incoming_bytes > max_bytes_) {
+    if (kept_lines_ > 0)
+      ++kept_lines_dropped_;
+    else
+      ++dropped;
+    pop_front();
   }
-  first_undelivered_ = index_.empty() ? next_sequence_ : index_.front().sequence;
+  update_positions();
 }
 
 std::vector<SpoolLine> LineSpool::read(uint64_t from, size_t max_count) const {
   std::vector<SpoolLine> lines;
-  for (const Record& r : index_) {
-    if (lines.size() >= max_count) break;
-    if (r.sequence < from) continue;
+  auto first = std::lower_bound(index_.begin(), index_.end(), from,
+                                [](const Record& r, uint64_t sequence) { return r.sequence < sequence; });
+  for (auto it = first; it != index_.end() && lines.size() < max_count; ++it) {
+    const Record& r = *it;
     std::string record(static_cast<size_t>(r.size), '\0');
     size_t got = 0;
     while (got < record.size()) {
@@ -201,11 +237,21 @@ std::vector<SpoolLine> LineSpool::read(uint64_t from, size_t max_count) const {
 
 void LineSpool::commit(uint64_t next_undelivered) {
   if (next_undelivered <= first_undelivered_) return;
-  while (!index_.empty() && index_.front().sequence < next_undelivered) {
-    undelivered_bytes_ -= index_.front().size;
-    index_.pop_front();
+  while (kept_lines_ < index_.size() && index_[kept_lines_].sequence < next_undelivered) {
+    const uint64_t size = index_[kept_lines_].size;
+    undelivered_bytes_ -= size;
+    kept_bytes_ += size;
+    ++kept_lines_;
   }
-  first_undelivered_ = index_.empty() ? next_sequence_ : index_.front().sequence;
+  update_positions();
+  write_committed();
+}
+
+void LineSpool::release(uint64_t first_kept) {
+  first_kept = std::min(first_kept, first_undelivered_);
+  if (first_kept <= first_kept_) return;
+  while (kept_lines_ > 0 && index_.front().sequence < first_kept) pop_front();
+  update_positions();
   write_committed();
   compact();
 }
@@ -214,7 +260,7 @@ void LineSpool::write_committed() {
   const std::string temporary = committed_path_ + ".new";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (fd < 0) throw system_error("Could not write the spool position", temporary);
-  const std::string text = std::to_string(first_undelivered_) + "\n";
+  const std::string text = std::to_string(first_undelivered_) + " " + std::to_string(first_kept_) + "\n";
   try {
     write_all(fd, text.data(), text.size(), temporary);
   } catch (...) {
@@ -228,8 +274,8 @@ void LineSpool::write_committed() {
 
 void LineSpool::compact() {
   const uint64_t delivered_head = index_.empty() ? file_size_ : index_.front().offset;
-  if (delivered_head < kMinCompactBytes || delivered_head < undelivered_bytes_) return;
-  // The undelivered tail into a new file, which then replaces the old one.
+  if (delivered_head < kMinCompactBytes || delivered_head < kept_bytes_ + undelivered_bytes_) return;
+  // The tail held (kept and undelivered) into a new file, which then replaces the old one.
   const std::string temporary = lines_path_ + ".new";
   const int fd = ::open(temporary.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (fd < 0) throw system_error("Could not compact the spool file", temporary);

@@ -70,7 +70,8 @@ SpoolPublisher::SpoolPublisher(PublisherSettings settings, LineSpool& spool, std
       broker_name_(to_string(settings_.broker)),
       spool_(spool),
       spool_mutex_(spool_mutex),
-      listener_(std::move(listener)) {
+      listener_(std::move(listener)),
+      window_(settings_.resend_window) {
   init_library_once();
   backoff_ms_ = settings_.reconnect_min_ms;
 }
@@ -127,10 +128,11 @@ void SpoolPublisher::notify(PublisherNotice::Kind kind, const std::string& messa
   if (listener_) listener_(PublisherNotice{kind, message});
 }
 
-void SpoolPublisher::on_connect(struct mosquitto*, void* self_ptr, int rc) {
+void SpoolPublisher::on_connect(struct mosquitto*, void* self_ptr, int rc, int flags) {
   auto* self = static_cast<SpoolPublisher*>(self_ptr);
   if (rc == 0) {
     self->connack_ = true;
+    self->session_present_ = (flags & 1) != 0;
   } else if (rc == 3) {  // "server unavailable": the broker is not ready yet, try again later
     self->dropped_ = true;
   } else {  // a wrong protocol, client id, user name or password, or no right to connect: final
@@ -159,13 +161,27 @@ void SpoolPublisher::advance() {
   if (done == 0) return;
   const uint64_t next = in_flight_[done - 1].sequence + 1;
   in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<long>(done));
+  window_.acknowledged(next, Clock::now());
   try {
     std::lock_guard<std::mutex> lock(spool_mutex_);
-    spool_.commit(next);
+    spool_.commit(next);  // ignored for kept lines sent again: they were committed before
   } catch (const std::exception& e) {
     // The lines were delivered; they may be sent again after a restart.
     if (!spool_error_reported_)
       notify(PublisherNotice::Kind::spool_failed, std::string("Cannot record delivered lines: ") + e.what());
+    spool_error_reported_ = true;
+  }
+}
+
+void SpoolPublisher::trim_window() {
+  const uint64_t keep_from = window_.keep_from(Clock::now());
+  if (keep_from == 0) return;
+  try {
+    std::lock_guard<std::mutex> lock(spool_mutex_);
+    spool_.release(keep_from);
+  } catch (const std::exception& e) {
+    if (!spool_error_reported_)
+      notify(PublisherNotice::Kind::spool_failed, std::string("Cannot release acknowledged lines: ") + e.what());
     spool_error_reported_ = true;
   }
 }
@@ -187,7 +203,7 @@ bool SpoolPublisher::open_connection() {
     notify(PublisherNotice::Kind::unreachable, "Could not make an MQTT client for " + broker_name_);
     return false;
   }
-  mosquitto_connect_callback_set(client_, on_connect);
+  mosquitto_connect_with_flags_callback_set(client_, on_connect);
   mosquitto_disconnect_callback_set(client_, on_disconnect);
   mosquitto_publish_callback_set(client_, on_publish);
   mosquitto_log_callback_set(client_, on_log);
@@ -210,7 +226,7 @@ bool SpoolPublisher::open_connection() {
       return false;
     }
   }
-  connack_ = refused_ = dropped_ = false;
+  connack_ = refused_ = dropped_ = session_present_ = false;
   last_tls_error_.clear();
   const int rc =
       mosquitto_connect(client_, settings_.broker.host.c_str(), settings_.broker.port, settings_.keepalive_seconds);
@@ -267,7 +283,7 @@ void SpoolPublisher::pump() {
     std::vector<SpoolLine> lines;
     try {
       std::lock_guard<std::mutex> lock(spool_mutex_);
-      next_to_send_ = std::max(next_to_send_, spool_.first_undelivered());
+      next_to_send_ = std::max(next_to_send_, spool_.first_kept());
       lines = spool_.read(next_to_send_, settings_.in_flight_max - in_flight_.size());
     } catch (const std::exception& e) {
       if (!spool_error_reported_)
@@ -365,10 +381,21 @@ void SpoolPublisher::run() {
     if (just_connected) {
       backoff_ms_ = settings_.reconnect_min_ms;
       outage_reported_ = false;
-      next_to_send_ = 0;  // from the first unacknowledged line
+      // From the first kept line: whether this broker still has what an
+      // earlier connection had acknowledged, nothing in CONNACK says (a
+      // broker restored from an older save reports a session as well).
+      next_to_send_ = 0;
+      window_.new_connection();
+      size_t kept = 0;
+      {
+        std::lock_guard<std::mutex> lock(spool_mutex_);
+        kept = spool_.kept_lines();
+      }
       const char online[] = "online";
       mosquitto_publish(client_, nullptr, settings_.status_topic.c_str(), sizeof online - 1, online, 1, true);
-      notify(PublisherNotice::Kind::connected, "Connected to the broker " + broker_name_);
+      notify(PublisherNotice::Kind::connected,
+             "Connected to the broker " + broker_name_ + " (session present: " + (session_present_ ? "yes" : "no") +
+                 "); sending again " + std::to_string(kept) + " acknowledged lines of the resend window");
     }
     if (stopping && offline_mid_ < 0 && (drained() || Clock::now() >= deadline)) {
       const char offline[] = "offline";
@@ -382,7 +409,10 @@ void SpoolPublisher::run() {
       close_connection();
       break;
     }
-    if (offline_mid_ < 0) pump();
+    if (offline_mid_ < 0) {
+      pump();
+      trim_window();
+    }
   }
   close_connection();
 }

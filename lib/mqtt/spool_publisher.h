@@ -4,7 +4,9 @@
 // spool, never waits for the network. One thread of its own runs the
 // libmosquitto client (mosquitto_loop), connects with a bounded wait,
 // reconnects with doubling backoff, and on each new connection sends again
-// from the first unacknowledged line (a consumer drops what it already has).
+// the acknowledged lines still in the resend window (resend_window.h: a
+// broker killed before its next save loses what it acknowledged), then every
+// unacknowledged line, in order (a consumer drops what it already has).
 // Besides the spool it carries a retained status ("online" on connect,
 // "offline" on stop and as the broker-side last will), the newest of a
 // retained "latest" message (the snapshot image), and best-effort QoS 0
@@ -23,6 +25,7 @@
 
 #include "io/broker_address.h"
 #include "io/line_spool.h"
+#include "mqtt/resend_window.h"
 
 struct mosquitto;
 
@@ -40,6 +43,9 @@ struct PublisherSettings {
   int reconnect_min_ms = 500;     // backoff after a failed or lost connection, doubling up to
   int reconnect_max_ms = 30000;
   size_t in_flight_max = 32;  // spool lines sent and not yet acknowledged
+  // Acknowledged lines stay in the spool this long on a connection, and are
+  // sent again on the next one (0: trimmed at the acknowledgement).
+  std::chrono::milliseconds resend_window = kDefaultResendWindow;
   size_t best_effort_queue_max = 20000;
 };
 
@@ -91,10 +97,11 @@ class SpoolPublisher {
   void report_failed_attempt(int rc);
   void pump();
   void advance();
+  void trim_window();
   void wait_backoff();
   bool drained();
   void notify(PublisherNotice::Kind kind, const std::string& message);
-  static void on_connect(struct mosquitto*, void* self, int rc);
+  static void on_connect(struct mosquitto*, void* self, int rc, int flags);
   static void on_disconnect(struct mosquitto*, void* self, int rc);
   static void on_publish(struct mosquitto*, void* self, int mid);
   static void on_log(struct mosquitto*, void* self, int level, const char* text);
@@ -108,10 +115,12 @@ class SpoolPublisher {
   // The connection: touched only by the publisher's thread.
   struct mosquitto* client_ = nullptr;
   bool connack_ = false, refused_ = false, dropped_ = false, given_up_ = false;
+  bool session_present_ = false;  // CONNACK's flag; always false with the clean session we ask for
   int refusal_code_ = 0;
   std::string last_tls_error_;
   std::chrono::steady_clock::time_point connect_started_;
   std::vector<InFlight> in_flight_;
+  ResendWindow window_;
   uint64_t next_to_send_ = 0;
   int backoff_ms_ = 0;
   bool outage_reported_ = false;

@@ -1,7 +1,8 @@
 // ricepublish against a real Mosquitto broker that each test starts itself
 // (tests/mqtt): every batch line of ricebatch arrives as written, with the
 // run's stream id and the line's name; nothing is lost across broker kills
-// and a pipeline restart; the spool limit drops the oldest lines and says how
+// (even right after the broker acknowledged lines it never saved: the resend
+// window sends them again) and a pipeline restart; the spool limit drops the oldest lines and says how
 // many; TLS with a test CA; a wrong password is an error naming the broker.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,7 +10,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
@@ -136,6 +139,82 @@ size_t count_unique_k(const std::vector<ReceivedMessage>& messages, const std::s
   return ks.size();
 }
 
+// The spool's committed position (docs/mill.md: its "committed" file starts
+// with the sequence number of the first unacknowledged line).
+uint64_t first_unacknowledged(const std::string& spool) {
+  std::ifstream in(spool + "/committed");
+  unsigned long long position = 0;
+  return (in >> position) ? position : 0;
+}
+
+// Waits, at most timeout, until the broker acknowledged every spool line below `sequence`.
+bool acknowledged_before(const std::string& spool, uint64_t sequence, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (first_unacknowledged(spool) < sequence) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(20ms);
+  }
+  return true;
+}
+
+// A broker that saves as Mosquitto does by default, every 30 minutes (and
+// when a test asks, save_now): everything it acknowledges during a test dies
+// with it when it is killed, unless a subscriber already has it.
+BrokerOptions saving_as_mosquitto_by_default() {
+  BrokerOptions options;
+  options.persistence = true;
+  options.autosave_interval_seconds = 1800;
+  return options;
+}
+
+// A subscriber to rice/+/batch under one persistent session that can leave
+// and come back: while it is away, the broker queues QoS 1 messages for it,
+// in memory until the broker's next save. Its session is saved (save_now)
+// when it first subscribes, so that it survives the kills.
+class Collector {
+ public:
+  explicit Collector(MqttTestBroker& broker) : broker_(broker) {
+    join();
+    if (!broker_.save_now()) throw std::runtime_error("the broker did not save the collector's session");
+  }
+  void leave() {
+    if (!subscriber_) return;
+    const auto got = subscriber_->messages();
+    earlier_.insert(earlier_.end(), got.begin(), got.end());
+    subscriber_.reset();  // a clean disconnect: the session stays
+  }
+  void join() {
+    if (subscriber_) return;
+    SubscriberOptions session;
+    session.client_id = "test-collector";
+    subscriber_ = std::make_unique<MqttTestSubscriber>(broker_.port(), "rice/+/batch", session);
+  }
+  std::vector<ReceivedMessage> messages() const {
+    std::vector<ReceivedMessage> all = earlier_;
+    if (subscriber_) {
+      const auto got = subscriber_->messages();
+      all.insert(all.end(), got.begin(), got.end());
+    }
+    return all;
+  }
+  bool wait_for(const std::function<bool(const std::vector<ReceivedMessage>&)>& done,
+                std::chrono::milliseconds timeout) const {
+    if (!subscriber_) return done(earlier_);
+    return subscriber_->wait_for(
+        [&](const std::vector<ReceivedMessage>& now) {
+          std::vector<ReceivedMessage> all = earlier_;
+          all.insert(all.end(), now.begin(), now.end());
+          return done(all);
+        },
+        timeout);
+  }
+
+ private:
+  MqttTestBroker& broker_;
+  std::vector<ReceivedMessage> earlier_;
+  std::unique_ptr<MqttTestSubscriber> subscriber_;
+};
+
 }  // namespace
 
 TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) {
@@ -211,42 +290,49 @@ TEST(RicePublish, EveryBatchLineOfRicebatchArrivesAsWrittenWithStreamIdAndLine) 
   }
 }
 
-TEST(RicePublish, FiveHundredBatchesThroughTwoBrokerKillsAndAPipelineRestartAllArriveInOrderOnce) {
-  BrokerOptions persistent;  // the subscriber's session survives the kills (not ricepublish's)
-  persistent.persistence = true;
-  MqttTestBroker broker(persistent);
-  SubscriberOptions session;
-  session.client_id = "test-collector";
-  MqttTestSubscriber subscriber(broker.port(), "rice/+/batch", session);
-  ASSERT_TRUE(broker.wait_for_save());  // the subscriber's session is on disk before the first kill
+TEST(RicePublish, FiveHundredBatchesThroughThreeBrokerKillsAndAPipelineRestartAllArriveInOrderOnce) {
+  MqttTestBroker broker(saving_as_mosquitto_by_default());
+  Collector collector(broker);
   Folder folder;
-  const std::string properties =
-      "broker=" + broker.url() + " line=l1 snapshot-seconds=0 spool-location=" + folder.path + "/spool";
+  const std::string spool = folder.path + "/spool";
+  // resend-seconds left at its default (an hour): the window covers the whole test.
+  const std::string properties = "broker=" + broker.url() + " line=l1 snapshot-seconds=0 spool-location=" + spool;
   const std::string topic = "rice/l1/batch";
   int k = 0;
   {
     PublishHarness run1(properties);
     for (uint64_t batch = 0; batch < 420; ++batch, ++k) {
-      if (batch == 150 || batch == 300) broker.kill();  // SIGKILL: in-flight messages die with it
-      if (batch == 190 || batch == 340) broker.start();
-      if (batch == 400) broker.kill();  // down when the pipeline stops
+      if (batch == 130 || batch == 380) collector.leave();  // its session queues what comes, in memory only
+      // Killed right after the broker acknowledged every line so far (the
+      // spool's committed position, line = batch here): what it queued for
+      // the absent collector is lost; only ricepublish's window has it.
+      if (batch == 150 || batch == 400) {
+        ASSERT_TRUE(acknowledged_before(spool, batch, 10s)) << "batch " << batch;
+        broker.kill();
+      }
+      if (batch == 300) broker.kill();  // with the collector there: whatever was in flight
+      if (batch == 190 || batch == 340) {
+        broker.start();
+        collector.join();
+      }
       run1.push_batch(batch, synthetic_batch_line(batch, k));
       std::this_thread::sleep_for(10ms);  // 40 batches = 0.4 s of outage each time, plus the restart
     }
-    run1.close();  // the spool keeps what the broker never acknowledged
+    run1.close();  // the broker is down: the spool keeps the window and what was never acknowledged
   }
   broker.start();
+  collector.join();
   {
     PublishHarness run2(properties);  // a new run: its batches count from 0 again, under a new stream id
     for (uint64_t batch = 0; batch < 80; ++batch, ++k) {
       run2.push_batch(batch, synthetic_batch_line(batch, k));
       std::this_thread::sleep_for(5ms);
     }
-    ASSERT_TRUE(subscriber.wait_for([&](const auto& m) { return count_unique_k(m, topic) >= 500; }, 60s))
-        << count_unique_k(subscriber.messages(), topic) << " of 500 arrived";
+    ASSERT_TRUE(collector.wait_for([&](const auto& m) { return count_unique_k(m, topic) >= 500; }, 60s))
+        << count_unique_k(collector.messages(), topic) << " of 500 arrived";
     EXPECT_TRUE(run2.errors().empty());
   }
-  const auto all = delivered_batches(subscriber.messages(), topic);
+  const auto all = delivered_batches(collector.messages(), topic);
   const auto once = deduplicated(all);
   ASSERT_EQ(once.size(), 500u) << all.size() << " messages in all";
   // In order: k is the order the test made them in.
@@ -258,6 +344,38 @@ TEST(RicePublish, FiveHundredBatchesThroughTwoBrokerKillsAndAPipelineRestartAllA
   EXPECT_EQ(once[499].batch, 79u);
   std::cout << "[ figures ] " << all.size() << " batch messages for 500 batches (" << all.size() - 500
             << " duplicates dropped by (stream_id, batch))\n";
+}
+
+TEST(RicePublish, WithoutAResendWindowABrokerKilledAfterItsAcknowledgementsLosesThem) {
+  // The control for the test above: the same kill with resend-seconds=0
+  // (ricepublish trims a line at its acknowledgement, as before the window)
+  // loses exactly the lines the broker acknowledged and had not passed on.
+  MqttTestBroker broker(saving_as_mosquitto_by_default());
+  Collector collector(broker);
+  Folder folder;
+  const std::string spool = folder.path + "/spool";
+  const std::string topic = "rice/l8/batch";
+  PublishHarness run("broker=" + broker.url() + " line=l8 snapshot-seconds=0 resend-seconds=0 spool-location=" + spool);
+  for (int k = 0; k < 10; ++k) run.push_batch(k, synthetic_batch_line(k, k));
+  ASSERT_TRUE(collector.wait_for([&](const auto& m) { return count_unique_k(m, topic) >= 10; }, 10s));
+  collector.leave();
+  for (int k = 10; k < 30; ++k) run.push_batch(k, synthetic_batch_line(k, k));
+  ASSERT_TRUE(acknowledged_before(spool, 30, 10s));
+  broker.kill();
+  broker.start();
+  collector.join();
+  for (int k = 30; k < 40; ++k) run.push_batch(k, synthetic_batch_line(k, k));
+  // Lines go out in order, so once 39 is there, anything sent again before it is too.
+  ASSERT_TRUE(collector.wait_for(
+      [&](const auto& m) {
+        for (const auto& d : delivered_batches(m, topic))
+          if (d.k == 39) return true;
+        return false;
+      },
+      20s));
+  std::set<int> arrived;
+  for (const auto& d : delivered_batches(collector.messages(), topic)) arrived.insert(d.k);
+  for (int k = 0; k < 40; ++k) EXPECT_EQ(arrived.count(k), (k >= 10 && k < 30) ? 0u : 1u) << "batch " << k;
 }
 
 TEST(RicePublish, ASpoolOverItsLimitDropsTheOldestLinesAndTheWarningsSayHowMany) {

@@ -1,6 +1,7 @@
 // The spool ricepublish keeps while the broker is away: lines come back in
-// order from the first undelivered one, survive reopening, a torn last line
-// is dropped, and a spool over its limit drops exactly the oldest lines.
+// order, survive reopening, a torn last line is dropped, and a spool over its
+// limit drops exactly the oldest lines. Delivered lines stay (kept) until
+// released, across a reopening too, and make room before any undelivered one.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -51,12 +52,14 @@ TEST_F(LineSpoolTest, ReadsLinesBackInOrderWithIncreasingSequenceNumbers) {
   EXPECT_EQ(spool.undelivered_bytes(), 4u + 6u + 14u);
 }
 
-TEST_F(LineSpoolTest, CommitRemovesDeliveredLinesAndReopeningResumesAfterThem) {
+TEST_F(LineSpoolTest, CommitAndReleaseRemoveDeliveredLinesAndReopeningResumesAfterThem) {
   {
     LineSpool spool(folder_, 1 << 20);
     for (int i = 0; i < 5; ++i) spool.append("line " + std::to_string(i));
     spool.commit(3);  // 0, 1, 2 delivered
+    spool.release(3);  // and not kept
     EXPECT_EQ(spool.first_undelivered(), 3u);
+    EXPECT_EQ(spool.first_kept(), 3u);
     EXPECT_EQ(texts(spool.read(0, 10)), (std::vector<std::string>{"line 3", "line 4"}));
   }
   LineSpool reopened(folder_, 1 << 20);
@@ -76,6 +79,10 @@ TEST_F(LineSpoolTest, AnOlderCommitIsIgnoredAndAllDeliveredLeavesNothing) {
   spool.commit(100);  // past the end: stops at it
   EXPECT_EQ(spool.undelivered_lines(), 0u);
   EXPECT_EQ(spool.first_undelivered(), 3u);
+  EXPECT_EQ(spool.kept_lines(), 3u);
+  spool.release(100);  // past the first undelivered line: stops at it
+  EXPECT_EQ(spool.first_kept(), 3u);
+  EXPECT_EQ(spool.kept_lines(), 0u);
   EXPECT_TRUE(spool.read(0, 10).empty());
 }
 
@@ -131,14 +138,18 @@ TEST_F(LineSpoolTest, CompactionKeepsTheUndeliveredLinesAndTheFileStaysSmall) {
   const std::string text(1000, 'k');
   for (int i = 0; i < 300; ++i) {
     spool.append(text + std::to_string(i));
-    if (i >= 10) spool.commit(static_cast<uint64_t>(i - 9));  // ten lines stay undelivered
+    if (i >= 10) {  // ten lines stay undelivered, five delivered ones kept
+      spool.commit(static_cast<uint64_t>(i - 9));
+      if (i >= 15) spool.release(static_cast<uint64_t>(i - 14));
+    }
   }
+  EXPECT_EQ(spool.kept_lines(), 5u);
   EXPECT_EQ(spool.undelivered_lines(), 10u);
   // 300 records of about 1 kB were written; the delivered head went away.
   EXPECT_LT(std::filesystem::file_size(folder_ + "/lines"), 2u * 64 * 1024 + 20000u);
   const auto lines = spool.read(0, 100);
-  ASSERT_EQ(lines.size(), 10u);
-  EXPECT_EQ(lines.front().text, text + "290");
+  ASSERT_EQ(lines.size(), 15u);
+  EXPECT_EQ(lines.front().text, text + "285");
   EXPECT_EQ(lines.back().text, text + "299");
   owner.reset();
   LineSpool reopened(folder_, 1 << 20);
@@ -172,4 +183,68 @@ TEST_F(LineSpoolTest, ASecondSpoolOnTheSameFolderIsRefusedUntilTheFirstCloses) {
   first.reset();
   LineSpool again(folder_, 1 << 20);
   EXPECT_EQ(again.undelivered_lines(), 1u);
+}
+
+TEST_F(LineSpoolTest, DeliveredLinesAreKeptUntilReleasedAcrossAReopening) {
+  {
+    LineSpool spool(folder_, 1 << 20);
+    for (int i = 0; i < 6; ++i) spool.append("line " + std::to_string(i));
+    spool.commit(4);   // 0..3 delivered, kept
+    spool.release(1);  // 0 leaves: 1, 2, 3 kept, 4, 5 undelivered
+    EXPECT_EQ(spool.first_kept(), 1u);
+    EXPECT_EQ(spool.first_undelivered(), 4u);
+    EXPECT_EQ(spool.kept_lines(), 3u);
+    EXPECT_EQ(spool.undelivered_lines(), 2u);
+    // Records "N line N\n" are 9 bytes each.
+    EXPECT_EQ(spool.kept_bytes(), 27u);
+    EXPECT_EQ(spool.undelivered_bytes(), 18u);
+    // A reader starting at the oldest line gets the kept ones first, in order.
+    EXPECT_EQ(texts(spool.read(0, 10)),
+              (std::vector<std::string>{"line 1", "line 2", "line 3", "line 4", "line 5"}));
+    EXPECT_EQ(texts(spool.read(4, 10)), (std::vector<std::string>{"line 4", "line 5"}));
+  }
+  std::ifstream committed(folder_ + "/committed");
+  std::string position;
+  std::getline(committed, position);
+  EXPECT_EQ(position, "4 1");  // first undelivered, first kept
+  LineSpool reopened(folder_, 1 << 20);
+  EXPECT_EQ(reopened.first_kept(), 1u);
+  EXPECT_EQ(reopened.first_undelivered(), 4u);
+  EXPECT_EQ(reopened.kept_lines(), 3u);
+  EXPECT_EQ(reopened.undelivered_lines(), 2u);
+  EXPECT_EQ(texts(reopened.read(0, 10)),
+            (std::vector<std::string>{"line 1", "line 2", "line 3", "line 4", "line 5"}));
+}
+
+TEST_F(LineSpoolTest, ACommittedFileOfOneNumberKeepsNothing) {
+  {
+    LineSpool spool(folder_, 1 << 20);
+    for (int i = 0; i < 4; ++i) spool.append("line " + std::to_string(i));
+  }
+  {  // as a spool of an earlier version left it: 0 and 1 delivered
+    std::ofstream f(folder_ + "/committed", std::ios::trunc);
+    f << "2\n";
+  }
+  LineSpool spool(folder_, 1 << 20);
+  EXPECT_EQ(spool.first_kept(), 2u);
+  EXPECT_EQ(spool.kept_lines(), 0u);
+  EXPECT_EQ(texts(spool.read(0, 10)), (std::vector<std::string>{"line 2", "line 3"}));
+}
+
+TEST_F(LineSpoolTest, OverItsLimitKeptLinesMakeRoomBeforeAnyUndeliveredLine) {
+  // Records "N aaaaaaaa\n" are 11 bytes for N < 10: a 50-byte limit holds 4.
+  LineSpool spool(folder_, 50, SpoolSync::none);
+  for (int i = 0; i < 4; ++i) spool.append("aaaaaaaa");
+  spool.commit(3);  // 0, 1, 2 kept, 3 undelivered
+  EXPECT_EQ(spool.append("aaaaaaaa"), 0u);  // 55 > 50: kept line 0 goes, no undelivered line
+  EXPECT_EQ(spool.kept_lines_dropped(), 1u);
+  EXPECT_EQ(spool.first_kept(), 1u);
+  EXPECT_EQ(spool.append("aaaaaaaa"), 0u);
+  EXPECT_EQ(spool.append("aaaaaaaa"), 0u);  // kept 1 and 2 went: 3..6 undelivered
+  EXPECT_EQ(spool.kept_lines(), 0u);
+  EXPECT_EQ(spool.kept_lines_dropped(), 3u);
+  EXPECT_EQ(spool.undelivered_lines(), 4u);
+  EXPECT_EQ(spool.append("aaaaaaaa"), 1u);  // nothing kept is left: the oldest undelivered goes
+  EXPECT_EQ(spool.first_undelivered(), 4u);
+  EXPECT_EQ(spool.read(0, 10).front().sequence, 4u);
 }

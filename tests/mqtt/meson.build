@@ -17,3 +17,8 @@ test('test_spool_publisher',
   executable('test_spool_publisher', 'test_spool_publisher.cpp',
     dependencies : [rice_mqtt_dep, mqtt_test_support_dep, gtest_dep]),
   suite : 'mqtt', timeout : 120)
+
+test('test_resend_window',
+  executable('test_resend_window', 'test_resend_window.cpp',
+    dependencies : [rice_mqtt_dep, gtest_dep]),
+  suite : 'mqtt')

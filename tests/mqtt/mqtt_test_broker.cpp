@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -133,7 +134,7 @@ void MqttTestBroker::write_configuration(const BrokerOptions& options) {
   if (options.persistence)
     conf << "persistence true\n"
          << "persistence_location " << folder_ << "/\n"
-         << "autosave_interval 1\n"
+         << "autosave_interval " << options.autosave_interval_seconds << "\n"
          << "max_queued_messages 0\n";
   else
     conf << "persistence false\n";
@@ -215,10 +216,20 @@ std::string MqttTestBroker::log() const {
 namespace rice_test {
 
 bool MqttTestBroker::wait_for_save(std::chrono::milliseconds timeout) const {
+  return wait_for_save_after(nullptr, timeout);
+}
+
+bool MqttTestBroker::save_now(std::chrono::milliseconds timeout) const {
+  if (pid_ <= 0) return false;
+  return wait_for_save_after([this] { ::kill(pid_, SIGUSR1); }, timeout);
+}
+
+bool MqttTestBroker::wait_for_save_after(const std::function<void()>& ask, std::chrono::milliseconds timeout) const {
   const std::filesystem::path db = std::filesystem::path(folder_) / "mosquitto.db";
   std::error_code ec;
   const auto before = std::filesystem::last_write_time(db, ec);
   const bool had_one = !ec;
+  if (ask) ask();
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < until) {
     std::error_code now_ec;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <sys/types.h>
 
@@ -18,10 +19,14 @@ struct BrokerOptions {
   std::string ca_file;
   std::string cert_file;
   std::string key_file;
-  // Keep sessions on disk (saved every second and at a clean stop), so that
-  // a subscriber with a persistent session (SubscriberOptions::client_id)
-  // gets, after a restart, what was published while it reconnected.
+  // Keep sessions on disk (saved every autosave_interval_seconds, on
+  // save_now() and at a clean stop), so that a subscriber with a persistent
+  // session (SubscriberOptions::client_id) gets, after a restart, what was
+  // published while it reconnected, as far as the last save holds it.
   bool persistence = false;
+  // Mosquitto's autosave_interval; its own default is 1800 s. What the broker
+  // acknowledged since its last save dies with it when it is killed.
+  int autosave_interval_seconds = 1;
 };
 
 // A free TCP port on 127.0.0.1 (bound to port 0, read back, released).
@@ -50,9 +55,13 @@ class MqttTestBroker {
   // database after this call, so that what it holds now (a subscriber's
   // session) survives a kill. False if no save came.
   bool wait_for_save(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) const;
+  // With persistence: asks the broker to save now (SIGUSR1) and waits for the
+  // save as wait_for_save does. False if no save came.
+  bool save_now(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000)) const;
 
  private:
   void write_configuration(const BrokerOptions& options);
+  bool wait_for_save_after(const std::function<void()>& ask, std::chrono::milliseconds timeout) const;
   void wait_until_listening();
 
   std::string folder_;
