@@ -88,10 +88,22 @@ TEST(BrokerMessage, RefusesWhatIsNotABatchLineAndSaysWhy) {
 }
 
 TEST(BrokerMessage, HealthIsAnyObject) {
-  EXPECT_EQ(decode_health("{ \"glass_dirt\": [ {\"x\": 1, \"y\": 2} ], \"ok\": true }"),
-            "{\"glass_dirt\":[{\"x\":1,\"y\":2}],\"ok\":true}");
+  const HealthMessage plain = decode_health("{ \"glass_dirt\": [ {\"x\": 1, \"y\": 2} ], \"ok\": true }");
+  EXPECT_EQ(plain.json, "{\"glass_dirt\":[{\"x\":1,\"y\":2}],\"ok\":true}");
+  EXPECT_EQ(plain.stream_id, "");  // no identity: never taken for a duplicate
+  EXPECT_EQ(plain.batch, -1);
   EXPECT_THROW(decode_health("\"fine\""), std::invalid_argument);
   EXPECT_THROW(decode_health("{"), std::invalid_argument);
+}
+
+TEST(BrokerMessage, HealthFromRicepublishCarriesItsStreamAndBatch) {
+  const HealthMessage h = decode_health("{\"stream_id\":\"s-1\",\"line\":\"l\",\"batch\":7,\"codes\":[]}");
+  EXPECT_EQ(h.stream_id, "s-1");
+  EXPECT_EQ(h.batch, 7);
+  EXPECT_EQ(h.json, "{\"stream_id\":\"s-1\",\"line\":\"l\",\"batch\":7,\"codes\":[]}");
+  EXPECT_THROW(decode_health("{\"stream_id\":[1],\"batch\":7}"), std::invalid_argument);
+  EXPECT_THROW(decode_health("{\"stream_id\":\"s\",\"batch\":-2}"), std::invalid_argument);
+  EXPECT_THROW(decode_health("{\"stream_id\":\"s\",\"batch\":\"7\"}"), std::invalid_argument);
 }
 
 TEST(BrokerMessage, StatusIsShortPlainText) {

@@ -15,6 +15,14 @@ BatchMessage batch(const std::string& stream, int64_t number, double count_pct =
   return m;
 }
 
+HealthMessage health(const std::string& stream, int64_t number, const std::string& json) {
+  HealthMessage h;
+  h.stream_id = stream;
+  h.batch = number;
+  h.json = json;
+  return h;
+}
+
 constexpr int64_t kHourMs = 3600 * 1000;
 
 }  // namespace
@@ -101,7 +109,7 @@ TEST(LineBook, KeepsStatusHealthImageAndRejections) {
   EXPECT_EQ(book.find("l")->status, "online");
   book.set_status("l", "", 2);  // a cleared retained status
   EXPECT_EQ(book.find("l")->status, "unknown");
-  book.set_health("l", "{\"a\":1}", 3);
+  book.set_health("l", health("", -1, "{\"a\":1}"), 3);
   EXPECT_EQ(book.find("l")->health_json, "{\"a\":1}");
   EXPECT_EQ(book.find("l")->image_version, 0u);
   book.set_image("l", "\xFF\xD8\xFF", 4);
@@ -113,4 +121,40 @@ TEST(LineBook, KeepsStatusHealthImageAndRejections) {
   EXPECT_EQ(book.find("l")->last_rejection, "batch: not JSON");
   EXPECT_EQ(book.find("l")->last_message_ms, 6);
   EXPECT_EQ(book.find("l")->batches, 0u);
+}
+
+TEST(LineBook, ALateBatchJoinsTheTrendButDoesNotReplaceTheLatest) {
+  LineBook book;
+  book.add_batch("l", batch("s1", 5), 1);
+  book.add_batch("l", batch("s1", 7), 2);
+  // Batch 6 was missed and comes with ricepublish's resend after a reconnection.
+  EXPECT_EQ(book.add_batch("l", batch("s1", 6), 3), LineBook::Outcome::added);
+  EXPECT_EQ(book.find("l")->latest_batch_json, "{\"batch\":7}");
+  EXPECT_EQ(book.find("l")->trend.size(), 3u);
+  EXPECT_EQ(book.find("l")->batches, 3u);
+  // A restarted pipeline (new stream) replaces it; a late line of the old run then does not.
+  book.add_batch("l", batch("s2", 0), 4);
+  EXPECT_EQ(book.find("l")->latest_batch_json, "{\"batch\":0}");
+  EXPECT_EQ(book.add_batch("l", batch("s1", 8), 5), LineBook::Outcome::added);
+  EXPECT_EQ(book.find("l")->latest_batch_json, "{\"batch\":0}");
+  book.add_batch("l", batch("s2", 1), 6);
+  EXPECT_EQ(book.find("l")->latest_batch_json, "{\"batch\":1}");
+}
+
+TEST(LineBook, HealthIsDeduplicatedByStreamAndBatchAndALateOneIsNotShown) {
+  LineBook book;
+  EXPECT_EQ(book.set_health("l", health("s1", 3, "{\"b\":3}"), 1), LineBook::Outcome::added);
+  EXPECT_EQ(book.set_health("l", health("s1", 4, "{\"b\":4}"), 2), LineBook::Outcome::added);
+  // The resend after a reconnection: both again, as duplicates; the shown one stays.
+  EXPECT_EQ(book.set_health("l", health("s1", 3, "{\"b\":3}"), 3), LineBook::Outcome::duplicate);
+  EXPECT_EQ(book.set_health("l", health("s1", 4, "{\"b\":4}"), 4), LineBook::Outcome::duplicate);
+  EXPECT_EQ(book.find("l")->health_json, "{\"b\":4}");
+  // One missed before, arriving late: received, not shown over the newer one.
+  EXPECT_EQ(book.set_health("l", health("s1", 2, "{\"b\":2}"), 5), LineBook::Outcome::added);
+  EXPECT_EQ(book.find("l")->health_json, "{\"b\":4}");
+  // Without an identity (another publisher): always shown.
+  book.set_health("l", health("", -1, "{\"x\":1}"), 6);
+  EXPECT_EQ(book.find("l")->health_json, "{\"x\":1}");
+  book.set_health("l", health("", -1, "{\"x\":1}"), 7);
+  EXPECT_EQ(book.find("l")->health_json, "{\"x\":1}");
 }

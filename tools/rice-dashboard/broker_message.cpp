@@ -178,6 +178,26 @@ void interval(JsonObject* object, double value, const char* low_name, const char
   if (std::isnan(*high) && std::isfinite(value) && std::isfinite(half)) *high = std::min(100.0, value + half);
 }
 
+// The "batch" member: a non-negative integer, -1 when absent; throws for anything else.
+int64_t batch_member(JsonObject* object, const char* what) {
+  JsonNode* batch = json_object_get_member(object, "batch");
+  if (!batch) return -1;
+  if (!JSON_NODE_HOLDS_VALUE(batch) || json_node_get_value_type(batch) != G_TYPE_INT64 || json_node_get_int(batch) < 0)
+    throw std::invalid_argument(std::string(what) + " has no \"batch\" field with a non-negative integer");
+  return json_node_get_int(batch);
+}
+
+// The "stream_id" member as text (a string, or an integer's digits); "" when absent or null.
+std::string stream_id_member(JsonObject* object, const char* what) {
+  JsonNode* stream = json_object_get_member(object, "stream_id");
+  if (!stream || JSON_NODE_HOLDS_NULL(stream)) return "";
+  if (JSON_NODE_HOLDS_VALUE(stream) && json_node_get_value_type(stream) == G_TYPE_STRING)
+    return json_node_get_string(stream);
+  if (JSON_NODE_HOLDS_VALUE(stream) && json_node_get_value_type(stream) == G_TYPE_INT64)
+    return std::to_string(json_node_get_int(stream));
+  throw std::invalid_argument(std::string(what) + "'s \"stream_id\" is neither a string nor an integer");
+}
+
 }  // namespace
 
 BatchMessage decode_batch(const std::string& payload) {
@@ -186,20 +206,9 @@ BatchMessage decode_batch(const std::string& payload) {
   JsonObject* object = json_node_get_object(root);
   BatchMessage message;
 
-  JsonNode* batch = json_object_get_member(object, "batch");
-  if (!batch || !JSON_NODE_HOLDS_VALUE(batch) || json_node_get_value_type(batch) != G_TYPE_INT64 ||
-      json_node_get_int(batch) < 0)
-    throw std::invalid_argument("batch message has no \"batch\" field with a non-negative integer");
-  message.batch = json_node_get_int(batch);
-
-  if (JsonNode* stream = json_object_get_member(object, "stream_id")) {
-    if (JSON_NODE_HOLDS_VALUE(stream) && json_node_get_value_type(stream) == G_TYPE_STRING)
-      message.stream_id = json_node_get_string(stream);
-    else if (JSON_NODE_HOLDS_VALUE(stream) && json_node_get_value_type(stream) == G_TYPE_INT64)
-      message.stream_id = std::to_string(json_node_get_int(stream));
-    else if (!JSON_NODE_HOLDS_NULL(stream))
-      throw std::invalid_argument("batch message's \"stream_id\" is neither a string nor an integer");
-  }
+  message.batch = batch_member(object, "batch message");
+  if (message.batch < 0) throw std::invalid_argument("batch message has no \"batch\" field with a non-negative integer");
+  message.stream_id = stream_id_member(object, "batch message");
 
   TrendPoint& point = message.point;
   point.batch = message.batch;
@@ -214,9 +223,15 @@ BatchMessage decode_batch(const std::string& payload) {
   return message;
 }
 
-std::string decode_health(const std::string& payload) {
+HealthMessage decode_health(const std::string& payload) {
   ParserPtr parser = parse_object(payload, "health message");
-  return encode(json_parser_get_root(parser.get()));
+  JsonNode* root = json_parser_get_root(parser.get());
+  JsonObject* object = json_node_get_object(root);
+  HealthMessage health;
+  health.stream_id = stream_id_member(object, "health message");
+  health.batch = batch_member(object, "health message");
+  health.json = encode(root);
+  return health;
 }
 
 std::string decode_status(const std::string& payload) {

@@ -19,8 +19,10 @@ constexpr size_t kMaxImageBytes = 16u << 20;  // a JPEG of one frame
 // object, no integer "batch", a number out of range, too long.
 BatchMessage decode_batch(const std::string& payload);
 
-// Any JSON object, re-encoded on one line; throws std::invalid_argument.
-std::string decode_health(const std::string& payload);
+// Any JSON object, re-encoded on one line, with its "stream_id" and "batch"
+// (as ricepublish puts first) when it has them; throws std::invalid_argument
+// for what is not one object, or a "stream_id" or "batch" of another type.
+HealthMessage decode_health(const std::string& payload);
 
 // The status text with surrounding white space removed; throws
 // std::invalid_argument for text that is too long, not UTF-8 or holds

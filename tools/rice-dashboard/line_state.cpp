@@ -16,25 +16,32 @@ LineState* LineBook::line_for(const std::string& line, int64_t now_ms) {
 LineBook::Outcome LineBook::add_batch(const std::string& line, BatchMessage message, int64_t now_ms) {
   LineState* state = line_for(line, now_ms);
   if (!state) return Outcome::refused_line;
-  if (!message.stream_id.empty()) {
-    auto key = std::make_pair(message.stream_id, message.batch);
-    if (!state->seen.insert(key).second) {
-      ++state->duplicates;
-      return Outcome::duplicate;
-    }
-    state->seen_order.push_back(std::move(key));
-    while (state->seen_order.size() > limits_.dedup_keys) {
-      state->seen.erase(state->seen_order.front());
-      state->seen_order.pop_front();
-    }
+  if (!message.stream_id.empty() &&
+      !state->seen_batches.insert({message.stream_id, message.batch}, limits_.dedup_keys)) {
+    ++state->duplicates;
+    return Outcome::duplicate;
   }
   message.point.received_ms = now_ms;
   message.point.batch = message.batch;
   state->trend.push_back(message.point);
   while (state->trend.size() > limits_.max_points) state->trend.pop_front();
-  state->latest_batch_json = std::move(message.json);
+  if (take_if_newer(*state, state->latest_batch_identity, message.stream_id, message.batch))
+    state->latest_batch_json = std::move(message.json);
   ++state->batches;
   return Outcome::added;
+}
+
+bool LineBook::take_if_newer(LineState& state, ShownIdentity& shown, const std::string& stream_id, int64_t batch) {
+  if (!stream_id.empty() && !shown.stream_id.empty()) {
+    if (stream_id == shown.stream_id && batch < shown.batch) return false;  // a late line of the same run
+    if (stream_id != shown.stream_id) {
+      if (state.replaced_streams.contains(stream_id)) return false;  // a late line of an earlier run
+      state.replaced_streams.insert(shown.stream_id, limits_.dedup_keys);
+    }
+  }
+  shown.stream_id = stream_id;
+  shown.batch = batch;
+  return true;
 }
 
 LineBook::Outcome LineBook::set_status(const std::string& line, const std::string& status, int64_t now_ms) {
@@ -44,10 +51,14 @@ LineBook::Outcome LineBook::set_status(const std::string& line, const std::strin
   return Outcome::added;
 }
 
-LineBook::Outcome LineBook::set_health(const std::string& line, const std::string& health_json, int64_t now_ms) {
+LineBook::Outcome LineBook::set_health(const std::string& line, HealthMessage health, int64_t now_ms) {
   LineState* state = line_for(line, now_ms);
   if (!state) return Outcome::refused_line;
-  state->health_json = health_json;
+  const bool identified = !health.stream_id.empty() && health.batch >= 0;
+  if (identified && !state->seen_health.insert({health.stream_id, health.batch}, limits_.dedup_keys))
+    return Outcome::duplicate;
+  if (!identified || take_if_newer(*state, state->health_identity, health.stream_id, health.batch))
+    state->health_json = std::move(health.json);
   return Outcome::added;
 }
 
