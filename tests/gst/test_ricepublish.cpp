@@ -516,3 +516,12 @@ TEST(RicePublish, ALineNameThatIsNotOneTopicLevelIsRefused) {
   g_free(line);
   gst_object_unref(e);
 }
+
+TEST(RicePublish, TheResendWindowCoversMosquittosDefaultAutosaveIntervalTwice) {
+  GstElement* e = gst_element_factory_make("ricepublish", nullptr);
+  ASSERT_NE(e, nullptr);
+  gdouble seconds = 0;
+  g_object_get(e, "resend-seconds", &seconds, nullptr);
+  EXPECT_DOUBLE_EQ(seconds, 2 * 1800.0);  // mosquitto.conf(5): autosave_interval defaults to 1800 s
+  gst_object_unref(e);
+}
