@@ -1,7 +1,9 @@
 // The publisher alone (no GStreamer): spool lines reach the broker in order
 // and leave the spool only once acknowledged; lines spooled while the broker
 // is down go out when it is back; a publisher stopped while the broker is
-// away leaves its lines in the spool; the status topic says online/offline.
+// away leaves its lines in the spool; the status topic says online/offline;
+// acknowledged lines stay for the resend window, go out again, in order,
+// after a reconnection, and leave once the window is over.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -37,6 +39,10 @@ struct Spool {
   size_t undelivered() {
     std::lock_guard<std::mutex> lock(mutex);
     return spool->undelivered_lines();
+  }
+  size_t kept() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return spool->kept_lines();
   }
 };
 
@@ -129,4 +135,41 @@ TEST(SpoolPublisher, StoppedWhileTheBrokerIsAwayItLeavesTheLinesInTheSpoolAndDoe
   EXPECT_EQ(publisher.best_effort_dropped(), 0u);
   publisher.publish_best_effort("t/kernels", "x");  // not connected: dropped and counted
   EXPECT_EQ(publisher.best_effort_dropped(), 1u);
+}
+
+TEST(SpoolPublisher, AcknowledgedLinesGoOutAgainAfterAReconnectionUntilTheWindowIsOver) {
+  MqttTestBroker broker;  // no persistence: a restart forgets everything
+  Spool spool;
+  rice::PublisherSettings settings = settings_for(broker);
+  settings.resend_window = 4000ms;
+  settings.reconnect_min_ms = 1500;  // back well after the subscriber below subscribed
+  rice::SpoolPublisher publisher(settings, *spool.spool, spool.mutex, nullptr);
+  for (int i = 0; i < 5; ++i) spool.append("t/batch", "line " + std::to_string(i));
+  publisher.start();
+  ASSERT_TRUE(eventually([&] { return spool.undelivered() == 0; }, 5s));
+  EXPECT_EQ(spool.kept(), 5u);  // acknowledged, kept for the window
+  broker.kill();
+  broker.start();
+  MqttTestSubscriber subscriber(broker.port(), "t/batch");  // subscribed before the publisher is back
+  spool.append("t/batch", "line 5");
+  ASSERT_TRUE(subscriber.wait_for([](const auto& m) { return payloads(m, "t/batch").size() >= 6; }, 10s));
+  const auto got = payloads(subscriber.messages(), "t/batch");
+  ASSERT_EQ(got.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(got[i], "line " + std::to_string(i));  // the window first, in order
+  EXPECT_EQ(publisher.connections(), 2u);
+  // 4 s after their acknowledgement on this connection, they leave the spool.
+  EXPECT_TRUE(eventually([&] { return spool.kept() == 0; }, 15s)) << spool.kept() << " still kept";
+  EXPECT_EQ(spool.undelivered(), 0u);
+}
+
+TEST(SpoolPublisher, WithoutAWindowALineLeavesAtItsAcknowledgement) {
+  MqttTestBroker broker;
+  Spool spool;
+  rice::PublisherSettings settings = settings_for(broker);
+  settings.resend_window = 0ms;
+  rice::SpoolPublisher publisher(settings, *spool.spool, spool.mutex, nullptr);
+  for (int i = 0; i < 5; ++i) spool.append("t/batch", "line " + std::to_string(i));
+  publisher.start();
+  ASSERT_TRUE(eventually([&] { return spool.undelivered() == 0 && spool.kept() == 0; }, 5s))
+      << spool.undelivered() << " undelivered, " << spool.kept() << " kept";
 }
