@@ -23,6 +23,7 @@ MqttTestSubscriber::MqttTestSubscriber(int port, const std::string& topic_filter
   mosquitto_connect_callback_set(client_, &MqttTestSubscriber::on_connect);
   mosquitto_subscribe_callback_set(client_, &MqttTestSubscriber::on_subscribe);
   mosquitto_message_callback_set(client_, &MqttTestSubscriber::on_message);
+  mosquitto_disconnect_callback_set(client_, &MqttTestSubscriber::on_disconnect);
   if (!options.user.empty()) {
     mosquitto_username_pw_set(client_, options.user.c_str(), options.password.c_str());
   }
@@ -51,9 +52,26 @@ MqttTestSubscriber::MqttTestSubscriber(int port, const std::string& topic_filter
 
 MqttTestSubscriber::~MqttTestSubscriber() {
   if (!client_) return;
+  // Stopping the loop thread cancels it (pthread_cancel); cancelled in the
+  // middle of a send, it would leave libmosquitto's packet and lock behind
+  // (the sanitizer build reports the leak). So first a clean disconnect,
+  // seen through (at most 2 s): the loop is then quiet, about to end.
   mosquitto_disconnect(client_);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait_for(lock, std::chrono::seconds(2), [this] { return disconnected_; });
+  }
   mosquitto_loop_stop(client_, true);
   mosquitto_destroy(client_);
+}
+
+void MqttTestSubscriber::on_disconnect(struct mosquitto*, void* self_ptr, int) {
+  auto* self = static_cast<MqttTestSubscriber*>(self_ptr);
+  {
+    std::lock_guard<std::mutex> lock(self->mutex_);
+    self->disconnected_ = true;
+  }
+  self->changed_.notify_all();
 }
 
 void MqttTestSubscriber::on_connect(struct mosquitto* client, void* self_ptr, int rc) {
@@ -61,6 +79,7 @@ void MqttTestSubscriber::on_connect(struct mosquitto* client, void* self_ptr, in
   {
     std::lock_guard<std::mutex> lock(self->mutex_);
     self->connect_result_ = rc;
+    self->disconnected_ = false;
   }
   // Subscribing in the connect callback re-subscribes after a reconnect too.
   if (rc == 0) mosquitto_subscribe(client, nullptr, self->topic_filter_.c_str(), self->qos_);

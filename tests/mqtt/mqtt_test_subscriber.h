@@ -50,6 +50,7 @@ class MqttTestSubscriber {
   static void on_connect(struct mosquitto*, void* self, int rc);
   static void on_subscribe(struct mosquitto*, void* self, int, int, const int*);
   static void on_message(struct mosquitto*, void* self, const struct mosquitto_message* message);
+  static void on_disconnect(struct mosquitto*, void* self, int rc);
 
   struct mosquitto* client_ = nullptr;
   std::string topic_filter_;
@@ -59,6 +60,7 @@ class MqttTestSubscriber {
   std::vector<ReceivedMessage> messages_;
   int connect_result_ = -1;
   bool subscribed_ = false;
+  bool disconnected_ = false;  // since the last connection
 };
 
 }  // namespace rice_test
