@@ -124,4 +124,67 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
   return peaks;
 }
 
+BackgroundNoise estimate_background_noise(const Histogram256& histogram, int threshold) {
+  BackgroundNoise noise;
+  const int last_background = std::min(threshold, 255);
+  double below = 0.0;
+  for (int i = 0; i <= last_background; ++i) below += histogram[i];
+  if (below == 0.0) return noise;
+  // Median and MAD of the pixels <= threshold.
+  int median = 0;
+  for (double seen = 0.0; median <= last_background; ++median) {
+    seen += histogram[median];
+    if (2.0 * seen >= below) break;
+  }
+  int mad = 0;
+  for (double within = histogram[median]; 2.0 * within < below; ) {
+    ++mad;
+    if (median - mad >= 0) within += histogram[median - mad];
+    if (median + mad <= last_background) within += histogram[median + mad];
+  }
+  constexpr double kMadToSigma = 1.4826;
+  constexpr double kClipSigmas = 3.0;
+  constexpr double kClippedSdShare = 0.9866;  // sd of a Gaussian cut at +-3 sd, in sd
+  const double rounding_sigma = 1.0 / std::sqrt(12.0);
+  double level = median;
+  double sigma = std::max(kMadToSigma * mad, rounding_sigma);
+  int window_low = -1, window_high = -1;
+  for (int round = 0; round < 20; ++round) {
+    const int low = std::max(0, static_cast<int>(std::ceil(level - kClipSigmas * sigma)));
+    const int high = std::min(255, static_cast<int>(std::floor(level + kClipSigmas * sigma)));
+    if (low == window_low && high == window_high) break;
+    window_low = low;
+    window_high = high;
+    double n = 0.0, sum = 0.0;
+    for (int i = low; i <= high; ++i) {
+      n += histogram[i];
+      sum += static_cast<double>(i) * histogram[i];
+    }
+    if (n == 0.0) break;
+    const double mean = sum / n;
+    double squares = 0.0;
+    for (int i = low; i <= high; ++i) squares += (i - mean) * (i - mean) * histogram[i];
+    level = mean;
+    sigma = std::max(std::sqrt(squares / n) / kClippedSdShare, rounding_sigma);
+  }
+  noise.level = level;
+  noise.sigma = sigma;
+  return noise;
+}
+
+int foreground_threshold(const Histogram256& histogram, double eta) {
+  if (detect_histogram_peaks(histogram, eta).count < 2) return -1;
+  const int threshold = otsu_threshold(histogram);
+  if (threshold < 0) return -1;
+  double above = 0.0, above_sum = 0.0;
+  for (int i = threshold + 1; i < 256; ++i) {
+    above += histogram[i];
+    above_sum += static_cast<double>(i) * histogram[i];
+  }
+  if (above == 0.0) return -1;
+  const BackgroundNoise background = estimate_background_noise(histogram, threshold);
+  const double contrast = above_sum / above - background.level;
+  return contrast >= kMinForegroundContrastToNoise * background.sigma ? threshold : -1;
+}
+
 }  // namespace rice

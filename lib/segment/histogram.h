@@ -59,4 +59,40 @@ struct HistogramPeaks {
 // Throws std::invalid_argument unless 0 <= eta < 1.
 HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta);
 
+// The background of a histogram split at `threshold` (pixels <= threshold are
+// background): its level and the standard deviation of its noise, in bins.
+// Kappa-sigma clipping, the usual estimate of a sky background under stars:
+// start from the median and the MAD (x 1.4826) of the pixels <= threshold,
+// then repeatedly take the mean and standard deviation of every pixel within
+// 3 standard deviations of the level (pixels above the threshold included, so
+// that a threshold in the middle of the noise still finds the whole noise
+// peak), the deviation divided by 0.9866 (a Gaussian cut at +-3 sd keeps
+// 0.9866 of its sd), until the window stops moving (at most 20 rounds).
+// sigma is at least 1 / sqrt(12) bin, the rounding of the levels themselves.
+// Level and sigma are 0 when no pixel is <= threshold.
+struct BackgroundNoise {
+  double level = 0.0;
+  double sigma = 0.0;
+};
+BackgroundNoise estimate_background_noise(const Histogram256& histogram, int threshold);
+
+// A tile's class above its Otsu threshold counts as foreground only when its
+// mean stands this many background noise deviations above the background
+// level (a contrast-to-noise ratio; a departure from the thesis, see
+// foreground_threshold).
+constexpr double kMinForegroundContrastToNoise = 3.0;
+
+// The threshold of a tile (or frame) histogram that holds foreground, or -1
+// when it holds none: two peaks by detect_histogram_peaks(eta) (§3.3.1), an
+// Otsu threshold, and (a departure from the thesis) the mean of the pixels
+// above the threshold at least kMinForegroundContrastToNoise times the
+// background's noise (estimate_background_noise) above its level. Without the
+// last test, a tile of noise with a faint speck or a bump in its tail (two
+// peaks, valley and all) is split by Otsu through the middle of its noise: a
+// single Gaussian cut at its mean has the upper class's mean 0.8 sd above the
+// level, and the tile's threshold then turns half of the background into
+// foreground wherever it spreads (docs/segmentation.md, "Empty frames").
+// Throws std::invalid_argument unless 0 <= eta < 1.
+int foreground_threshold(const Histogram256& histogram, double eta);
+
 }  // namespace rice

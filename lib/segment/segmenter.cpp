@@ -110,7 +110,7 @@ void segment_levels(const cv::Mat& gray8, const cv::Mat& levels, const SegmentPa
   // Every other method: the frame-level empty-image test first.
   const std::vector<Histogram256> histograms =
       compute_tile_histograms(gray8, tile_grid_size(gray8.size(), params.tiles));
-  if (!any_tile_has_two_peaks(histograms, params.tiles.peak_eta)) {
+  if (!any_tile_holds_foreground(histograms, params.tiles.peak_eta)) {
     binary.create(gray8.size(), CV_8UC1);
     binary.setTo(0);
     return;

@@ -7,7 +7,7 @@
 //   smoothhybridhist, hybridhist  their own tile peak detector (§3.3.1): a
 //                                 frame without a two-peak tile is empty;
 //   every other method            the same test, made first on the frame's
-//                                 tile histograms (any_tile_has_two_peaks):
+//                                 tile histograms (any_tile_holds_foreground):
 //                                 no two-peak tile, all background. For the
 //                                 global methods this is also what makes
 //                                 the threshold meaningful: Otsu, intermeans

@@ -227,15 +227,14 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
     for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
       const Histogram256& histogram = histograms[tile_row * tiles_x + tile_col];
       float otsu = std::numeric_limits<float>::quiet_NaN();
-      // §3.3.1 peak detector: fewer than two peaks means an empty tile, whose
-      // Otsu split would cut the background noise in two.
-      if (detect_histogram_peaks(histogram, params.peak_eta).count >= 2) {
-        const int t = otsu_threshold(histogram);
-        if (t >= 0) {
-          otsu = static_cast<float>(t);
-          thresholds.has_foreground.at<uint8_t>(tile_row, tile_col) = 1;
-          thresholds.any_foreground = true;
-        }
+      // §3.3.1 peak detector, then the foreground class's contrast to the
+      // background noise (foreground_threshold): otherwise an empty tile,
+      // whose Otsu split would cut the background noise in two.
+      const int t = foreground_threshold(histogram, params.peak_eta);
+      if (t >= 0) {
+        otsu = static_cast<float>(t);
+        thresholds.has_foreground.at<uint8_t>(tile_row, tile_col) = 1;
+        thresholds.any_foreground = true;
       }
       thresholds.otsu.at<float>(tile_row, tile_col) = otsu;
     }

@@ -74,10 +74,10 @@ Histogram256 sum_histograms(const std::vector<Histogram256>& histograms) {
   return total;
 }
 
-bool any_tile_has_two_peaks(const std::vector<Histogram256>& histograms, double eta) {
+bool any_tile_holds_foreground(const std::vector<Histogram256>& histograms, double eta) {
   detect_histogram_peaks(Histogram256{}, eta);  // validates eta even for an empty list
   for (const Histogram256& h : histograms) {
-    if (detect_histogram_peaks(h, eta).count >= 2) return true;
+    if (foreground_threshold(h, eta) >= 0) return true;
   }
   return false;
 }

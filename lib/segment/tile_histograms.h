@@ -24,10 +24,12 @@ std::vector<Histogram256> compute_tile_histograms(const cv::Mat& gray, cv::Size 
 Histogram256 sum_histograms(const std::vector<Histogram256>& histograms);
 
 // Frame-level empty-image test of §3.3.1: true when at least one tile's
-// histogram has two peaks by detect_histogram_peaks(eta). The whole-frame
+// histogram holds foreground by foreground_threshold(eta) (two peaks by
+// detect_histogram_peaks, and a foreground class that stands clear of the
+// background noise). The whole-frame
 // histogram is no substitute: at eta = 0.2 % a 1360x1024 frame needs more than
 // 3 * eta * N = 8,356 kernel pixels (about ten kernels) before it shows a
 // peak, while one kernel in a 170x128 tile makes one.
-bool any_tile_has_two_peaks(const std::vector<Histogram256>& histograms, double eta);
+bool any_tile_holds_foreground(const std::vector<Histogram256>& histograms, double eta);
 
 }  // namespace rice

@@ -47,18 +47,18 @@ TEST(TileHistograms, RefuseBadInput) {
   EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_16UC1), cv::Size(1, 1)), std::invalid_argument);
   EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_8UC1), cv::Size(5, 1)), std::invalid_argument);
   EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_8UC1), cv::Size(0, 1)), std::invalid_argument);
-  EXPECT_THROW(rice::any_tile_has_two_peaks({}, 1.5), std::invalid_argument);
+  EXPECT_THROW(rice::any_tile_holds_foreground({}, 1.5), std::invalid_argument);
 }
 
 TEST(AnyTileHasTwoPeaks, OneKernelInOneTileMakesTheFrameNonEmpty) {
   cv::Mat gray(1024, 1360, CV_8UC1);
   cv::randn(gray, 14, 2);
   const cv::Size grid(8, 8);
-  EXPECT_FALSE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, grid), 0.002));
+  EXPECT_FALSE(rice::any_tile_holds_foreground(compute_tile_histograms(gray, grid), 0.002));
   // One 80x24 kernel (about 1,500 px) in one 170x128 tile: 7 % of the tile,
   // but 0.1 % of the frame, below eta for the frame's own histogram.
   cv::ellipse(gray, cv::Point(85, 64), cv::Size(40, 12), 0, 0, 360, cv::Scalar(185), cv::FILLED);
-  EXPECT_TRUE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, grid), 0.002));
+  EXPECT_TRUE(rice::any_tile_holds_foreground(compute_tile_histograms(gray, grid), 0.002));
 }
 
 TEST(AnyTileHasTwoPeaks, ADustyPlateWithoutKernelsIsEmpty) {
@@ -71,7 +71,7 @@ TEST(AnyTileHasTwoPeaks, ADustyPlateWithoutKernelsIsEmpty) {
   cv::meanStdDev(texture, mean, sd);
   cv::Mat gray;
   texture.convertTo(gray, CV_8UC1, 7.0 / sd[0], 24.0 - 7.0 * mean[0] / sd[0]);
-  EXPECT_FALSE(rice::any_tile_has_two_peaks(compute_tile_histograms(gray, cv::Size(8, 8)), 0.002));
+  EXPECT_FALSE(rice::any_tile_holds_foreground(compute_tile_histograms(gray, cv::Size(8, 8)), 0.002));
 }
 
 }  // namespace
