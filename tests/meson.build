@@ -10,6 +10,7 @@ lib_tests = [
   'test_local_threshold',
   'test_edge_segment',
   'test_segmenter',
+  'test_empty_frames',
   'test_grey_binning',
   'test_segmentation_metrics',
   'test_eval_scenes',
