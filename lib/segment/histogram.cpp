@@ -147,7 +147,12 @@ BackgroundNoise estimate_background_noise(const Histogram256& histogram, int thr
   constexpr double kClippedSdShare = 0.9866;  // sd of a Gaussian cut at +-3 sd, in sd
   const double rounding_sigma = 1.0 / std::sqrt(12.0);
   double level = median;
-  double sigma = std::max(kMadToSigma * mad, rounding_sigma);
+  // At least one bin to start with: a MAD of 0 (half of the pixels in one
+  // bin, or a threshold below the peak's top) would otherwise freeze the
+  // window on one bin. The rounds widen a window that is too narrow (a
+  // Gaussian cut at +-3 estimates has a larger sd than the estimate until the
+  // estimate is its sd) and narrow one that is too wide.
+  double sigma = std::max(kMadToSigma * mad, 1.0);
   int window_low = -1, window_high = -1;
   for (int round = 0; round < 20; ++round) {
     const int low = std::max(0, static_cast<int>(std::ceil(level - kClipSigmas * sigma)));

@@ -62,12 +62,12 @@ HistogramPeaks detect_histogram_peaks(const Histogram256& histogram, double eta)
 // The background of a histogram split at `threshold` (pixels <= threshold are
 // background): its level and the standard deviation of its noise, in bins.
 // Kappa-sigma clipping, the usual estimate of a sky background under stars:
-// start from the median and the MAD (x 1.4826) of the pixels <= threshold,
-// then repeatedly take the mean and standard deviation of every pixel within
-// 3 standard deviations of the level (pixels above the threshold included, so
-// that a threshold in the middle of the noise still finds the whole noise
-// peak), the deviation divided by 0.9866 (a Gaussian cut at +-3 sd keeps
-// 0.9866 of its sd), until the window stops moving (at most 20 rounds).
+// start from the median and the MAD (x 1.4826, at least 1 bin) of the pixels
+// <= threshold, then repeatedly take the mean and standard deviation of every
+// pixel within 3 standard deviations of the level (pixels above the threshold
+// included, so that a threshold in the middle of the noise still finds the
+// whole noise peak), the deviation divided by 0.9866 (a Gaussian cut at +-3 sd
+// keeps 0.9866 of its sd), until the window stops moving (at most 20 rounds).
 // sigma is at least 1 / sqrt(12) bin, the rounding of the levels themselves.
 // Level and sigma are 0 when no pixel is <= threshold.
 struct BackgroundNoise {

@@ -305,4 +305,79 @@ TEST(HistogramPeaks, RejectsEtaOutsideTheUnitInterval) {
   }
 }
 
+// ---- Background noise and the foreground test ----
+
+TEST(BackgroundNoise, AGaussianPeakGivesItsMeanAndSd) {
+  Histogram256 h = empty_histogram();
+  add_gaussian(h, 14, 2.0, 2000.0, 12);
+  for (const int threshold : {100, 14, 12}) {  // far above; through the peak's middle; below it
+    const rice::BackgroundNoise b = rice::estimate_background_noise(h, threshold);
+    EXPECT_NEAR(b.level, 14.0, 0.02) << threshold;
+    EXPECT_NEAR(b.sigma, 2.0, 0.04) << threshold;
+  }
+}
+
+TEST(BackgroundNoise, KernelsAboveTheThresholdLeaveItAlone) {
+  Histogram256 h = empty_histogram();
+  add_gaussian(h, 14, 2.0, 2000.0, 12);
+  add_gaussian(h, 185, 6.0, 3000.0, 20);  // more kernel pixels than background
+  const rice::BackgroundNoise b = rice::estimate_background_noise(h, otsu_threshold(h));
+  EXPECT_NEAR(b.level, 14.0, 0.02);
+  EXPECT_NEAR(b.sigma, 2.0, 0.04);
+}
+
+TEST(BackgroundNoise, OneLevelHasTheRoundingSdAndNoPixelBelowGivesZero) {
+  Histogram256 h = empty_histogram();
+  h[30] = 500;
+  const rice::BackgroundNoise one = rice::estimate_background_noise(h, 200);
+  EXPECT_DOUBLE_EQ(one.level, 30.0);
+  EXPECT_DOUBLE_EQ(one.sigma, 1.0 / std::sqrt(12.0));
+  const rice::BackgroundNoise none = rice::estimate_background_noise(h, 10);
+  EXPECT_EQ(none.level, 0.0);
+  EXPECT_EQ(none.sigma, 0.0);
+}
+
+// A 40 x 30 tile of a stopped feed's 320 x 240 frame (simulator, seed 3,
+// frame 577, tile row 5, column 7): background noise (sd 2 on 13) and a faint
+// speck of about 20 px at grey 22 to 28. The speck makes a second peak with a
+// valley, so the §3.3.1 test alone calls the tile foreground, and Otsu splits
+// it at 13, through the middle of the noise.
+Histogram256 noise_and_faint_speck() {
+  const uint32_t counts[] = {0, 0, 0, 0, 0, 0, 0, 5, 17, 38, 90, 139, 224, 227, 194,
+                             135, 69, 34, 6, 3, 2, 0, 1, 3, 2, 4, 3, 3, 1};
+  Histogram256 h = empty_histogram();
+  for (int i = 0; i < 29; ++i) h[i] = counts[i];
+  return h;
+}
+
+TEST(ForegroundThreshold, ANoiseSplitIsNoForeground) {
+  const Histogram256 h = noise_and_faint_speck();
+  ASSERT_EQ(detect_histogram_peaks(h, 0.002).count, 2);
+  ASSERT_EQ(otsu_threshold(h), 13);
+  // The class above 13 has its mean about 1.2 sd above the level (a Gaussian
+  // cut at its mean: 0.8 sd), under the 3 sd asked for.
+  EXPECT_EQ(rice::foreground_threshold(h, 0.002), -1);
+}
+
+TEST(ForegroundThreshold, TheSameSpeckBrighterIsForeground) {
+  Histogram256 h = noise_and_faint_speck();
+  for (int i = 22; i < 29; ++i) {
+    h[i + 40] = h[i];  // the speck at grey 62 to 68: 25 noise sd above the background
+    h[i] = 0;
+  }
+  const int t = rice::foreground_threshold(h, 0.002);
+  EXPECT_EQ(t, otsu_threshold(h));
+  EXPECT_GT(t, 20);  // Otsu now isolates the speck
+  EXPECT_LT(t, 62);
+}
+
+TEST(ForegroundThreshold, BackgroundAndKernelsAreForegroundAndOnePeakIsNot) {
+  Histogram256 h = empty_histogram();
+  add_gaussian(h, 14, 2.0, 2000.0, 12);
+  EXPECT_EQ(rice::foreground_threshold(h, 0.002), -1);
+  add_gaussian(h, 185, 6.0, 300.0, 20);
+  EXPECT_EQ(rice::foreground_threshold(h, 0.002), otsu_threshold(h));
+  EXPECT_THROW(rice::foreground_threshold(h, 1.0), std::invalid_argument);
+}
+
 }  // namespace
