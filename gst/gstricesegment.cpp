@@ -9,7 +9,8 @@
  * by Experiments 3.6 and 3.7, see docs/segmentation.md) and the post filters of
  * §3.3.2 (holes filled, 8-connected objects, dust, clumps and edge-touching
  * objects flagged). Every method keeps the empty-frame guarantee: a frame whose
- * tiles show no two-peak histogram (§3.3.1) yields no object. The objects and their contours
+ * tiles show no two-peak histogram (§3.3.1) whose upper class stands clear of the
+ * background noise yields no object. The objects and their contours
  * travel with the buffer in a RiceFrameMeta for the next stages. The pixels
  * pass through untouched.
  *

@@ -2,11 +2,13 @@
 // method before SMOOTHHYBRIDHIST's Gaussian.
 //
 // As in the thesis, a tile whose histogram has fewer than two peaks (§3.3.1
-// peak detector) is forced to background. This is the thesis's HYBRIDHIST,
+// peak detector), or (ours) whose class above the Otsu threshold does not
+// stand clear of the background noise (foreground_threshold), is forced to
+// background. This is the thesis's HYBRIDHIST,
 // kept as its baseline: it loses the end of a kernel poking into an otherwise
 // empty tile (see smooth_hybrid_hist.h for why SMOOTHHYBRIDHIST does not), and
 // a kernel across a tile border sees two different thresholds (a step in its
-// contour). A frame with no two-peak tile is all background.
+// contour). A frame with no tile holding foreground is all background.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -4,11 +4,14 @@
 //
 // Empty-frame guarantee, for every method: a frame with no kernel yields no
 // foreground. How each method knows:
-//   smoothhybridhist, hybridhist  their own tile peak detector (§3.3.1): a
-//                                 frame without a two-peak tile is empty;
+//   smoothhybridhist, hybridhist  their own tile test (foreground_threshold:
+//                                 the §3.3.1 peak detector and the foreground
+//                                 class's contrast to the background noise):
+//                                 a frame without a tile holding foreground
+//                                 is empty;
 //   every other method            the same test, made first on the frame's
 //                                 tile histograms (any_tile_holds_foreground):
-//                                 no two-peak tile, all background. For the
+//                                 no tile holding foreground, all background. For the
 //                                 global methods this is also what makes
 //                                 the threshold meaningful: Otsu, intermeans
 //                                 and minimum error always split a histogram,

@@ -11,8 +11,10 @@
 // threshold is the Gaussian-weighted mean of the nearby Otsu thresholds (the
 // same Gaussian over the whole grid when no non-empty tile is within the
 // kernel). The empty-image guarantee of §3.3.1 is kept at frame level: when no
-// tile of the frame has two peaks, any_foreground is false and the binary is
-// all background, so a frame with no kernel yields no object.
+// tile of the frame holds foreground (foreground_threshold: two peaks, and a
+// foreground class clear of the background noise), any_foreground is false
+// and the binary is all background, so a frame with no kernel yields no
+// object.
 //
 // Tiles: tile i of n along an axis of L pixels spans [tile_edge(L, n, i),
 // tile_edge(L, n, i + 1)), i.e. near-equal tiles whose sizes differ by at most
@@ -49,7 +51,7 @@ struct SmoothHybridHistParams {
 // tile_grid_size(frame, params): tiles_y x tiles_x unless the frame is smaller.
 struct TileThresholds {
   cv::Mat otsu;          // CV_32F tiles_y x tiles_x; Otsu threshold, NaN for an empty tile
-  cv::Mat has_foreground;// CV_8U tiles_y x tiles_x; 1 where the peak detector found two peaks
+  cv::Mat has_foreground;// CV_8U tiles_y x tiles_x; 1 where foreground_threshold found foreground
   cv::Mat smoothed;      // CV_32F tiles_y x tiles_x; after the Gaussian (all NaN when !any_foreground)
   bool any_foreground = false;  // false: the frame is empty and yields no object
 };
