@@ -177,21 +177,19 @@ BackgroundNoise estimate_background_noise(const Histogram256& histogram, int thr
   return noise;
 }
 
-bool stands_clear_of_noise(const Histogram256& histogram, int threshold) {
+int foreground_threshold(const Histogram256& histogram, double eta) {
+  if (detect_histogram_peaks(histogram, eta).count < 2) return -1;
+  const int threshold = otsu_threshold(histogram);
+  if (threshold < 0) return -1;
   double above = 0.0, above_sum = 0.0;
   for (int i = threshold + 1; i < 256; ++i) {
     above += histogram[i];
     above_sum += static_cast<double>(i) * histogram[i];
   }
-  if (above == 0.0) return false;
+  if (above == 0.0) return -1;
   const BackgroundNoise background = estimate_background_noise(histogram, threshold);
-  return above_sum / above - background.level >= kMinForegroundContrastToNoise * background.sigma;
-}
-
-int foreground_threshold(const Histogram256& histogram, double eta) {
-  if (detect_histogram_peaks(histogram, eta).count < 2) return -1;
-  const int threshold = otsu_threshold(histogram);
-  return threshold >= 0 && stands_clear_of_noise(histogram, threshold) ? threshold : -1;
+  const double contrast = above_sum / above - background.level;
+  return contrast >= kMinForegroundContrastToNoise * background.sigma ? threshold : -1;
 }
 
 }  // namespace rice

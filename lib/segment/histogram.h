@@ -82,12 +82,6 @@ BackgroundNoise estimate_background_noise(const Histogram256& histogram, int thr
 // foreground_threshold).
 constexpr double kMinForegroundContrastToNoise = 3.0;
 
-// True when the mean of the pixels above `threshold` is at least
-// kMinForegroundContrastToNoise background noise deviations
-// (estimate_background_noise) above the background level; false when no pixel
-// is above it.
-bool stands_clear_of_noise(const Histogram256& histogram, int threshold);
-
 // The threshold of a tile (or frame) histogram that holds foreground, or -1
 // when it holds none: two peaks by detect_histogram_peaks(eta) (§3.3.1), an
 // Otsu threshold, and (a departure from the thesis) the mean of the pixels

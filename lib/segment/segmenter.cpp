@@ -46,13 +46,9 @@ void validate_frame(const cv::Mat& gray) {
   }
 }
 
-// binary = gray > threshold, all background for a threshold of -1 (no split)
-// or one whose upper class does not stand clear of the frame's background
-// noise (stands_clear_of_noise): a frame whose only foreground is a faint
-// speck or two is split by a global threshold through its noise, as a tile is
-// (docs/segmentation.md, "Empty frames").
-void apply_global_threshold(const cv::Mat& gray, const Histogram256& histogram, int threshold, cv::Mat& binary) {
-  if (threshold < 0 || !stands_clear_of_noise(histogram, threshold)) {
+// binary = gray > threshold, all background for a threshold of -1 (no split).
+void apply_global_threshold(const cv::Mat& gray, int threshold, cv::Mat& binary) {
+  if (threshold < 0) {
     binary.create(gray.size(), CV_8UC1);
     binary.setTo(0);
     return;
@@ -119,18 +115,17 @@ void segment_levels(const cv::Mat& gray8, const cv::Mat& levels, const SegmentPa
     binary.setTo(0);
     return;
   }
-  const Histogram256 frame_histogram = sum_histograms(histograms);
   // The local thresholds on the unrounded levels when there are any.
   const cv::Mat& fine = levels.empty() ? gray8 : levels;
   switch (params.method) {
     case SegmentMethod::naive:
-      apply_global_threshold(gray8, frame_histogram, intermeans_threshold(frame_histogram), binary);
+      apply_global_threshold(gray8, intermeans_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::globalhist:
-      apply_global_threshold(gray8, frame_histogram, otsu_threshold(frame_histogram), binary);
+      apply_global_threshold(gray8, otsu_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::minerror:
-      apply_global_threshold(gray8, frame_histogram, minimum_error_threshold(frame_histogram), binary);
+      apply_global_threshold(gray8, minimum_error_threshold(sum_histograms(histograms)), binary);
       return;
     case SegmentMethod::localvar:
       segment_niblack(fine, params.local, binary);

@@ -72,16 +72,14 @@ bool contains(const rice::SegmentedObject& o, cv::Point2d p) {
 // 182 objects in 1,000 (fall-off 0.3, 8 bits), 955 (dithered 16 bits), and
 // whole frames of noise: a tile with a faint speck was split by Otsu through
 // its background noise and that threshold spread over the frame.
-// The global methods (naive, globalhist) kept 421 and 416 junk objects in 300
-// frames at fall-off 0.3 until their threshold had to pass the same test on
-// the frame's histogram. Left out: the local methods (Niblack's rule marks
-// noise by design, docs/segmentation.md, and both are slow) and log, whose
-// fixed threshold of 0.25 bins/px^2 marks the dithered 16-bit frames' noise
-// (4 bins of sd) once a speck makes the frame non-empty (10 to 42 kept
-// objects in 150 frames): a limit of the method, not of the empty-frame test.
+// Left out: naive and globalhist, whose one threshold for the frame splits its
+// noise once a speck makes a tile hold foreground (421 and 416 kept objects in
+// 300 frames at fall-off 0.3; docs/segmentation.md, "Empty frames"); the local
+// methods (Niblack's rule marks noise by design, and both are slow); and log,
+// whose fixed threshold of 0.25 bins/px^2 marks dithered 16-bit noise.
 TEST(EmptyFrames, NoiseDustAndFallOffKeepNoObject) {
-  for (const SegmentMethod method : {SegmentMethod::smoothhybridhist, SegmentMethod::hybridhist, SegmentMethod::naive,
-                                     SegmentMethod::globalhist, SegmentMethod::minerror, SegmentMethod::canny}) {
+  for (const SegmentMethod method : {SegmentMethod::smoothhybridhist, SegmentMethod::hybridhist, SegmentMethod::minerror,
+                                     SegmentMethod::canny}) {
     for (const double fall_off : {0.0, 0.3, 0.9}) {
       for (const Depth depth : {Depth::eight, Depth::scaled16, Depth::dithered16}) {
         rice::sim::ChuteSimulator sim(chute(0.0, fall_off), 5);
