@@ -49,8 +49,18 @@ void validate(const SmoothHybridHistParams& params) {
 
 // Gaussian-weighted mean of the Otsu thresholds of the non-empty tiles within
 // `half` tiles of (row, col) (half < 0: the whole grid). NaN when none is.
+// weight_of_d2[d2] = std::exp(-d2 / (2 sigma^2)) for every squared tile
+// distance d2 the grid can hold (gaussian_weights), made once per frame.
+std::vector<double> gaussian_weights(cv::Size grid, double sigma) {
+  const int max_d2 = (grid.width - 1) * (grid.width - 1) + (grid.height - 1) * (grid.height - 1);
+  std::vector<double> weight_of_d2(static_cast<size_t>(max_d2) + 1);
+  for (int d2 = 0; d2 <= max_d2; ++d2)
+    weight_of_d2[static_cast<size_t>(d2)] = std::exp(-static_cast<double>(d2) / (2.0 * sigma * sigma));
+  return weight_of_d2;
+}
+
 float normalised_gaussian(const cv::Mat& otsu, const cv::Mat& has_foreground, int row, int col,
-                          int half, double sigma) {
+                          int half, const std::vector<double>& weight_of_d2) {
   const int row0 = half < 0 ? 0 : std::max(0, row - half);
   const int row1 = half < 0 ? otsu.rows - 1 : std::min(otsu.rows - 1, row + half);
   const int col0 = half < 0 ? 0 : std::max(0, col - half);
@@ -71,8 +81,8 @@ float normalised_gaussian(const cv::Mat& otsu, const cv::Mat& has_foreground, in
   for (int r = row0; r <= row1; ++r) {
     for (int c = col0; c <= col1; ++c) {
       if (!has_foreground.at<uint8_t>(r, c)) continue;
-      const double d2 = static_cast<double>((r - row) * (r - row) + (c - col) * (c - col) - nearest_d2);
-      const double weight = std::exp(-d2 / (2.0 * sigma * sigma));
+      const int d2 = (r - row) * (r - row) + (c - col) * (c - col) - nearest_d2;
+      const double weight = weight_of_d2[static_cast<size_t>(d2)];
       weighted_sum += weight * otsu.at<float>(r, c);
       weight_sum += weight;
     }
@@ -248,15 +258,16 @@ TileThresholds compute_tile_thresholds(const cv::Mat& gray, const SmoothHybridHi
   // forced to background (see the header). If the kernel window holds no
   // non-empty tile, the same Gaussian over the whole grid is used.
   const int half = params.smooth_kernel / 2;
+  const std::vector<double> weight_of_d2 = gaussian_weights(grid, params.smooth_sigma);
   for (int tile_row = 0; tile_row < tiles_y; ++tile_row) {
     for (int tile_col = 0; tile_col < tiles_x; ++tile_col) {
       float value = std::numeric_limits<float>::quiet_NaN();
       if (thresholds.any_foreground) {
         value = normalised_gaussian(thresholds.otsu, thresholds.has_foreground, tile_row, tile_col,
-                                    half, params.smooth_sigma);
+                                    half, weight_of_d2);
         if (std::isnan(value)) {
           value = normalised_gaussian(thresholds.otsu, thresholds.has_foreground, tile_row,
-                                      tile_col, -1, params.smooth_sigma);
+                                      tile_col, -1, weight_of_d2);
         }
       }
       thresholds.smoothed.at<float>(tile_row, tile_col) = value;
