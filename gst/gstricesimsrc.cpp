@@ -59,7 +59,7 @@ enum {
   PROP_0, PROP_SEED, PROP_BROKEN_FRACTION, PROP_COVERAGE, PROP_PIXELS_PER_MM, PROP_WIDTH, PROP_HEIGHT,
   PROP_FRAMERATE, PROP_ILLUMINATION_GRADIENT, PROP_DUST, PROP_NOISE, PROP_HEAD_LENGTH_MM, PROP_IS_LIVE,
   PROP_MASS_SCATTER, PROP_TUMBLING, PROP_SCENE, PROP_LENS, PROP_LENS_OVERRIDES, PROP_TARGET_ROTATION_DEG,
-  PROP_KERNELS, PROP_KERNELS_PIXELS_PER_MM, PROP_BLEND, PROP_FAULT, PROP_FAULT_START_FRAME, PROP_FAULT_END_FRAME
+  PROP_KERNELS, PROP_KERNELS_PIXELS_PER_MM, PROP_BLEND, PROP_KERNELS_OVERLAP, PROP_FAULT, PROP_FAULT_START_FRAME, PROP_FAULT_END_FRAME
 };
 
 #define GST_TYPE_RICE_SIM_FAULT (gst_rice_sim_fault_get_type())
@@ -117,6 +117,7 @@ struct SimSrcSettings {
   gdouble target_rotation_deg = 0.0;
   std::string kernels;  // folder of real kernel photos (lib/sim/kernel_photos.h); empty: synthetic kernels
   gdouble kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;  // their scale
+  gboolean kernels_overlap = !rice::sim::RealSceneParams().monolayer;  // RealSceneParams::monolayer off
   std::string blend;    // variety shares, "Basmati:0.5,Karacadag:0.5"
   rice::sim::RigFaultParams fault;  // the rig fault played (lib/sim/rig_fault.h)
 };
@@ -184,6 +185,7 @@ static void gst_rice_sim_src_set_property(GObject* object, guint prop_id, const 
     case PROP_KERNELS: st.kernels = g_value_get_string(value) ? g_value_get_string(value) : ""; break;
     case PROP_KERNELS_PIXELS_PER_MM: st.kernels_pixels_per_mm = g_value_get_double(value); break;
     case PROP_BLEND: st.blend = g_value_get_string(value) ? g_value_get_string(value) : ""; break;
+    case PROP_KERNELS_OVERLAP: st.kernels_overlap = g_value_get_boolean(value); break;
     case PROP_FAULT: st.fault.fault = (rice::sim::RigFault)g_value_get_enum(value); break;
     case PROP_FAULT_START_FRAME: st.fault.start_frame = g_value_get_uint64(value); break;
     case PROP_FAULT_END_FRAME: st.fault.end_frame = g_value_get_uint64(value); break;
@@ -222,6 +224,7 @@ static void gst_rice_sim_src_get_property(GObject* object, guint prop_id, GValue
     case PROP_KERNELS: g_value_set_string(value, st.kernels.empty() ? nullptr : st.kernels.c_str()); break;
     case PROP_KERNELS_PIXELS_PER_MM: g_value_set_double(value, st.kernels_pixels_per_mm); break;
     case PROP_BLEND: g_value_set_string(value, st.blend.empty() ? nullptr : st.blend.c_str()); break;
+    case PROP_KERNELS_OVERLAP: g_value_set_boolean(value, st.kernels_overlap); break;
     case PROP_FAULT: g_value_set_enum(value, (gint)st.fault.fault); break;
     case PROP_FAULT_START_FRAME: g_value_set_uint64(value, st.fault.start_frame); break;
     case PROP_FAULT_END_FRAME: g_value_set_uint64(value, st.fault.end_frame); break;
@@ -296,6 +299,7 @@ static gboolean gst_rice_sim_src_start(GstBaseSrc* src) {
   rice::sim::RealSceneParams scene_params;
   scene_params.kernels_pixels_per_mm = settings.kernels_pixels_per_mm;
   scene_params.blend = settings.blend;
+  scene_params.monolayer = !settings.kernels_overlap;
   const rice::sim::RigFaultParams& fault = settings.fault;
   auto st = std::make_unique<SimSrcState>();
   try {
@@ -519,6 +523,12 @@ static void gst_rice_sim_src_class_init(GstRiceSimSrcClass* klass) {
       g_param_spec_string("blend", "Variety blend",
                           "kernels=: variety shares, e.g. \"Basmati:0.5,Karacadag:0.5\"; NULL: all equally",
                           nullptr, flags));
+  g_object_class_install_property(
+      gobject_class, PROP_KERNELS_OVERLAP,
+      g_param_spec_boolean("kernels-overlap", "Kernels drawn over each other",
+                           "kernels=: place kernels independently, overlapping where they fall, instead of in one "
+                           "touching layer (docs/real-kernels.md)",
+                           !rice::sim::RealSceneParams().monolayer, flags));
   gst_type_mark_as_plugin_api(GST_TYPE_RICE_SIM_SCENE, (GstPluginAPIFlags)0);
   g_object_class_install_property(
       gobject_class, PROP_FAULT,

@@ -16,6 +16,7 @@ lib_tests = [
   'test_post_filters',
   'test_lwc',
   'test_singles_limits',
+  'test_sorted_window',
   'test_principal_axis',
   'test_kernel_measure',
   'test_subpixel_edge',
@@ -98,6 +99,7 @@ lib_tests = [
   'test_kernel_photos',
   'test_kernel_cut',
   'test_real_kernel_scene',
+  'test_contact_placement',
   'test_scene_singles',
 ]
 

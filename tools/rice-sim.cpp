@@ -47,6 +47,7 @@ struct Settings {
   std::string kernels;
   double kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
   std::string blend;
+  bool kernels_overlap = false;  // RealSceneParams::monolayer off
   bool list_kernels = false;
 };
 
@@ -158,6 +159,9 @@ void add_options(rice_cli::Options& options, Settings& s) {
       .text("blend", "SPEC", &s.blend,
             "--kernels: shares of the varieties, e.g. Basmati:0.5,Karacadag:0.5 (default: all equally)")
       .refuse_empty()
+      .flag("kernels-overlap", &s.kernels_overlap,
+            "--kernels: place kernels independently, drawn over each other where they fall (the first scene), instead "
+            "of in one layer, touching but never overlapping (docs/real-kernels.md)")
       .flag("list-kernels", &s.list_kernels,
             "--kernels: print per variety the photos used and skipped and the median truth length, width and area "
             "in mm, then exit (no --output needed)");
@@ -371,6 +375,7 @@ int main(int argc, char** argv) {
     scene_params.frame = settings.params;
     scene_params.kernels_pixels_per_mm = settings.kernels_pixels_per_mm;
     scene_params.blend = settings.blend;
+    scene_params.monolayer = !settings.kernels_overlap;
     try {
       scene = std::make_unique<rice::sim::RealKernelScene>(photos, scene_params, settings.seed);
     } catch (const std::invalid_argument& e) {

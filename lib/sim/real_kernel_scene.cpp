@@ -9,6 +9,7 @@
 
 #include "../stats/median.h"
 #include "chute_frame.h"
+#include "contact_placement.h"
 #include "raster.h"
 #include "sim_random.h"
 #include "core/math_constants.h"
@@ -198,9 +199,13 @@ RealKernelScene::RealKernelScene(std::shared_ptr<const KernelPhotoSet> photos, c
   mean_area_mm2 *= (1.0 - bf) + bf * kMeanPieceAreaShare;
   const double ppm = params_.frame.pixels_per_mm;
   // Boolean model, as the synthetic scene: centres a Poisson process of this
-  // density leave exp(-density * mean area) of the frame uncovered.
-  kernel_density_px_ = -std::log(1.0 - params_.frame.coverage) / (mean_area_mm2 * ppm * ppm);
+  // density leave exp(-density * mean area) of the frame uncovered. In one
+  // layer the kernels never overlap, so they cover density * mean area.
+  const double covered_per_kernel_px = mean_area_mm2 * ppm * ppm;
+  kernel_density_px_ = params_.monolayer ? params_.frame.coverage / covered_per_kernel_px
+                                         : -std::log(1.0 - params_.frame.coverage) / covered_per_kernel_px;
   margin_mm_ = 0.5 * longest_mm + kExtraMarginMm;
+  longest_px_ = longest_mm * ppm;
   frame_ = std::make_unique<ChuteFrame>(params_.frame);
 }
 
@@ -219,6 +224,9 @@ SimFrame RealKernelScene::next_frame() {
 
   std::vector<RenderedKernel> rendered;
   std::vector<KernelTruth> truths;
+  std::vector<PlacedBody> bodies;  // monolayer: the kernels placed so far
+  // A kernel slides at most two kernel lengths (through a kernel and past a neighbour).
+  const int max_shift_px = static_cast<int>(std::ceil(2.0 * longest_px_)) + 2;
   for (uint64_t c = 0; c < candidates; ++c) {
     const int id = next_kernel_id_++;
     Placement placement;
@@ -253,6 +261,15 @@ SimFrame RealKernelScene::next_frame() {
     RenderedKernel kernel;
     kernel.roi = warp.roi();
     kernel.coverage = warp(body);
+    cv::Point shift(0, 0);
+    if (params_.monolayer) {
+      PlacedBody placed{kernel.roi, kernel.coverage >= 0.5f, placement.centre};
+      if (!contact_shift(placed, bodies, placement.angle, max_shift_px, &shift)) continue;  // no room nearby
+      placed.roi += shift;
+      placed.centre += cv::Point2d(shift);
+      kernel.roi += shift;
+      bodies.push_back(std::move(placed));
+    }
     if (!place_in_frame(kernel, frame_size)) continue;
 
     KernelTruth truth;
@@ -265,7 +282,7 @@ SimFrame RealKernelScene::next_frame() {
     truth.parent_length_mm = broken ? cut.parent_length_px / kppm : 0.0;
     truth.break_type = broken ? static_cast<int>(cut.spec.type) : -1;
     truth.variety = static_cast<int>(variety);
-    truth.centroid_px = placement.centre;
+    truth.centroid_px = placement.centre + cv::Point2d(shift);
     const cv::Point2d axis = placement.map(measure.end1) - placement.map(measure.end0);
     truth.angle_rad = std::fmod(std::atan2(axis.y, axis.x) + 2.0 * kPi, kPi);
     if (truth.angle_rad >= kPi) truth.angle_rad = 0.0;  // rounding of fmod just below pi

@@ -46,6 +46,15 @@ struct RealSceneParams {
   // footprint, touching and the frame edge, so the truth is the same.
   bool photo_rim = true;
   int photo_rim_px = 4;  // photo pixels beyond the mask (the patch's own margin, patch_margin_px)
+  // Kernels in one layer on the glass (contact_placement.h). true: a kernel
+  // whose body would overlap one placed before it is slid, in whole frame
+  // pixels, away from it until the two touch (kernels on a chute touch; they
+  // do not lie on each other), and the centres' density is coverage / the
+  // mean kernel area (the union of kernels that never overlap covers their
+  // summed area). false: the boolean model, centres placed independently and
+  // kernels drawn over each other where they fall (the brighter wins), as the
+  // synthetic scene does; its density -ln(1 - coverage) / the mean area.
+  bool monolayer = true;
 };
 
 // Shares per variety of varieties (summing to 1) from a blend spec. Throws
@@ -100,6 +109,7 @@ class RealKernelScene {
   std::vector<std::vector<int>> kernels_of_variety_;  // indices into photos_->kernels
   double kernel_density_px_ = 0.0;  // kernel centres per frame pixel
   double margin_mm_ = 0.0;          // centres are placed this far beyond the frame
+  double longest_px_ = 0.0;         // the longest kernel of the blend, frame pixels
   uint64_t frame_index_ = 0;
   int next_kernel_id_ = 0;
 };

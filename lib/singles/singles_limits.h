@@ -6,24 +6,32 @@
 // single kernels to "touching". Here the limits are the thesis's margins over
 // the variety's own whole kernel: 8.2 / 6.6 = 1.24 times the whole-kernel
 // length and 2.7 / 2.0 = 1.35 times its width, where the whole kernel is the
-// main mode of the objects that can be single (kept by the post filters, no
+// longest (widest) whole-kernel mode of the objects that can be single (kept by the post filters, no
 // corner), so that at the thesis's variety the learned limits are its fixed
 // ones.
 //
-// The statistic (robust_mode.h): the whole-kernel length starts at the 90th
-// percentile of the candidates' lengths and is the median within
-// [0.8 L, 1.25 L], three times; the width likewise from the 90th percentile of
-// the widths. For one variety the start lies in its whole mode while fewer
-// than 90 % of the candidates are fragments and fewer than 10 % touching pairs
-// without a corner, and the window excludes both. In a blend the start lies in
-// the mode of the longest (widest) variety, so that the limits keep every
-// variety's single kernels (a mode-of-the-majority limit threw away every
-// bold kernel of a blend); the corner test still catches pairs.
+// The statistic (robust_mode.h, sample_modes): the modes of the candidates'
+// lengths, each the median within +-10 % of itself, found from 19 starting
+// quantiles; the whole kernel is the longest mode holding at least 10 % of
+// the largest mode's count, so that a lot with two whole-kernel lengths
+// (a blend, or a variety with a second, longer mode: 15 % of the Koklu
+// "Jasmine" photos are 7.6 mm against its 5.6 mm) keeps the longer kernels
+// and the limit does not jump between the modes as their shares drift
+// (docs/real-kernels.md). Broken pieces and corner-free touching pairs are
+// spread out and form no such mode; a length mode 1.75-2.25 times a mode
+// with at least twice its count is taken as end-to-end pairs and skipped.
+// The width likewise (the widest mode), without the pairs test: a bold
+// variety can be twice as wide as a slender one in a blend (Ipsala 3.6 mm,
+// Basmati 1.8 mm), and side-by-side pairs without a corner are rare
+// (under 2 % of the candidates on the real scene, most of them kernels drawn
+// over each other). The limit then keeps the single kernels of every
+// substantial whole-kernel mode; the corner test still catches pairs.
 #pragma once
 
 #include <cstddef>
 #include <deque>
 
+#include "../stats/sorted_window.h"
 #include "lwc.h"
 
 namespace rice {
@@ -59,7 +67,8 @@ class SinglesLimitsEstimator {
   void add(double length_mm, double width_mm);
   size_t size() const { return lengths_.size(); }
   bool learned() const { return lengths_.size() >= params_.min_candidates; }
-  // The whole kernel's length and width; NaN until learned().
+  // The whole kernel's length and width (the longest and the widest
+  // whole-kernel mode); NaN until learned().
   double whole_length_mm() const;
   double whole_width_mm() const;
   // The learned limits, or fallback's limits (learned = false) until learned().
@@ -70,7 +79,8 @@ class SinglesLimitsEstimator {
 
  private:
   SinglesLimitsParams params_;
-  std::deque<double> lengths_, widths_;
+  std::deque<double> lengths_, widths_;        // in arrival order (the oldest leave first)
+  SortedWindow sorted_lengths_, sorted_widths_;  // the same, ascending
 };
 
 }  // namespace rice

@@ -5,6 +5,8 @@
 #include <memory>
 #include <set>
 
+#include <opencv2/imgproc.hpp>
+
 #include "koklu_test_photos.h"
 #include "sim/real_kernel_scene.h"
 
@@ -70,13 +72,21 @@ TEST(RealKernelScene, TruthInMmDoesNotDependOnTheFrameScale) {
   std::map<int, rice::sim::KernelTruth> at_12;
   std::map<int, rice::sim::KernelTruth> seen[2];
   const double scales[2] = {8.0, 20.0};
+  // Placed without the monolayer's slides, which move a kernel by whole frame
+  // pixels (another distance in mm at each scale); the kernels and their
+  // truth are the same either way.
+  const auto scene_at = [](double scale) {
+    RealSceneParams p = small_scene(scale);
+    p.monolayer = false;
+    return p;
+  };
   {
-    RealKernelScene scene(test_photos(), small_scene(12.0), 21);
+    RealKernelScene scene(test_photos(), scene_at(12.0), 21);
     for (int f = 0; f < 3; ++f)
       for (const auto& k : scene.next_frame().kernels) at_12[k.id] = k;
   }
   for (int s = 0; s < 2; ++s) {
-    RealKernelScene scene(test_photos(), small_scene(scales[s]), 21);
+    RealKernelScene scene(test_photos(), scene_at(scales[s]), 21);
     for (int f = 0; f < 3; ++f)
       for (const auto& k : scene.next_frame().kernels) seen[s][k.id] = k;
   }
@@ -96,6 +106,65 @@ TEST(RealKernelScene, TruthInMmDoesNotDependOnTheFrameScale) {
     }
   }
   EXPECT_GT(compared, static_cast<int>(at_12.size()));  // most kernels at both other scales
+}
+
+// Kernels on the glass touch but do not lie on each other (monolayer): every
+// group of kernels joined in the truth mask covers their summed truth area,
+// less the one-pixel slivers where they meet and the pixel rounding of each
+// outline (a few %). Placed as the boolean model (monolayer = false), some
+// groups cover less than 90 % of it: kernels drawn over each other. Sliding
+// each overlapping kernel into contact keeps it touching, so about as many
+// kernels touch as in the boolean model (each overlap becomes a contact; a
+// slide may also end against a third kernel, or part a kernel from one it
+// touched).
+TEST(RealKernelScene, InOneLayerKernelsTouchButDoNotOverlap) {
+  double touching_share[2] = {0.0, 0.0};
+  for (const bool monolayer : {true, false}) {
+    RealSceneParams p = small_scene(12.0, 80.0, 60.0);
+    p.frame.coverage = 0.15;
+    p.frame.broken_fraction = 0.1;
+    p.frame.render_truth_mask = true;
+    p.monolayer = monolayer;
+    RealKernelScene scene(test_photos(), p, 31);
+    int groups = 0, overlapped = 0, kernels = 0, touching = 0;
+    double smallest_cover = 1e9;
+    for (int f = 0; f < 6; ++f) {
+      const SimFrame frame = scene.next_frame();
+      cv::Mat labels, stats, centroids;
+      const int n = cv::connectedComponentsWithStats(frame.truth_mask, labels, stats, centroids, 8, CV_32S);
+      std::vector<double> truth_area_px(n, 0.0);
+      std::vector<int> members(n, 0);
+      std::vector<bool> at_edge(n, false);
+      for (const auto& k : frame.kernels) {
+        ++kernels;
+        touching += k.status == rice::sim::TruthStatus::touching;
+        const cv::Point c(static_cast<int>(k.centroid_px.x), static_cast<int>(k.centroid_px.y));
+        if (!cv::Rect(0, 0, labels.cols, labels.rows).contains(c)) continue;
+        const int label = labels.at<int>(c);
+        if (label == 0) continue;
+        truth_area_px[label] += k.area_mm2 * 144.0;
+        ++members[label];
+        at_edge[label] = at_edge[label] || k.status == rice::sim::TruthStatus::edge;
+      }
+      for (int label = 1; label < n; ++label) {
+        if (members[label] < 2 || at_edge[label]) continue;
+        ++groups;
+        const double cover = stats.at<int>(label, cv::CC_STAT_AREA) / truth_area_px[label];
+        smallest_cover = std::min(smallest_cover, cover);
+        overlapped += cover < 0.9;
+      }
+    }
+    touching_share[monolayer ? 0 : 1] = double(touching) / kernels;
+    EXPECT_GT(groups, 20) << monolayer;
+    if (monolayer) {
+      EXPECT_EQ(overlapped, 0) << "smallest cover " << smallest_cover;
+      EXPECT_GT(smallest_cover, 0.95);
+    } else {
+      EXPECT_GT(overlapped, 0);
+    }
+  }
+  EXPECT_NEAR(touching_share[0], touching_share[1], 0.2 * touching_share[1])
+      << touching_share[0] << " " << touching_share[1];
 }
 
 TEST(RealKernelScene, TruthComesFromThePhotosAtPhotoResolution) {

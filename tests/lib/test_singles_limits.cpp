@@ -82,6 +82,50 @@ TEST(SinglesLimits, ABlendGetsLimitsThatKeepEveryVariety) {
   EXPECT_GT(l.max_width_mm, 2.8 * 1.12);
 }
 
+// A variety with a second, longer whole kernel (the Koklu "Jasmine" photos:
+// 80 % about 5.6 x 1.85 mm, 20 % about 7.5 x 2.42 mm with a broader spread),
+// 10 % broken pieces: the limits are those of the longer and wider mode,
+// 1.24 x 7.5 and 1.35 x 2.42 mm, so that its single kernels are kept, and
+// they stay there from 200 candidates on (every 50 candidates checked) instead
+// of following whichever mode a start lands in.
+TEST(SinglesLimits, ASecondLongerModeSetsTheLimitsAndTheyHold) {
+  SinglesLimitsEstimator e;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> tight(1.0, 0.04), broad(1.0, 0.06);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double long_limit = 7.5 * 8.2 / 6.6, wide_limit = 2.42 * 1.35;
+  int checked = 0;
+  for (int i = 1; i <= 3000; ++i) {
+    const double r = u(rng);
+    const bool longer = u(rng) < 0.2;
+    const double length = longer ? 7.5 * broad(rng) : 5.6 * tight(rng);
+    const double width = longer ? 2.42 * broad(rng) : 1.85 * tight(rng);
+    e.add(r < 0.1 ? length * (0.25 + 0.5 * u(rng)) : length, width);
+    if (i >= 200 && i % 50 == 0) {
+      ++checked;
+      const SinglesLimits l = e.limits(LwcParams{});
+      ASSERT_TRUE(l.learned);
+      // Sampling error of a mode of ~40-400 values with 6 % spread: within 4 %.
+      EXPECT_NEAR(l.max_length_mm, long_limit, 0.04 * long_limit) << i;
+      EXPECT_NEAR(l.max_width_mm, wide_limit, 0.04 * wide_limit) << i;
+      // The longer kernels' 3 sd point is inside: they are kept.
+      EXPECT_GT(l.max_length_mm, 7.5 * 1.18) << i;
+    }
+  }
+  EXPECT_EQ(checked, 57);
+}
+
+// A minor length mode below a tenth of the main one is not a whole kernel of
+// the flow (a few stray long kernels, or corner-free pairs, must not open the
+// limit): 2,000 whole kernels at 6.0 mm and 120 objects at 8.4 mm (6 %).
+TEST(SinglesLimits, AFewStrayLongObjectsDoNotOpenTheLimit) {
+  SinglesLimitsEstimator e;
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> rel(1.0, 0.04);
+  for (int i = 0; i < 2000; ++i) e.add(i % 16 == 0 ? 8.4 * rel(rng) : 6.0 * rel(rng), 2.0 * rel(rng));
+  EXPECT_NEAR(e.whole_length_mm(), 6.0, 0.05);
+}
+
 TEST(SinglesLimits, UntilEnoughCandidatesTheFallbackIsUsed) {
   SinglesLimitsParams p;
   p.min_candidates = 200;

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "../common/cli.h"
 #include "classify/length_rule.h"
 #include "kernel_eval_common.h"
@@ -36,6 +39,9 @@ struct RealSettings {
   std::string blend;      // a mixed lot, as RealSceneParams::blend
   std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
   std::string photo_rim;        // "yes" / "no": RealSceneParams::photo_rim; empty: the scene's default
+  std::string monolayer;        // "yes" / "no": RealSceneParams::monolayer; empty: the scene's default
+  std::string false_singles_dir;  // non-empty: a PNG crop of every false single (learned limits) goes here
+  std::string candidates_csv;     // non-empty: one line per object reaching LWC (its rough measures and truth)
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -137,6 +143,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   params.kernels_pixels_per_mm = s.kernels_pixels_per_mm;
   params.blend = lot.blend;
   if (!s.photo_rim.empty()) params.photo_rim = s.photo_rim == "yes";
+  if (!s.monolayer.empty()) params.monolayer = s.monolayer == "yes";
   rice::sim::RealKernelScene scene(std::move(photos), params, static_cast<uint64_t>(s.seed));
 
   // ricesegment: the mm² limits at the frame's (uniform) scale.
@@ -151,6 +158,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   LotResult r;
   r.lot = lot;
   r.frames = static_cast<long>(s.frames);
+  FILE* candidates = s.candidates_csv.empty() ? nullptr : std::fopen(s.candidates_csv.c_str(), "a");
   std::vector<double> whole_truth_lengths_mm;
   for (long long f = 0; f < s.frames; ++f) {
     const rice::sim::SimFrame frame = scene.next_frame();
@@ -197,11 +205,32 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
       }
       if (o.learned.single || o.fixed.single)
         o.measured_length_mm = rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, measure).length_mm;
+      if (candidates && o.learned.corner_count == 0)
+        std::fprintf(candidates, "%s,%lld,%d,%.4f,%.4f,%.1f,%d,%d,%d,%d\n", lot.name.c_str(), f, o.truth_kernels,
+                     o.learned.length_mm, o.learned.width_mm, m.object.area_px, o.truth_single, o.overlapping,
+                     o.learned.single, o.limits_learned);
+      if (!s.false_singles_dir.empty() && o.learned.single && !o.truth_single) {
+        const int pad = 12;
+        const cv::Rect roi = (m.object.bbox + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) &
+                             cv::Rect(0, 0, frame.image.cols, frame.image.rows);
+        cv::Mat crop, big;
+        cv::cvtColor(frame.image(roi), crop, cv::COLOR_GRAY2BGR);
+        cv::resize(crop, big, cv::Size(), 6, 6, cv::INTER_NEAREST);
+        std::vector<cv::Point> outline;
+        for (const cv::Point& q : m.object.contour) outline.push_back((q - roi.tl()) * 6 + cv::Point(3, 3));
+        cv::polylines(big, outline, true, cv::Scalar(0, 0, 255), 1);
+        char name[160];
+        std::snprintf(name, sizeof name, "%s/%s_f%03lld_n%d%s_L%.2f_W%.2f.png", s.false_singles_dir.c_str(),
+                      lot.name.c_str(), f, o.truth_kernels, o.overlapping ? "_overlap" : "", o.learned.length_mm,
+                      o.learned.width_mm);
+        cv::imwrite(name, big);
+      }
       r.objects.push_back(o);
     }
     for (size_t k = 0; k < frame.kernels.size(); ++k)
       if (frame.kernels[k].status == rice::sim::TruthStatus::single && !seen[k]) ++r.fate.not_segmented;
   }
+  if (candidates) std::fclose(candidates);
   r.final_limits = estimator.limits(fixed_params);
   r.whole_length_mm = estimator.whole_length_mm();
   r.whole_width_mm = estimator.whole_width_mm();
@@ -396,7 +425,15 @@ int run_real(int argc, char** argv) {
       .text("restore-corners", "yes|no", &s.restore_corners,
             "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)")
       .text("photo-rim", "yes|no", &s.photo_rim,
-            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)");
+            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)")
+      .text("monolayer", "yes|no", &s.monolayer,
+            "scene: kernels in one layer, touching but never drawn over each other, or placed independently and "
+            "overlapping where they fall as in the synthetic scene (default: yes)")
+      .text("false-singles", "DIR", &s.false_singles_dir,
+            "write a PNG crop (6x, outline in red) of every false single with the learned limits into DIR")
+      .text("candidates-csv", "FILE", &s.candidates_csv,
+            "append one line per corner-free object reaching LWC: lot, frame, truth kernels, rough length and width "
+            "(mm), area (px), truth single, overlapping, detected single, limits learned");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -407,6 +444,8 @@ int run_real(int argc, char** argv) {
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
   if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")
     return options.error("--photo-rim: '" + s.photo_rim + "' is not yes or no");
+  if (!s.monolayer.empty() && s.monolayer != "yes" && s.monolayer != "no")
+    return options.error("--monolayer: '" + s.monolayer + "' is not yes or no");
   try {
     auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(s.kernels));
     std::vector<Lot> lots;
@@ -422,13 +461,16 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s, "
+        "monolayer: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
         s.coverage, s.broken_fraction, s.frames, s.seed,
         s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
                                   : s.restore_corners.c_str(),
         s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
-                            : s.photo_rim.c_str());
+                            : s.photo_rim.c_str(),
+        s.monolayer.empty() ? (rice::sim::RealSceneParams().monolayer ? "yes (default)" : "no (default)")
+                            : s.monolayer.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
     print_singles(results);
