@@ -36,6 +36,8 @@ class SceneSinglesCollector {
   std::vector<SceneSingle> collect(const SimFrame& frame);
   // Detected singles of the frames so far that were left out as not truth singles.
   long left_out() const { return left_out_; }
+  // The learned limits' estimator (its state after the frames so far).
+  const SinglesLimitsEstimator& limits() const { return limits_; }
 
  private:
   double pixels_per_mm_;

@@ -82,11 +82,10 @@ for v in Arborio Basmati Ipsala Jasmine Karacadag; do
 done
 
 # Singles per variety on the six test photos each (30 frames, the default
-# chain): with the learned limits, recall at least 0.98 for every variety (the
-# issue's aim; on the full 500-photo set Jasmine misses it, 0.88-0.92:
-# docs/real-kernels.md) and at least the fixed limits' recall; precision at
-# least 0.98 (the aim, 0.995, is not met: kernels drawn over each other,
-# docs/real-kernels.md).
+# chain and scene): with the learned limits, the issue's aims for every
+# variety, recall at least 0.98 and precision at least 0.995 (met on the full
+# 500-photo set too, docs/real-kernels.md), and at least the fixed limits'
+# recall.
 "$tools/rice-eval" real --kernels "$source/tests/data/koklu" --frames 30 > "$tmp/real30.md"
 sed -n '/^### Singles per variety/,/^Where truth/p' "$tmp/real30.md" | awk -F'|' '
   $3 ~ /learned|fixed/ {
@@ -98,7 +97,7 @@ sed -n '/^### Singles per variety/,/^Where truth/p' "$tmp/real30.md" | awk -F'|'
       n++
       if (recall[v, "learned"] < 0.98) { print v ": recall " recall[v, "learned"] " < 0.98"; bad = 1 }
       if (recall[v, "learned"] < recall[v, "fixed"]) { print v ": learned recall below that of the fixed limits"; bad = 1 }
-      if (precision[v, "learned"] < 0.98) { print v ": precision " precision[v, "learned"] " < 0.98"; bad = 1 }
+      if (precision[v, "learned"] < 0.995) { print v ": precision " precision[v, "learned"] " < 0.995"; bad = 1 }
     }
     if (n != 5) { print "expected 5 varieties, read " n; bad = 1 }
     exit bad

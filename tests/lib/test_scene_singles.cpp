@@ -22,6 +22,23 @@ std::shared_ptr<const rice::sim::KernelPhotoSet> test_photos() {
   return photos;
 }
 
+// The six Jasmine test photos (5.1-5.6 mm) and, as "JasmineLong", three of
+// the longer "Jasmine" kernels (tests/data/koklu-jasmine-long: 6.97, 7.50 and
+// 7.62 mm), so that a blend can give the longer kind the share it has in the
+// 500 photos of the set.
+std::shared_ptr<const rice::sim::KernelPhotoSet> jasmine_two_kinds() {
+  rice::sim::KernelPhotoSet set = rice::sim::load_kernel_photos(koklu_test_dir() + "/Jasmine");
+  const rice::sim::KernelPhotoSet longer = rice::sim::load_kernel_photos(koklu_test_dir() + "-jasmine-long/Jasmine");
+  EXPECT_EQ(set.kernels.size(), 6u);
+  EXPECT_EQ(longer.kernels.size(), 3u);
+  set.varieties = {"Jasmine", "JasmineLong"};
+  for (rice::sim::PhotoKernel k : longer.kernels) {
+    k.variety = 1;
+    set.kernels.push_back(std::move(k));
+  }
+  return std::make_shared<const rice::sim::KernelPhotoSet>(std::move(set));
+}
+
 RealSceneParams scene_of(const std::string& blend) {
   RealSceneParams p;
   p.frame.pixels_per_mm = 12.0;
@@ -98,3 +115,53 @@ TEST(SceneSingles, RejectsANonPositiveScale) {
 }
 
 }  // namespace
+
+// A lot whose whole kernels have two lengths, as the Koklu "Jasmine" photos
+// (15-20 % of them longer, 7-8.3 mm, the rest about 5.6 mm), at the issue's
+// 12 px/mm and 250 kg/h (coverage 0.042) with 10 % broken, through the
+// chain's singles detection with learned limits: once learned (200
+// corner-free objects), the length and width limits in every frame are those
+// of the longer, wider kernels (over 1.24 x 7.0 and 1.35 x 2.3 mm), so the
+// longer kernels are found single as often as the others, and recall and
+// precision reach the aims (0.98, 0.995). The first design (the 90th
+// percentile's mode in a [0.8, 1.25] window) took the shorter kernels' mode
+// here (a limit of about 6.8 mm) and rejected the longer ones, as it did on
+// the 500 photos (recall 0.88, docs/real-kernels.md).
+TEST(SceneSingles, ALotWithTwoKernelLengthsKeepsTheLongerKernelsSingle) {
+  RealSceneParams p;
+  p.frame.pixels_per_mm = 12.0;
+  p.frame.coverage = 0.042;
+  p.frame.broken_fraction = 0.1;
+  p.blend = "Jasmine:0.85,JasmineLong:0.15";
+  RealKernelScene scene(jasmine_two_kinds(), p, 17);
+  SceneSinglesCollector collector(12.0);
+  constexpr double kLong = 6.5;  // mm: between the two kinds (under 5.7 and over 6.9 mm)
+  long in_view = 0, in_view_long = 0, found = 0, found_long = 0, learned_frames = 0;
+  for (int f = 0; f < 40; ++f) {
+    const rice::sim::SimFrame frame = scene.next_frame();
+    if (collector.limits().learned()) {
+      ++learned_frames;
+      const rice::SinglesLimits l = collector.limits().limits(rice::LwcParams{});
+      EXPECT_GT(l.max_length_mm, 1.24 * 7.0) << f;
+      EXPECT_LT(l.max_length_mm, 2.0 * 5.1) << f;  // an end-to-end pair of the shorter kernels stays too long
+      EXPECT_GT(l.max_width_mm, 1.35 * 2.3) << f;
+      EXPECT_LT(l.max_width_mm, 2.0 * 1.87) << f;  // and a side-by-side pair (median width 1.87 mm) too wide
+    }
+    for (const rice::sim::KernelTruth& k : frame.kernels) {
+      if (k.status != rice::sim::TruthStatus::single) continue;
+      ++in_view;
+      in_view_long += k.length_mm > kLong;
+    }
+    for (const SceneSingle& s : collector.collect(frame)) {
+      ++found;
+      found_long += s.truth_length_mm > kLong;
+    }
+  }
+  EXPECT_GT(learned_frames, 30);
+  // About 35 truth singles a frame (docs/real-kernels.md): 1,400 in 40 frames, 15 % of the whole ones long.
+  ASSERT_GT(in_view, 1000);
+  ASSERT_GT(in_view_long, 120);
+  EXPECT_GE(double(found) / in_view, 0.98);
+  EXPECT_GE(double(found_long) / in_view_long, 0.98);
+  EXPECT_GE(double(found) / (found + collector.left_out()), 0.995) << collector.left_out() << " false singles";
+}
