@@ -13,8 +13,9 @@
  * limits=learned (default): the length and width limits are learned from the
  * flow (lib/singles/singles_limits.h): 1.24 times the whole kernel's length and
  * 1.35 times its width (the thesis's 8.2 and 2.7 mm over its 6.6 x 2.0 mm
- * kernel), the whole kernel being the mode of the longest and of the widest
- * variety among the last 2,000 corner-free objects. Until 200 such objects
+ * kernel), the whole kernel being the longest and the widest whole-kernel
+ * mode (of a variety, or of a second kind of kernel in the lot) among the last
+ * 2,000 corner-free objects. Until 200 such objects
  * have been seen, 12 x 4.5 mm (what whole rice of any variety can be).
  * limits=fixed: always max-length-mm and max-width-mm (the thesis's Exp. 4.4
  * values by default). The limits in use
