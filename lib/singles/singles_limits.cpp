@@ -12,15 +12,16 @@ namespace rice {
 namespace {
 // Whole kernels of one variety spread about 4 % in length and width: a
 // +-10 % window holds nearly all of a whole-kernel mode and separates two
-// lengths 25 % apart (Jasmine's two modes, 5.6 and 7.6 mm).
+// lengths 25 % or more apart (the Koklu "Jasmine" lot's two modes, 5.5 and
+// 7.45 mm).
 constexpr double kModeHalfWidth = 0.10;
 constexpr int kModeIterations = 10;
 // A mode is a whole kernel of the flow when it holds at least this share of
 // the largest mode's count: broken pieces (spread over 1/4-3/4 of the
-// length) and corner-free touching pairs (1.6 % of the candidates at 250
-// kg/h on the real-kernel scene, spread over 1-2 kernel lengths) form no
-// such peak; a variety of 15 % among the whole kernels does (Jasmine's
-// longer kernels: 17 % of the main mode).
+// length) and corner-free touching pairs (0.8-2.2 % of the candidates at
+// 250 kg/h on the real-kernel scene, spread over 1-2 kernel lengths) form no
+// such peak; a kind of kernel of 15-20 % of the whole ones does (Jasmine's
+// longer kernels: 26 % of the main mode's count).
 constexpr double kMinShareOfMain = 0.10;
 // End-to-end pairs: a length mode between these multiples of a mode holding
 // at least kPairCountRatio times its count is taken as pairs, not kernels.

@@ -6,25 +6,25 @@
 // single kernels to "touching". Here the limits are the thesis's margins over
 // the variety's own whole kernel: 8.2 / 6.6 = 1.24 times the whole-kernel
 // length and 2.7 / 2.0 = 1.35 times its width, where the whole kernel is the
-// longest (widest) whole-kernel mode of the objects that can be single (kept by the post filters, no
-// corner), so that at the thesis's variety the learned limits are its fixed
-// ones.
+// longest (widest) whole-kernel mode of the objects that can be single (kept
+// by the post filters, no corner), so that at the thesis's variety the
+// learned limits are its fixed ones.
 //
 // The statistic (robust_mode.h, sample_modes): the modes of the candidates'
 // lengths, each the median within +-10 % of itself, found from 19 starting
 // quantiles; the whole kernel is the longest mode holding at least 10 % of
 // the largest mode's count, so that a lot with two whole-kernel lengths
-// (a blend, or a variety with a second, longer mode: 15 % of the Koklu
-// "Jasmine" photos are 7.6 mm against its 5.6 mm) keeps the longer kernels
+// (a blend, or a variety with a second, longer mode: 99 of the 500 Koklu
+// "Jasmine" photos are about 7.5 mm against its 5.6 mm) keeps the longer kernels
 // and the limit does not jump between the modes as their shares drift
 // (docs/real-kernels.md). Broken pieces and corner-free touching pairs are
 // spread out and form no such mode; a length mode 1.75-2.25 times a mode
 // with at least twice its count is taken as end-to-end pairs and skipped.
 // The width likewise (the widest mode), without the pairs test: a bold
 // variety can be twice as wide as a slender one in a blend (Ipsala 3.6 mm,
-// Basmati 1.8 mm), and side-by-side pairs without a corner are rare
-// (under 2 % of the candidates on the real scene, most of them kernels drawn
-// over each other). The limit then keeps the single kernels of every
+// Basmati 1.8 mm), and pairs without a corner are rare (0.8-2.2 % of the
+// candidates on the real scene with kernels drawn over each other, most of
+// them such overlaps). The limit then keeps the single kernels of every
 // substantial whole-kernel mode; the corner test still catches pairs.
 #pragma once
 
