@@ -33,7 +33,8 @@ foreach t : gst_tests
   exe = executable(t, t + '.cpp',
     include_directories : rice_gst_inc,
     link_with : gst_test_support,
-    dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep])
+    dependencies : [gst_check_dep, gst_video_dep, opencv_dep, gtest_nomain_dep],
+    cpp_args : ['-DRICE_TEST_DATA_DIR="' + meson.current_source_dir() / '..' / 'data' + '"'])
   env = environment(gst_isolated_env + {'GST_REGISTRY_1_0' : meson.current_build_dir() / t + '.registry'})
   if get_option('fuzz') and t in gst_tests_needing_tools
     env.set('GTEST_FILTER', gst_tests_needing_tools[t])

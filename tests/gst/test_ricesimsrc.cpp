@@ -122,3 +122,24 @@ TEST(RiceSimSrc, UnknownLensOrOverrideIsAnErrorNamingIt) {
   RunResult field = run_pipeline("ricesimsrc num-buffers=1 lens=8mm lens-overrides=\"lens, k9=(double)1\" ! fakesink");
   EXPECT_NE(field.error.find("k9"), std::string::npos) << field.error;
 }
+
+// kernels=DIR draws real kernels in one layer by default (touching, never
+// drawn over each other); kernels-overlap=true places them as the boolean
+// model, another scene from the same seed (docs/real-kernels.md).
+TEST(RiceSimSrc, KernelsOverlapSelectsTheBooleanScene) {
+  const std::string base = std::string("ricesimsrc kernels=") + RICE_TEST_DATA_DIR +
+                           "/koklu seed=5 width=480 height=360 coverage=0.15 num-buffers=2";
+  const auto one_layer = pull_frames(base, 2);
+  const auto explicit_layer = pull_frames(base + " kernels-overlap=false", 2);
+  const auto overlapping = pull_frames(base + " kernels-overlap=true", 2);
+  ASSERT_EQ(one_layer.size(), 2u);
+  ASSERT_EQ(overlapping.size(), 2u);
+  EXPECT_EQ(one_layer, explicit_layer);
+  EXPECT_NE(one_layer, overlapping);
+  GstElement* src = gst_element_factory_make("ricesimsrc", nullptr);
+  ASSERT_NE(src, nullptr);
+  gboolean overlap = TRUE;
+  g_object_get(src, "kernels-overlap", &overlap, nullptr);
+  EXPECT_FALSE(overlap);
+  gst_object_unref(src);
+}
