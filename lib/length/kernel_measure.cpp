@@ -1,5 +1,6 @@
 #include "kernel_measure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,7 +50,22 @@ KernelMeasure measure_outline(const PlaneOutline& outline_mm, const KernelMeasur
   return m;
 }
 
+// The contour's mean point (image pixels): where the local scale is taken.
+cv::Point2d mean_point(ContourView contour) {
+  double x = 0.0, y = 0.0;
+  for (const cv::Point& p : contour) x += p.x, y += p.y;
+  return {x / static_cast<double>(contour.size), y / static_cast<double>(contour.size)};
+}
+
 }  // namespace
+
+int corner_side_points_at(double pixels_per_mm, int side_points, double max_side_mm) {
+  if (!(max_side_mm > 0.0) || !(pixels_per_mm > 0.0) || !std::isfinite(pixels_per_mm)) return side_points;
+  constexpr int kMinSidePoints = 4;  // restore_corners' straightness test fits two points to each half
+  const double reach = std::round(max_side_mm * pixels_per_mm);
+  if (reach >= side_points) return side_points;
+  return std::min(side_points, std::max(kMinSidePoints, static_cast<int>(reach)));
+}
 
 KernelMeasure measure_kernel(ContourView contour, double area_px, const KernelMeasureParams& params) {
   if (!(params.pixels_per_mm > 0.0) || !std::isfinite(params.pixels_per_mm))
@@ -79,7 +95,11 @@ KernelMeasure measure_kernel(const cv::Mat& gray, ContourView contour, double ar
                              const KernelMeasureParams& params, const Calibration& calibration) {
   if (params.boundary == BoundaryModel::pixel_squares) return measure_kernel(contour, area_px, params, calibration);
   if (contour.empty()) throw std::invalid_argument("measure_kernel: the contour is empty");
-  const std::vector<cv::Point2d> edge_px = refine_boundary_to_edge(gray, contour, params.edge);
+  SubpixelEdgeParams edge = params.edge;
+  if (edge.restore_corners && params.corner_side_max_mm > 0.0)
+    edge.corner_side_points = corner_side_points_at(calibration.pixels_per_mm_at(mean_point(contour)),
+                                                    edge.corner_side_points, params.corner_side_max_mm);
+  const std::vector<cv::Point2d> edge_px = refine_boundary_to_edge(gray, contour, edge);
   PlaneOutline outline_mm;
   try {
     outline_mm = edge_outline(edge_px, calibration);

@@ -31,7 +31,26 @@ struct KernelMeasureParams {
   // can only measure pixel squares.
   BoundaryModel boundary = BoundaryModel::subpixel;
   SubpixelEdgeParams edge;  // the sub-pixel edge search (subpixel_edge.h)
+  // Corner restoration's side lines (edge.corner_side_points, pixels) cover
+  // at most this much of the kernel's outline: at a coarse scale they hold
+  // fewer points, down to 4 (corner_side_points_at). A kernel's side next to
+  // a break curves in millimetres, so a side line of a fixed number of pixels
+  // reaches round the curve at low scales and the corner is left cut: at
+  // 8 px/mm six points (0.75 mm) found half the real-kernel break corners
+  // "not straight" (docs/real-kernels.md, "Length on real outlines"). 0.5 mm
+  // is what six points cover at 12 px/mm, the scale the corner test was
+  // designed and measured at, so nothing changes there or above (11 px/mm and
+  // finer keep corner_side_points). 0: always corner_side_points.
+  double corner_side_max_mm = 0.5;
 };
+
+// The number of points in each of restore_corners' side lines for a kernel
+// seen at pixels_per_mm: side_points (SubpixelEdgeParams::corner_side_points),
+// or fewer where side_points pixels would cover more than max_side_mm,
+// round(max_side_mm * pixels_per_mm) but at least 4 (two points in each half
+// of the straightness test). max_side_mm <= 0: side_points. Never more than
+// side_points.
+int corner_side_points_at(double pixels_per_mm, int side_points, double max_side_mm);
 
 struct KernelMeasure {
   double length_mm = not_measured();     // by params.definition (§2.4)

@@ -243,3 +243,46 @@ TEST(KernelMeasure, SubpixelBoundaryOfAnEllipse) {
   EXPECT_EQ(squares.length_mm, measure_kernel(contour, 0, p, calibration).length_mm);
   EXPECT_GT(squares.length_mm * k, 2 * a + 0.3);
 }
+
+TEST(KernelMeasure, CornerSideLinesCoverAtMostHalfAMillimetre) {
+  // restore_corners' side lines: 6 points down to 11 px/mm (0.5 mm at 12),
+  // round(0.5 mm x scale) below, never fewer than 4 nor more than asked for.
+  EXPECT_EQ(corner_side_points_at(12.0, 6, 0.5), 6);
+  EXPECT_EQ(corner_side_points_at(20.0, 6, 0.5), 6);
+  EXPECT_EQ(corner_side_points_at(11.0, 6, 0.5), 6);  // round(5.5) = 6
+  EXPECT_EQ(corner_side_points_at(10.0, 6, 0.5), 5);
+  EXPECT_EQ(corner_side_points_at(8.0, 6, 0.5), 4);
+  EXPECT_EQ(corner_side_points_at(4.0, 6, 0.5), 4);
+  EXPECT_EQ(corner_side_points_at(8.0, 6, 0.0), 6);  // off
+  EXPECT_EQ(corner_side_points_at(8.0, 10, 1.0), 8);
+  EXPECT_EQ(corner_side_points_at(40.0, 10, 1.0), 10);
+}
+
+TEST(KernelMeasure, CornerSideLinesFollowTheCalibratedScale) {
+  // An anti-aliased kernel piece cut square (a straight break), measured on
+  // the sub-pixel boundary: at 12 px/mm the default is exactly the fixed
+  // 6-point side lines; at 8 px/mm (uniform, or a fitted calibration of that
+  // scale) exactly 4-point ones.
+  cv::Mat frame(90, 90, CV_8UC1, cv::Scalar(14));
+  std::vector<cv::Point> piece;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = 2.1 + (2 * CV_PI - 4.2) * i / 60.0;
+    piece.emplace_back(cvRound(16 * (45.3 + 21.6 * std::cos(t) * 0.8 - 11.2 * std::sin(t) * 0.6)),
+                       cvRound(16 * (44.6 + 21.6 * std::cos(t) * 0.6 + 11.2 * std::sin(t) * 0.8)));
+  }
+  cv::fillPoly(frame, std::vector<std::vector<cv::Point>>{piece}, cv::Scalar(185), cv::LINE_AA, 4);
+  std::vector<Contour> contours;
+  cv::findContours(frame > 99, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  ASSERT_EQ(contours.size(), 1u);
+  const Contour& c = contours[0];
+  const double area = cv::countNonZero(frame > 99);
+  KernelMeasureParams scaled, fixed;
+  fixed.corner_side_max_mm = 0.0;
+  scaled.pixels_per_mm = fixed.pixels_per_mm = 12.0;
+  EXPECT_EQ(measure_kernel(frame, c, area, scaled).length_mm, measure_kernel(frame, c, area, fixed).length_mm);
+  scaled.pixels_per_mm = fixed.pixels_per_mm = 8.0;
+  fixed.edge.corner_side_points = 4;
+  EXPECT_EQ(measure_kernel(frame, c, area, scaled).length_mm, measure_kernel(frame, c, area, fixed).length_mm);
+  EXPECT_EQ(measure_kernel(frame, c, area, scaled, rotated_anisotropic(0.3, 0.125, 0.125)).length_mm,
+            measure_kernel(frame, c, area, fixed, rotated_anisotropic(0.3, 0.125, 0.125)).length_mm);
+}

@@ -237,6 +237,55 @@ TEST(SubpixelEdge, CornersRoundedByMoreThanAPixelAreNotSharpened) {
   }
 }
 
+namespace {
+
+// A kernel's end cut off square: the ellipse of semi-axes a, b (px) kept
+// where its major-axis coordinate is at most cut (a straight break meeting
+// the curved sides), rotated by angle about c; 400 vertices along the arc.
+std::vector<cv::Point2d> cut_ellipse_polygon(cv::Point2d c, double a, double b, double cut, double angle) {
+  const double t0 = std::acos(cut / a);
+  std::vector<cv::Point2d> p;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = t0 + (2 * kPi - 2 * t0) * i / 400.0;
+    const cv::Point2d q(a * std::cos(t), b * std::sin(t));
+    p.emplace_back(c.x + std::cos(angle) * q.x - std::sin(angle) * q.y, c.y + std::sin(angle) * q.x + std::cos(angle) * q.y);
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(SubpixelEdge, ShorterSideLinesRestoreABreakOnCurvedSides) {
+  // The quarter of a kernel's length next to its tip, cut square, at 8 px/mm:
+  // kernels of 5.4 x 2.8 mm and 4.45 x 2.83 mm (the Arborio and Karacadag
+  // medians, docs/real-kernels.md). The break's corners join its straight
+  // edge to sides that curve within a millimetre. Side lines of 6 points
+  // (0.75 mm here) reach round the curve, fail the straightness test and
+  // leave both corners cut; 4 points (0.5 mm, what 6 cover at 12 px/mm:
+  // KernelMeasureParams::corner_side_max_mm) find them. Exact Feret length:
+  // the polygon's own.
+  const double shapes[2][2] = {{21.6, 11.2}, {17.8, 11.3}};
+  for (const auto& shape : shapes) {
+    double six_sum = 0.0, four_sum = 0.0;
+    const int placements = 12;
+    for (int k = 0; k < placements; ++k) {
+      const double angle = 2.0 * kPi * (k + 0.37) / placements;
+      const std::vector<cv::Point2d> polygon =
+          cut_ellipse_polygon(cv::Point2d(45.3 + 0.07 * k, 44.6 + 0.05 * k), shape[0], shape[1], -0.5 * shape[0], angle);
+      const cv::Mat frame = to_8bit(render_polygon(cv::Size(90, 90), polygon, 14, 185));
+      const Contour contour = segmented_contour(frame, 99);
+      SubpixelEdgeParams six, four;
+      four.corner_side_points = 4;
+      const double exact = feret(polygon);
+      six_sum += feret(refine_boundary_to_edge(frame, contour, six)) - exact;
+      four_sum += feret(refine_boundary_to_edge(frame, contour, four)) - exact;
+    }
+    const double six_error = six_sum / placements, four_error = four_sum / placements;
+    EXPECT_LT(six_error, -0.35) << shape[0];  // corners left cut
+    EXPECT_LT(std::abs(four_error), std::abs(six_error) - 0.25) << shape[0];
+  }
+}
+
 TEST(SubpixelEdge, RejectsBadInput) {
   const cv::Mat frame = cv::Mat::zeros(10, 10, CV_8UC1);
   const Contour c{{2, 2}, {3, 2}, {3, 3}};

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "../common/cli.h"
+#include "length/kernel_measure.h"
 #include "length/subpixel_edge.h"
 #include "sim/kernel_photos.h"
 #include "subcommands.h"
@@ -100,7 +101,7 @@ int run_photo_edges(int argc, char** argv) {
   try {
     const rice::sim::KernelPhotoSet set = rice::sim::load_kernel_photos(s.kernels);
     const double kppm = s.kernels_pixels_per_mm;
-    rice::SubpixelEdgeParams area;  // ricelength's default
+    rice::SubpixelEdgeParams area;  // ricelength's default (the side lines set per scale below)
     rice::SubpixelEdgeParams half = area;
     half.locator = rice::EdgeLocator::half_contrast;
     std::map<std::pair<int, double>, Row> rows;
@@ -112,6 +113,9 @@ int run_photo_edges(int argc, char** argv) {
       uniform.setTo(cv::Scalar(k.kernel_grey), k.mask);
       for (double ppm : scales) {
         const double f = ppm / kppm;
+        // As measure_kernel at this scale: corner restoration's side lines cover at most 0.5 mm.
+        area.corner_side_points = half.corner_side_points = rice::corner_side_points_at(
+            ppm, rice::SubpixelEdgeParams().corner_side_points, rice::KernelMeasureParams().corner_side_max_mm);
         const cv::Mat photo = frame_of(k.grey, k.background_grey, f);
         const cv::Mat drawn = frame_of(uniform, k.background_grey, f);
         const double area_mm = refined_feret_px(photo, threshold, area) / ppm;

@@ -36,6 +36,7 @@ struct RealSettings {
   std::string blend;      // a mixed lot, as RealSceneParams::blend
   std::string restore_corners;  // "yes" / "no": the sub-pixel boundary's corner restoration; empty: ricelength's default
   std::string photo_rim;        // "yes" / "no": RealSceneParams::photo_rim; empty: the scene's default
+  double corner_side_max_mm = rice::KernelMeasureParams().corner_side_max_mm;  // corner restoration's side lines
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -147,6 +148,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   rice::KernelMeasureParams measure;  // ricelength's default: ROTATINGCALIPERS on the sub-pixel boundary
   measure.pixels_per_mm = s.pixels_per_mm;
   if (!s.restore_corners.empty()) measure.edge.restore_corners = s.restore_corners == "yes";
+  measure.corner_side_max_mm = s.corner_side_max_mm;
 
   LotResult r;
   r.lot = lot;
@@ -396,7 +398,10 @@ int run_real(int argc, char** argv) {
       .text("restore-corners", "yes|no", &s.restore_corners,
             "length: restore the sub-pixel boundary's sharp corners (default: as ricelength)")
       .text("photo-rim", "yes|no", &s.photo_rim,
-            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)");
+            "scene: draw each kernel's edge as its photo shows it, or the photo's grey times its mask (default: yes)")
+      .real("corner-side-max-mm", "V", &s.corner_side_max_mm,
+            "length: corner restoration's side lines cover at most this much (KernelMeasureParams; 0: always "
+            "6 points)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -405,6 +410,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
+  if (!(s.corner_side_max_mm >= 0.0 && s.corner_side_max_mm <= 100.0))
+    return options.error("--corner-side-max-mm must be in [0, 100]");
   if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")
     return options.error("--photo-rim: '" + s.photo_rim + "' is not yes or no");
   try {
@@ -422,12 +429,13 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s (side lines at most %g mm), "
+        "photo rim: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
         s.coverage, s.broken_fraction, s.frames, s.seed,
         s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
                                   : s.restore_corners.c_str(),
-        s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
+        s.corner_side_max_mm, s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
                             : s.photo_rim.c_str());
     std::vector<LotResult> results;
     for (const Lot& lot : lots) results.push_back(run_lot(s, photos, lot));
