@@ -41,6 +41,7 @@ struct LengthSettings {
   long threads = 2;
   std::string boundary = "both";  // subpixel, pixel-squares or both (Tables 3.10-3.12)
   rice::SubpixelEdgeParams edge;  // the sub-pixel boundary's edge search
+  double corner_side_max_mm = rice::KernelMeasureParams().corner_side_max_mm;  // corner restoration's side lines
 };
 
 // ---------------------------------------------------------------- §3.2
@@ -221,6 +222,7 @@ void print_definitions(const LengthSettings& s) {
           mp.definition = definitions[d];
           mp.boundary = boundaries[b];
           mp.edge = s.edge;
+          mp.corner_side_max_mm = s.corner_side_max_mm;
           const auto start = std::chrono::steady_clock::now();
           const rice::KernelMeasure km =
               rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, mp, calibration);
@@ -352,6 +354,15 @@ int run_length(int argc, char** argv) {
        [&](const std::string& v) {
          if (v != "yes" && v != "no") throw std::invalid_argument("--restore-corners: '" + v + "' is not yes or no");
          s.edge.restore_corners = v == "yes";
+       }},
+      {"corner-side-max-mm", "V",
+       "sub-pixel boundary: corner restoration's side lines cover at most this much (0: always 6 points) [0.5]",
+       [&](const std::string& v) {
+         char* end = nullptr;
+         const double x = std::strtod(v.c_str(), &end);
+         if (v.empty() || *end || !(x >= 0.0 && x <= 100.0))
+           throw std::invalid_argument("--corner-side-max-mm needs a number in [0, 100], not '" + v + "'");
+         s.corner_side_max_mm = x;
        }},
       {"threads", "N", "threads for Exp. 3.5 [2]",
        [&](const std::string& v) { s.threads = parse_count("threads", v, 1, 64); }},
