@@ -255,7 +255,9 @@ TEST(RealKernelScene, KernelsCutByTheFrameAreEdge) {
       const bool inside = k.centroid_px.x > half_mm + 2 && k.centroid_px.y > half_mm + 2 &&
                           k.centroid_px.x < frame.image.cols - half_mm - 2 &&
                           k.centroid_px.y < frame.image.rows - half_mm - 2;
-      if (inside) EXPECT_NE(k.status, rice::sim::TruthStatus::edge) << k.id;
+      if (inside) {
+        EXPECT_NE(k.status, rice::sim::TruthStatus::edge) << k.id;
+      }
       if (k.status == rice::sim::TruthStatus::edge) ++edge;
     }
   }

@@ -42,6 +42,7 @@ struct RealSettings {
   std::string monolayer;        // "yes" / "no": RealSceneParams::monolayer; empty: the scene's default
   std::string false_singles_dir;  // non-empty: a PNG crop of every false single (learned limits) goes here
   std::string candidates_csv;     // non-empty: one line per object reaching LWC (its rough measures and truth)
+  double corner_side_max_mm = rice::KernelMeasureParams().corner_side_max_mm;  // corner restoration's side lines
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -154,6 +155,7 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   rice::KernelMeasureParams measure;  // ricelength's default: ROTATINGCALIPERS on the sub-pixel boundary
   measure.pixels_per_mm = s.pixels_per_mm;
   if (!s.restore_corners.empty()) measure.edge.restore_corners = s.restore_corners == "yes";
+  measure.corner_side_max_mm = s.corner_side_max_mm;
 
   LotResult r;
   r.lot = lot;
@@ -434,7 +436,10 @@ int run_real(int argc, char** argv) {
             "write a PNG crop (6x, outline in red) of every false single with the learned limits into DIR")
       .text("candidates-csv", "FILE", &s.candidates_csv,
             "append one line per corner-free object reaching LWC: lot, frame, truth kernels, rough length and width "
-            "(mm), area (px), truth single, overlapping, detected single, limits learned");
+            "(mm), area (px), truth single, overlapping, detected single, limits learned")
+      .real("corner-side-max-mm", "V", &s.corner_side_max_mm,
+            "length: corner restoration's side lines cover at most this much (KernelMeasureParams; 0: always "
+            "6 points)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -443,6 +448,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
+  if (!(s.corner_side_max_mm >= 0.0 && s.corner_side_max_mm <= 100.0))
+    return options.error("--corner-side-max-mm must be in [0, 100]");
   if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")
     return options.error("--photo-rim: '" + s.photo_rim + "' is not yes or no");
   if (!s.monolayer.empty() && s.monolayer != "yes" && s.monolayer != "no")
@@ -462,12 +469,13 @@ int run_real(int argc, char** argv) {
     if (lots.empty()) return options.error("nothing to run: --varieties none and no --blend");
     std::printf(
         "## Real-kernel scene: %s (%zu photos, %zu skipped), %g px/mm frames, photos at %g px/mm, coverage "
-        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s, photo rim: %s, "
-        "monolayer: %s\n\n",
+        "%g, broken fraction %g, %lld frames per lot, seed %lld, sharp corners restored: %s (side lines at most %g "
+        "mm), photo rim: %s, monolayer: %s\n\n",
         s.kernels.c_str(), photos->kernels.size(), photos->skipped.size(), s.pixels_per_mm, s.kernels_pixels_per_mm,
         s.coverage, s.broken_fraction, s.frames, s.seed,
         s.restore_corners.empty() ? (rice::SubpixelEdgeParams().restore_corners ? "yes (default)" : "no (default)")
                                   : s.restore_corners.c_str(),
+        s.corner_side_max_mm,
         s.photo_rim.empty() ? (rice::sim::RealSceneParams().photo_rim ? "yes (default)" : "no (default)")
                             : s.photo_rim.c_str(),
         s.monolayer.empty() ? (rice::sim::RealSceneParams().monolayer ? "yes (default)" : "no (default)")
