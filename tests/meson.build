@@ -17,6 +17,7 @@ lib_tests = [
   'test_post_filters',
   'test_lwc',
   'test_singles_limits',
+  'test_sorted_window',
   'test_principal_axis',
   'test_kernel_measure',
   'test_subpixel_edge',
@@ -100,6 +101,7 @@ lib_tests = [
   'test_kernel_photos',
   'test_kernel_cut',
   'test_real_kernel_scene',
+  'test_contact_placement',
   'test_scene_singles',
 ]
 
