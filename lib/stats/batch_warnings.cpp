@@ -88,12 +88,16 @@ BatchChecks check_batch(const BatchWarningInputs& in, const BatchWarningParams& 
          sentence("The kernels' widths form two groups (%.2f and %.2f mm, %.0f %% in the smaller; Ashman's D %.1f > "
                   "%.1f): a blend of varieties, whose shorter whole kernels the length rule counts as broken.",
                   w.mean_low, w.mean_high, 100.0 * w.minor_weight(), w.ashman_d, p.mixed_lot_ashman_d)});
-  if (n >= p.all_below_min_kernels && c.max_length_mm < in.threshold_mm)
+  const uint64_t below = static_cast<uint64_t>(
+      std::count_if(lengths.begin(), lengths.end(), [&](double length) { return length < in.threshold_mm; }));
+  if (n >= p.all_below_min_kernels &&
+      static_cast<double>(below) >= p.all_below_min_share * static_cast<double>(n))
     c.warnings.push_back(
         {"all_below_threshold",
-         sentence("All %llu kernels are shorter than tau = %.2f mm (the longest %.2f mm): the head length does not "
-                  "fit this variety; set head-length-mm or head-length-auto.",
-                  ull(n), in.threshold_mm, c.max_length_mm)});
+         sentence("%llu of %llu kernels (%.1f %%) are shorter than tau = %.2f mm (their median %.2f mm): the head "
+                  "length does not fit this variety; set head-length-mm or head-length-auto.",
+                  ull(below), ull(n), 100.0 * static_cast<double>(below) / static_cast<double>(n), in.threshold_mm,
+                  c.median_length_mm)});
   return c;
 }
 

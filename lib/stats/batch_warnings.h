@@ -43,7 +43,14 @@ struct BatchWarningParams {
   double mixed_lot_min_share = 0.10;
   double mixed_lot_min_length_fraction = 0.5;  // of head_length_mm
   uint64_t mixed_lot_min_kernels = 100;
-  // all_below_threshold: every measured kernel shorter than tau, over at least this many.
+  // all_below_threshold: at least this share of the measured kernels shorter
+  // than tau, over at least all_below_min_kernels. Not "every one": a lot of a
+  // variety whose whole kernels are shorter than tau always holds a few
+  // longer objects (a pair end to end without a corner, a longer kernel of
+  // another kind): Karacadag (4.4 mm) under the 6.6 mm default read 99.0 to
+  // 99.5 % broken on the real-kernel scene and no batch had every kernel
+  // short. A lot would have to be 95 % broken to raise it falsely.
+  double all_below_min_share = 0.95;
   uint64_t all_below_min_kernels = 20;
 };
 

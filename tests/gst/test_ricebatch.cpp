@@ -254,7 +254,7 @@ TEST(RiceBatch, EachWarningIsPostedOnceWhenItStartsAndOnceWhenItEnds) {
   ASSERT_TRUE(gst_harness_push_event(h, gst_event_new_eos()));  // drains: every message is posted
   const std::vector<std::string> lines = read_lines(report);
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_TRUE(has(lines[0], "{\"code\":\"all_below_threshold\",\"message\":\"All "));
+  EXPECT_TRUE(has(lines[0], "{\"code\":\"all_below_threshold\",\"message\":\""));
   EXPECT_TRUE(has(lines[1], "\"code\":\"all_below_threshold\""));
   EXPECT_FALSE(has(lines[2], "all_below_threshold"));
   EXPECT_TRUE(has(lines[2], "\"head_length_settled\":true"));

@@ -123,8 +123,17 @@ TEST(BatchWarnings, AllBelowThreshold) {
   BatchChecks c = check_batch(inputs(japonica), {});
   EXPECT_TRUE(has(c, "all_below_threshold"));
   EXPECT_LT(c.max_length_mm, 4.95);
-  japonica.push_back(kernel(4.95, 2.9));  // one kernel at tau is not below it
+  // A few longer objects (pairs end to end, a longer kind) do not hide it:
+  // 2,000 short and 100 at tau or above is 95.2 % short.
+  for (int i = 0; i < 100; ++i) japonica.push_back(kernel(4.95 + 0.05 * (i % 60), 2.9));
+  EXPECT_TRUE(has(check_batch(inputs(japonica), {}), "all_below_threshold"));
+  // 2,000 short and 106 not: 94.97 %, under 95 %.
+  for (int i = 0; i < 6; ++i) japonica.push_back(kernel(6.6, 2.9));
   EXPECT_FALSE(has(check_batch(inputs(japonica), {}), "all_below_threshold"));
+  // A heavily broken lot of the right variety (60 % broken) is far from it.
+  std::vector<GrainSample> broken_lot;
+  for (int i = 0; i < 2000; ++i) broken_lot.push_back(kernel(i % 10 < 6 ? 3.0 : 6.6, 2.0));
+  EXPECT_FALSE(has(check_batch(inputs(broken_lot), {}), "all_below_threshold"));
 }
 
 // mixed_lot on the simulator's kernels (their true Feret length and caliper
