@@ -326,8 +326,8 @@ double angle_between(cv::Point2d u, cv::Point2d v) {
 }
 
 // Distance from x to the boundary polygon near point i (its segments from i - 2 to i + 2).
-double beyond_boundary(const std::vector<cv::Point2d>& pts, size_t i, const cv::Point2d& x) {
-  const size_t n = pts.size();
+// pts holds the n boundary points (or more: the boundary twice over).
+double beyond_boundary(const std::vector<cv::Point2d>& pts, size_t n, size_t i, const cv::Point2d& x) {
   double nearest = cv::norm(x - pts[i]);
   for (size_t k = 0; k < 4; ++k) {
     const cv::Point2d a = pts[(i + n - 2 + k) % n], b = pts[(i + n - 1 + k) % n];
@@ -355,16 +355,17 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
   const double quick_cos_limit = std::cos(min_turn) + 1e-7;
   // Scratch space, kept between calls (one per thread).
   struct Scratch {
-    std::vector<cv::Point2d> points, twice, side_direction, half_direction, corner;
+    std::vector<cv::Point2d> twice, side_direction, half_direction, corner;
     std::vector<double> xs, ys, turn, shift;
     std::vector<uint8_t> side_directed, half_directed;
   };
   thread_local Scratch scratch;
-  std::vector<cv::Point2d>& points = scratch.points;
-  points.assign(edge.begin(), edge.end());
-  std::vector<cv::Point2d>& twice = scratch.twice;  // the boundary twice over, for the side lines without wrapping
-  twice.assign(points.begin(), points.end());
-  twice.insert(twice.end(), points.begin(), points.end());
+  // The boundary twice over, for the side lines without wrapping; its first
+  // n points are the boundary as it was before any corner is moved.
+  std::vector<cv::Point2d>& twice = scratch.twice;
+  twice.assign(edge.begin(), edge.end());
+  twice.insert(twice.end(), edge.begin(), edge.end());
+  const std::vector<cv::Point2d>& points = twice;  // indexed below n
   scratch.xs.resize(2 * n);
   scratch.ys.resize(2 * n);
   for (size_t j = 0; j < 2 * n; ++j) {
@@ -451,7 +452,7 @@ void restore_corners(std::vector<cv::Point2d>& edge, const SubpixelEdgeParams& p
     if (moved > params.corner_max_shift_px) continue;
     // A sharp corner: no further beyond the boundary than the edge's own
     // rounding of one (interior angle pi - between).
-    if (beyond_boundary(points, i, x) > params.corner_max_rounding_px / std::sin(0.5 * (CV_PI - between))) continue;
+    if (beyond_boundary(points, n, i, x) > params.corner_max_rounding_px / std::sin(0.5 * (CV_PI - between))) continue;
     turn[i] = between;
     shift[i] = moved;
     corner[i] = x;
