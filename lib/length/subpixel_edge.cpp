@@ -136,6 +136,33 @@ void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2
   }
 }
 
+// The area the profile holds beyond sample inner, the profile scaled to 1 at
+// inner and 0 at background and clamped to [0, 1] (trapezoid rule, samples
+// step apart): the scaled values all at once (with SSE2 two at a time, the
+// same operations as the scalar std::min(std::max(v, 0.0), 1.0)), then the
+// trapezoids summed in order. scaled holds samples values.
+double area_beyond(const double* profile, int samples, int inner, double background, double step, double* scaled) {
+  const double contrast = profile[inner] - background;
+  int j = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+  const __m128d level = _mm_set1_pd(background), range = _mm_set1_pd(contrast);
+  for (; j + 2 <= samples; j += 2) {
+    const __m128d v = _mm_div_pd(_mm_sub_pd(_mm_loadu_pd(profile + j), level), range);
+    // maxpd(0, v) is 0 where 0 > v, else v: std::max(v, 0.0); minpd(1, w) is 1 where 1 < w, else w: std::min(w, 1.0).
+    _mm_storeu_pd(scaled + j, _mm_min_pd(one, _mm_max_pd(zero, v)));
+  }
+#endif
+  for (; j < samples; ++j) scaled[j] = std::min(std::max((profile[j] - background) / contrast, 0.0), 1.0);
+  double area = 0.0;
+  double previous = 1.0;
+  for (j = inner + 1; j < samples; ++j) {
+    area += 0.5 * (previous + scaled[j]) * step;
+    previous = scaled[j];
+  }
+  return area;
+}
+
 constexpr size_t kPrefetchAhead = 8;  // boundary points
 
 template <typename T>
@@ -155,7 +182,7 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
   const size_t k = std::min(static_cast<size_t>(params.tangent_half_window), (n - 1) / 2);
   const ProfileLayout layout = profile_layout(params);
   const int samples = layout.samples;
-  std::vector<double> profile(static_cast<size_t>(samples));
+  std::vector<double> profile(static_cast<size_t>(samples)), scaled(static_cast<size_t>(samples));
   // The tangent at i runs from point i - k to point i + k (cyclic; kept as
   // indices stepped with the loop: a modulo per point costs more than the rest).
   size_t ahead = k, behind = n - k;
@@ -181,7 +208,7 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
     sample_profile<T>(gray, layout, p, normal, profile.data());
     int inner = 0;  // index of the profile's maximum up to the pixel centre (+ one step)
     for (int j = 1; j < layout.inner_samples; ++j)
-      if (profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)]) inner = j;
+      inner = profile[static_cast<size_t>(j)] > profile[static_cast<size_t>(inner)] ? j : inner;
     const double inner_level = profile[static_cast<size_t>(inner)];
     const double background =
         0.5 * (profile[static_cast<size_t>(samples - 1)] + profile[static_cast<size_t>(samples - 2)]);
@@ -190,16 +217,9 @@ std::vector<cv::Point2d> refine(const cv::Mat& gray, ContourView contour, const 
     if (params.locator == EdgeLocator::area) {
       // The edge lies as far beyond the inner level's position as the profile,
       // scaled to 1 inside and 0 outside, holds area (trapezoid rule).
-      const double contrast = inner_level - background;
-      double area = 0.0;
-      double previous = 1.0;
-      for (int j = inner + 1; j < samples; ++j) {
-        // Clamped to [0, 1] as std::clamp would (min and max do not branch).
-        const double g = std::min(std::max((profile[static_cast<size_t>(j)] - background) / contrast, 0.0), 1.0);
-        area += 0.5 * (previous + g) * layout.step;
-        previous = g;
-      }
-      refined[i] = p + (t_inner + area) * normal;
+      refined[i] = p + (t_inner + area_beyond(profile.data(), samples, inner, background, layout.step,
+                                              scaled.data())) *
+                           normal;
       continue;
     }
     const double half = 0.5 * (inner_level + background);
