@@ -37,6 +37,7 @@ double library_round(const std::vector<cv::Mat>& frames, int n) {
   int singles = 0;
   const double start = process_cpu_seconds();
   for (int i = 0; i < n; ++i) singles += chain.process(frames[static_cast<size_t>(i) % frames.size()], i * kFramePeriodNs);
+  chain.finish();  // ricebatch closes the partial batch at end-of-stream
   const double seconds = process_cpu_seconds() - start;
   if (singles == 0) std::fprintf(stderr, "bench_elements: the library chain found no single kernel\n");
   return seconds / n;

@@ -36,17 +36,36 @@ class LibraryChain {
     const rice::LwcParams lwc = limits_.lwc_params(fixed_limits_);
     batch_.begin_frame(pts_ns, gray.cols, gray.rows);
     int singles = 0;
+    rice::FrameObjectCounts counts;
     for (const auto& o : objects) {
+      counts.objects++;
       if (o.flag != rice::SegmentFlag::kept) continue;
       const rice::LwcResult r = rice::detect_single(o.contour, lwc, calibration_.pixels_per_mm_at(o.centroid_px));
       if (r.corner_count == 0) limits_.add(r.length_mm, r.width_mm);
       if (!r.single) continue;
       const rice::KernelMeasure m = rice::measure_kernel(gray, o.contour, o.area_px, measure_params_, calibration_);
-      batch_.add_grain(m.length_mm, rice::classify_by_length(m.length_mm, rule_));
+      // The grain as ricebatch adds it (its width and area feed the batch's checks).
+      rice::GrainSample g;
+      g.length_mm = m.length_mm;
+      g.width_mm = m.width_mm;
+      g.area_mm2 = m.area_mm2;
+      g.grain_class = rice::classify_by_length(m.length_mm, rule_);
+      g.by_length_rule = true;
+      g.bbox_width_px = o.bbox.width;
+      g.bbox_height_px = o.bbox.height;
+      batch_.add_grain(g);
+      counts.singles++;
       ++singles;
     }
+    batch_.add_counts(counts);
     if (batch_.full()) batch_.close_batch(false);
     return singles;
+  }
+
+  // The end of the stream: the partial batch closed, as ricebatch closes it at
+  // end-of-stream (its statistics and checks are library work the elements do too).
+  void finish() {
+    if (!batch_.empty()) batch_.close_batch(true);
   }
 
  private:
