@@ -26,6 +26,7 @@ lib_tests = [
   'test_length_measure',
   'test_chords',
   'test_enclosing_box',
+  'test_convex_hull',
   'test_perimeter',
   'test_singles_error_model',
   'test_thumbnail_folder',

@@ -5,22 +5,17 @@
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
+#include "convex_hull.h"
 
 namespace rice {
 
 namespace {
 
-// Indices of the convex hull's vertices of the outline's points (the hull is
-// found on float copies relative to the first point, exact for pixel
-// centres; the measures use the double points).
+// Indices of the convex hull's vertices of the outline's points (convex_hull.h);
+// every index where there is no hull.
 std::vector<int> hull_indices(const std::vector<cv::Point2d>& points) {
-  std::vector<cv::Point2f> local;
-  local.reserve(points.size());
-  for (const cv::Point2d& p : points)
-    local.emplace_back(static_cast<float>(p.x - points[0].x), static_cast<float>(p.y - points[0].y));
   std::vector<int> hull;
-  if (local.size() >= 3) cv::convexHull(local, hull, false, false);
+  if (points.size() >= 3) hull = convex_hull_indices(points);
   if (hull.empty()) {
     for (size_t i = 0; i < points.size(); ++i) hull.push_back(static_cast<int>(i));
   }

@@ -5,22 +5,16 @@
 #include <limits>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
+#include "convex_hull.h"
 
 namespace rice {
 
 namespace {
 
-// Convex hull of points (found on float copies relative to the first point,
-// exact for pixel corners; the vertices returned are the double points).
+// Convex hull of points (convex_hull.h), its vertices the double points.
 std::vector<cv::Point2d> hull_of(const std::vector<cv::Point2d>& points) {
   if (points.size() < 3) return points;
-  std::vector<cv::Point2f> local;
-  local.reserve(points.size());
-  for (const cv::Point2d& p : points)
-    local.emplace_back(static_cast<float>(p.x - points[0].x), static_cast<float>(p.y - points[0].y));
-  std::vector<int> indices;
-  cv::convexHull(local, indices, false, false);
+  const std::vector<int> indices = convex_hull_indices(points);
   std::vector<cv::Point2d> hull;
   hull.reserve(indices.size());
   for (int i : indices) hull.push_back(points[static_cast<size_t>(i)]);

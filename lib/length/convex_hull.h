@@ -1,0 +1,34 @@
+// The convex hull of a set of points in the plane, in double precision and,
+// for the outlines the chain measures, in linear time.
+//
+// The vertices are those of the exact hull up to double rounding in the
+// orientation tests (no three consecutive vertices collinear, repeated points
+// once), counter-clockwise (a positive shoelace sum, x to the right and y
+// up), and they start where cv::convexHull(points, indices, false, false)
+// starts them: at the vertex with the smallest input index if the indices
+// then run ascending round the hull, at the largest if they run descending
+// (as they do for an outline traced in order), else at the last point in
+// (x, y) order. OpenCV finds its hull on float coordinates, so where float
+// rounding decides whether a nearly collinear point is a vertex the two can
+// differ by that point; on every other input they give the same vertices in
+// the same order (tests/lib/test_convex_hull.cpp).
+//
+// The points are sorted by x with a bucket sort (one bucket per point over
+// the x range, each bucket then in (x, y, index) order), which is linear for
+// points spread along x as an outline's are; Andrew's monotone chain then
+// takes one pass.
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace rice {
+
+// Indices into points of the hull's vertices, as described above. Fewer than
+// three distinct points give the distinct points (one, or two in that order);
+// an empty set gives none. Throws std::invalid_argument for a point that is
+// not finite.
+std::vector<int> convex_hull_indices(const std::vector<cv::Point2d>& points);
+
+}  // namespace rice
