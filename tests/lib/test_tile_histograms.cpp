@@ -42,6 +42,30 @@ TEST(TileHistograms, HonourTheStrideOfAView) {
   EXPECT_EQ(h[0][200], 0u);
 }
 
+TEST(TileHistograms, LargeAndSmallTilesCountLikeAPixelByPixelTally) {
+  // Random levels, several grids (16-bit counts for small tiles, 32-bit for
+  // large ones): every tile equals a plain tally.
+  cv::Mat gray(700, 610, CV_8UC1);
+  cv::randu(gray, 0, 256);
+  gray(cv::Rect(0, 0, 305, 350)).setTo(9);  // one level filling a 106,750-pixel tile of the 2x2 grid
+  for (const cv::Size grid : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(3, 7), cv::Size(8, 8), cv::Size(61, 70)}) {
+    const auto h = compute_tile_histograms(gray, grid);
+    ASSERT_EQ(h.size(), static_cast<size_t>(grid.area()));
+    for (int ty = 0; ty < grid.height; ++ty)
+      for (int tx = 0; tx < grid.width; ++tx) {
+        Histogram256 tally{};
+        for (int y = rice::tile_edge(gray.rows, grid.height, ty); y < rice::tile_edge(gray.rows, grid.height, ty + 1); ++y)
+          for (int x = rice::tile_edge(gray.cols, grid.width, tx); x < rice::tile_edge(gray.cols, grid.width, tx + 1); ++x)
+            ++tally[gray.at<uint8_t>(y, x)];
+        EXPECT_EQ(h[static_cast<size_t>(ty * grid.width + tx)], tally) << grid << " tile " << tx << "," << ty;
+      }
+  }
+  EXPECT_EQ(compute_tile_histograms(gray, cv::Size(2, 2))[0][9], 305u * 350u);
+  // One level over a tile whose partial counts would pass 65,535 (100,000 each): 32-bit counts.
+  const cv::Mat flat(800, 1000, CV_8UC1, cv::Scalar(77));
+  EXPECT_EQ(compute_tile_histograms(flat, cv::Size(1, 1))[0][77], 800000u);
+}
+
 TEST(TileHistograms, RefuseBadInput) {
   EXPECT_THROW(compute_tile_histograms(cv::Mat(), cv::Size(1, 1)), std::invalid_argument);
   EXPECT_THROW(compute_tile_histograms(cv::Mat(4, 4, CV_16UC1), cv::Size(1, 1)), std::invalid_argument);
