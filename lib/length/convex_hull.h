@@ -13,10 +13,13 @@
 // differ by that point; on every other input they give the same vertices in
 // the same order (tests/lib/test_convex_hull.cpp).
 //
-// The points are sorted by x with a bucket sort (one bucket per point over
-// the x range, each bucket then in (x, y, index) order), which is linear for
-// points spread along x as an outline's are; Andrew's monotone chain then
-// takes one pass.
+// Linear for an outline in order: the line through the first and the last
+// point in (x, y) order splits the points into those that can only be on the
+// lower chain and those that can only be on the upper one; taken round the
+// outline from its first point, each side comes nearly sorted, so an
+// insertion sort orders it (std::sort takes over where it would move too
+// much); points that bend the wrong way between their neighbours are dropped
+// without a branch; and Andrew's monotone chain takes one pass over the rest.
 #pragma once
 
 #include <vector>
