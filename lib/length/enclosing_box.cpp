@@ -81,9 +81,12 @@ LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
     twice_area += p.x * q.y - q.x * p.y;
   }
   // Vertex k of the sweep (k < 3 h: j runs at most one turn past i), counter-clockwise.
-  std::vector<size_t> order(3 * h);
-  for (size_t k = 0; k < 3 * h; ++k) order[k] = twice_area >= 0.0 ? k % h : h - 1 - k % h;
-  const auto at = [&](size_t k) -> const cv::Point2d& { return hull_in[order[k]]; };
+  const bool forwards = twice_area >= 0.0;
+  const auto vertex = [h, forwards](size_t k) {
+    const size_t turn = k < h ? k : k < 2 * h ? k - h : k - 2 * h;
+    return forwards ? turn : h - 1 - turn;
+  };
+  const auto at = [&](size_t k) -> const cv::Point2d& { return hull_in[vertex(k)]; };
   // The rotating calipers (Shamos): for each edge (i, i + 1) the vertex j
   // farthest from its line, found by advancing j while the triangle on the
   // edge grows; the diameter is between an antipodal pair, and every pair
@@ -94,7 +97,7 @@ LengthMeasure hull_diameter(const std::vector<cv::Point2d>& hull_in) {
   const auto consider = [&](size_t a, size_t b) {
     const cv::Point2d d = at(b) - at(a);
     const double d2 = d.x * d.x + d.y * d.y;
-    size_t lo = order[a], hi = order[b];
+    size_t lo = vertex(a), hi = vertex(b);
     if (lo > hi) std::swap(lo, hi);
     // The largest distance; among equal ones the first pair (lo, hi) in index
     // order, as a comparison of every pair would give.

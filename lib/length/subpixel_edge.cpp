@@ -138,12 +138,12 @@ void sample_profile(const cv::Mat& gray, const ProfileLayout& layout, cv::Point2
 
 // The area the profile holds beyond sample inner, the profile scaled to 1 at
 // inner and 0 at background and clamped to [0, 1] (trapezoid rule, samples
-// step apart): the scaled values all at once (with SSE2 two at a time, the
+// step apart): the scaled values beyond inner all at once (with SSE2 two at a time, the
 // same operations as the scalar std::min(std::max(v, 0.0), 1.0)), then the
 // trapezoids summed in order. scaled holds samples values.
 double area_beyond(const double* profile, int samples, int inner, double background, double step, double* scaled) {
   const double contrast = profile[inner] - background;
-  int j = 0;
+  int j = (inner + 1) & ~1;  // only the samples beyond inner are used (from an even one, for the pairs)
 #if defined(__SSE2__)
   const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
   const __m128d level = _mm_set1_pd(background), range = _mm_set1_pd(contrast);
