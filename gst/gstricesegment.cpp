@@ -71,7 +71,7 @@ struct SegmentSettings {
 
 struct SegmentState {
   guint64 frame_index = 0;
-  cv::Mat binary;  // reused between frames
+  rice::BorderedBinary binary;  // reused between frames; traced where it lies
 };
 
 struct _GstRiceSegment {
@@ -208,7 +208,7 @@ static GstFlowReturn gst_rice_segment_process(GstRiceStage* stage, GstBuffer* bu
     // The area limits in pixels at the frame centre's scale.
     const rice::PostFilterParams filter_params = rice::post_filter_params_in_px(
         filter_areas, calibration.pixel_area_mm2(cv::Point2d((width - 1) / 2.0, (height - 1) / 2.0)));
-    rice::segment_frame(gray, segment_params, st.binary);
+    rice::segment_frame(gray, segment_params, st.binary.frame(gray.size()));
     objects = rice::extract_objects(st.binary, filter_params);
   } catch (const std::exception& e) {
     gst_video_frame_unmap(&frame);

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include <opencv2/imgproc.hpp>
+#include <opencv2/imgproc/imgproc_c.h>
 
 namespace rice {
 
@@ -63,26 +64,81 @@ PostFilterParams post_filter_params_in_px(const PostFilterAreasMm2& areas, doubl
   return params;
 }
 
-std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
-  validate(params);
+namespace {
+
+// §3.3.2 filters 1-2: an object is an 8-connected component with its holes
+// filled, i.e. the region inside an outermost boundary. The outermost
+// boundaries of the frame inside a zero border (so that objects on the frame's
+// edge are traced along it, not clipped, and keep their edge pixels), in frame
+// coordinates, and whether each has a hole. OpenCV's tracer (Suzuki and Abe's
+// border following, the one cv::findContours runs on its bordered copy of the
+// frame) through its C interface, which traces the buffer where it lies; the
+// full tree is traced (at about the cost of the outer boundaries alone) to
+// know which objects have holes.
+void trace_outermost(cv::Mat& bordered, std::vector<Contour>& contours, std::vector<uint8_t>& has_hole) {
+  struct Storage {  // the tracer's memory, kept between frames (one per thread)
+    CvMemStorage* storage = cvCreateMemStorage(0);
+    ~Storage() { cvReleaseMemStorage(&storage); }
+  };
+  thread_local Storage memory;
+  cvClearMemStorage(memory.storage);
+  CvMat image = cvMat(bordered);
+  CvSeq* first = nullptr;
+  cvFindContours(&image, memory.storage, &first, sizeof(CvContour), CV_RETR_TREE, CV_CHAIN_APPROX_NONE,
+                 cvPoint(-1, -1));
+  contours.clear();
+  has_hole.clear();
+  for (CvSeq* seq = first; seq != nullptr; seq = seq->h_next) {  // the top level: the outermost boundaries
+    Contour c(static_cast<size_t>(seq->total));
+    if (!c.empty()) cvCvtSeqToArray(seq, c.data(), CV_WHOLE_SEQ);
+    contours.push_back(std::move(c));
+    has_hole.push_back(seq->v_next != nullptr ? 1 : 0);
+  }
+}
+
+void validate_binary(const cv::Mat& binary) {
   if (binary.empty()) throw std::invalid_argument("extract_objects: binary is empty");
   if (binary.type() != CV_8UC1) {
     throw std::invalid_argument("extract_objects: binary must be CV_8UC1 (8-bit, one channel)");
   }
+}
 
-  // §3.3.2 filters 1-2: an object is an 8-connected component with its
-  // holes filled, i.e. the region inside an outermost boundary. OpenCV 4 pads
-  // the image with a zero border internally, so objects on the frame border
-  // are traced along it (not clipped) and keep their border pixels. The full
-  // tree is traced (at about the cost of RETR_EXTERNAL) to know which objects
-  // have holes.
+// The objects inside the outermost boundaries of binary (whose non-zero pixels are the foreground).
+std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Contour>& contours,
+                                        const std::vector<uint8_t>& has_hole, const PostFilterParams& params);
+
+}  // namespace
+
+std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
+  validate(params);
+  validate_binary(binary);
+  thread_local BorderedBinary copy;  // the tracer changes what it traces
+  binary.copyTo(copy.frame(binary.size()));
   std::vector<Contour> contours;
-  std::vector<cv::Vec4i> hierarchy;  // [next, previous, first child, parent]
-  cv::findContours(binary, contours, hierarchy, cv::RETR_TREE, cv::CHAIN_APPROX_NONE);
+  std::vector<uint8_t> has_hole;
+  trace_outermost(copy.traced(), contours, has_hole);
+  return objects_of(binary, contours, has_hole, params);
+}
+
+std::vector<SegmentedObject> extract_objects(BorderedBinary& binary, const PostFilterParams& params) {
+  validate(params);
+  cv::Mat& bordered = binary.traced();
+  const cv::Mat frame = bordered(cv::Rect(1, 1, bordered.cols - 2, bordered.rows - 2));
+  validate_binary(frame);
+  std::vector<Contour> contours;
+  std::vector<uint8_t> has_hole;
+  trace_outermost(bordered, contours, has_hole);
+  // The traced pixels keep their foreground (zero stays zero, the rest non-zero).
+  return objects_of(frame, contours, has_hole, params);
+}
+
+namespace {
+
+std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Contour>& contours,
+                                        const std::vector<uint8_t>& has_hole, const PostFilterParams& params) {
   std::vector<int> outermost;
   std::vector<cv::Rect> bboxes(contours.size());
   for (size_t i = 0; i < contours.size(); ++i) {
-    if (hierarchy[i][3] >= 0) continue;  // a hole, or an island inside a hole: part of its object
     outermost.push_back(static_cast<int>(i));
     bboxes[i] = cv::boundingRect(contours[i]);
   }
@@ -94,7 +150,7 @@ std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFi
   std::sort(by_left.begin(), by_left.end(), [&bboxes](int a, int b) { return bboxes[a].x < bboxes[b].x; });
   for (size_t k = 0; k < by_left.size(); ++k) {
     const int i = by_left[k];
-    if (hierarchy[i][2] >= 0) needs_fill[i] = 1;
+    if (has_hole[static_cast<size_t>(i)]) needs_fill[i] = 1;
     for (size_t m = k + 1; m < by_left.size() && bboxes[by_left[m]].x < bboxes[i].br().x; ++m) {
       const int j = by_left[m];
       if ((bboxes[i] & bboxes[j]).area() > 0) needs_fill[i] = needs_fill[j] = 1;
@@ -149,5 +205,7 @@ std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFi
   });
   return objects;
 }
+
+}  // namespace
 
 }  // namespace rice

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "../core/object.h"
+#include "bordered_binary.h"
 
 namespace rice {
 
@@ -53,5 +54,10 @@ struct SegmentedObject {
 // fine) or invalid parameters (dust_area_px >= 0, clump_area_px >= dust_area_px).
 std::vector<SegmentedObject> extract_objects(const cv::Mat& binary,
                                              const PostFilterParams& params);
+
+// The same objects from the frame of a BorderedBinary, traced where it lies
+// (no copy of the frame). The frame's non-zero pixels may change value
+// (they stay non-zero).
+std::vector<SegmentedObject> extract_objects(BorderedBinary& binary, const PostFilterParams& params);
 
 }  // namespace rice

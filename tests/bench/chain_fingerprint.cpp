@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   const rice::LwcParams fixed_limits;
   rice::SinglesLimitsEstimator limits;
   const rice::KernelMeasureParams measure_params;
-  cv::Mat binary;
+  rice::BorderedBinary bordered;  // as ricesegment: traced where it lies
   for (const auto& file : files) {
     cv::Mat gray = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
     if (!gray.empty() && sixteen_bit) gray.convertTo(gray, CV_16U, 16.0);
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "chain_fingerprint: cannot read %s\n", file.c_str());
       return 1;
     }
+    cv::Mat& binary = bordered.frame(gray.size());
     rice::segment_frame(gray, segment_params, binary);
     uint64_t hash = 1469598103934665603ull;  // FNV-1a over the binary image
     for (int y = 0; y < binary.rows; ++y) {
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
     std::printf("frame %s foreground %d hash %016" PRIx64 "\n", file.filename().c_str(), cv::countNonZero(binary),
                 hash);
     const rice::LwcParams lwc = limits.lwc_params(fixed_limits);
-    for (const rice::SegmentedObject& o : rice::extract_objects(binary, filter_params)) {
+    for (const rice::SegmentedObject& o : rice::extract_objects(bordered, filter_params)) {
       std::printf("object flag %d area %.17g centroid %.17g %.17g points %zu", static_cast<int>(o.flag), o.area_px,
                   o.centroid_px.x, o.centroid_px.y, o.contour.size());
       if (o.flag == rice::SegmentFlag::kept) {

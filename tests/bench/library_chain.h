@@ -30,7 +30,7 @@ class LibraryChain {
   // One frame through the chain; returns the number of single kernels measured.
   int process(const cv::Mat& gray, int64_t pts_ns) {
     const cv::Point2d centre((gray.cols - 1) / 2.0, (gray.rows - 1) / 2.0);
-    rice::segment_frame(gray, segment_params_, binary_);
+    rice::segment_frame(gray, segment_params_, binary_.frame(gray.size()));
     const auto objects = rice::extract_objects(
         binary_, rice::post_filter_params_in_px(rice::PostFilterAreasMm2{}, calibration_.pixel_area_mm2(centre)));
     const rice::LwcParams lwc = limits_.lwc_params(fixed_limits_);
@@ -76,7 +76,7 @@ class LibraryChain {
   rice::KernelMeasureParams measure_params_;
   rice::LengthRuleParams rule_;
   rice::BatchAccumulator batch_;
-  cv::Mat binary_;
+  rice::BorderedBinary binary_;  // traced where it lies (as ricesegment does)
 };
 
 }  // namespace rice_bench

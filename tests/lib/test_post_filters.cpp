@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -154,6 +155,67 @@ TEST(ExtractObjects, RandomPatternsMatchConnectedComponentsWithHolesFilled) {
       EXPECT_NEAR(o.centroid_px.y, centroids.at<double>(label, 1), 1e-9) << "trial " << trial;
     }
   }
+}
+
+// The objects a bordered frame gives, traced in place, against those of the
+// same pixels as a plain image (and against cv::findContours's outer
+// boundaries, point for point).
+void expect_same_objects(const std::vector<SegmentedObject>& a, const std::vector<SegmentedObject>& b,
+                         int trial) {
+  ASSERT_EQ(a.size(), b.size()) << "trial " << trial;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].contour, b[i].contour) << "trial " << trial;
+    EXPECT_EQ(a[i].area_px, b[i].area_px) << "trial " << trial;
+    EXPECT_EQ(a[i].bbox, b[i].bbox) << "trial " << trial;
+    EXPECT_EQ(a[i].centroid_px, b[i].centroid_px) << "trial " << trial;
+    EXPECT_EQ(a[i].touches_edge, b[i].touches_edge) << "trial " << trial;
+    EXPECT_EQ(a[i].flag, b[i].flag) << "trial " << trial;
+  }
+}
+
+TEST(ExtractObjects, ABorderedFrameTracedInPlaceGivesTheSameObjects) {
+  cv::RNG rng(7);
+  rice::BorderedBinary bordered;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int width = 1 + rng.uniform(0, 80), height = 1 + rng.uniform(0, 60);
+    cv::Mat noise(height, width, CV_8UC1);
+    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+    const cv::Mat binary = noise < static_cast<int>(rng.uniform(0.2, 0.8) * 256);  // objects on every edge too
+    const PostFilterParams params{3.0, 200.0};
+    const auto plain = extract_objects(binary, params);
+    cv::Mat& frame = bordered.frame(binary.size());  // the buffer kept while the size stays
+    binary.copyTo(frame);
+    expect_same_objects(extract_objects(bordered, params), plain, trial);
+    // The outer boundaries are cv::findContours's.
+    std::vector<rice::Contour> contours;
+    cv::findContours(binary.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    ASSERT_EQ(contours.size(), plain.size()) << "trial " << trial;
+    size_t matched = 0;
+    for (const SegmentedObject& o : plain)
+      matched += std::count(contours.begin(), contours.end(), o.contour) == 1;
+    EXPECT_EQ(matched, plain.size()) << "trial " << trial;
+  }
+}
+
+TEST(ExtractObjects, ABorderedFrameReplacedByAnotherImageIsCopiedIn) {
+  rice::BorderedBinary bordered;
+  cv::Mat& frame = bordered.frame(cv::Size(50, 40));
+  cv::Mat other = blank(50, 40);
+  fill(other, cv::Rect(0, 5, 20, 10));  // on the left edge
+  fill(other, cv::Rect(30, 20, 10, 10));
+  frame = other;  // a segmenter that assigns its own image
+  expect_same_objects(extract_objects(bordered, PostFilterParams{}), extract_objects(other, PostFilterParams{}), 0);
+  EXPECT_EQ(extract_objects(bordered, PostFilterParams{}).size(), 2u);  // traced again: the same objects
+}
+
+TEST(BorderedBinary, RefusesAnEmptySizeAndTracingBeforeAFrame) {
+  rice::BorderedBinary bordered;
+  EXPECT_THROW(bordered.traced(), std::logic_error);
+  EXPECT_THROW(bordered.frame(cv::Size(0, 5)), std::invalid_argument);
+  const cv::Mat& frame = bordered.frame(cv::Size(7, 3));
+  EXPECT_EQ(frame.size(), cv::Size(7, 3));
+  EXPECT_EQ(bordered.traced().size(), cv::Size(9, 5));
+  EXPECT_EQ(cv::countNonZero(bordered.traced()), 0);
 }
 
 TEST(ExtractObjects, DustIsBelowTheDustArea) {
