@@ -205,13 +205,16 @@ void ChuteFrame::compose(const std::vector<RenderedKernel>& rendered, std::mt199
     const uint64_t events =
         poisson(rng, p.dust * static_cast<double>(w) * h / 10000.0 / specks_per_event);
     for (uint64_t e = 0; e < events; ++e) {
-      const cv::Point2d centre(uniform(rng, 0.0, w), uniform(rng, 0.0, h));
+      // One draw per statement (the order of a call's arguments is
+      // unspecified: target_render.cpp); y first keeps GCC's frames.
+      const double centre_y = uniform(rng, 0.0, h);
+      const cv::Point2d centre(uniform(rng, 0.0, w), centre_y);
       // Areas log-uniform: many tiny specks, a few larger ones.
       if (uniform01(rng) < kDustClusterProbability) {
         const int specks = uniform_int(rng, kDustClusterMinSpecks, kDustClusterMaxSpecks);
         for (int s = 0; s < specks; ++s) {
-          const cv::Point2d offset(uniform(rng, -kDustClusterRadiusPx, kDustClusterRadiusPx),
-                                   uniform(rng, -kDustClusterRadiusPx, kDustClusterRadiusPx));
+          const double offset_y = uniform(rng, -kDustClusterRadiusPx, kDustClusterRadiusPx);
+          const cv::Point2d offset(uniform(rng, -kDustClusterRadiusPx, kDustClusterRadiusPx), offset_y);
           const double area =
               kDustMinAreaPx *
               std::exp(uniform01(rng) * std::log(kDustClusterSpeckMaxAreaPx / kDustMinAreaPx));

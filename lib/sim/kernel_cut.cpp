@@ -30,8 +30,10 @@ CutSpec draw_spec(const OutlineMeasure& parent, const CutParams& p, std::mt19937
     const int n = uniform_int(rng, p.min_jag_vertices, p.max_jag_vertices);
     const double span = kJagSpanPerWidth * parent.width_px / std::max(parent.length_px, 1e-9);
     for (int i = 0; i < n; ++i) {
-      spec.jag.emplace_back(uniform(rng, -span, span),
-                            uniform(rng, -p.jag_amplitude_share, p.jag_amplitude_share));
+      // One draw per statement (the order of a call's arguments is
+      // unspecified: target_render.cpp); d first keeps GCC's cuts.
+      const double d = uniform(rng, -p.jag_amplitude_share, p.jag_amplitude_share);
+      spec.jag.emplace_back(uniform(rng, -span, span), d);
     }
   }
   return spec;

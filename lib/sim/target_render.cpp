@@ -128,7 +128,11 @@ RenderedTarget render_target(const TargetRenderParams& p, uint64_t seed) {
   // Dust: dark irregular specks smaller than the dust filter.
   const int specks = static_cast<int>(std::round(p.dust * p.width * p.height / 10000.0));
   for (int s = 0; s < specks; ++s) {
-    const cv::Point2d centre(uniform01(rng) * p.width, uniform01(rng) * p.height);
+    // One draw per statement: the order of a call's arguments is unspecified
+    // (GCC draws the second first, clang the first), and the image must not
+    // depend on the compiler. y first keeps GCC's images.
+    const double y = uniform01(rng) * p.height;
+    const cv::Point2d centre(uniform01(rng) * p.width, y);
     const double area = kDustMinAreaPx * std::exp(uniform01(rng) * std::log(kDustMaxAreaPx / kDustMinAreaPx));
     const double radius = std::sqrt(area / kPi);
     std::vector<cv::Point2d> polygon;
