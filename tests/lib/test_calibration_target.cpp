@@ -1,18 +1,29 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
 #include "calib/calibration_target.h"
 #include "calib_test_targets.h"
+#include "core/math_constants.h"
 #include "sim/chute_sim.h"
 
 namespace {
 
+// The centroid error of a dot without dust under the 8 mm lens (binary centre
+// of mass, §3.1.1: quantised by the threshold, and the lens's image of the
+// dot's centre is not quite the centroid of the dot's image).
+constexpr double kCleanDotUnderLensErrorPx = 0.25;
+
 // Each detected control point matched to the rendered dot nearest to it; checks
-// the centroid error and that the lattice indices are the truth's up to one
-// rotation / reflection and offset of the lattice.
-void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::RenderedTarget& t, double max_error_px) {
+// the centroid error (within max_error_px(point)) and that the lattice indices
+// are the truth's up to one rotation / reflection and offset of the lattice.
+void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::RenderedTarget& t,
+                          const std::function<double(const rice::ControlPoint&)>& max_error_px) {
   ASSERT_GT(d.points.size(), 20u);
   std::vector<cv::Point2i> truth_lattice;
   for (const auto& c : d.points) {
@@ -22,7 +33,7 @@ void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::Rende
       const double e = std::hypot(dot.image_px.x - c.image_px.x, dot.image_px.y - c.image_px.y);
       if (e < best) best = e, l = dot.lattice;
     }
-    EXPECT_LT(best, max_error_px) << "control point " << c.lattice;
+    EXPECT_LT(best, max_error_px(c)) << "control point " << c.lattice;
     truth_lattice.push_back(l);
   }
   // The map detected -> truth lattice is t = M l + o with M integer, |det M| =
@@ -52,6 +63,10 @@ void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::Rende
   }
 }
 
+void expect_matches_truth(const rice::TargetDetection& d, const rice::sim::RenderedTarget& t, double max_error_px) {
+  expect_matches_truth(d, t, [max_error_px](const rice::ControlPoint&) { return max_error_px; });
+}
+
 TEST(CalibrationTarget, CentroidsAndLatticeWithoutDistortion) {
   const auto t = calib_test::render(400, 300, rice::sim::lens_preset("none"));
   const rice::TargetDetection d = rice::detect_target(t.image, {});
@@ -71,7 +86,7 @@ TEST_P(RotatedUnderLens, LatticeFollowsRotationAndEightMmDistortion) {
   const int w = 680, h = 512;
   const auto t = calib_test::render(w, h, calib_test::lens_8mm_for(w), GetParam(), {0.6, -0.9}, 3);
   const rice::TargetDetection d = rice::detect_target(t.image, {});
-  expect_matches_truth(d, t, 0.25);
+  expect_matches_truth(d, t, kCleanDotUnderLensErrorPx);
   EXPECT_EQ(d.dots_off_lattice, 0);
 }
 
@@ -87,10 +102,51 @@ TEST(CalibrationTarget, MissingDotsDustSixteenBitsAndBrightDots) {
   p.bit_depth = 16;
   p.rotation_deg = 10;
   const auto t = rice::sim::render_target(p, 5);
-  const rice::TargetDetection d = rice::detect_target(t.image, {});
-  // Dust merged into a dot moves its centre: such dots are dropped (area unlike
-  // the neighbours'), those with a speck too small to tell stay within 0.4 px.
-  expect_matches_truth(d, t, 0.4);
+  const rice::TargetParams params;
+  const rice::TargetDetection d = rice::detect_target(t.image, params);
+  // Dust merged into a dot moves its centre: such dots are dropped when their
+  // area differs by more than s = max_area_deviation (5 %) from the median m of
+  // their lattice neighbours' (calibration_target.cpp; only for dots with at
+  // least 3 neighbours). What that test lets through: a dot kept with a speck
+  // has area A <= (1 + s) m; without the speck it would itself have passed,
+  // A0 >= (1 - s) m (the detector's premise; the clean dots of this target lie
+  // within -4.9 % of their neighbours' median), so the speck added at most
+  // dA = 2 s m pixels outside the dot, and the centre of mass moved by
+  //   dA D / (A0 + dA) <= 2 s / (1 + s) * D,
+  // D the distance of the added pixels' centroid from the dot's centre. For a
+  // compact speck (the simulator's: a 7-gon, vertex radii within 25 % of the
+  // mean) 8-connected to the dot: D <= r + rho + sqrt(2), r = sqrt(A0 / pi) <=
+  // sqrt((1 + s) m / pi) the dot's radius, rho = sqrt(dA / pi) the speck's, and
+  // at most one diagonal pixel between them. m <= A / (1 - s) for every kept
+  // dot, so the largest kept area bounds every m. With the clean dot's own
+  // error (the lens test above) the bound is 1.17 px here (the largest dot
+  // 114 px: m <= 120 px, D <= 9.7 px, shift <= 0.92 px). Measured: 0.18 px on
+  // this seed, at most 0.51 px on seeds 1..40; with the area test off, 1.72 px
+  // on this seed.
+  const double s = params.max_area_deviation;
+  double largest_area_px = 0;
+  for (const auto& c : d.points) largest_area_px = std::max(largest_area_px, c.area_px);
+  const double m = largest_area_px / (1 - s);
+  const double reach_px = std::sqrt((1 + s) * m / rice::kPi) + std::sqrt(2 * s * m / rice::kPi) + std::sqrt(2.0);
+  const double dust_bound_px = kCleanDotUnderLensErrorPx + 2 * s / (1 + s) * reach_px;
+  // A dot with fewer than 3 neighbours on the lattice is not compared, so its
+  // centre has no bound from the test (the lattice indices are still checked);
+  // one with 3 kept neighbours was compared (the test counts dropped ones too).
+  std::set<long long> on_lattice;
+  for (const auto& c : d.points) on_lattice.insert(rice::lattice_key(c.lattice));
+  const auto compared = [&](const rice::ControlPoint& c) {
+    int neighbours = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        neighbours += (dx != 0 || dy != 0) && on_lattice.count(rice::lattice_key(c.lattice + cv::Point2i(dx, dy)));
+    return neighbours >= 3;
+  };
+  size_t bounded = 0;
+  for (const auto& c : d.points) bounded += compared(c);
+  EXPECT_GT(bounded, d.points.size() / 2);  // the lattice's inside: most of it
+  expect_matches_truth(d, t, [&](const rice::ControlPoint& c) {
+    return compared(c) ? dust_bound_px : std::numeric_limits<double>::infinity();
+  });
   EXPECT_GT(d.dots_dropped_dust,
             20);  // 3 per 10,000 px: 52 specks, and dots cut small by the border
   // Bright dots on a dark field: the same image inverted gives the same control
