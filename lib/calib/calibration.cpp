@@ -30,6 +30,7 @@ class ScaledFrame final : public PlaneModel {
  public:
   ScaledFrame(std::shared_ptr<const PlaneModel> base, double sx, double sy) : base_(std::move(base)), sx_(sx), sy_(sy) {}
   CalibrationMethod method() const override { return base_->method(); }
+  using PlaneModel::to_mm;
   cv::Point2d to_mm(cv::Point2d px) const override { return base_->to_mm(cv::Point2d(px.x / sx_, px.y / sy_)); }
   cv::Matx22d jacobian(cv::Point2d px) const override {
     const cv::Matx22d j = base_->jacobian(cv::Point2d(px.x / sx_, px.y / sy_));

@@ -1,9 +1,14 @@
 #include "calib/calibration.h"
+#include "calib/brown_model.h"
+#include "calib/lattice_scale_model.h"
+#include "calib/prm_model.h"
+#include "calib_test_targets.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace {
 
@@ -110,4 +115,35 @@ TEST(Calibration, ScaledSeesTheSameViewInAResampledFrame) {
   EXPECT_NEAR(rice::Calibration::uniform(12.0).scaled(2.0, 2.0).pixels_per_mm_at({5, 5}), 24.0, 1e-9);
   EXPECT_THROW(c.scaled(0.0, 1.0), std::invalid_argument);
   EXPECT_THROW(c.scaled(1.0, std::nan("")), std::invalid_argument);
+}
+
+// The batch to_mm reached through each fitted model's own type (not only
+// through PlaneModel&, where the override of the single-point to_mm does not
+// hide it): the same values as to_mm point by point.
+template <typename Model>
+void expect_batch_equals_each_point(const Model& model, const std::vector<cv::Point2d>& px) {
+  std::vector<cv::Point2d> mm(3, cv::Point2d(-1, -1));  // resized by the call
+  model.to_mm(px, mm);
+  ASSERT_EQ(mm.size(), px.size());
+  for (size_t i = 0; i < px.size(); ++i) {
+    const cv::Point2d each = model.to_mm(px[i]);
+    EXPECT_EQ(mm[i].x, each.x) << "point " << px[i];
+    EXPECT_EQ(mm[i].y, each.y) << "point " << px[i];
+  }
+}
+
+TEST(Calibration, BatchToMmThroughEachDerivedModel) {
+  // 2 mm lattice under the 8 mm lens, 640 x 480: the three fitted models.
+  const cv::Size size(640, 480);
+  const rice::sim::LensModel lens(calib_test::lens_8mm_for(size.width), size);
+  const rice::TargetDetection d = calib_test::synthetic_detection(
+      [&](cv::Point2d w) { return lens.to_px(w); }, 21, 15, 2.0, size);
+  std::vector<cv::Point2d> px;
+  for (double y = 3.25; y < size.height; y += 47.5)
+    for (double x = 1.5; x < size.width; x += 61.75) px.emplace_back(x, y);
+  expect_batch_equals_each_point(rice::PrmModel::fit(d, 3), px);
+  expect_batch_equals_each_point(rice::LatticeScaleModel::fit(d, {}), px);
+  const cv::Matx33d camera(640, 0, 320, 0, 640, 240, 0, 0, 1);
+  expect_batch_equals_each_point(rice::BrownModel(camera, {-0.1, 0.01, 2e-4, -1e-4, 0}, cv::Matx33d::eye(), 20), px);
+  expect_batch_equals_each_point(rice::PrmModel::fit(d, 3), std::vector<cv::Point2d>{});
 }
