@@ -18,14 +18,17 @@ HeadLengthEstimator::HeadLengthEstimator(const HeadLengthEstimatorParams& p) : p
 void HeadLengthEstimator::add(double length_mm) {
   if (!(length_mm > 0.0) || !std::isfinite(length_mm)) return;
   lengths_.push_back(length_mm);
-  if (lengths_.size() > params_.window) lengths_.pop_front();
+  sorted_lengths_.add(length_mm);
+  if (lengths_.size() > params_.window) {
+    sorted_lengths_.evict(lengths_.front());
+    lengths_.pop_front();
+  }
 }
 
 double HeadLengthEstimator::estimate() const {
   if (lengths_.size() < params_.min_kernels) return NAN;
-  std::vector<double> all(lengths_.begin(), lengths_.end());
-  const double start = quantile_of(all, 0.9);
-  return windowed_median(all, start, params_.low, params_.high, params_.iterations);
+  const std::vector<double>& sorted = sorted_lengths_.sorted();
+  return windowed_median(sorted, sorted_quantile(sorted, 0.9), params_.low, params_.high, params_.iterations);
 }
 
 }  // namespace rice

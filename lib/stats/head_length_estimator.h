@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <deque>
 
+#include "sorted_window.h"
+
 namespace rice {
 
 struct HeadLengthEstimatorParams {
@@ -35,7 +37,8 @@ class HeadLengthEstimator {
 
  private:
   HeadLengthEstimatorParams params_;
-  std::deque<double> lengths_;
+  std::deque<double> lengths_;  // in arrival order, for the eviction
+  SortedWindow sorted_lengths_;  // the same, ascending (robust_mode.h reads sorted values)
 };
 
 }  // namespace rice

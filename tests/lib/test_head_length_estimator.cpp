@@ -68,6 +68,24 @@ TEST(HeadLengthEstimator, FollowsAVarietyChange) {
   EXPECT_NEAR(e.estimate(), 7.5, 0.1);
 }
 
+// Only the last `window` lengths count: after 200 of 9.0 mm and 150 of 6.0 mm
+// a window of 200 holds 50 of 9.0 and the 0.9 quantile (rank floor(0.9 * 199)
+// = 179, past the 150 of 6.0) starts among them; after 30 more of 6.0 it holds
+// 20 of 9.0, rank 179 is a 6.0, and the window [4.8, 7.5] around it holds only
+// the 6.0s. (Without the eviction the second start would still be a 9.0.)
+TEST(HeadLengthEstimator, ReadsOnlyTheLastWindowOfLengths) {
+  HeadLengthEstimatorParams p;
+  p.window = 200;
+  p.min_kernels = 1;
+  HeadLengthEstimator e(p);
+  for (int i = 0; i < 200; ++i) e.add(9.0);
+  for (int i = 0; i < 150; ++i) e.add(6.0);
+  EXPECT_EQ(e.size(), 200u);
+  EXPECT_DOUBLE_EQ(e.estimate(), 9.0);
+  for (int i = 0; i < 30; ++i) e.add(6.0);
+  EXPECT_DOUBLE_EQ(e.estimate(), 6.0);
+}
+
 TEST(HeadLengthEstimator, NoEstimateFromTooFewKernels) {
   HeadLengthEstimator e;
   for (int i = 0; i < 10; ++i) e.add(6.6);
