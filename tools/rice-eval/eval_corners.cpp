@@ -65,7 +65,10 @@ Errors measure(Shape shape, double ppm, const CornerSettings& s, std::mt19937_64
   const int size = static_cast<int>(std::ceil(6.5 * ppm)) + 12;
   for (long long i = 0; i < s.shapes; ++i) {
     const double angle = 2.0 * kPi * unit(rng);
-    const cv::Point2d centre(0.5 * size + unit(rng), 0.5 * size + unit(rng));
+    // One draw per statement: the order of a call's arguments is unspecified
+    // (GCC drew the second first, clang the first); GCC's shapes kept.
+    const double centre_y = 0.5 * size + unit(rng);
+    const cv::Point2d centre(0.5 * size + unit(rng), centre_y);
     std::vector<cv::Point2d> px;  // continuous frame coordinates, pixel (u, v) covering [u, u+1)
     for (const cv::Point2d& q : outline_mm(shape)) {
       px.emplace_back(centre.x + ppm * (std::cos(angle) * q.x - std::sin(angle) * q.y),

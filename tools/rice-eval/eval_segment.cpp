@@ -32,6 +32,14 @@ namespace {
 using namespace segment_eval;
 using rice::SegmentMethod;
 
+// A formation's sub-pixel offset. y is drawn first, in a statement of its own:
+// the order of a call's arguments is unspecified (GCC drew the second first,
+// clang the first), and the images must not depend on the compiler.
+cv::Point2d draw_jitter(std::uniform_real_distribution<double>& unit, std::mt19937_64& rng) {
+  const double y = unit(rng);
+  return {unit(rng), y};
+}
+
 // Thesis Tables 3.7, 3.8 (ME, SEME, MHD) and 3.9 (ms), by method.
 struct ThesisRow {
   SegmentMethod method;
@@ -165,7 +173,7 @@ void run_field(const std::vector<std::vector<cv::Point2d>>& kernels, const Segme
   for (double f : falloffs) {
     std::vector<MethodScores> scores(methods.size());
     for (long i = 0; i < s.field_images; ++i) {
-      const cv::Point2d jitter(unit(rng), unit(rng));
+      const cv::Point2d jitter = draw_jitter(unit, rng);
       const rice::EvalSceneSpec spec = position_spec(
           s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 4000037ULL + i * 10007 + static_cast<uint64_t>(f * 100),
           centres, kFieldSpacingPx);
@@ -199,7 +207,7 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
     std::vector<MethodScores> scores(configs.size());
     for (size_t p = 0; p < pos.size(); ++p) {
       for (long i = 0; i < s.images_per_position; ++i) {
-        const cv::Point2d jitter(unit(rng), unit(rng));
+        const cv::Point2d jitter = draw_jitter(unit, rng);
         const rice::EvalSceneSpec spec = position_spec(s, s.falloff, pos[p].second, jitter,
                                                        static_cast<uint64_t>(s.seed) * 5000011ULL + p * 10007 + i);
         score_scene(rice::render_eval_scene(kernels, spec), static_cast<int>(p), configs, scores);
@@ -210,7 +218,7 @@ void run_sigma_sweep(const std::vector<std::vector<cv::Point2d>>& kernels, const
   for (double f : falloffs) {
     std::vector<MethodScores> scores(configs.size());
     for (long i = 0; i < std::max(1L, s.field_images); ++i) {
-      const cv::Point2d jitter(unit(rng), unit(rng));
+      const cv::Point2d jitter = draw_jitter(unit, rng);
       const rice::EvalSceneSpec spec = position_spec(
           s, f, {}, jitter, static_cast<uint64_t>(s.seed) * 6000013ULL + i * 10007 + static_cast<uint64_t>(f * 100),
           field_centres(), kFieldSpacingPx);
@@ -349,7 +357,7 @@ int run_segment(int argc, char** argv) {
       spec.dust_layers = bgs[b].dust;
       spec.dust_seed = static_cast<uint64_t>(s.seed);  // one plate per background, the same in every image
       spec.foreground_mean = bgs[b].thesis_foreground;
-      spec.jitter_px = cv::Point2d(unit(jitter_rng), unit(jitter_rng));
+      spec.jitter_px = draw_jitter(unit, jitter_rng);
       spec.noise_seed = static_cast<uint64_t>(s.seed) * 1000003ULL + b * 10007 + static_cast<uint64_t>(i);
       const rice::EvalScene scene = rice::render_eval_scene(kernels, spec);
       fg_sum += scene.foreground_mean;
@@ -385,7 +393,7 @@ int run_segment(int argc, char** argv) {
   std::printf("background by half of that. %zu positions x %ld images.\n\n", pos.size(), s.images_per_position);
   for (size_t p = 0; p < pos.size(); ++p) {
     for (long i = 0; i < s.images_per_position; ++i) {
-      const cv::Point2d jitter(unit(jitter_rng), unit(jitter_rng));
+      const cv::Point2d jitter = draw_jitter(unit, jitter_rng);
       rice::EvalScene scene = rice::render_eval_scene(
           kernels, position_spec(s, s.falloff, pos[p].second, jitter,
                                  static_cast<uint64_t>(s.seed) * 2000003ULL + p * 10007 + static_cast<uint64_t>(i)));
@@ -479,7 +487,7 @@ int run_segment(int argc, char** argv) {
     for (double f : falloffs) {
       std::vector<MethodScores> scores(methods.size());
       for (size_t p = 0; p < pos.size(); ++p) {
-        const cv::Point2d jitter(unit(rng), unit(rng));
+        const cv::Point2d jitter = draw_jitter(unit, rng);
         const rice::EvalSceneSpec spec =
             position_spec(s, f, pos[p].second, jitter,
                           static_cast<uint64_t>(s.seed) * 3000017ULL + p * 10007 + static_cast<uint64_t>(f * 100));
