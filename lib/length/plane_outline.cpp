@@ -70,6 +70,8 @@ PixelMoments pixel_moments(const cv::Mat& mask) {
 // Area, centroid and central second moments per unit area of a closed
 // polygon (Green's theorem), coordinates taken relative to its first vertex
 // for precision.
+// with_covariance false: the centroid alone (the same value; the second moments are not summed).
+template <bool with_covariance>
 void polygon_moments(const std::vector<cv::Point2d>& polygon, PlaneOutline& outline) {
   if (polygon.size() < 3) throw std::invalid_argument("edge_outline: needs at least 3 boundary points");
   const cv::Point2d o = polygon[0];
@@ -81,16 +83,20 @@ void polygon_moments(const std::vector<cv::Point2d>& polygon, PlaneOutline& outl
     a += cross;
     sx += (p.x + q.x) * cross;
     sy += (p.y + q.y) * cross;
-    sxx += (p.x * p.x + p.x * q.x + q.x * q.x) * cross;
-    syy += (p.y * p.y + p.y * q.y + q.y * q.y) * cross;
-    sxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * cross;
+    if (with_covariance) {
+      sxx += (p.x * p.x + p.x * q.x + q.x * q.x) * cross;
+      syy += (p.y * p.y + p.y * q.y + q.y * q.y) * cross;
+      sxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * cross;
+    }
   }
   a *= 0.5;
   if (!(std::abs(a) > 0.0)) throw std::invalid_argument("edge_outline: the boundary polygon has no area");
   const double mx = sx / (6 * a), my = sy / (6 * a);
   outline.centroid = o + cv::Point2d(mx, my);
-  const double cxx = sxx / (12 * a) - mx * mx, cyy = syy / (12 * a) - my * my, cxy = sxy / (24 * a) - mx * my;
-  outline.covariance = cv::Matx22d(cxx, cxy, cxy, cyy);
+  if (with_covariance) {
+    const double cxx = sxx / (12 * a) - mx * mx, cyy = syy / (12 * a) - my * my, cxy = sxy / (24 * a) - mx * my;
+    outline.covariance = cv::Matx22d(cxx, cxy, cxy, cyy);
+  }
 }
 
 }  // namespace
@@ -164,7 +170,7 @@ PlaneOutline to_millimetres(const PlaneOutline& px, const Calibration& calibrati
 PlaneOutline edge_outline(const std::vector<cv::Point2d>& edge_px) {
   PlaneOutline outline;
   outline.points = edge_px;
-  polygon_moments(outline.points, outline);
+  polygon_moments<true>(outline.points, outline);
   outline.centroid_px = outline.centroid;
   outline.centroid_tolerance = 0.5;
   return outline;
@@ -173,10 +179,10 @@ PlaneOutline edge_outline(const std::vector<cv::Point2d>& edge_px) {
 PlaneOutline edge_outline(const std::vector<cv::Point2d>& edge_px, const Calibration& calibration) {
   PlaneOutline outline;
   calibration.to_mm(edge_px, outline.points);
-  polygon_moments(outline.points, outline);
+  polygon_moments<true>(outline.points, outline);
   // The polygon's centroid in image pixels, for the Jacobian and the way back.
   PlaneOutline px;
-  polygon_moments(edge_px, px);
+  polygon_moments<false>(edge_px, px);  // its centroid is all that is used
   const cv::Matx22d j = calibration.jacobian(px.centroid);
   if (!(std::abs(cv::determinant(j)) > 0.0))
     throw std::invalid_argument("edge_outline: the calibration's Jacobian is singular at the kernel");
