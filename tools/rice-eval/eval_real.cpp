@@ -43,6 +43,7 @@ struct RealSettings {
   std::string false_singles_dir;  // non-empty: a PNG crop of every false single (learned limits) goes here
   std::string candidates_csv;     // non-empty: one line per object reaching LWC (its rough measures and truth)
   double corner_side_max_mm = rice::KernelMeasureParams().corner_side_max_mm;  // corner restoration's side lines
+  long long corner_window = rice::LwcParams().corner_window;  // LWC's corner test window, pixels
 };
 
 // One lot: a variety alone ("Arborio:1") or a blend.
@@ -150,7 +151,8 @@ LotResult run_lot(const RealSettings& s, std::shared_ptr<const rice::sim::Kernel
   // ricesegment: the mm² limits at the frame's (uniform) scale.
   const rice::PostFilterParams filters =
       rice::post_filter_params_in_px(rice::PostFilterAreasMm2{}, 1.0 / (s.pixels_per_mm * s.pixels_per_mm));
-  const rice::LwcParams fixed_params;  // ricesingles' max-length-mm / max-width-mm defaults: 8.2 / 2.7 mm
+  rice::LwcParams fixed_params;  // ricesingles' max-length-mm / max-width-mm defaults: 8.2 / 2.7 mm
+  fixed_params.corner_window = static_cast<int>(s.corner_window);  // the learned limits keep it too
   rice::SinglesLimitsEstimator estimator;
   rice::KernelMeasureParams measure;  // ricelength's default: ROTATINGCALIPERS on the sub-pixel boundary
   measure.pixels_per_mm = s.pixels_per_mm;
@@ -439,7 +441,8 @@ int run_real(int argc, char** argv) {
             "(mm), area (px), truth single, overlapping, detected single, limits learned")
       .real("corner-side-max-mm", "V", &s.corner_side_max_mm,
             "length: corner restoration's side lines cover at most this much (KernelMeasureParams; 0: always "
-            "6 points)");
+            "6 points)")
+      .integer("corner-window", "N", &s.corner_window, "singles: the corner test's window, N x N pixels (odd; ricesingles corner-window)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -448,6 +451,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
+  if (s.corner_window < 1 || s.corner_window > 99 || s.corner_window % 2 == 0)
+    return options.error("--corner-window must be odd, 1 to 99");
   if (!(s.corner_side_max_mm >= 0.0 && s.corner_side_max_mm <= 100.0))
     return options.error("--corner-side-max-mm must be in [0, 100]");
   if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")

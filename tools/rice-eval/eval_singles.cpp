@@ -24,6 +24,7 @@ struct SinglesSettings {
   double broken_fraction = 0.10;
   double pixels_per_mm = 12.0;
   long seed = 1;
+  int corner_window = rice::LwcParams().corner_window;  // LWC's corner test window, pixels
 };
 
 // What the sweep needs of one object: LWC's rough measures and the truth.
@@ -74,6 +75,7 @@ void run_coverage(const SinglesSettings& s, double coverage) {
   params.pixels_per_mm = s.pixels_per_mm;
   rice::sim::ChuteSimulator simulator(params, static_cast<uint64_t>(s.seed));
   rice::LwcParams lwc;
+  lwc.corner_window = s.corner_window;
   rice::KernelMeasureParams measure;
   measure.pixels_per_mm = s.pixels_per_mm;
   const double tau_mm = 0.75 * params.head_length_mm;  // §4.1 length rule
@@ -205,6 +207,11 @@ int run_singles(int argc, char** argv) {
       {"pixels-per-mm", "V", "simulated scale [12]",
        [&](const std::string& v) { s.pixels_per_mm = parse_number("pixels-per-mm", v, 4, 100); }},
       {"seed", "S", "random seed [1]", [&](const std::string& v) { s.seed = parse_count("seed", v, 0, 1L << 40); }},
+      {"corner-window", "N", "the corner test's window, N x N pixels, odd (ricesingles corner-window) [7]",
+       [&](const std::string& v) {
+         s.corner_window = static_cast<int>(parse_count("corner-window", v, 1, 99));
+         if (s.corner_window % 2 == 0) throw std::invalid_argument("--corner-window must be odd");
+       }},
   };
   bool help = false;
   if (!parse_eval_options(argc, argv, options, &help, "singles")) return 2;
