@@ -48,7 +48,6 @@ class BrownModel final : public PlaneModel {
                         double* rms_reprojection_px = nullptr);
 
   CalibrationMethod method() const override { return CalibrationMethod::bdm; }
-  using PlaneModel::to_mm;  // the batch overload, not hidden by the override below
   cv::Point2d to_mm(cv::Point2d px) const override;
 
   const cv::Matx33d& camera() const { return camera_; }

@@ -12,7 +12,7 @@ class UniformScale final : public PlaneModel {
   CalibrationMethod method() const override { return CalibrationMethod::uniform; }
   cv::Point2d to_mm(cv::Point2d px) const override { return px * mm_per_px_; }
   // One multiply per coordinate in a loop that vectorises (no call per point).
-  void to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const override {
+  void points_to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const override {
     mm.resize(px.size());
     const double scale = mm_per_px_;
     const double* in = &px.data()->x;
@@ -30,7 +30,6 @@ class ScaledFrame final : public PlaneModel {
  public:
   ScaledFrame(std::shared_ptr<const PlaneModel> base, double sx, double sy) : base_(std::move(base)), sx_(sx), sy_(sy) {}
   CalibrationMethod method() const override { return base_->method(); }
-  using PlaneModel::to_mm;
   cv::Point2d to_mm(cv::Point2d px) const override { return base_->to_mm(cv::Point2d(px.x / sx_, px.y / sy_)); }
   cv::Matx22d jacobian(cv::Point2d px) const override {
     const cv::Matx22d j = base_->jacobian(cv::Point2d(px.x / sx_, px.y / sy_));
@@ -103,13 +102,13 @@ Calibration::Calibration(std::shared_ptr<const PlaneModel> model, cv::Size image
     throw std::invalid_argument("Calibration: image size must be positive");
 }
 
-void PlaneModel::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
+void PlaneModel::points_to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
   mm.resize(px.size());
   for (size_t i = 0; i < px.size(); ++i) mm[i] = to_mm(px[i]);
 }
 
 void Calibration::to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const {
-  model_->to_mm(px, mm);
+  model_->points_to_mm(px, mm);
 }
 
 Calibration Calibration::scaled(double sx, double sy) const {

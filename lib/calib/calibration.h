@@ -51,10 +51,8 @@ class PlaneModel {
   virtual cv::Point2d to_mm(cv::Point2d px) const = 0;
   // Every point of px, into mm (resized): the same values as to_mm point by
   // point; a model may do it in one pass (the default calls to_mm for each).
-  // A model that overrides only the single-point to_mm hides this overload
-  // from callers holding the model's own type: it declares
-  // `using PlaneModel::to_mm;` (PrmModel, LatticeScaleModel, BrownModel).
-  virtual void to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const;
+  // A name of its own, so that a model's override of to_mm does not hide it.
+  virtual void points_to_mm(const std::vector<cv::Point2d>& px, std::vector<cv::Point2d>& mm) const;
   // d(mm)/d(px) at px, rows (dX, dY), columns (d/dx, d/dy). The default is a
   // central difference of to_mm over +-0.5 px.
   virtual cv::Matx22d jacobian(cv::Point2d px) const;

@@ -65,7 +65,6 @@ class LatticeScaleModel final : public PlaneModel {
   CalibrationMethod method() const override {
     return params_.smoothed ? CalibrationMethod::slse : CalibrationMethod::lse;
   }
-  using PlaneModel::to_mm;  // the batch overload, not hidden by the override below
   cv::Point2d to_mm(cv::Point2d px) const override;
 
   const std::vector<LatticeNode>& nodes() const { return nodes_; }

@@ -33,7 +33,6 @@ public:
   static PrmModel fit(const TargetDetection &detection, int degree = 3);
 
   CalibrationMethod method() const override { return CalibrationMethod::prm; }
-  using PlaneModel::to_mm; // the batch overload, not hidden by the override below
   cv::Point2d to_mm(cv::Point2d px) const override;
   cv::Matx22d jacobian(cv::Point2d px) const override; // analytic
 

@@ -105,48 +105,16 @@ void validate_binary(const cv::Mat& binary) {
 
 // The objects inside the outermost boundaries of binary (whose non-zero pixels are the foreground).
 std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Contour>& contours,
-                                        const std::vector<uint8_t>& has_hole, const PostFilterParams& params);
-
-}  // namespace
-
-std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
-  validate(params);
-  validate_binary(binary);
-  thread_local BorderedBinary copy;  // the tracer changes what it traces
-  binary.copyTo(copy.frame(binary.size()));
-  std::vector<Contour> contours;
-  std::vector<uint8_t> has_hole;
-  trace_outermost(copy.traced(), contours, has_hole);
-  return objects_of(binary, contours, has_hole, params);
-}
-
-std::vector<SegmentedObject> extract_objects(BorderedBinary& binary, const PostFilterParams& params) {
-  validate(params);
-  cv::Mat& bordered = binary.traced();
-  const cv::Mat frame = bordered(cv::Rect(1, 1, bordered.cols - 2, bordered.rows - 2));
-  validate_binary(frame);
-  std::vector<Contour> contours;
-  std::vector<uint8_t> has_hole;
-  trace_outermost(bordered, contours, has_hole);
-  // The traced pixels keep their foreground (zero stays zero, the rest non-zero).
-  return objects_of(frame, contours, has_hole, params);
-}
-
-namespace {
-
-std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Contour>& contours,
                                         const std::vector<uint8_t>& has_hole, const PostFilterParams& params) {
-  std::vector<int> outermost;
+  const int count = static_cast<int>(contours.size());
   std::vector<cv::Rect> bboxes(contours.size());
-  for (size_t i = 0; i < contours.size(); ++i) {
-    outermost.push_back(static_cast<int>(i));
-    bboxes[i] = cv::boundingRect(contours[i]);
-  }
+  for (size_t i = 0; i < contours.size(); ++i) bboxes[i] = cv::boundingRect(contours[i]);
   // An object whose bbox no other object's bbox overlaps and which has no
   // hole is exactly the non-zero pixels of the binary inside its bbox; only
   // the others need their boundary filled. Sweep over bboxes sorted by x.
   std::vector<uint8_t> needs_fill(contours.size(), 0);
-  std::vector<int> by_left = outermost;
+  std::vector<int> by_left(contours.size());
+  for (int i = 0; i < count; ++i) by_left[static_cast<size_t>(i)] = i;
   std::sort(by_left.begin(), by_left.end(), [&bboxes](int a, int b) { return bboxes[a].x < bboxes[b].x; });
   for (size_t k = 0; k < by_left.size(); ++k) {
     const int i = by_left[k];
@@ -158,10 +126,10 @@ std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Conto
   }
 
   std::vector<SegmentedObject> objects;
-  objects.reserve(outermost.size());
+  objects.reserve(contours.size());
   std::vector<uint8_t> filled_buffer;    // reused: one small mask per object
   std::vector<Contour> one_contour(1);  // drawContours takes a list; avoids copying each contour
-  for (int i : outermost) {
+  for (int i = 0; i < count; ++i) {
     SegmentedObject object;
     object.bbox = bboxes[i];
     one_contour[0] = std::move(contours[i]);
@@ -206,6 +174,30 @@ std::vector<SegmentedObject> objects_of(const cv::Mat& binary, std::vector<Conto
   return objects;
 }
 
+
 }  // namespace
+
+std::vector<SegmentedObject> extract_objects(const cv::Mat& binary, const PostFilterParams& params) {
+  validate(params);
+  validate_binary(binary);
+  thread_local BorderedBinary copy;  // the tracer changes what it traces
+  binary.copyTo(copy.frame(binary.size()));
+  std::vector<Contour> contours;
+  std::vector<uint8_t> has_hole;
+  trace_outermost(copy.traced(), contours, has_hole);
+  return objects_of(binary, contours, has_hole, params);
+}
+
+std::vector<SegmentedObject> extract_objects(BorderedBinary& binary, const PostFilterParams& params) {
+  validate(params);
+  cv::Mat& bordered = binary.traced();
+  const cv::Mat frame = bordered(cv::Rect(1, 1, bordered.cols - 2, bordered.rows - 2));
+  validate_binary(frame);
+  std::vector<Contour> contours;
+  std::vector<uint8_t> has_hole;
+  trace_outermost(bordered, contours, has_hole);
+  // The traced pixels keep their foreground (zero stays zero, the rest non-zero).
+  return objects_of(frame, contours, has_hole, params);
+}
 
 }  // namespace rice

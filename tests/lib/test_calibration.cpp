@@ -117,13 +117,12 @@ TEST(Calibration, ScaledSeesTheSameViewInAResampledFrame) {
   EXPECT_THROW(c.scaled(1.0, std::nan("")), std::invalid_argument);
 }
 
-// The batch to_mm reached through each fitted model's own type (not only
-// through PlaneModel&, where the override of the single-point to_mm does not
-// hide it): the same values as to_mm point by point.
+// The batch points_to_mm reached through each fitted model's own type (not
+// only through PlaneModel&): the same values as to_mm point by point.
 template <typename Model>
 void expect_batch_equals_each_point(const Model& model, const std::vector<cv::Point2d>& px) {
   std::vector<cv::Point2d> mm(3, cv::Point2d(-1, -1));  // resized by the call
-  model.to_mm(px, mm);
+  model.points_to_mm(px, mm);
   ASSERT_EQ(mm.size(), px.size());
   for (size_t i = 0; i < px.size(); ++i) {
     const cv::Point2d each = model.to_mm(px[i]);
