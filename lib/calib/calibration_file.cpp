@@ -27,7 +27,8 @@ void write_merit(cv::FileStorage& fs, const char* name, const DirectionMerit& m)
      << "eps_mu_um" << m.eps_mu_um << "}";
 }
 
-void read_merit(const cv::FileNode& n, DirectionMerit& m) {
+void read_merit(const cv::FileNode& n, const std::string& path, const char* name, DirectionMerit& m) {
+  if (!n.isMap()) fail(path, std::string("figures_of_merit: '") + name + "' must be a map");
   m.pairs = static_cast<int>(n["pairs"]);
   m.true_mm = static_cast<double>(n["true_mm"]);
   m.mean_mm = static_cast<double>(n["mean_mm"]);
@@ -216,12 +217,16 @@ bool read_calibration_figures(const std::string& path, FiguresOfMerit& figures) 
   cv::FileStorage fs = open_for_reading(path);
   const cv::FileNode n = fs["figures_of_merit"];
   if (n.empty() || !n.isMap()) return false;
-  figures.pair_distance_mm = static_cast<double>(n["pair_distance_mm"]);
-  read_merit(n["horizontal"], figures.horizontal);
-  read_merit(n["vertical"], figures.vertical);
-  read_merit(n["orthogonal"], figures.orthogonal);
-  read_merit(n["diagonal"], figures.diagonal);
-  read_merit(n["all"], figures.all);
+  try {
+    figures.pair_distance_mm = static_cast<double>(n["pair_distance_mm"]);
+    read_merit(n["horizontal"], path, "horizontal", figures.horizontal);
+    read_merit(n["vertical"], path, "vertical", figures.vertical);
+    read_merit(n["orthogonal"], path, "orthogonal", figures.orthogonal);
+    read_merit(n["diagonal"], path, "diagonal", figures.diagonal);
+    read_merit(n["all"], path, "all", figures.all);
+  } catch (const cv::Exception& e) {
+    fail(path, std::string("corrupt figures_of_merit: ") + e.err);
+  }
   return true;
 }
 

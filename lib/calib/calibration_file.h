@@ -56,7 +56,8 @@ void write_calibration_file(const std::string &path,
 // Throws CalibrationFileError.
 Calibration read_calibration_file(const std::string &path);
 // The figures of merit stored in the file, if any (returns false when there are
-// none).
+// none). Throws CalibrationFileError naming the file for one that cannot be
+// read or whose figures are not the maps written there.
 bool read_calibration_figures(const std::string &path, FiguresOfMerit &figures);
 
 } // namespace rice

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "calib/calibration_file.h"
 #include "calib/calibration_fit.h"
@@ -56,6 +58,31 @@ INSTANTIATE_TEST_SUITE_P(Methods, RoundTrip,
                          ::testing::Values(rice::CalibrationMethod::uniform, rice::CalibrationMethod::prm,
                                            rice::CalibrationMethod::lse, rice::CalibrationMethod::slse,
                                            rice::CalibrationMethod::bdm));
+
+TEST(CalibrationFile, FiguresOfMeritThatAreNotMapsAreRefusedNamingTheFile) {
+  // Found by fuzz_calibration_file: one direction's figures a plain value.
+  const std::string path = temp_path("bad_figures.yaml");
+  rice::FiguresOfMerit f;
+  f.pair_distance_mm = 12.0;
+  rice::write_calibration_file(path, rice::Calibration::uniform(12.0, cv::Size(640, 480)), &f);
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("   orthogonal:");
+  ASSERT_NE(at, std::string::npos) << text;
+  const size_t next = text.find("   diagonal:", at);
+  ASSERT_NE(next, std::string::npos) << text;
+  text.replace(at, next - at, "   orthogonal: 3\n");
+  write_text(path, text);
+  rice::FiguresOfMerit back;
+  try {
+    rice::read_calibration_figures(path, back);
+    FAIL() << "no error";
+  } catch (const rice::CalibrationFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("orthogonal"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
 
 TEST(CalibrationFile, MissingFileIsNamed) {
   const std::string path = temp_path("does_not_exist.yaml");
