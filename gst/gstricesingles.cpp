@@ -108,10 +108,13 @@ static void gst_rice_singles_set_property(GObject* object, guint prop_id, const 
     case PROP_CORNER_THRESHOLD: params.corner_threshold = g_value_get_double(value) / 100.0; break;
     case PROP_CORNER_WINDOW: {
       const int w = g_value_get_int(value);
-      if (w % 2 == 0) {
+      if (w != 0 && (w == 1 || w % 2 == 0)) {
         const int kept = params.corner_window;
         GST_OBJECT_UNLOCK(self);
-        RICE_WARN_REFUSED(self, "corner-window", "%d is even; the window needs a centre pixel (kept %d)", w, kept);
+        RICE_WARN_REFUSED(self, "corner-window",
+                          "%d is not an odd size of 3 or more (the window needs a centre pixel and a ring around it; "
+                          "0: by the scale; kept %d)",
+                          w, kept);
         return;
       }
       params.corner_window = w;
@@ -257,8 +260,9 @@ static void gst_rice_singles_class_init(GstRiceSinglesClass* klass) {
   g_object_class_install_property(
       gobject_class, PROP_CORNER_WINDOW,
       g_param_spec_int("corner-window", "Corner window (px)",
-                       "Side of the square window slid along the perimeter, odd, in pixels (thesis §4.2: 7)", 3, 101,
-                       d.corner_window, flags));
+                       "Side of the square window slid along the perimeter, odd, in pixels; 0: by the object's scale, "
+                       "the thesis's 7 px at 12 px/mm and coarser and the same 0.58 mm on finer frames (11 px at "
+                       "20 px/mm)", 0, 101, d.corner_window, flags));
   g_object_class_install_property(
       gobject_class, PROP_LIMITS,
       g_param_spec_enum("limits", "Length and width limits",

@@ -29,13 +29,25 @@ void validate(const LwcParams& params) {
     throw std::invalid_argument("LwcParams.corner_threshold must be a fraction in [0, 1], got " +
                                 std::to_string(params.corner_threshold));
   }
-  if (params.corner_window < 1 || params.corner_window % 2 == 0) {
-    throw std::invalid_argument("LwcParams.corner_window must be odd and >= 1, got " +
+  if (params.corner_window < 0 || (params.corner_window > 0 && params.corner_window % 2 == 0)) {
+    throw std::invalid_argument("LwcParams.corner_window must be odd and >= 1, or 0 (by the scale), got " +
                                 std::to_string(params.corner_window));
   }
 }
 
 }  // namespace
+
+int corner_window_at(double pixels_per_mm) {
+  if (!std::isfinite(pixels_per_mm) || pixels_per_mm <= 0.0)
+    throw std::invalid_argument("corner_window_at: pixels_per_mm must be > 0, got " + std::to_string(pixels_per_mm));
+  constexpr int kThesisWindow = 7;             // §4.2
+  constexpr double kThesisPixelsPerMm = 12.0;  // the scale of the thesis's rig
+  // The odd size nearest to the thesis's window in mm, capped where the
+  // window would exceed any kernel (101 px: ricesingles' largest).
+  const double size = std::min(kThesisWindow * pixels_per_mm / kThesisPixelsPerMm, 101.0);
+  const int odd = 2 * static_cast<int>(std::lround((size - 1.0) / 2.0)) + 1;
+  return std::max(kThesisWindow, odd);
+}
 
 LwcResult detect_single(ContourView contour, const LwcParams& params, double pixels_per_mm) {
   validate(params);
@@ -43,8 +55,9 @@ LwcResult detect_single(ContourView contour, const LwcParams& params, double pix
     throw std::invalid_argument("detect_single: pixels_per_mm must be > 0, got " + std::to_string(pixels_per_mm));
   if (contour.empty()) throw std::invalid_argument("detect_single: contour is empty");
 
+  const int window = params.corner_window > 0 ? params.corner_window : corner_window_at(pixels_per_mm);
   // The padding keeps every window centred on a perimeter pixel inside the mask.
-  const int half_window = params.corner_window / 2;
+  const int half_window = window / 2;
   cv::Point origin;
   cv::Mat region = fill_contour_region(contour, half_window, &origin);
 
@@ -69,13 +82,13 @@ LwcResult detect_single(ContourView contour, const LwcParams& params, double pix
   // notch gives 37/49 = 0.755 at the traced notch pixels (the 8-connected
   // trace cuts the inner corner), just over the default 0.75: kernels meeting
   // at right angles are a marginal case, sharper junctions are clear.
-  const double window_area = static_cast<double>(params.corner_window) * params.corner_window;
+  result.corner_window = window;
+  const double window_area = static_cast<double>(window) * window;
   const int corner_limit = static_cast<int>(std::floor(params.corner_threshold * window_area));
   // A perimeter pixel may appear twice in the trace (one-pixel-thin parts);
   // count each pixel once. A visited pixel is marked 254 in the mask, after
   // the integral image is taken (the direct sums count 254 as inside).
   constexpr uint8_t kVisited = 254;
-  const int window = params.corner_window;
   // Window sums from the integral image of the mask (four reads per window;
   // the mask holds 255 inside, so the sums are 255 times the pixel counts,
   // exact in 32 bits below 8.4 Mpx). Larger masks sum the window directly.

@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include <opencv2/imgproc.hpp>
+
 #include "gst_test_support.h"
 
 using namespace rice_test;
@@ -57,6 +59,43 @@ TEST(RiceSingles, MaxWidthPropertyIsUsed) {
   GstBuffer* out = run_chain("ricesegment ! ricesingles limits=fixed max-width-mm=1.5", img);
   EXPECT_EQ(count_status(frame_of(out), RICE_OBJECT_STATUS_TOUCHING), 1u);
   gst_buffer_unref(out);
+}
+
+TEST(RiceSingles, CornerWindowFollowsTheCalibratedScaleByDefault) {
+  // A 6.6 x 2 mm kernel at 20 px/mm with a nick 2 px wide and 2 deep (0.1 mm)
+  // in its side (the library's AtTwentyPxPerMmATwoPixelNickIsNoJunction...):
+  // the default window takes ricecalib's scale (11 x 11 here) and keeps the
+  // kernel single; the thesis's 7 x 7 reads the nick as a junction.
+  cv::Mat img(400, 400, CV_8UC1, cv::Scalar(15));
+  cv::ellipse(img, cv::Point(200, 200), cv::Size(66, 20), 0, 0, 360, cv::Scalar(200), cv::FILLED);
+  cv::rectangle(img, cv::Rect(199, 180, 2, 2), cv::Scalar(15), cv::FILLED);
+  const std::string head = "ricecalib pixels-per-mm=20 ! ricesegment ! ricesingles limits=fixed";
+  GstBuffer* by_default = run_chain(head, img);
+  GstBuffer* seven = run_chain(head + " corner-window=7", img);
+  ASSERT_EQ(frame_of(by_default)->n_objects, 1u);
+  ASSERT_EQ(frame_of(seven)->n_objects, 1u);
+  EXPECT_EQ(frame_of(by_default)->objects[0].status, RICE_OBJECT_STATUS_SINGLE);
+  EXPECT_EQ(frame_of(seven)->objects[0].status, RICE_OBJECT_STATUS_TOUCHING);
+  gst_buffer_unref(by_default);
+  gst_buffer_unref(seven);
+}
+
+TEST(RiceSingles, CornerWindowDefaultsToByTheScaleAndRefusesSizesWithoutACentre) {
+  GstElement* e = gst_element_factory_make("ricesingles", nullptr);
+  ASSERT_NE(e, nullptr);
+  gint w = -1;
+  g_object_get(e, "corner-window", &w, nullptr);
+  EXPECT_EQ(w, 0);
+  g_object_set(e, "corner-window", 11, nullptr);
+  for (gint refused : {1, 8}) {
+    g_object_set(e, "corner-window", refused, nullptr);
+    g_object_get(e, "corner-window", &w, nullptr);
+    EXPECT_EQ(w, 11) << refused;
+  }
+  g_object_set(e, "corner-window", 0, nullptr);
+  g_object_get(e, "corner-window", &w, nullptr);
+  EXPECT_EQ(w, 0);
+  gst_object_unref(e);
 }
 
 TEST(RiceSingles, NeedsRicesegmentUpstream) {

@@ -278,8 +278,10 @@ TEST(Lwc, RejectsInvalidParametersNamingThem) {
   p.corner_window = 6;
   expect_invalid(p, "corner_window");
   p = {};
-  p.corner_window = 0;
+  p.corner_window = -1;
   expect_invalid(p, "corner_window");
+  EXPECT_THROW(rice::corner_window_at(0.0), std::invalid_argument);
+  EXPECT_THROW(rice::corner_window_at(std::nan("")), std::invalid_argument);
   EXPECT_THROW(detect_single(Contour{{5, 5}}, LwcParams{}, std::nan("")), std::invalid_argument);
   EXPECT_THROW(detect_single(Contour{{5, 5}}, LwcParams{}, 0.0), std::invalid_argument);
   EXPECT_THROW(detect_single(Contour{}, LwcParams{}, kB), std::invalid_argument);
@@ -296,4 +298,72 @@ TEST(Lwc, MaxCornerCoverageIsTheLargestWindowShare) {
   cv::rectangle(l_shape, cv::Rect(20, 20, 30, 10), cv::Scalar(255), cv::FILLED);
   cv::rectangle(l_shape, cv::Rect(20, 30, 10, 20), cv::Scalar(255), cv::FILLED);
   EXPECT_NEAR(detect(l_shape).max_corner_coverage, 37.0 / 49.0, 1e-12);
+}
+
+// ---- the corner window and the scale ----
+
+TEST(Lwc, CornerWindowIsTheThesisSevenPixelsUpTo12PxPerMmAndItsMillimetresAbove) {
+  using rice::corner_window_at;
+  for (double coarse : {2.0, 8.0, 11.9, 12.0, 13.7}) EXPECT_EQ(corner_window_at(coarse), 7) << coarse;
+  // 7 px at 12 px/mm is 0.583 mm; the nearest odd size to it: 8 px from 13.714 px/mm rounds to 9.
+  EXPECT_EQ(corner_window_at(13.72), 9);
+  EXPECT_EQ(corner_window_at(16.0), 9);   // 9.33 px
+  EXPECT_EQ(corner_window_at(18.0), 11);  // 10.5 px
+  EXPECT_EQ(corner_window_at(20.0), 11);  // 11.67 px
+  EXPECT_EQ(corner_window_at(22.0), 13);  // 12.83 px
+  EXPECT_EQ(corner_window_at(1e6), 101);  // capped at ricesingles' largest window
+  for (double scale = 1.0; scale < 200.0; scale += 0.37) EXPECT_EQ(corner_window_at(scale) % 2, 1) << scale;
+}
+
+TEST(Lwc, DefaultWindowIsSevenAt12PxPerMmAndFollowsTheObjectsScale) {
+  // The L notch of RightAngledNotchIsACorner: at 12 px/mm the default is the explicit 7 x 7, value for value.
+  cv::Mat l_shape = cv::Mat::zeros(80, 80, CV_8UC1);
+  cv::rectangle(l_shape, cv::Rect(20, 20, 30, 10), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(l_shape, cv::Rect(20, 30, 10, 20), cv::Scalar(255), cv::FILLED);
+  LwcParams seven;
+  seven.corner_window = 7;
+  const LwcResult by_default = detect(l_shape), explicit_seven = detect(l_shape, seven);
+  EXPECT_EQ(by_default.corner_window, 7);
+  EXPECT_EQ(by_default.corner_count, explicit_seven.corner_count);
+  EXPECT_DOUBLE_EQ(by_default.max_corner_coverage, explicit_seven.max_corner_coverage);
+  // At 20 px/mm it is 11 x 11, the same as asking for 11.
+  LwcParams eleven;
+  eleven.corner_window = 11;
+  const LwcResult fine = detect(l_shape, LwcParams{}, 20.0), explicit_eleven = detect(l_shape, eleven, 20.0);
+  EXPECT_EQ(fine.corner_window, 11);
+  EXPECT_EQ(fine.corner_count, explicit_eleven.corner_count);
+  EXPECT_DOUBLE_EQ(fine.max_corner_coverage, explicit_eleven.max_corner_coverage);
+  EXPECT_EQ(detect(l_shape, seven, 20.0).corner_window, 7);  // an explicit window is kept at any scale
+}
+
+TEST(Lwc, AtTwentyPxPerMmATwoPixelNickIsNoJunctionButCrossingKernelsStillAre) {
+  // A 6.6 x 2 mm kernel at 20 px/mm with a nick one or two pixels wide and
+  // two deep (0.1 mm) in the middle of its side: the 7 x 7 window, 0.35 mm
+  // there, reads it as a junction (82 and 78 % covered); the default 11 x 11
+  // (0.55 mm) sees a bay of 71 and 69 % and keeps the kernel single.
+  constexpr double kScale = 20.0;
+  for (int nick_width : {1, 2}) {
+    // Drawn by cv::ellipse, whose top is a flat run at row 100 - 20.
+    cv::Mat kernel = cv::Mat::zeros(200, 300, CV_8UC1);
+    cv::ellipse(kernel, cv::Point(150, 100), cv::Size(66, 20), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+    ASSERT_EQ(kernel.at<uint8_t>(80, 150), 255);
+    ASSERT_EQ(kernel.at<uint8_t>(79, 150), 0);
+    cv::rectangle(kernel, cv::Rect(150 - nick_width / 2, 80, nick_width, 2), cv::Scalar(0), cv::FILLED);
+    LwcParams seven;
+    seven.corner_window = 7;
+    const LwcResult small = detect(kernel, seven, kScale), by_default = detect(kernel, LwcParams{}, kScale);
+    EXPECT_GT(small.corner_count, 0) << nick_width;
+    EXPECT_FALSE(small.single) << nick_width;
+    EXPECT_EQ(by_default.corner_count, 0) << nick_width << ": coverage " << by_default.max_corner_coverage;
+    EXPECT_TRUE(by_default.single) << nick_width;
+  }
+  // Two kernels crossing (as KernelsCrossingInAnXHaveCorners, drawn at 20 px/mm) keep their corners.
+  for (double half_angle : {10.0, 20.0, 30.0}) {
+    const cv::Mat pair = draw({300, 300}, {{150, 150, 3.3 * kScale, 1.0 * kScale, 15.0 + half_angle},
+                                           {150, 150, 3.3 * kScale, 1.0 * kScale, 15.0 - half_angle}});
+    const LwcResult r = detect(pair, LwcParams{}, kScale);
+    EXPECT_EQ(r.corner_window, 11);
+    EXPECT_GT(r.corner_count, 0) << half_angle;
+    EXPECT_FALSE(r.single) << half_angle;
+  }
 }

@@ -101,7 +101,7 @@ int run_calibration(int argc, char** argv) {
     const rice::KernelMeasureParams measure;
     for (long f = 0; f < s.frames; ++f) {
       const rice::sim::SimFrame frame = simulator.next_frame();
-      for (const MatchedObject& m : segment_and_match(frame)) {
+      for (const MatchedObject& m : segment_and_match(frame, thesis_post_filters_at(s.pixels_per_mm))) {
         if (m.object.flag != rice::SegmentFlag::kept || !m.truth_single(frame)) continue;
         if (!rice::detect_single(m.object.contour, lwc, s.pixels_per_mm).single) continue;
         const rice::sim::KernelTruth& truth = frame.kernels[static_cast<size_t>(m.truth[0])];

@@ -200,7 +200,7 @@ void print_definitions(const LengthSettings& s) {
     const rice::sim::SimFrame frame = simulator.next_frame();
     const std::vector<rice::SegmentedObject> truth_objects =
         rice::extract_objects(frame.truth_mask, rice::PostFilterParams{});
-    for (const MatchedObject& m : segment_and_match(frame)) {
+    for (const MatchedObject& m : segment_and_match(frame, thesis_post_filters_at(s.pixels_per_mm))) {
       if (m.object.flag != rice::SegmentFlag::kept || !m.truth_single(frame)) continue;
       const rice::sim::KernelTruth& truth = frame.kernels[static_cast<size_t>(m.truth[0])];
       ++kernels;

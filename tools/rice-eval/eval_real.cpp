@@ -20,6 +20,7 @@
 #include "sim/real_kernel_scene.h"
 #include "singles/lwc.h"
 #include "singles/singles_limits.h"
+#include "stats/head_length_estimator.h"
 #include "stats/median.h"
 #include "subcommands.h"
 
@@ -380,25 +381,44 @@ void print_length(const std::vector<LotResult>& results) {
   std::printf("\n");
 }
 
+// riceclassify head-length-auto's head length at the end of the lot: the
+// HeadLengthEstimator fed, in arrival order, the measured lengths of the
+// objects detected single with the learned limits (what ricelength passes on).
+double learned_head_length_mm(const LotResult& r) {
+  rice::HeadLengthEstimator estimator;
+  for (const ReachingObject& o : r.objects)
+    if (o.learned.single) estimator.add(o.measured_length_mm);
+  return estimator.estimate();
+}
+
 void print_broken(const std::vector<LotResult>& results) {
   std::printf(
       "### Broken %% on the real scene\n\n"
       "By count. Measured: the length rule (broken when shorter than tau) on the detected singles' measured "
       "lengths. tau = 0.75 x the head length, the head length being the median truth length of the lot's whole "
       "(uncut) kernels in view over the run's frames. Truth: the broken (cut) share among the truth singles in "
-      "view. Error = measured - truth, in points.\n\n"
+      "view. Error = measured - truth, in points. Learned head length: riceclassify head-length-auto's estimate "
+      "(HeadLengthEstimator) over the lot's detected singles (learned limits) at the end of the lot, and the broken "
+      "%% of the same singles with its tau.\n\n"
       "| variety | head length (mm) | tau (mm) | truth singles in view | truth broken %% | detected (learned) | "
-      "measured %% (learned) | error (learned) | detected (fixed) | measured %% (fixed) | error (fixed) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "measured %% (learned) | error (learned) | detected (fixed) | measured %% (fixed) | error (fixed) | "
+      "learned head length (mm) | measured %% (learned limits, learned tau) | error |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const LotResult& r : results) {
     const double tau = tau_of(r);
     const double truth_pct = 100.0 * ratio(r.fate.broken_in_view, r.fate.in_view);
     const SinglesCounts l = count_singles(r, true, tau), f = count_singles(r, false, tau);
     const double learned_pct = 100.0 * ratio(l.detected_broken, l.tp + l.fp);
     const double fixed_pct = 100.0 * ratio(f.detected_broken, f.tp + f.fp);
-    std::printf("| %s | %.3f | %.3f | %ld | %.2f | %ld | %.2f | %+.2f | %ld | %.2f | %+.2f |\n", r.lot.name.c_str(),
-                r.head_length_mm, tau, r.fate.in_view, truth_pct, l.tp + l.fp, learned_pct, learned_pct - truth_pct,
-                f.tp + f.fp, fixed_pct, fixed_pct - truth_pct);
+    const double head_auto = learned_head_length_mm(r);
+    rice::LengthRuleParams rule;
+    rule.head_length_mm = head_auto;
+    const SinglesCounts a = std::isfinite(head_auto) ? count_singles(r, true, rule.threshold_mm()) : SinglesCounts{};
+    const double auto_pct = std::isfinite(head_auto) ? 100.0 * ratio(a.detected_broken, a.tp + a.fp) : NAN;
+    std::printf("| %s | %.3f | %.3f | %ld | %.2f | %ld | %.2f | %+.2f | %ld | %.2f | %+.2f | %.3f | %.2f | %+.2f |\n",
+                r.lot.name.c_str(), r.head_length_mm, tau, r.fate.in_view, truth_pct, l.tp + l.fp, learned_pct,
+                learned_pct - truth_pct, f.tp + f.fp, fixed_pct, fixed_pct - truth_pct, head_auto, auto_pct,
+                auto_pct - truth_pct);
   }
   std::printf("\n");
 }
@@ -442,7 +462,7 @@ int run_real(int argc, char** argv) {
       .real("corner-side-max-mm", "V", &s.corner_side_max_mm,
             "length: corner restoration's side lines cover at most this much (KernelMeasureParams; 0: always "
             "6 points)")
-      .integer("corner-window", "N", &s.corner_window, "singles: the corner test's window, N x N pixels (odd; ricesingles corner-window)");
+      .integer("corner-window", "N", &s.corner_window, "singles: the corner test's window, N x N pixels (odd; 0: by the scale, as ricesingles corner-window's default)");
   bool stop = false;
   if (const int rc = options.parse(argc, argv, 1, nullptr, &stop); rc != 0 || stop) return rc;
   if (s.kernels.empty()) return options.error("--kernels DIR is required");
@@ -451,8 +471,8 @@ int run_real(int argc, char** argv) {
   if (!(s.pixels_per_mm > 0.0)) return options.error("--pixels-per-mm must be positive");
   if (!s.restore_corners.empty() && s.restore_corners != "yes" && s.restore_corners != "no")
     return options.error("--restore-corners: '" + s.restore_corners + "' is not yes or no");
-  if (s.corner_window < 1 || s.corner_window > 99 || s.corner_window % 2 == 0)
-    return options.error("--corner-window must be odd, 1 to 99");
+  if (s.corner_window < 0 || s.corner_window > 99 || (s.corner_window != 0 && s.corner_window % 2 == 0))
+    return options.error("--corner-window must be odd, 1 to 99, or 0 (by the scale)");
   if (!(s.corner_side_max_mm >= 0.0 && s.corner_side_max_mm <= 100.0))
     return options.error("--corner-side-max-mm must be in [0, 100]");
   if (!s.photo_rim.empty() && s.photo_rim != "yes" && s.photo_rim != "no")

@@ -83,7 +83,7 @@ void run_coverage(const SinglesSettings& s, double coverage) {
   long truth_singles = 0, truth_broken_singles = 0, flagged = 0;
   for (long f = 0; f < s.frames; ++f) {
     const rice::sim::SimFrame frame = simulator.next_frame();
-    for (const MatchedObject& m : segment_and_match(frame)) {
+    for (const MatchedObject& m : segment_and_match(frame, thesis_post_filters_at(s.pixels_per_mm))) {
       if (m.object.flag != rice::SegmentFlag::kept) {  // dust, obvious clumps and edge objects: filtered before LWC
         ++flagged;
         continue;
@@ -207,10 +207,11 @@ int run_singles(int argc, char** argv) {
       {"pixels-per-mm", "V", "simulated scale [12]",
        [&](const std::string& v) { s.pixels_per_mm = parse_number("pixels-per-mm", v, 4, 100); }},
       {"seed", "S", "random seed [1]", [&](const std::string& v) { s.seed = parse_count("seed", v, 0, 1L << 40); }},
-      {"corner-window", "N", "the corner test's window, N x N pixels, odd (ricesingles corner-window) [7]",
+      {"corner-window", "N", "the corner test's window, N x N pixels, odd; 0: by the scale (ricesingles corner-window) [0]",
        [&](const std::string& v) {
-         s.corner_window = static_cast<int>(parse_count("corner-window", v, 1, 99));
-         if (s.corner_window % 2 == 0) throw std::invalid_argument("--corner-window must be odd");
+         s.corner_window = static_cast<int>(parse_count("corner-window", v, 0, 99));
+         if (s.corner_window != 0 && s.corner_window % 2 == 0)
+           throw std::invalid_argument("--corner-window must be odd, or 0 (by the scale)");
        }},
   };
   bool help = false;

@@ -191,7 +191,7 @@ int run_tumbling(int argc, char** argv) {
       size_t broken = 0;
       for (long f = 0; f < s.frames; ++f) {
         const rice::sim::SimFrame frame = simulator.next_frame();
-        for (const MatchedObject& m : segment_and_match(frame)) {
+        for (const MatchedObject& m : segment_and_match(frame, thesis_post_filters_at(s.pixels_per_mm))) {
           if (m.object.flag != rice::SegmentFlag::kept || m.truth.size() != 1) continue;
           if (!rice::detect_single(m.object.contour, lwc, s.pixels_per_mm).single) continue;
           const double length = rice::measure_kernel(frame.image, m.object.contour, m.object.area_px, measure).length_mm;

@@ -161,12 +161,27 @@ struct MatchedObject {
   }
 };
 
+// The thesis's post filters (§3.3.2: 100 and 2,500 px at its 12 px/mm) for
+// a frame at pixels_per_mm: the same areas on the chute plane, in pixels at
+// that scale (exactly 100 and 2,500 px at 12 px/mm). The thesis's experiments
+// on the simulator use them; ricesegment's own limits are
+// post_filter_params_in_px of PostFilterAreasMm2 (a clump limit of 40 mm²).
+inline rice::PostFilterParams thesis_post_filters_at(double pixels_per_mm) {
+  const double factor = (pixels_per_mm / 12.0) * (pixels_per_mm / 12.0);
+  rice::PostFilterParams filters;
+  filters.dust_area_px *= factor;
+  filters.clump_area_px *= factor;
+  return filters;
+}
+
 // The default segmentation (SMOOTHHYBRIDHIST, §3.3 post filters) of a frame,
 // each object with the truth kernels whose centroids lie inside it. filters:
-// the post filters' limits in pixels (the thesis's 100 / 2,500 px by default;
-// ricesegment's are post_filter_params_in_px of its mm² limits at the frame's scale).
+// the post filters' limits in pixels at the frame's scale
+// (thesis_post_filters_at, or ricesegment's). There is no default: pixel
+// limits hold at one scale only (the thesis's 2,500 px flag every whole
+// kernel at 20 px/mm a clump).
 inline std::vector<MatchedObject> segment_and_match(const rice::sim::SimFrame& frame,
-                                                    const rice::PostFilterParams& filters = {}) {
+                                                    const rice::PostFilterParams& filters) {
   cv::Mat binary;
   rice::segment_smooth_hybrid_hist(frame.image, rice::SmoothHybridHistParams{}, binary);
   std::vector<rice::SegmentedObject> objects = rice::extract_objects(binary, filters);
