@@ -1,6 +1,7 @@
 #include "head_length_estimator.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -11,8 +12,8 @@ namespace rice {
 HeadLengthEstimator::HeadLengthEstimator(const HeadLengthEstimatorParams& p) : params_(p) {
   if (p.window < 1 || p.min_kernels < 1 || p.min_kernels > p.window)
     throw std::invalid_argument("head-length estimator: need 1 <= min_kernels <= window");
-  if (!(p.low > 0.0 && p.low < 1.0 && p.high > 1.0) || p.iterations < 1)
-    throw std::invalid_argument("head-length estimator: need 0 < low < 1 < high and iterations >= 1");
+  if (!(p.whole_share > 0.0 && p.whole_share < 1.0) || p.max_iterations < 1)
+    throw std::invalid_argument("head-length estimator: need 0 < whole_share < 1 and max_iterations >= 1");
 }
 
 void HeadLengthEstimator::add(double length_mm) {
@@ -28,7 +29,9 @@ void HeadLengthEstimator::add(double length_mm) {
 double HeadLengthEstimator::estimate() const {
   if (lengths_.size() < params_.min_kernels) return NAN;
   const std::vector<double>& sorted = sorted_lengths_.sorted();
-  return windowed_median(sorted, sorted_quantile(sorted, 0.9), params_.low, params_.high, params_.iterations);
+  // The window [whole_share L, infinity): every kernel the current L calls whole.
+  return windowed_median(sorted, sorted_quantile(sorted, 0.9), params_.whole_share,
+                         std::numeric_limits<double>::infinity(), params_.max_iterations);
 }
 
 }  // namespace rice

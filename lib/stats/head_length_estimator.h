@@ -1,14 +1,26 @@
 // The variety's whole-kernel length estimated from the stream, so that tau =
 // 3/4 of it (thesis §4.1) follows a change of variety without reconfiguration.
 //
-// The statistic: broken kernels are at most 3/4 of a whole kernel and whole
-// kernels lie within about +-20 % of their mean, so the whole kernels form the
-// upper mode of the length distribution. Start from the 90th percentile of
-// the recent lengths (inside the upper mode whenever fewer than 90 % of the
-// kernels are broken... and in practice up to 40 % broken with room to spare),
-// then repeatedly take the median of the lengths within [0.8 L, 1.25 L]: a
-// window that holds the whole kernels and excludes every broken one shorter
-// than 0.8 L. Three iterations settle it.
+// The statistic is the standards' definition read as a fixed point: a kernel
+// is broken when it is shorter than 3/4 of the whole-kernel length L, and L
+// is the median length of the kernels that are not broken, so
+// L = median{ x : x >= 3/4 L }. Starting from the 90th percentile of the
+// recent lengths (among the whole kernels whenever fewer than 90 % are
+// broken), the median of the kernels at least 3/4 of the current L is taken
+// until L stops moving; the map is monotone in L, so the steps go one way and
+// stop at the fixed point nearest the start.
+//
+// The estimator before (the median within [0.8 L, 1.25 L], three times) took
+// the upper length mode: where a lot's whole kernels are of two lengths (the
+// Koklu set's "Jasmine" photos are a fifth of a 7.5 mm kernel among 5.6 mm
+// ones) it often locked onto the longer one, 6.96 mm against the whole
+// kernels' median of 5.59 mm, and read 23 % broken against 11 %
+// (docs/statistics.md, "Whole-kernel length from the stream"). With no upper bound
+// every whole kernel counts, as the definition has it; a false single of two
+// kernels end to end is one more long value, which the median barely feels.
+// On two varieties in equal shares (a blend, not a lot of one variety) the
+// fixed point is the longer variety's length, as before: the shorter one's
+// whole kernels are all under its 3/4 (the mixed_lot warning tells).
 #pragma once
 
 #include <cstddef>
@@ -21,9 +33,8 @@ namespace rice {
 struct HeadLengthEstimatorParams {
   size_t window = 5000;       // the most recent measured kernels used
   size_t min_kernels = 200;   // below this, no estimate
-  double low = 0.8;           // window around the current estimate, as fractions of it
-  double high = 1.25;
-  int iterations = 3;
+  double whole_share = 0.75;  // a kernel at least this share of L is whole (the standards' 3/4, tau's share)
+  int max_iterations = 64;    // a bound only: the fixed point is reached in a few steps
 };
 
 class HeadLengthEstimator {

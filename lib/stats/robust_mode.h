@@ -2,7 +2,7 @@
 // kernels among broken ones, single kernels among touching pairs): start
 // inside the mode, then repeatedly take the median of the values within
 // [low m, high m] of the current estimate m. Used for the head length
-// (head_length_estimator.h: one start, the window [0.8 m, 1.25 m]) and the
+// (head_length_estimator.h: one start, the window [0.75 m, infinity)) and the
 // single-kernel limits (singles/singles_limits.h: sample_modes, every mode).
 #pragma once
 
@@ -31,7 +31,7 @@ struct SampleMode {
 // window [m (1 - half_width), m (1 + half_width)] from each start quantile
 // 0.05, 0.10, ..., 0.95. Each distinct centre once, ascending. A narrow window
 // (0.1: whole kernels spread about 4 %) separates two whole kernel lengths
-// 25 % apart, which the head length's [0.8, 1.25] window merges. Empty for an
+// 25 % apart, which a window of [0.8 m, 1.25 m] merges. Empty for an
 // empty sample.
 std::vector<SampleMode> sample_modes(const std::vector<double>& sorted, double half_width, int iterations);
 
