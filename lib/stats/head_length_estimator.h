@@ -18,9 +18,12 @@
 // (docs/statistics.md, "Whole-kernel length from the stream"). With no upper bound
 // every whole kernel counts, as the definition has it; a false single of two
 // kernels end to end is one more long value, which the median barely feels.
-// On two varieties in equal shares (a blend, not a lot of one variety) the
-// fixed point is the longer variety's length, as before: the shorter one's
-// whole kernels are all under its 3/4 (the mixed_lot warning tells).
+// A blend of two varieties is not one lot: where the shorter one's whole
+// kernels are all under 3/4 of the longer's (Karacadag, 4.45 mm, with
+// Basmati, 7.55) the fixed point is the longer variety's length, as before;
+// where its longest reach over that (Arborio, 5.39 mm, is 0.72 of Basmati)
+// it is the blend's own median (5.77 mm on that blend: docs/real-kernels.md).
+// The mixed_lot warning tells either.
 #pragma once
 
 #include <cstddef>

@@ -151,9 +151,9 @@ TEST(HeadLengthEstimator, ALotWithALongerAdmixtureGetsTheMedianOfItsWholeKernels
   }
 }
 
-// Two varieties in equal shares are a blend, not one lot: the estimate stays
-// with the longer variety (the shorter one's whole kernels are all under 3/4
-// of it), as the mixed_lot warning expects.
+// Two varieties in equal shares are a blend, not one lot: where the shorter
+// one's whole kernels are all under 3/4 of the longer's (4.45 against 7.5 mm)
+// the estimate stays with the longer variety, as the mixed_lot warning expects.
 TEST(HeadLengthEstimator, ABlendOfAShortAndALongVarietyKeepsTheLongerOne) {
   std::mt19937 rng(5);
   std::normal_distribution<double> basmati(7.5, 0.3), karacadag(4.45, 0.18);
