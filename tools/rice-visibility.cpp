@@ -3,12 +3,14 @@
 // and writes the model file ricebatch bias-correction=bayes reads.
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 #include "common/cli.h"
+#include "common/real_visibility.h"
 #include "common/sim_visibility.h"
 #include "io/thumbnail_folder.h"
 #include "length/kernel_measure.h"
@@ -59,17 +61,27 @@ int main(int argc, char** argv) {
   rice::sim::SimParams p;
   double seed = 1, bin_mm = 0.25, pixels_per_mm = 12.0, min_probability = 0.05;
   long long frames = 400, min_bin = 20;
-  std::string output, thumbnails;
+  std::string output, thumbnails, kernels, blend;
+  double kernels_pixels_per_mm = rice::sim::RealSceneParams().kernels_pixels_per_mm;
   bool quiet = false;
   std::string shape = "binned", labels = "chain";
   rice_cli::Options cli("rice-visibility [OPTION...]",
                         "Estimates p(v|l), the probability that a kernel of length l is single and wholly in\n"
                         "view (thesis §4.4), as a line fitted to the visible share per length bin (eq. 4.11),\n"
-                        "from the simulator's truth (default) or from a thumbnail folder labelled by status\n"
-                        "(--thumbnails), and writes the model file for ricebatch visibility-model-file.");
+                        "from the simulator (default), from the real-kernel scene composed from photographs of\n"
+                        "single kernels (--kernels: a mill's own kernels at its own scale), or from a thumbnail\n"
+                        "folder labelled by status (--thumbnails), and writes the model file for ricebatch\n"
+                        "visibility-model-file.");
   cli.text("output", "FILE", &output, "write the model to this YAML file")
       .text("thumbnails", "DIR", &thumbnails, "fit from this labelled thumbnail folder instead of the simulator")
-      .real("pixels-per-mm", "V", &pixels_per_mm, "scale of the thumbnails")
+      .text("kernels", "DIR", &kernels,
+            "fit on the real-kernel scene of these single-kernel photos, one sub-folder per variety (as ricesimsrc "
+            "kernels=), instead of the synthetic kernels")
+      .real("kernels-pixels-per-mm", "V", &kernels_pixels_per_mm,
+            "with --kernels: scale of the photos, photo pixels per mm (the Koklu set's: 26)")
+      .text("blend", "SPEC", &blend, "with --kernels: variety shares, e.g. Basmati:1 (default: every variety equally)")
+      .real("pixels-per-mm", "V", &pixels_per_mm,
+            "scale of the thumbnails, or of the --kernels frames (the chain's; the synthetic scene is at 12)")
       .integer("frames", "N", &frames, "simulated frames")
       .real("seed", "S", &seed, "simulator seed")
       .real("coverage", "V", &p.coverage, "simulated coverage (thesis: 0.042 at 250 kg/h, 0.10 at 650 kg/h)")
@@ -91,12 +103,32 @@ int main(int argc, char** argv) {
   if (!(min_probability > 0 && min_probability <= 1)) return cli.error("--min-probability must be in (0, 1]");
   if (shape != "linear" && shape != "binned") return cli.error("--shape must be linear or binned");
   if (labels != "chain" && labels != "truth") return cli.error("--labels must be chain or truth");
+  if (!thumbnails.empty() && !kernels.empty()) return cli.error("give --thumbnails or --kernels, not both");
+  if (!(pixels_per_mm > 0)) return cli.error("--pixels-per-mm must be > 0");
+  if (!(kernels_pixels_per_mm > 0)) return cli.error("--kernels-pixels-per-mm must be > 0");
+  if (!blend.empty() && kernels.empty()) return cli.error("--blend needs --kernels");
   try {
     std::vector<rice::VisibilitySample> samples;
     std::string source;
     if (!thumbnails.empty()) {
       samples = from_thumbnails(thumbnails, pixels_per_mm);
       source = "thumbnail folder " + thumbnails;
+    } else if (!kernels.empty()) {
+      rice::sim::RealSceneParams rp;
+      rp.frame.pixels_per_mm = pixels_per_mm;
+      rp.frame.coverage = p.coverage;
+      rp.frame.broken_fraction = p.broken_fraction;
+      rp.kernels_pixels_per_mm = kernels_pixels_per_mm;
+      rp.blend = blend;
+      auto photos = std::make_shared<const rice::sim::KernelPhotoSet>(rice::sim::load_kernel_photos(kernels));
+      samples = rice_cli::visibility_samples_from_real_scene(photos, rp, static_cast<uint64_t>(seed), frames,
+                                                             rice_cli::parse_visibility_labels(labels));
+      char buf[400];
+      std::snprintf(buf, sizeof buf,
+                    "real-kernel scene of %s%s%s, %s labels: seed %.0f, %lld frames, %g px/mm, coverage %g, broken %g",
+                    kernels.c_str(), blend.empty() ? "" : " ", blend.c_str(), labels == "chain" ? "chain" : "truth",
+                    seed, frames, pixels_per_mm, p.coverage, p.broken_fraction);
+      source = buf;
     } else {
       rice::sim::validate(p);
       samples = rice_cli::visibility_samples_from_simulator(p, static_cast<uint64_t>(seed), frames,

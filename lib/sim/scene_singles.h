@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "../core/object.h"
 #include "../singles/singles_limits.h"
 #include "chute_sim.h"
 
@@ -23,6 +24,16 @@ struct SceneSingle {
   double truth_length_mm = 0.0;
 };
 
+// An object of a frame that LWC detects as single, measured as ricelength
+// does, with the truth kernel it holds.
+struct DetectedSingle {
+  Contour contour;          // image pixels
+  cv::Point2d centroid_px;  // the object's
+  double length_mm = 0.0;   // measured as ricelength does (ROTATINGCALIPERS, sub-pixel boundary)
+  double width_mm = 0.0;
+  int truth = -1;           // index into SimFrame::kernels of the one truth centroid inside; -1: none or several
+};
+
 // Keeps the learned LWC limits across frames, as ricesingles limits=learned
 // does: each frame is judged with the limits learned from the frames before.
 class SceneSinglesCollector {
@@ -34,6 +45,10 @@ class SceneSinglesCollector {
   // inside the frame). Detected singles that are not truth singles (touching
   // pairs LWC missed, dust) are left out: a label is only known for the others.
   std::vector<SceneSingle> collect(const SimFrame& frame);
+  // Every object of `frame` that LWC detects as single (truth singles or
+  // not), for what the chain sees of the flow (p(v|l), rice-visibility
+  // --kernels). collect() is these, kept where they hold one truth single.
+  std::vector<DetectedSingle> detect(const SimFrame& frame);
   // Detected singles of the frames so far that were left out as not truth singles.
   long left_out() const { return left_out_; }
   // The learned limits' estimator (its state after the frames so far).

@@ -34,6 +34,21 @@ grep -q "p(v|l) = " "$tmp/vis.txt" || fail "rice-visibility output: $(cat "$tmp/
 grep -q "chain labels" "$tmp/vis.txt" || fail "rice-visibility does not fit on the chain's singles by default"
 grep -q "bin_share_covariance" "$tmp/visibility.yaml" || fail "model file lacks the fit's uncertainty"
 
+# The same from the real-kernel scene of the test photos (the Koklu set, tests/data/koklu/README.md), at 16 px/mm.
+"$tools/rice-visibility" --kernels "$source/tests/data/koklu" --blend Basmati:1 --pixels-per-mm 16 --frames 12 \
+  --min-bin 5 --quiet --output "$tmp/visibility-real.yaml" > "$tmp/vis-real.txt"
+grep -q "real-kernel scene of .*Basmati:1, chain labels: seed 1, 12 frames, 16 px/mm" "$tmp/vis-real.txt" ||
+  fail "rice-visibility --kernels output: $(cat "$tmp/vis-real.txt")"
+grep -q "real-kernel scene" "$tmp/visibility-real.yaml" || fail "the model file does not name its source"
+if "$tools/rice-visibility" --kernels "$source/tests/data/koklu" --thumbnails "$tmp" 2> "$tmp/err"; then
+  fail "rice-visibility took --kernels and --thumbnails"
+fi
+grep -q "not both" "$tmp/err" || fail "--kernels with --thumbnails: $(cat "$tmp/err")"
+if "$tools/rice-visibility" --blend Basmati:1 2> "$tmp/err"; then fail "rice-visibility took --blend alone"; fi
+grep -q -- "--blend needs --kernels" "$tmp/err" || fail "--blend alone: $(cat "$tmp/err")"
+if "$tools/rice-visibility" --kernels "$tmp/none" 2> "$tmp/err"; then fail "rice-visibility took a missing folder"; fi
+grep -q "$tmp/none" "$tmp/err" || fail "a missing --kernels folder is not named: $(cat "$tmp/err")"
+
 gst-launch-1.0 -q ricesimsrc num-buffers=30 seed=4 coverage=0.10 ! ricesegment ! ricesingles ! ricelength \
   ! riceclassify ! ricebatch batch-grains=400 bias-correction=bayes visibility-model-file="$tmp/visibility.yaml" \
     mass-model-file="$tmp/mass.yaml" report-location="$tmp/report.jsonl" ! fakesink

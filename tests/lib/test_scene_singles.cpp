@@ -109,6 +109,44 @@ TEST(SceneSingles, VarietiesOfABlendAreTold) {
   EXPECT_GT(seen[1], 20u);
 }
 
+// detect() gives every object LWC calls single, with the one truth kernel it
+// holds; collect() is those whose kernel is a truth single. Two collectors fed
+// the same frames keep the same learned limits, so the two lists match object
+// for object: the same lengths, and what collect() leaves out is what detect()
+// gives with no truth kernel, several, or a kernel the truth calls touching or
+// cut by the edge.
+TEST(SceneSingles, DetectGivesEveryDetectedSingleAndCollectKeepsTheTruthSingles) {
+  RealKernelScene scene(test_photos(), scene_of("Basmati:0.5,Karacadag:0.5"), 7);
+  SceneSinglesCollector collecting(12.0), detecting(12.0);
+  size_t detected = 0, collected = 0, not_truth_single = 0;
+  for (int f = 0; f < 8; ++f) {
+    const rice::sim::SimFrame frame = scene.next_frame();
+    const std::vector<SceneSingle> kept = collecting.collect(frame);
+    const std::vector<rice::sim::DetectedSingle> all = detecting.detect(frame);
+    size_t next = 0;
+    for (const rice::sim::DetectedSingle& d : all) {
+      ASSERT_GE(d.truth, -1);
+      ASSERT_LT(d.truth, static_cast<int>(frame.kernels.size()));
+      const bool truth_single =
+          d.truth >= 0 && frame.kernels[static_cast<size_t>(d.truth)].status == rice::sim::TruthStatus::single;
+      if (!truth_single) {
+        ++not_truth_single;
+        continue;
+      }
+      ASSERT_LT(next, kept.size());
+      EXPECT_DOUBLE_EQ(kept[next].length_mm, d.length_mm);
+      EXPECT_DOUBLE_EQ(kept[next].truth_length_mm, frame.kernels[static_cast<size_t>(d.truth)].length_mm);
+      ++next;
+    }
+    EXPECT_EQ(next, kept.size());
+    detected += all.size();
+    collected += kept.size();
+  }
+  EXPECT_EQ(detected, collected + not_truth_single);
+  EXPECT_EQ(static_cast<long>(not_truth_single), collecting.left_out());
+  EXPECT_GT(collected, 20u);
+}
+
 TEST(SceneSingles, RejectsANonPositiveScale) {
   EXPECT_THROW(SceneSinglesCollector(0.0), std::invalid_argument);
   EXPECT_THROW(SceneSinglesCollector(std::nan("")), std::invalid_argument);
