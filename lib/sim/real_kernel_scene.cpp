@@ -82,6 +82,20 @@ class PatchWarp {
     cv::resize(fine, out, roi_.size(), 0, 0, cv::INTER_AREA);
     return out;
   }
+  // Two maps of the same patch at once, as the two channels of one image:
+  // the warp's coordinates are computed once, and each channel's values are
+  // those operator() gives it alone.
+  void operator()(const cv::Mat& first, const cv::Mat& second, cv::Mat& first_out, cv::Mat& second_out) const {
+    cv::Mat both, fine, out;
+    cv::merge(std::vector<cv::Mat>{first, second}, both);
+    cv::warpAffine(both, fine, cv::Mat(to_fine_), cv::Size(roi_.width * supersample_, roi_.height * supersample_),
+                   cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
+    cv::resize(fine, out, roi_.size(), 0, 0, cv::INTER_AREA);
+    std::vector<cv::Mat> channels;
+    cv::split(out, channels);
+    first_out = channels[0];
+    second_out = channels[1];
+  }
 
  private:
   int supersample_;
@@ -299,8 +313,10 @@ SimFrame RealKernelScene::next_frame() {
     cv::Mat share, light;
     photo_share_and_light(photo, mask, keep, gain * p.kernel_level, params_.photo_rim, params_.photo_rim_px, share,
                           light);
-    if (params_.photo_rim) kernel.coverage = warp(share);  // otherwise share is body
-    kernel.light = warp(light);
+    if (params_.photo_rim)
+      warp(share, light, kernel.coverage, kernel.light);  // otherwise share is body
+    else
+      kernel.light = warp(light);
     truths.push_back(truth);
     rendered.push_back(std::move(kernel));
   }
