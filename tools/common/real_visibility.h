@@ -30,10 +30,7 @@ inline std::vector<rice::VisibilitySample> visibility_samples_from_real_scene(
   for (long long f = 0; f < frames; ++f) {
     const rice::sim::SimFrame frame = scene.next_frame();
     if (labels == VisibilityLabels::truth) {
-      for (const auto& k : frame.kernels)
-        if (centroid_in_frame(k, params.frame))
-          samples.push_back(
-              {k.length_mm, k.status == rice::sim::TruthStatus::single, static_cast<int64_t>(frame.index)});
+      append_truth_visibility_samples(frame, params.frame, samples);
       continue;
     }
     std::vector<ChainSingle> singles;

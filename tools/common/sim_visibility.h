@@ -118,14 +118,21 @@ inline void append_chain_visibility_samples(const rice::sim::SimFrame& frame, co
   }
 }
 
+// Samples of one frame labelled by the simulator: every kernel of the flow,
+// visible when it was drawn single, at its true length.
+inline void append_truth_visibility_samples(const rice::sim::SimFrame& frame, const rice::sim::SimParams& p,
+                                            std::vector<rice::VisibilitySample>& samples) {
+  for (const auto& k : frame.kernels)
+    if (centroid_in_frame(k, p))
+      samples.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single, static_cast<int64_t>(frame.index)});
+}
+
 // Samples of one simulated frame, labelled by the simulator or by the chain.
 inline void append_visibility_samples(const rice::sim::SimFrame& frame, const rice::sim::SimParams& p,
                                       VisibilityLabels labels, cv::Mat& binary,
                                       std::vector<rice::VisibilitySample>& samples) {
   if (labels == VisibilityLabels::truth) {
-    for (const auto& k : frame.kernels)
-      if (centroid_in_frame(k, p))
-        samples.push_back({k.length_mm, k.status == rice::sim::TruthStatus::single, static_cast<int64_t>(frame.index)});
+    append_truth_visibility_samples(frame, p, samples);
     return;
   }
   const std::vector<ChainSingle> singles = measure_chain_singles(frame.image, binary);
